@@ -1,0 +1,22 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace sms {
+
+struct MissionSettings {
+  std::string name = "untitled";
+  // Name of an objective of the mission catalogue (core/missions/catalog.hpp); empty when the
+  // mission is given by demonstrations only.
+  std::string objective;
+  int robots = 20;
+  double length_s = 120;
+  int ticks_per_second = 10;
+  std::uint64_t seed = 0;
+  // Written to the .argos <loop_functions> element, kept as text, never loaded.
+  std::string loop_functions_library = "loop-functions/orchestra/libtemplate_loopfunc.so";
+  std::string loop_functions_label = "template_loop_functions";
+  bool operator==(const MissionSettings&) const = default;
+};
+
+}  // namespace sms

@@ -1,0 +1,50 @@
+#include "core/arena/start_region.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/arena/arena_queries.hpp"
+#include "core/arena/epuck.hpp"
+
+namespace sms {
+
+StartRegion::StartRegion(const Arena& arena) : arena_(arena), floor_(inner_floor(arena.shape)) {}
+
+bool StartRegion::robot_fits(const Vec2& p, double radius) const {
+  if (!sms::contains(floor_, p) || distance_to_boundary(floor_, p) < radius) return false;
+  return std::none_of(arena_.obstacles.begin(), arena_.obstacles.end(),
+                      [&](const Obstacle& o) { return distance(footprint(o), p) < radius; });
+}
+
+bool StartRegion::contains(const Vec2& p) const {
+  const bool in_spawn = arena_.spawns.empty()
+                            ? p.norm() <= kDefaultStartRadius
+                            : std::any_of(arena_.spawns.begin(), arena_.spawns.end(),
+                                          [&](const SpawnArea& s) { return sms::contains(s.area, p); });
+  return in_spawn && robot_fits(p, epuck::kRadius);
+}
+
+double StartRegion::area() const {
+  // 5 mm cells, coarser for very large arenas so that one call stays under a million probes.
+  const double extent = outer_radius(arena_.shape);
+  if (!(extent > 0) || !std::isfinite(extent)) return 0;
+  const double step = std::max(0.005, 2 * extent / 1000);
+  const int cells = static_cast<int>(std::ceil(2 * extent / step));
+  long inside = 0;
+  for (int i = 0; i < cells; ++i) {
+    for (int j = 0; j < cells; ++j) {
+      if (contains(Vec2{-extent + (i + 0.5) * step, -extent + (j + 0.5) * step})) ++inside;
+    }
+  }
+  return inside * step * step;
+}
+
+int StartRegion::capacity() const {
+  const double footprint = kPi * epuck::kRadius * epuck::kRadius;
+  const double centres = area();
+  if (centres <= 0) return 0;
+  const double dilated = centres + 2 * std::sqrt(kPi * centres) * epuck::kRadius + footprint;
+  return static_cast<int>(0.5 * dilated / footprint);
+}
+
+}  // namespace sms

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds and runs every test: the normal build, then the unit tests
+# again under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh"
+
+echo "== build (RelWithDebInfo)"
+"$root/scripts/build.sh" build
+echo "== tests"
+ctest --test-dir "$root/build" --output-on-failure -j2
+
+echo "== build (ASan + UBSan)"
+"$root/scripts/build.sh" build-asan -DSMS_SANITIZE=ON -DSMS_BUILD_BENCH=OFF
+echo "== tests under ASan + UBSan"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --test-dir "$root/build-asan" --output-on-failure -j2

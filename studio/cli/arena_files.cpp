@@ -1,0 +1,102 @@
+#include "studio/cli/arena_files.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/formats/arena_argos.hpp"
+#include "core/formats/arena_json.hpp"
+
+namespace sms::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::uintmax_t kMaxFileSize = 64ull << 20;  // an arena file is kilobytes; refuse giants
+}
+
+std::optional<std::string> read_text_file(const fs::path& path, std::string& error) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    error = "cannot read " + path.string() + ": " + (fs::exists(path, ec) ? "not a regular file" : "no such file");
+    return std::nullopt;
+  }
+  if (fs::file_size(path, ec) > kMaxFileSize) {
+    error = "cannot read " + path.string() + ": larger than 64 MiB";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot read " + path.string() + ": " + std::strerror(errno);
+    return std::nullopt;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+FileKind kind_of(const fs::path& path, const std::string& content) {
+  const std::string ext = path.extension().string();
+  if (ext == ".argos" || ext == ".xml") return FileKind::Argos;
+  if (ext == ".json") return FileKind::Json;
+  const auto first = content.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && content[first] == '<' ? FileKind::Argos : FileKind::Json;
+}
+
+LoadedArena load_arena(const fs::path& path) {
+  LoadedArena loaded;
+  const auto content = read_text_file(path, loaded.error);
+  if (!content) return loaded;
+  if (kind_of(path, *content) == FileKind::Argos) {
+    auto result = read_arena_argos(*content);
+    loaded.arena = std::move(result.arena);
+    loaded.problems = std::move(result.problems);
+  } else {
+    auto result = read_arena_json(*content);
+    loaded.arena = std::move(result.arena);
+    loaded.problems = std::move(result.problems);
+  }
+  return loaded;
+}
+
+bool write_text_file_atomically(const fs::path& path, const std::string& content, std::string& error) {
+  const fs::path temporary = path.string() + ".tmp-studio";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      error = "cannot write " + path.string() + ": " + std::strerror(errno);
+      return false;
+    }
+    out << content;
+    out.flush();
+    if (!out) {
+      error = "cannot write " + path.string() + ": " + std::strerror(errno);
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) {
+    error = "cannot write " + path.string() + ": " + ec.message();
+    fs::remove(temporary, ec);
+    return false;
+  }
+  return true;
+}
+
+int report_problems(const fs::path& file, const Problems& problems) {
+  int errors = 0;
+  for (const Problem& p : problems) {
+    std::cerr << file.string() << ":" << (p.line > 0 ? std::to_string(p.line) + ":" : "") << " "
+              << (p.severity == Severity::Error ? "error: " : "warning: ") << (p.path.empty() ? "" : p.path + ": ") << p.message
+              << "\n";
+    if (p.severity == Severity::Error) ++errors;
+  }
+  return errors;
+}
+
+}  // namespace sms::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Reading and writing arena files for the command line: JSON or .argos, chosen by extension
+// (or by content when the extension says neither), written atomically.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/arena/arena.hpp"
+#include "core/arena/problem.hpp"
+
+namespace sms::cli {
+
+enum class FileKind { Json, Argos };
+
+struct LoadedArena {
+  std::optional<Arena> arena;
+  Problems problems;  // from reading the file (not validation)
+  std::string error;  // set when the file could not be read at all
+};
+
+std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error);
+FileKind kind_of(const std::filesystem::path& path, const std::string& content);
+LoadedArena load_arena(const std::filesystem::path& path);
+
+// Writes through a temporary file and a rename, so the old file survives any failure.
+bool write_text_file_atomically(const std::filesystem::path& path, const std::string& content, std::string& error);
+
+// Prints problems as "FILE:LINE: PATH: MESSAGE" lines on stderr; returns the error count.
+int report_problems(const std::filesystem::path& file, const Problems& problems);
+
+}  // namespace sms::cli

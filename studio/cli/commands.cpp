@@ -1,0 +1,146 @@
+#include "studio/cli/commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/arena/presets.hpp"
+#include "core/arena/validation.hpp"
+#include "core/formats/arena_argos.hpp"
+#include "core/formats/arena_json.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "studio/cli/arena_files.hpp"
+
+namespace sms::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Loads and reports; returns the arena only when the file could be read without errors.
+std::optional<Arena> load_or_report(const fs::path& input, int& exit_code) {
+  LoadedArena loaded = load_arena(input);
+  if (!loaded.error.empty()) {
+    std::cerr << "studio: " << loaded.error << "\n";
+    exit_code = kExitIo;
+    return std::nullopt;
+  }
+  report_problems(input, loaded.problems);
+  if (!loaded.arena) {
+    std::cerr << "studio: " << input.string() << " could not be read (see the errors above)\n";
+    exit_code = kExitBadInput;
+  }
+  return std::move(loaded.arena);
+}
+
+bool write_or_report(const fs::path& output, const std::string& content, int& exit_code) {
+  std::string error;
+  if (write_text_file_atomically(output, content, error)) return true;
+  std::cerr << "studio: " << error << "\n";
+  exit_code = kExitIo;
+  return false;
+}
+
+void add_validate(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("validate", "Check an arena file (.json or .argos) and list every problem");
+  auto file = std::make_shared<std::string>();
+  cmd->add_option("FILE", *file, "Arena file to check")->required();
+  cmd->callback([file, &exit_code] {
+    const auto arena = load_or_report(*file, exit_code);
+    if (!arena) return;
+    const Problems problems = validate(*arena);
+    const int errors = report_problems(*file, problems);
+    const auto warnings = problems.size() - static_cast<std::size_t>(errors);
+    if (errors > 0) {
+      std::cerr << *file << ": " << errors << " error(s), " << warnings << " warning(s)\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    std::cout << *file << ": valid (" << arena->mission.name << ", " << arena->patches.size() << " patches, "
+              << arena->obstacles.size() << " obstacles, " << arena->demonstrations.size() << " demonstrations"
+              << (warnings > 0 ? ", " + std::to_string(warnings) + " warning(s)" : "") << ")\n";
+  });
+}
+
+void add_import(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("import", "Read an .argos file and write the arena as studio JSON");
+  auto input = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  cmd->add_option("FILE", *input, "The .argos file to import")->required();
+  cmd->add_option("-o,--output", *output, "The JSON file to write")->required();
+  cmd->callback([input, output, &exit_code] {
+    const auto arena = load_or_report(*input, exit_code);
+    if (!arena) return;
+    const Problems problems = validate(*arena);
+    if (report_problems(*input, problems) > 0)
+      std::cerr << "studio: imported with problems; fix them (studio validate " << *output << ") before running a design\n";
+    if (write_or_report(*output, write_arena_json(*arena), exit_code)) std::cout << "wrote " << *output << "\n";
+  });
+}
+
+void add_export(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("export", "Write an arena (.json or .argos) as an .argos file for ARGoS3 + AutoMoDe");
+  struct Options {
+    std::string input, output, fsm_config = ArgosExportOptions{}.fsm_config;
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("FILE", o->input, "The arena to export")->required();
+  cmd->add_option("-o,--output", o->output, "The .argos file to write")->required();
+  cmd->add_option("--fsm-config", o->fsm_config, "The controller every e-puck runs")->capture_default_str();
+  cmd->add_flag("--force", o->force, "Write even when the arena has validation errors");
+  cmd->callback([o, &exit_code] {
+    const auto parsed = parse_fsm_config(o->fsm_config);
+    if (parsed.error) {
+      std::cerr << "studio: --fsm-config: " << describe(*parsed.error) << "\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    const auto arena = load_or_report(o->input, exit_code);
+    if (!arena) return;
+    if (report_problems(o->input, validate(*arena)) > 0 && !o->force) {
+      std::cerr << "studio: not exported: the arena has errors (use --force to write it anyway)\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    if (write_or_report(o->output, write_arena_argos(*arena, {o->fsm_config}), exit_code)) std::cout << "wrote " << o->output << "\n";
+  });
+}
+
+void add_presets(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("presets", "List the mission presets, or write them as .json and .argos files");
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("--write", *dir, "Write every preset as DIR/KEY.json and DIR/KEY.argos");
+  cmd->callback([dir, &exit_code] {
+    if (dir->empty()) {
+      for (const PresetInfo& info : preset_catalog()) {
+        const Arena arena = *make_preset(info.key);
+        std::cout << info.key << "\t" << info.title << "\t(" << arena.mission.robots << " robots, " << arena.mission.length_s
+                  << " s, " << arena.demonstrations.size() << " demonstrations)\n";
+      }
+      return;
+    }
+    std::error_code ec;
+    fs::create_directories(*dir, ec);
+    for (const PresetInfo& info : preset_catalog()) {
+      const Arena arena = *make_preset(info.key);
+      const fs::path base = fs::path(*dir) / std::string(info.key);
+      if (!write_or_report(base.string() + ".json", write_arena_json(arena), exit_code)) return;
+      if (!write_or_report(base.string() + ".argos", write_arena_argos(arena), exit_code)) return;
+    }
+    std::cout << "wrote " << preset_catalog().size() << " presets to " << *dir << "\n";
+  });
+}
+
+}  // namespace
+
+void register_commands(CLI::App& app, int& exit_code) {
+  add_validate(app, exit_code);
+  add_import(app, exit_code);
+  add_export(app, exit_code);
+  add_presets(app, exit_code);
+}
+
+}  // namespace sms::cli

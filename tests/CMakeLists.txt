@@ -1,0 +1,19 @@
+include(doctest)
+
+add_executable(unit_tests
+  unit/test_main.cpp
+  unit/test_geometry.cpp
+  unit/test_arena.cpp
+  unit/test_validation.cpp
+  unit/test_arena_json.cpp
+  unit/test_argos.cpp
+  unit/test_fsm_config.cpp
+  unit/test_presets.cpp
+  unit/test_mutations.cpp
+)
+target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
+target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(unit_tests)
+
+add_test(NAME cli.commands
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
