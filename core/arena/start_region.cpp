@@ -25,10 +25,11 @@ bool StartRegion::contains(const Vec2& p) const {
 }
 
 double StartRegion::area() const {
-  // 5 mm cells, coarser for very large arenas so that one call stays under a million probes.
+  // 1 cm cells (about 1% on a region of 0.1 m^2), coarser for very large arenas so that one
+  // call stays under a quarter of a million probes.
   const double extent = outer_radius(arena_.shape);
   if (!(extent > 0) || !std::isfinite(extent)) return 0;
-  const double step = std::max(0.005, 2 * extent / 1000);
+  const double step = std::max(0.01, 2 * extent / 500);
   const int cells = static_cast<int>(std::ceil(2 * extent / step));
   long inside = 0;
   for (int i = 0; i < cells; ++i) {

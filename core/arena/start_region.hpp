@@ -16,7 +16,7 @@ class StartRegion {
   bool contains(const Vec2& p) const;
   // A disc of the given radius at p fits inside the walls and touches no obstacle.
   bool robot_fits(const Vec2& p, double radius) const;
-  // Area (m^2) of the region where a robot centre may be, measured on a 5 mm grid (coarser past 5 m).
+  // Area (m^2) of the region where a robot centre may be, measured on a 1 cm grid (coarser past 5 m).
   double area() const;
   // How many robots random sequential placement can be expected to fit there: half the
   // (body-dilated) area over one robot's footprint, since random packing of discs jams near

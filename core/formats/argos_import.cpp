@@ -1,6 +1,7 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -10,6 +11,7 @@
 #include "core/formats/arena_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/wall_detection.hpp"
+#include "core/missions/catalog.hpp"
 
 namespace sms {
 
@@ -273,9 +275,29 @@ class ArgosReader {
       if (auto v = integer(mission, "next_id", false); v && *v > 0 && *v < (1LL << 31)) arena.next_id = static_cast<ElementId>(*v);
     } else {
       m.name = m.loop_functions_label.empty() ? "imported" : m.loop_functions_label;
+      m.objective = objective_in_label(m.loop_functions_label);
     }
     if (const auto shape = lf.child("arena_shape")) read_shape_metadata(shape, arena);
     read_area_children(lf, arena);
+  }
+
+  // "chocolate_aac_loop_functions" names the AAC objective: a word of the label that is a
+  // catalogue name, in any case.
+  static std::string objective_in_label(const std::string& label) {
+    std::string word;
+    for (std::size_t i = 0; i <= label.size(); ++i) {
+      if (i < label.size() && label[i] != '_' && label[i] != '-') {
+        word += static_cast<char>(std::tolower(static_cast<unsigned char>(label[i])));
+        continue;
+      }
+      for (const auto& info : missions::objective_catalog()) {
+        std::string name(info.name);
+        for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (name == word) return std::string(info.name);
+      }
+      word.clear();
+    }
+    return {};
   }
 
   static std::string read_fsm_config(pugi::xml_node root) {

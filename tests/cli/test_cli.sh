@@ -1,1 +1,79 @@
-exit 0
+#!/usr/bin/env bash
+# The command line as a user drives it: exit codes, messages, files written and not written.
+# Usage: test_cli.sh STUDIO_BINARY SOURCE_DIR
+set -uo pipefail
+studio=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+pass() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_code() {  # expect_code CODE DESCRIPTION -- command...
+  local want=$1 what=$2; shift 3
+  "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then pass; else fail "$what: exit $got, wanted $want"; cat "$work/out" "$work/err"; fi
+}
+expect_text() {  # expect_text FILE TEXT DESCRIPTION
+  if grep -qF -- "$2" "$1"; then pass; else fail "$3: '$2' not in $(basename "$1")"; cat "$1"; fi
+}
+
+expect_code 0 "help" -- "$studio" --help
+expect_text "$work/out" "validate" "help lists validate"
+for cmd in validate import export presets; do
+  expect_code 0 "$cmd --help" -- "$studio" "$cmd" --help
+done
+expect_code 0 "version" -- "$studio" --version
+expect_code 2 "no subcommand" -- "$studio"
+expect_code 2 "unknown option" -- "$studio" validate --bogus x
+
+# presets
+expect_code 0 "presets" -- "$studio" presets
+expect_text "$work/out" "aac" "presets lists aac"
+expect_text "$work/out" "lcn" "presets lists lcn"
+
+# export AAC, import it back: the same JSON, byte for byte
+aac="$src/assets/missions/aac.json"
+expect_code 0 "export aac" -- "$studio" export "$aac" -o "$work/aac.argos"
+[ "$(grep -c '<box id="wall_' "$work/aac.argos")" -eq 12 ] && pass || fail "aac.argos has 12 walls"
+expect_text "$work/aac.argos" '<body position="-1.231,0,0" orientation="0,0,0"' "reference wall position"
+expect_text "$work/aac.argos" '<e-puck id="epuck20">' "robot epuck20"
+expect_code 0 "import aac" -- "$studio" import "$work/aac.argos" -o "$work/aac.json"
+if cmp -s "$aac" "$work/aac.json"; then pass; else fail "import(export(aac.json)) differs"; diff "$aac" "$work/aac.json" | head; fi
+expect_code 0 "validate json" -- "$studio" validate "$aac"
+expect_text "$work/out" "valid" "validate says valid"
+expect_code 0 "validate argos" -- "$studio" validate "$work/aac.argos"
+
+# a foreign reference file imports
+expect_code 0 "import reference" -- "$studio" import "$src/tests/data/argos/reference_sca.argos" -o "$work/sca.json"
+expect_code 0 "validate imported" -- "$studio" validate "$work/sca.json"
+
+# bad input: clear errors, non-zero exits, and the existing output file is left untouched
+printf '{"format": "swarm-mission-studio/arena", "version": 1, "patches": [{"kind": "disk", "center": [0, 0], "diameter": -1, "color": "black"}]}' >"$work/bad.json"
+expect_code 1 "validate bad" -- "$studio" validate "$work/bad.json"
+expect_text "$work/err" "/patches/0/diameter" "validation names the path"
+echo "keep me" >"$work/out.argos"
+expect_code 1 "export bad" -- "$studio" export "$work/bad.json" -o "$work/out.argos"
+expect_text "$work/out.argos" "keep me" "a refused export leaves the old file"
+expect_code 0 "export --force" -- "$studio" export "$work/bad.json" -o "$work/forced.argos" --force
+expect_code 1 "bad fsm-config" -- "$studio" export "$aac" -o "$work/x.argos" --fsm-config "--nstates 1 --s0 9"
+expect_text "$work/err" "token 4 '9'" "fsm-config error names the token"
+expect_code 1 "malformed argos" -- "$studio" import "$src/tests/data/argos/bad_values.argos" -o "$work/never.json"
+expect_text "$work/err" "bad_values.argos:7:" "import error gives the line"
+[ ! -e "$work/never.json" ] && pass || fail "a failed import writes no file"
+expect_code 3 "missing file" -- "$studio" validate "$work/does-not-exist.json"
+expect_text "$work/err" "no such file" "missing file message"
+expect_code 3 "unwritable output" -- "$studio" export "$aac" -o "$work/no/such/dir/x.argos"
+printf 'not json at all' >"$work/garbage.json"
+expect_code 1 "garbage" -- "$studio" validate "$work/garbage.json"
+expect_text "$work/err" "not valid JSON" "garbage message"
+
+# presets --write regenerates the committed assets exactly
+expect_code 0 "presets --write" -- "$studio" presets --write "$work/presets"
+if diff -r "$src/assets/missions" "$work/presets" >/dev/null; then pass; else fail "assets/missions is stale"; fi
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,37 @@
+#pragma once
+// Small helpers shared by the unit tests.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/arena/problem.hpp"
+
+namespace sms::test {
+
+inline std::filesystem::path source_dir() { return SMS_SOURCE_DIR; }
+
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+inline bool has_problem_at(const Problems& problems, const std::string& path, Severity severity = Severity::Error) {
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const Problem& p) { return p.path == path && p.severity == severity; });
+}
+
+inline std::string all(const Problems& problems) {
+  std::string text;
+  for (const auto& p : problems) text += describe(p) + "\n";
+  return text;
+}
+
+inline int error_count(const Problems& problems) {
+  return static_cast<int>(std::count_if(problems.begin(), problems.end(), [](const Problem& p) { return p.severity == Severity::Error; }));
+}
+
+}  // namespace sms::test
