@@ -18,9 +18,28 @@ add_library(sms_core STATIC
   formats/argos_import.cpp
   formats/wall_detection.cpp
   formats/fsm_config.cpp
+  formats/run_json.cpp
   missions/catalog.cpp
+  missions/objective_factory.cpp
+  missions/patch_count_objectives.cpp
+  missions/coverage_objectives.cpp
+  missions/network_objective.cpp
+  control/robot_view.cpp
+  control/behaviours.cpp
+  control/conditions.cpp
+  control/pfsm.cpp
+  control/evostick.cpp
+  sim/static_scene.cpp
+  sim/floor_map.cpp
+  sim/placement.cpp
+  sim/robot_grid.cpp
+  sim/sensors.cpp
+  sim/physics.cpp
+  sim/run.cpp
+  sim/calibration.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core
   PUBLIC Eigen3::Eigen
+  PRIVATE box2d::box2d
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml)

@@ -2,6 +2,8 @@ add_executable(studio
   main.cpp
   cli/arena_files.cpp
   cli/commands.cpp
+  cli/simulate_command.cpp
+  cli/calibrate_command.cpp
 )
 target_link_libraries(studio PRIVATE sms_core CLI11::CLI11)
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}")

@@ -38,7 +38,7 @@ bool intersects(const Segment& s, const Segment& t) {
   return false;
 }
 
-std::optional<double> first_hit(const Segment& s, const OrientedRect& r) {
+std::optional<SegmentSpan> clip(const Segment& s, const OrientedRect& r) {
   // Slab clipping in the rectangle's frame (Liang-Barsky).
   const Vec2 a = to_local(r, s.a), b = to_local(r, s.b);
   const Vec2 d = b - a;
@@ -56,7 +56,27 @@ std::optional<double> first_hit(const Segment& s, const OrientedRect& r) {
     t1 = std::min(t1, tb);
     if (t0 > t1) return std::nullopt;
   }
-  return t0;
+  return SegmentSpan{t0, t1};
+}
+
+std::optional<double> first_hit(const Segment& s, const OrientedRect& r) {
+  if (const auto span = clip(s, r)) return span->enter;
+  return std::nullopt;
+}
+
+std::optional<double> first_hit(const Segment& s, const Circle& c) {
+  const Vec2 d = s.b - s.a;
+  const Vec2 f = s.a - c.center;
+  const double a = d.squaredNorm();
+  const double c0 = f.squaredNorm() - c.radius * c.radius;
+  if (c0 <= 0) return 0.0;
+  if (a == 0) return std::nullopt;
+  const double b = f.dot(d);
+  const double disc = b * b - a * c0;
+  if (b >= 0 || disc < 0) return std::nullopt;
+  const double t = (-b - std::sqrt(disc)) / a;
+  if (t > 1) return std::nullopt;
+  return t;
 }
 
 bool intersects(const Segment& s, const OrientedRect& r) { return first_hit(s, r).has_value(); }

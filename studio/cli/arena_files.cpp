@@ -8,6 +8,7 @@
 
 #include "core/formats/arena_argos.hpp"
 #include "core/formats/arena_json.hpp"
+#include "studio/cli/commands.hpp"
 
 namespace sms::cli {
 
@@ -97,6 +98,30 @@ int report_problems(const fs::path& file, const Problems& problems) {
     if (p.severity == Severity::Error) ++errors;
   }
   return errors;
+}
+
+// Loads and reports; returns the arena only when the file could be read without errors.
+std::optional<Arena> load_or_report(const fs::path& input, int& exit_code) {
+  LoadedArena loaded = load_arena(input);
+  if (!loaded.error.empty()) {
+    std::cerr << "studio: " << loaded.error << "\n";
+    exit_code = kExitIo;
+    return std::nullopt;
+  }
+  report_problems(input, loaded.problems);
+  if (!loaded.arena) {
+    std::cerr << "studio: " << input.string() << " could not be read (see the errors above)\n";
+    exit_code = kExitBadInput;
+  }
+  return std::move(loaded.arena);
+}
+
+bool write_or_report(const fs::path& output, const std::string& content, int& exit_code) {
+  std::string error;
+  if (write_text_file_atomically(output, content, error)) return true;
+  std::cerr << "studio: " << error << "\n";
+  exit_code = kExitIo;
+  return false;
 }
 
 }  // namespace sms::cli

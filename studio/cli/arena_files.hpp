@@ -28,4 +28,10 @@ bool write_text_file_atomically(const std::filesystem::path& path, const std::st
 // Prints problems as "FILE:LINE: PATH: MESSAGE" lines on stderr; returns the error count.
 int report_problems(const std::filesystem::path& file, const Problems& problems);
 
+// Loads a file and prints its problems; returns the arena only when it could be read without
+// errors, else sets `exit_code` (3: unreadable, 1: errors in it).
+std::optional<Arena> load_or_report(const std::filesystem::path& input, int& exit_code);
+// Writes atomically; on failure prints why and sets `exit_code` to 3.
+bool write_or_report(const std::filesystem::path& output, const std::string& content, int& exit_code);
+
 }  // namespace sms::cli

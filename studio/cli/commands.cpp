@@ -12,36 +12,15 @@
 #include "core/formats/arena_json.hpp"
 #include "core/formats/fsm_config.hpp"
 #include "studio/cli/arena_files.hpp"
+#include "studio/cli/commands.hpp"
+#include "studio/cli/calibrate_command.hpp"
+#include "studio/cli/simulate_command.hpp"
 
 namespace sms::cli {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// Loads and reports; returns the arena only when the file could be read without errors.
-std::optional<Arena> load_or_report(const fs::path& input, int& exit_code) {
-  LoadedArena loaded = load_arena(input);
-  if (!loaded.error.empty()) {
-    std::cerr << "studio: " << loaded.error << "\n";
-    exit_code = kExitIo;
-    return std::nullopt;
-  }
-  report_problems(input, loaded.problems);
-  if (!loaded.arena) {
-    std::cerr << "studio: " << input.string() << " could not be read (see the errors above)\n";
-    exit_code = kExitBadInput;
-  }
-  return std::move(loaded.arena);
-}
-
-bool write_or_report(const fs::path& output, const std::string& content, int& exit_code) {
-  std::string error;
-  if (write_text_file_atomically(output, content, error)) return true;
-  std::cerr << "studio: " << error << "\n";
-  exit_code = kExitIo;
-  return false;
-}
 
 void add_validate(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("validate", "Check an arena file (.json or .argos) and list every problem");
@@ -141,6 +120,8 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_import(app, exit_code);
   add_export(app, exit_code);
   add_presets(app, exit_code);
+  add_simulate(app, exit_code);
+  add_calibrate(app, exit_code);
 }
 
 }  // namespace sms::cli

@@ -1,0 +1,67 @@
+#include "core/control/robot_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/sim/epuck_model.hpp"
+
+namespace sms::control {
+
+namespace {
+
+Vec2 polar_sum(const std::array<double, 8>& values) {
+  Vec2 sum{0, 0};
+  for (std::size_t k = 0; k < values.size(); ++k) sum += values[k] * unit_vector(sim::epuck_model::kReportedAngles[k]);
+  return sum;
+}
+
+}  // namespace
+
+void RobotView::update(const SensorReadings& readings) {
+  raw_ = &readings;
+  const Vec2 p = polar_sum(readings.proximity);
+  proximity_ = {std::min(1.0, p.norm()), std::atan2(p.y(), p.x())};
+  const bool lit = std::any_of(readings.light.begin(), readings.light.end(), [](double v) { return v > 0.2; });
+  if (lit) {
+    const Vec2 l = polar_sum(readings.light);
+    light_ = {1, std::atan2(l.y(), l.x())};
+  } else {
+    light_ = {0, 0};
+  }
+  update_ground(readings.ground);
+  update_messages(readings.messages);
+}
+
+void RobotView::update_ground(const std::array<double, 3>& ground) {
+  for (int k = 0; k < 3; ++k) ground_samples_[static_cast<std::size_t>(ground_next_ * 3 + k)] = ground[static_cast<std::size_t>(k)];
+  ground_next_ = (ground_next_ + 1) % kGroundMemory;
+  ground_count_ = std::min(ground_count_ + 1, kGroundMemory);
+  int black = 0, white = 0;
+  for (int i = 0; i < ground_count_ * 3; ++i) {
+    const double v = ground_samples_[static_cast<std::size_t>(i)];
+    black += v < 0.03 ? 1 : 0;
+    white += v > 0.85 ? 1 : 0;
+  }
+  ground_ = black > 10 ? 0.0 : (white > 10 ? 1.0 : 0.5);
+}
+
+void RobotView::update_messages(const std::vector<RabMessage>& messages) {
+  for (Buffered& b : buffer_) ++b.age;
+  std::erase_if(buffer_, [](const Buffered& b) { return b.age >= kMessageLifetime; });
+  neighbours_ = 0;
+  for (const RabMessage& m : messages) {
+    auto same = std::find_if(buffer_.begin(), buffer_.end(), [&](const Buffered& b) { return b.message.sender == m.sender; });
+    if (same != buffer_.end() && same->age == 0) continue;  // a second copy this tick
+    ++neighbours_;
+    if (same != buffer_.end()) *same = {m, 0};
+    else buffer_.push_back({m, 0});
+  }
+}
+
+Vec2 RobotView::attraction(double a) const {
+  Vec2 sum{0, 0};
+  for (const Buffered& b : buffer_) sum += (a / (1 + b.message.range_cm)) * unit_vector(b.message.bearing);
+  return sum;
+}
+
+}  // namespace sms::control

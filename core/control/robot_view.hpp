@@ -1,0 +1,52 @@
+#pragma once
+// The controller's view of its sensors (robot-and-controllers.md section 4, the reference
+// model's "DAO"): proximity and light as vectors, the 5-tick ground vote, the 10-tick message
+// buffer, the neighbour count and the attraction vector.
+#include <array>
+#include <vector>
+
+#include "core/control/sensor_readings.hpp"
+#include "core/geometry/vec2.hpp"
+
+namespace sms::control {
+
+struct PolarReading {
+  double value = 0;
+  double angle = 0;  // radians, signed
+  Vec2 vector() const { return value * unit_vector(angle); }
+};
+
+class RobotView {
+ public:
+  static constexpr int kGroundMemory = 5;
+  static constexpr int kMessageLifetime = 10;
+
+  void update(const SensorReadings& readings);
+
+  const SensorReadings& raw() const { return *raw_; }
+  PolarReading proximity() const { return proximity_; }
+  PolarReading light() const { return light_; }
+  // 0 (black), 0.5 (grey or undecided) or 1 (white).
+  double ground() const { return ground_; }
+  int neighbours() const { return neighbours_; }
+  // Sum over buffered messages of (a / (1 + range_cm), bearing).
+  Vec2 attraction(double a) const;
+
+ private:
+  struct Buffered {
+    RabMessage message;
+    int age = 0;
+  };
+  void update_ground(const std::array<double, 3>& ground);
+  void update_messages(const std::vector<RabMessage>& messages);
+
+  const SensorReadings* raw_ = nullptr;
+  PolarReading proximity_, light_;
+  std::array<double, 3 * kGroundMemory> ground_samples_{};
+  int ground_count_ = 0, ground_next_ = 0;
+  double ground_ = 0.5;
+  std::vector<Buffered> buffer_;
+  int neighbours_ = 0;
+};
+
+}  // namespace sms::control

@@ -1,0 +1,33 @@
+#pragma once
+// Objectives that count robots on a floor patch: AAC, SAC, SCA per tick, Homing at the end.
+#include "core/missions/objective.hpp"
+
+namespace sms::missions {
+
+// Sum over the ticks of the robots whose centre is inside `patch` (strictly, when asked).
+class PatchOccupancyOverTime final : public Objective {
+ public:
+  PatchOccupancyOverTime(Area patch, bool strictly_inside) : patch_(std::move(patch)), strict_(strictly_inside) {}
+  void reset() override { total_ = 0; }
+  void observe_tick(const std::vector<Vec2>& positions) override;
+  ObjectiveScore finish(const std::vector<Vec2>&) override { return {total_, {}}; }
+
+ private:
+  Area patch_;
+  bool strict_;
+  double total_ = 0;
+};
+
+// Robots on the patch at the end, and their fraction of the swarm.
+class PatchOccupancyAtEnd final : public Objective {
+ public:
+  explicit PatchOccupancyAtEnd(Area patch) : patch_(std::move(patch)) {}
+  ObjectiveScore finish(const std::vector<Vec2>& positions) override;
+
+ private:
+  Area patch_;
+};
+
+int robots_inside(const Area& area, const std::vector<Vec2>& positions, bool strictly);
+
+}  // namespace sms::missions

@@ -1,0 +1,46 @@
+#pragma once
+// The e-puck of the reference model (robot-and-controllers.md sections 2-3) as constants.
+#include <array>
+#include <numbers>
+
+#include "core/arena/epuck.hpp"
+
+namespace sms::sim::epuck_model {
+
+inline constexpr double kRadius = epuck::kRadius;
+inline constexpr double kMass = 0.4;
+inline constexpr double kFriction = 0.7;
+inline constexpr double kInterWheel = 0.053;
+inline constexpr double kMaxWheelSpeed = 0.12;  // m/s; controllers speak cm/s, 12 at most
+inline constexpr double kWheelNoise = 0.05;      // relative, Gaussian, per wheel per tick
+
+inline constexpr int kProximitySensors = 8;
+inline constexpr double kProximityRingRadius = 0.036;
+inline constexpr double kProximityRange = 0.05;
+inline constexpr double kProximityReach = kProximityRingRadius + kProximityRange;
+inline constexpr double kSensorNoise = 0.05;  // uniform +-, proximity, light and ground
+
+// Angles of the rays in the body frame, and the (different) angles reported to controllers.
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr std::array<double, 8> kProximityRayAngles{
+    kPi / 16, kPi / 16 + kPi / 4, kPi / 16 + kPi / 2, kPi / 16 + 3 * kPi / 4,
+    kPi / 16 + kPi, kPi / 16 + 5 * kPi / 4, kPi / 16 + 3 * kPi / 2, kPi / 16 + 7 * kPi / 4};
+inline constexpr std::array<double, 8> kReportedAngles{
+    kPi / 10.5884, kPi / 3.5999, kPi / 2, kPi / 1.2, kPi / 0.8571, kPi / 0.6667, kPi / 0.5806, kPi / 0.5247};
+
+// Light sensors sit on the body at about this height (an assumption: docs/fidelity.md).
+inline constexpr double kLightSensorHeight = 0.03;
+inline constexpr double kLightCutoff = 2.5;
+
+inline constexpr std::array<std::array<double, 2>, 3> kGroundSensorOffsets{{{0.03, 0.009}, {0.03, 0.0}, {0.03, -0.009}}};
+
+inline constexpr double kRabRange = 0.7;
+inline constexpr double kRabLossProbability = 0.85;
+
+// Reading of a proximity ray that hits something at distance d (0..kProximityRange).
+inline double proximity_curve(double d) {
+  const double v = 298.701 * d * d - 36.8961 * d + 1.08212;
+  return v < 0 ? 0 : (v > 1 ? 1 : v);
+}
+
+}  // namespace sms::sim::epuck_model

@@ -1,0 +1,28 @@
+#pragma once
+// A uniform grid over robot positions, rebuilt every tick, so that sensing looks only at the
+// robots near each one instead of at all pairs.
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/vec2.hpp"
+
+namespace sms::sim {
+
+class RobotGrid {
+ public:
+  explicit RobotGrid(double cell_size) : cell_(cell_size) {}
+
+  void rebuild(const std::vector<Vec2>& positions);
+  // Indices of the robots whose centre lies within `radius` of p, in increasing order of
+  // index (so that every use is deterministic), into `out` (cleared first).
+  void near(const std::vector<Vec2>& positions, const Vec2& p, double radius, std::vector<std::uint32_t>& out) const;
+
+ private:
+  double cell_;
+  Vec2 origin_{0, 0};
+  int columns_ = 0, rows_ = 0;
+  std::vector<std::uint32_t> cell_start_;  // columns_*rows_ + 1 offsets into members_
+  std::vector<std::uint32_t> members_;
+};
+
+}  // namespace sms::sim

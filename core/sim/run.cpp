@@ -1,0 +1,76 @@
+#include "core/sim/run.hpp"
+
+#include <cmath>
+
+#include "core/sim/epuck_model.hpp"
+#include "core/sim/physics.hpp"
+#include "core/sim/sensors.hpp"
+
+namespace sms::sim {
+
+RunSettings settings_for(const Arena& arena) {
+  RunSettings s;
+  s.robots = arena.mission.robots;
+  s.ticks_per_second = arena.mission.ticks_per_second;
+  s.ticks = static_cast<int>(std::lround(arena.mission.length_s * arena.mission.ticks_per_second));
+  return s;
+}
+
+namespace {
+
+double noisy_wheel(double cm_per_s, Rng& rng) {
+  return cm_per_s / 100 * (1 + rng.normal(0, epuck_model::kWheelNoise));
+}
+
+void read_poses(const PhysicsWorld& world, SwarmPoses& swarm) {
+  for (std::size_t i = 0; i < world.robots(); ++i) {
+    const Pose p = world.pose(i);
+    swarm.positions[i] = p.position;
+    swarm.headings[i] = p.heading;
+  }
+}
+
+}  // namespace
+
+RunResult run(const CompiledArena& arena, const control::ControllerFactory& controllers, missions::Objective* objective,
+              std::uint64_t seed, const RunSettings& settings) {
+  Rng rng(seed);
+  RunResult result;
+  result.start = place_robots(arena.arena(), settings.robots, rng);
+  PhysicsWorld world(arena.scene(), result.start);
+  std::vector<std::unique_ptr<control::Controller>> robots;
+  for (int i = 0; i < settings.robots; ++i) robots.push_back(controllers.make());
+
+  const auto n = static_cast<std::size_t>(settings.robots);
+  SwarmPoses swarm{std::vector<Vec2>(n), std::vector<double>(n)};
+  read_poses(world, swarm);
+  SwarmSensing sensing(arena);
+  std::vector<control::SensorReadings> readings;
+  const control::SensorNeeds needs = controllers.needs();
+  const double dt = 1.0 / settings.ticks_per_second;
+  if (objective) objective->reset();
+  if (settings.record_trace) result.trace.reserve(static_cast<std::size_t>(settings.ticks));
+
+  for (int tick = 0; tick < settings.ticks; ++tick) {
+    sensing.sense(swarm, needs, rng, readings);
+    for (std::size_t i = 0; i < n; ++i) {
+      const control::WheelSpeeds w = robots[i]->step(readings[i], rng);
+      world.set_wheels(i, noisy_wheel(w.left, rng), noisy_wheel(w.right, rng));
+    }
+    world.advance(dt, settings.physics_substeps);
+    read_poses(world, swarm);
+    if (objective) objective->observe_tick(swarm.positions);
+    if (settings.record_trace) {
+      TraceTick& t = result.trace.emplace_back();
+      for (std::size_t i = 0; i < n; ++i) {
+        t.robots.push_back({swarm.positions[i], swarm.headings[i]});
+        t.states.push_back(robots[i]->active_state());
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) result.final.push_back({swarm.positions[i], swarm.headings[i]});
+  if (objective) result.score = objective->finish(swarm.positions);
+  return result;
+}
+
+}  // namespace sms::sim

@@ -1,0 +1,43 @@
+#pragma once
+// One simulated experiment: robots placed, controllers stepped, physics advanced, the
+// objective measured. A pure function of its inputs and the seed, on any thread.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "core/missions/objective.hpp"
+#include "core/sim/compiled_arena.hpp"
+#include "core/sim/placement.hpp"
+
+namespace sms::sim {
+
+struct RunSettings {
+  int robots = 20;
+  int ticks = 1200;
+  int ticks_per_second = 10;
+  // The reference runs 10 physics steps per control step; docs/fidelity.md says why fewer hold.
+  int physics_substeps = 2;
+  bool record_trace = false;
+};
+
+// The arena's own settings: its robot count, length and ticks per second.
+RunSettings settings_for(const Arena& arena);
+
+struct TraceTick {
+  std::vector<Pose> robots;
+  std::vector<int> states;  // active PFSM state per robot (-1 without states)
+};
+
+struct RunResult {
+  std::optional<missions::ObjectiveScore> score;  // empty when run without an objective
+  std::vector<Pose> start;
+  std::vector<Pose> final;
+  std::vector<TraceTick> trace;  // one entry per tick (after it) when asked for, else empty
+};
+
+// Throws PlacementError when the robots cannot be placed.
+RunResult run(const CompiledArena& arena, const control::ControllerFactory& controllers, missions::Objective* objective,
+              std::uint64_t seed, const RunSettings& settings);
+
+}  // namespace sms::sim

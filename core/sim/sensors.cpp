@@ -1,0 +1,113 @@
+#include "core/sim/sensors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/sim/epuck_model.hpp"
+
+namespace sms::sim {
+
+namespace m = epuck_model;
+
+namespace {
+
+double noisy(double value, Rng& rng) { return std::clamp(value + rng.uniform(-m::kSensorNoise, m::kSensorNoise), 0.0, 1.0); }
+
+}  // namespace
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2 * kPi);
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
+void SwarmSensing::sense(const SwarmPoses& swarm, const control::SensorNeeds& needs, Rng& rng,
+                         std::vector<control::SensorReadings>& out) {
+  const std::size_t n = swarm.positions.size();
+  out.resize(n);
+  grid_.rebuild(swarm.positions);
+  for (std::size_t i = 0; i < n; ++i) {
+    control::SensorReadings& r = out[i];
+    proximity(swarm, i, rng, r.proximity);
+    if (needs.light) light(swarm, i, rng, r.light);
+    if (needs.ground) ground(swarm, i, rng, r.ground);
+    r.messages.clear();
+  }
+  if (needs.range_and_bearing) range_and_bearing(swarm, rng, out);
+}
+
+void SwarmSensing::proximity(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) {
+  const Vec2& p = swarm.positions[i];
+  grid_.near(swarm.positions, p, m::kProximityReach + m::kRadius, near_);
+  const bool static_clear = arena_.scene().clear_near(p);
+  for (std::size_t k = 0; k < 8; ++k) {
+    double hit = 2;  // fraction of the ray; > 1 means nothing within range
+    if (near_.size() > 1 || !static_clear) {
+      const Vec2 direction = unit_vector(swarm.headings[i] + m::kProximityRayAngles[k]);
+      const Segment ray{p + m::kProximityRingRadius * direction, p + m::kProximityReach * direction};
+      if (!static_clear) hit = arena_.scene().first_hit_near(ray);
+      for (std::uint32_t j : near_) {
+        if (j == i) continue;
+        if (const auto t = first_hit(ray, Circle{swarm.positions[j], m::kRadius})) hit = std::min(hit, *t);
+      }
+    }
+    out[k] = noisy(hit <= 1 ? m::proximity_curve(hit * m::kProximityRange) : 0.0, rng);
+  }
+}
+
+void SwarmSensing::light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) const {
+  out.fill(0);
+  const Vec2& p = swarm.positions[i];
+  for (const Light& light : arena_.arena().lights) {
+    if (light.intensity <= 0) continue;
+    const Vec2 to_light = light.position - p;
+    const double rise = light.height - m::kLightSensorHeight;
+    const double d = std::sqrt(to_light.squaredNorm() + rise * rise) / light.intensity;
+    if (d > m::kLightCutoff) continue;
+    if (arena_.scene().blocks_ray_3d(p, m::kLightSensorHeight, light.position, light.height)) continue;
+    const double base = std::exp(-2 * d);
+    const double bearing = std::atan2(to_light.y(), to_light.x()) - swarm.headings[i];
+    for (std::size_t k = 0; k < 8; ++k) {
+      const double off = std::abs(wrap_angle(bearing - m::kReportedAngles[k]));
+      if (off <= kPi / 2) out[k] += base * (1 - 2 * off / kPi);
+    }
+  }
+  for (double& v : out) v = noisy(v, rng);
+}
+
+void SwarmSensing::ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 3>& out) const {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec2 offset{m::kGroundSensorOffsets[k][0], m::kGroundSensorOffsets[k][1]};
+    out[k] = noisy(arena_.floor().grey_level_at(swarm.positions[i] + rotated(offset, swarm.headings[i])), rng);
+  }
+}
+
+// Each pair within range is looked at once; each direction survives the loss on its own draw,
+// and the line of sight is checked only when a message survives.
+void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out) {
+  const double keep = 1 - m::kRabLossProbability;
+  for (std::size_t i = 0; i < swarm.positions.size(); ++i) {
+    // Robots a little beyond the range can still stand in the way of one that is within it.
+    grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
+    for (std::uint32_t j : near_) {
+      if (j <= i || (swarm.positions[j] - swarm.positions[i]).squaredNorm() > m::kRabRange * m::kRabRange) continue;
+      const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
+      if ((!to_i && !to_j) || rab_blocked(swarm, i, j)) continue;
+      const Vec2 offset = swarm.positions[j] - swarm.positions[i];
+      const double range_cm = offset.norm() * 100 - 2 * m::kRadius * 100;
+      const double angle = std::atan2(offset.y(), offset.x());
+      if (to_i) out[i].messages.push_back({j + 1, range_cm, wrap_angle(angle - swarm.headings[i])});
+      if (to_j) out[j].messages.push_back({static_cast<std::uint32_t>(i + 1), range_cm, wrap_angle(angle + kPi - swarm.headings[j])});
+    }
+  }
+}
+
+bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const {
+  const Segment line{swarm.positions[i], swarm.positions[j]};
+  for (std::uint32_t k : near_) {
+    if (k == i || k == j) continue;
+    if (distance(line, swarm.positions[k]) < m::kRadius) return true;
+  }
+  return arena_.scene().blocks(line);
+}
+
+}  // namespace sms::sim

@@ -1,0 +1,42 @@
+#pragma once
+// Every sensor of the e-puck reference model (robot-and-controllers.md section 3), with its
+// noise, for the whole swarm in one tick.
+#include <vector>
+
+#include "core/control/sensor_readings.hpp"
+#include "core/random/rng.hpp"
+#include "core/sim/compiled_arena.hpp"
+#include "core/sim/robot_grid.hpp"
+
+namespace sms::sim {
+
+struct SwarmPoses {
+  std::vector<Vec2> positions;
+  std::vector<double> headings;  // radians
+};
+
+class SwarmSensing {
+ public:
+  explicit SwarmSensing(const CompiledArena& arena) : arena_(arena) {}
+
+  // Fills one SensorReadings per robot. Sensors a controller does not need are left at zero
+  // (no noise drawn), so skipping them changes no distribution.
+  void sense(const SwarmPoses& swarm, const control::SensorNeeds& needs, Rng& rng, std::vector<control::SensorReadings>& out);
+
+ private:
+  void proximity(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out);
+  void light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) const;
+  void ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 3>& out) const;
+  void range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out);
+  bool rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const;
+
+  const CompiledArena& arena_;
+  RobotGrid grid_{0.35};
+  std::vector<std::uint32_t> near_;
+  std::vector<std::uint32_t> occluders_;
+};
+
+// Angle wrapped to (-pi, pi].
+double wrap_angle(double a);
+
+}  // namespace sms::sim
