@@ -30,3 +30,7 @@ if(SMS_BUILD_TESTS)
   find_package(doctest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+if(SMS_BUILD_BENCH)
+  add_subdirectory(tests/bench)
+endif()

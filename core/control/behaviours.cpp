@@ -6,12 +6,12 @@
 namespace sms::control {
 
 WheelSpeeds wheels_toward(const Vec2& direction) {
-  if (direction.norm() < 0.1) return {kMaxSpeedCm, kMaxSpeedCm};
-  double theta = std::atan2(direction.y(), direction.x());
-  if (theta < 0) theta += 2 * kPi;
+  const double length = direction.norm();
+  if (length < 0.1) return {kMaxSpeedCm, kMaxSpeedCm};
+  // The angle theta of the direction is in (0, pi) exactly when y > 0; cos(theta) = x / length.
   double left = 1, right = 1;
-  if (theta > 0 && theta < kPi) left = std::cos(theta);
-  else right = std::cos(theta);
+  if (direction.y() > 0) left = direction.x() / length;
+  else right = direction.x() / length;
   const double scale = kMaxSpeedCm / std::max(std::abs(left), std::abs(right));
   return {left * scale, right * scale};
 }

@@ -11,7 +11,8 @@ namespace {
 
 Vec2 polar_sum(const std::array<double, 8>& values) {
   Vec2 sum{0, 0};
-  for (std::size_t k = 0; k < values.size(); ++k) sum += values[k] * unit_vector(sim::epuck_model::kReportedAngles[k]);
+  const auto& directions = sim::epuck_model::reported_directions();
+  for (std::size_t k = 0; k < values.size(); ++k) sum += values[k] * directions[k];
   return sum;
 }
 
@@ -60,7 +61,7 @@ void RobotView::update_messages(const std::vector<RabMessage>& messages) {
 
 Vec2 RobotView::attraction(double a) const {
   Vec2 sum{0, 0};
-  for (const Buffered& b : buffer_) sum += (a / (1 + b.message.range_cm)) * unit_vector(b.message.bearing);
+  for (const Buffered& b : buffer_) sum += (a / (1 + b.message.range_cm)) * b.message.direction;
   return sum;
 }
 

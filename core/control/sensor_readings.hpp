@@ -5,12 +5,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/vec2.hpp"
+
 namespace sms::control {
 
 struct RabMessage {
   std::uint32_t sender = 0;
   double range_cm = 0;  // centre distance in cm minus 7 (two body radii)
   double bearing = 0;   // radians, signed, in the receiver's frame
+  Vec2 direction{1, 0};  // the bearing as a unit vector (saves the controllers a sin and cos)
 };
 
 struct SensorReadings {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/arena/epuck.hpp"
+#include "core/geometry/vec2.hpp"
 
 namespace sms::sim::epuck_model {
 
@@ -12,6 +13,8 @@ inline constexpr double kMass = 0.4;
 inline constexpr double kFriction = 0.7;
 inline constexpr double kInterWheel = 0.053;
 inline constexpr double kMaxWheelSpeed = 0.12;  // m/s; controllers speak cm/s, 12 at most
+inline constexpr double kMaxForce = 1.5;   // N, of the wheels' servo (reference dynamics2d model)
+inline constexpr double kMaxTorque = 1.5;  // N m
 inline constexpr double kWheelNoise = 0.05;      // relative, Gaussian, per wheel per tick
 
 inline constexpr int kProximitySensors = 8;
@@ -27,6 +30,24 @@ inline constexpr std::array<double, 8> kProximityRayAngles{
     kPi / 16 + kPi, kPi / 16 + 5 * kPi / 4, kPi / 16 + 3 * kPi / 2, kPi / 16 + 7 * kPi / 4};
 inline constexpr std::array<double, 8> kReportedAngles{
     kPi / 10.5884, kPi / 3.5999, kPi / 2, kPi / 1.2, kPi / 0.8571, kPi / 0.6667, kPi / 0.5806, kPi / 0.5247};
+
+// The same angles as unit vectors, computed once.
+inline const std::array<Vec2, 8>& proximity_ray_directions() {
+  static const std::array<Vec2, 8> directions = [] {
+    std::array<Vec2, 8> d;
+    for (std::size_t k = 0; k < 8; ++k) d[k] = unit_vector(kProximityRayAngles[k]);
+    return d;
+  }();
+  return directions;
+}
+inline const std::array<Vec2, 8>& reported_directions() {
+  static const std::array<Vec2, 8> directions = [] {
+    std::array<Vec2, 8> d;
+    for (std::size_t k = 0; k < 8; ++k) d[k] = unit_vector(kReportedAngles[k]);
+    return d;
+  }();
+  return directions;
+}
 
 // Light sensors sit on the body at about this height (an assumption: docs/fidelity.md).
 inline constexpr double kLightSensorHeight = 0.03;

@@ -18,6 +18,9 @@ b2Vec2 to_box2d(const Vec2& p) { return {static_cast<float>(p.x() * kUnitsPerMet
 
 PhysicsWorld::PhysicsWorld(const StaticScene& scene, const std::vector<Pose>& start)
     : world_(std::make_unique<b2World>(b2Vec2(0, 0))) {
+  // Robots move about a tenth of their radius per step, so they cannot tunnel through a
+  // wall; time-of-impact solving would only cost time.
+  world_->SetContinuousPhysics(false);
   b2BodyDef ground_def;
   b2Body* ground = world_->CreateBody(&ground_def);
   for (const StaticBox& box : scene.boxes()) {
@@ -48,31 +51,54 @@ PhysicsWorld::PhysicsWorld(const StaticScene& scene, const std::vector<Pose>& st
     bodies_.push_back(body);
   }
   wheels_.assign(start.size(), {0, 0});
+  // The wheels act through a force-limited servo to the ground, as the reference's
+  // differential-steering model does: a robot reaches its wheel speeds at once when free, but
+  // cannot shove a stopped robot, which resists with the same force.
+  for (b2Body* body : bodies_) {
+    b2MotorJointDef def;
+    def.Initialize(ground, body);
+    def.maxForce = static_cast<float>(epuck_model::kMaxForce * kUnitsPerMetre);
+    def.maxTorque = static_cast<float>(epuck_model::kMaxTorque * kUnitsPerMetre * kUnitsPerMetre);
+    def.correctionFactor = 1;
+    servos_.push_back(static_cast<b2MotorJoint*>(world_->CreateJoint(&def)));
+  }
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
 
 void PhysicsWorld::set_wheels(std::size_t robot, double left, double right) { wheels_[robot] = {left, right}; }
 
-// Differential drive: the wheels impose the body's velocity; contacts then correct it.
-void PhysicsWorld::apply_wheels() {
+// Differential drive: each servo aims at where the wheels would take the body in one step.
+// A robot whose wheels are still keeps its target and so can sleep.
+void PhysicsWorld::apply_wheels(float h) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const auto [left, right] = wheels_[i];
-    b2Body* body = bodies_[i];
+    const b2Body* body = bodies_[i];
     const double speed = (left + right) / 2 * kUnitsPerMetre;
     const double turn = (right - left) / epuck_model::kInterWheel;
-    const float angle = body->GetAngle();
-    body->SetLinearVelocity({static_cast<float>(speed * std::cos(angle)), static_cast<float>(speed * std::sin(angle))});
-    body->SetAngularVelocity(static_cast<float>(turn));
+    const b2Transform& x = body->GetTransform();
+    const b2Vec2 target{x.p.x + static_cast<float>(speed * h) * x.q.c, x.p.y + static_cast<float>(speed * h) * x.q.s};
+    const float angle = body->GetAngle() + static_cast<float>(turn * h);
+    b2MotorJoint* servo = servos_[i];
+    if (speed == 0 && turn == 0 && b2DistanceSquared(servo->GetLinearOffset(), target) < 1e-12f &&
+        std::abs(servo->GetAngularOffset() - angle) < 1e-6f)
+      continue;
+    servo->SetLinearOffset(target);
+    servo->SetAngularOffset(angle);
   }
 }
 
 void PhysicsWorld::advance(double dt, int substeps) {
   const float h = static_cast<float>(dt / substeps);
   for (int s = 0; s < substeps; ++s) {
-    apply_wheels();
+    apply_wheels(h);
     world_->Step(h, 8, 3);
   }
+}
+
+Vec2 PhysicsWorld::facing(std::size_t robot) const {
+  const b2Rot& q = bodies_[robot]->GetTransform().q;
+  return {q.c, q.s};
 }
 
 Pose PhysicsWorld::pose(std::size_t robot) const {

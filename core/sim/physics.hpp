@@ -11,6 +11,7 @@
 
 class b2World;
 class b2Body;
+class b2MotorJoint;
 
 namespace sms::sim {
 
@@ -26,13 +27,15 @@ class PhysicsWorld {
   // Advances one control step of `dt` seconds in `substeps` physics steps.
   void advance(double dt, int substeps);
   Pose pose(std::size_t robot) const;
+  Vec2 facing(std::size_t robot) const;  // unit vector of the heading, without trigonometry
   std::size_t robots() const { return bodies_.size(); }
 
  private:
-  void apply_wheels();
+  void apply_wheels(float h);
 
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> bodies_;
+  std::vector<b2MotorJoint*> servos_;
   std::vector<std::array<double, 2>> wheels_;
 };
 

@@ -53,7 +53,6 @@ void RobotGrid::near(const std::vector<Vec2>& positions, const Vec2& p, double r
       }
     }
   }
-  std::sort(out.begin(), out.end());
 }
 
 }  // namespace sms::sim

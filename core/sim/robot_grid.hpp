@@ -13,8 +13,8 @@ class RobotGrid {
   explicit RobotGrid(double cell_size) : cell_(cell_size) {}
 
   void rebuild(const std::vector<Vec2>& positions);
-  // Indices of the robots whose centre lies within `radius` of p, in increasing order of
-  // index (so that every use is deterministic), into `out` (cleared first).
+  // Indices of the robots whose centre lies within `radius` of p, into `out` (cleared
+  // first). The order depends only on the positions, so every use is deterministic.
   void near(const std::vector<Vec2>& positions, const Vec2& p, double radius, std::vector<std::uint32_t>& out) const;
 
  private:

@@ -27,6 +27,7 @@ void read_poses(const PhysicsWorld& world, SwarmPoses& swarm) {
     const Pose p = world.pose(i);
     swarm.positions[i] = p.position;
     swarm.headings[i] = p.heading;
+    swarm.facings[i] = world.facing(i);
   }
 }
 
@@ -42,7 +43,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   for (int i = 0; i < settings.robots; ++i) robots.push_back(controllers.make());
 
   const auto n = static_cast<std::size_t>(settings.robots);
-  SwarmPoses swarm{std::vector<Vec2>(n), std::vector<double>(n)};
+  SwarmPoses swarm{std::vector<Vec2>(n), std::vector<double>(n), std::vector<Vec2>(n)};
   read_poses(world, swarm);
   SwarmSensing sensing(arena);
   std::vector<control::SensorReadings> readings;

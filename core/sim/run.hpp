@@ -17,7 +17,7 @@ struct RunSettings {
   int ticks = 1200;
   int ticks_per_second = 10;
   // The reference runs 10 physics steps per control step; docs/fidelity.md says why fewer hold.
-  int physics_substeps = 2;
+  int physics_substeps = 1;
   bool record_trace = false;
 };
 

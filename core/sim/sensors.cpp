@@ -11,7 +11,20 @@ namespace m = epuck_model;
 
 namespace {
 
+// v rotated by the angle whose unit vector is `facing`.
+Vec2 turn(const Vec2& v, const Vec2& facing) {
+  return {facing.x() * v.x() - facing.y() * v.y(), facing.y() * v.x() + facing.x() * v.y()};
+}
+// v seen from a frame facing `facing`.
+Vec2 unturn(const Vec2& v, const Vec2& facing) {
+  return {facing.x() * v.x() + facing.y() * v.y(), -facing.y() * v.x() + facing.x() * v.y()};
+}
+
 double noisy(double value, Rng& rng) { return std::clamp(value + rng.uniform(-m::kSensorNoise, m::kSensorNoise), 0.0, 1.0); }
+
+control::RabMessage message_from(std::size_t sender, double range_cm, const Vec2& local_direction) {
+  return {static_cast<std::uint32_t>(sender + 1), range_cm, std::atan2(local_direction.y(), local_direction.x()), local_direction};
+}
 
 }  // namespace
 
@@ -38,13 +51,14 @@ void SwarmSensing::sense(const SwarmPoses& swarm, const control::SensorNeeds& ne
 void SwarmSensing::proximity(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) {
   const Vec2& p = swarm.positions[i];
   grid_.near(swarm.positions, p, m::kProximityReach + m::kRadius, near_);
-  const bool static_clear = arena_.scene().clear_near(p);
+  const StaticScene::Nearby boxes = arena_.scene().nearby(p);
+  const bool static_clear = boxes.empty();
   for (std::size_t k = 0; k < 8; ++k) {
     double hit = 2;  // fraction of the ray; > 1 means nothing within range
     if (near_.size() > 1 || !static_clear) {
-      const Vec2 direction = unit_vector(swarm.headings[i] + m::kProximityRayAngles[k]);
+      const Vec2 direction = turn(m::proximity_ray_directions()[k], swarm.facings[i]);
       const Segment ray{p + m::kProximityRingRadius * direction, p + m::kProximityReach * direction};
-      if (!static_clear) hit = arena_.scene().first_hit_near(ray);
+      if (!static_clear) hit = boxes.first_hit(ray);
       for (std::uint32_t j : near_) {
         if (j == i) continue;
         if (const auto t = first_hit(ray, Circle{swarm.positions[j], m::kRadius})) hit = std::min(hit, *t);
@@ -65,9 +79,12 @@ void SwarmSensing::light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::
     if (d > m::kLightCutoff) continue;
     if (arena_.scene().blocks_ray_3d(p, m::kLightSensorHeight, light.position, light.height)) continue;
     const double base = std::exp(-2 * d);
-    const double bearing = std::atan2(to_light.y(), to_light.x()) - swarm.headings[i];
+    const Vec2 local = unturn(to_light, swarm.facings[i]);
+    const double bearing = std::atan2(local.y(), local.x());
     for (std::size_t k = 0; k < 8; ++k) {
-      const double off = std::abs(wrap_angle(bearing - m::kReportedAngles[k]));
+      double off = bearing - m::kReportedAngles[k];  // in (-3 pi, pi]
+      while (off <= -kPi) off += 2 * kPi;
+      off = std::abs(off);
       if (off <= kPi / 2) out[k] += base * (1 - 2 * off / kPi);
     }
   }
@@ -77,7 +94,7 @@ void SwarmSensing::light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::
 void SwarmSensing::ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 3>& out) const {
   for (std::size_t k = 0; k < 3; ++k) {
     const Vec2 offset{m::kGroundSensorOffsets[k][0], m::kGroundSensorOffsets[k][1]};
-    out[k] = noisy(arena_.floor().grey_level_at(swarm.positions[i] + rotated(offset, swarm.headings[i])), rng);
+    out[k] = noisy(arena_.floor().grey_level_at(swarm.positions[i] + turn(offset, swarm.facings[i])), rng);
   }
 }
 
@@ -93,10 +110,11 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
       const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
       if ((!to_i && !to_j) || rab_blocked(swarm, i, j)) continue;
       const Vec2 offset = swarm.positions[j] - swarm.positions[i];
-      const double range_cm = offset.norm() * 100 - 2 * m::kRadius * 100;
-      const double angle = std::atan2(offset.y(), offset.x());
-      if (to_i) out[i].messages.push_back({j + 1, range_cm, wrap_angle(angle - swarm.headings[i])});
-      if (to_j) out[j].messages.push_back({static_cast<std::uint32_t>(i + 1), range_cm, wrap_angle(angle + kPi - swarm.headings[j])});
+      const double length = offset.norm();
+      const double range_cm = length * 100 - 2 * m::kRadius * 100;
+      const Vec2 towards_j = offset / length;
+      if (to_i) out[i].messages.push_back(message_from(j, range_cm, unturn(towards_j, swarm.facings[i])));
+      if (to_j) out[j].messages.push_back(message_from(i, range_cm, unturn(-towards_j, swarm.facings[j])));
     }
   }
 }

@@ -13,6 +13,7 @@ namespace sms::sim {
 struct SwarmPoses {
   std::vector<Vec2> positions;
   std::vector<double> headings;  // radians
+  std::vector<Vec2> facings;     // unit vectors of the headings
 };
 
 class SwarmSensing {

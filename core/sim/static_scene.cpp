@@ -7,9 +7,43 @@
 
 namespace sms::sim {
 
+namespace {
+
+StaticBox make_box(const OrientedRect& r, double height, bool is_wall) {
+  StaticBox box{r, height, is_wall};
+  box.axis_x = unit_vector(r.angle);
+  box.axis_y = {-box.axis_x.y(), box.axis_x.x()};
+  box.half = {r.width / 2, r.height / 2};
+  return box;
+}
+
+}  // namespace
+
+std::optional<SegmentSpan> clip(const Segment& s, const StaticBox& box) {
+  const Vec2 offset = s.a - box.footprint.center;
+  const Vec2 delta = s.b - s.a;
+  const double a[2] = {offset.dot(box.axis_x), offset.dot(box.axis_y)};
+  const double d[2] = {delta.dot(box.axis_x), delta.dot(box.axis_y)};
+  double t0 = 0, t1 = 1;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double h = box.half[axis];
+    if (d[axis] == 0) {
+      if (std::abs(a[axis]) > h) return std::nullopt;
+      continue;
+    }
+    const double inverse = 1 / d[axis];
+    double ta = (-h - a[axis]) * inverse, tb = (h - a[axis]) * inverse;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return std::nullopt;
+  }
+  return SegmentSpan{t0, t1};
+}
+
 StaticScene::StaticScene(const Arena& arena) {
-  for (const Wall& wall : walls(arena.shape)) boxes_.push_back({wall.footprint, wall.height, true});
-  for (const Obstacle& o : arena.obstacles) boxes_.push_back({footprint(o), o.height, false});
+  for (const Wall& wall : walls(arena.shape)) boxes_.push_back(make_box(wall.footprint, wall.height, true));
+  for (const Obstacle& o : arena.obstacles) boxes_.push_back(make_box(footprint(o), o.height, false));
   build_grid();
 }
 
@@ -50,23 +84,31 @@ StaticScene::Span StaticScene::near_boxes(const Vec2& p) const {
   return cells_[static_cast<std::size_t>(row * columns_ + column)];
 }
 
-double StaticScene::first_hit_near(const Segment& s) const {
+StaticScene::Nearby StaticScene::nearby(const Vec2& p) const {
+  const Span span = near_boxes(p);
+  Nearby n;
+  n.scene_ = this;
+  n.begin_ = span.begin;
+  n.end_ = span.end;
+  return n;
+}
+
+double StaticScene::Nearby::first_hit(const Segment& s) const {
   double best = 2;
-  const Span span = near_boxes(s.a);
-  for (std::uint32_t k = span.begin; k < span.end; ++k) {
-    if (const auto t = first_hit(s, boxes_[cell_boxes_[k]].footprint)) best = std::min(best, *t);
+  for (std::uint32_t k = begin_; k < end_; ++k) {
+    if (const auto span = clip(s, scene_->boxes_[scene_->cell_boxes_[k]])) best = std::min(best, span->enter);
   }
   return best;
 }
 
 bool StaticScene::blocks(const Segment& s) const {
-  return std::any_of(boxes_.begin(), boxes_.end(), [&](const StaticBox& box) { return clip(s, box.footprint).has_value(); });
+  return std::any_of(boxes_.begin(), boxes_.end(), [&](const StaticBox& box) { return clip(s, box).has_value(); });
 }
 
 bool StaticScene::blocks_ray_3d(const Vec2& a, double height_a, const Vec2& b, double height_b) const {
   const Segment s{a, b};
   for (const StaticBox& box : boxes_) {
-    const auto span = clip(s, box.footprint);
+    const auto span = clip(s, box);
     if (!span) continue;
     // The ray's height is linear along it, so its lowest point over the box is at an end.
     const double lowest = height_a + (height_b - height_a) * (height_b > height_a ? span->enter : span->leave);

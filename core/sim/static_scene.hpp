@@ -13,7 +13,13 @@ struct StaticBox {
   OrientedRect footprint;
   double height = 0;
   bool is_wall = false;  // an outer wall rather than an obstacle
+  // The footprint's axes, kept so that ray casts need no trigonometry.
+  Vec2 axis_x{1, 0}, axis_y{0, 1};
+  Vec2 half{0, 0};
 };
+
+// Where a segment runs inside a box's footprint (Liang-Barsky in the box's frame).
+std::optional<SegmentSpan> clip(const Segment& s, const StaticBox& box);
 
 class StaticScene {
  public:
@@ -21,15 +27,24 @@ class StaticScene {
 
   const std::vector<StaticBox>& boxes() const { return boxes_; }
 
-  // Fraction along the segment of its first hit with a box, or a value > 1 for no hit.
-  // Only boxes within `reach` of the segment's start are considered (reach <= kNearReach).
-  double first_hit_near(const Segment& s) const;
+  // The boxes that may lie within kNearReach of a point: a cheap handle for several rays.
+  class Nearby {
+   public:
+    bool empty() const { return begin_ == end_; }
+    // Fraction along the segment of its first hit with one of these boxes, > 1 for none.
+    // Valid for segments that stay within kNearReach of the point.
+    double first_hit(const Segment& s) const;
+
+   private:
+    friend class StaticScene;
+    const StaticScene* scene_ = nullptr;
+    std::uint32_t begin_ = 0, end_ = 0;
+  };
+  Nearby nearby(const Vec2& p) const;
   // True when some box cuts the segment (long segments: all boxes are tested).
   bool blocks(const Segment& s) const;
   // True when a box stands in the way of a 3-D ray from (a, height_a) to (b, height_b).
   bool blocks_ray_3d(const Vec2& a, double height_a, const Vec2& b, double height_b) const;
-  // True when no box lies within kNearReach of p (most of the floor): proximity rays see none.
-  bool clear_near(const Vec2& p) const { return near_boxes(p).empty(); }
 
   static constexpr double kNearReach = 0.09;
 

@@ -8,6 +8,7 @@
 
 #include "core/formats/number_text.hpp"
 #include "core/sim/calibration.hpp"
+#include "core/sim/run.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 
@@ -19,7 +20,7 @@ struct CalibrateOptions {
   std::string table;
   int seeds = 0;  // 0: the table's own count
   std::uint64_t first_seed = 1;
-  int substeps = 2;
+  int substeps = sim::RunSettings{}.physics_substeps;
   std::string mission;
 };
 

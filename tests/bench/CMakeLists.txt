@@ -1,0 +1,3 @@
+# Benchmarks: run with scripts/bench.sh (not part of ctest; timing is not a test).
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE sms_core)

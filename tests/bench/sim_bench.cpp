@@ -1,0 +1,115 @@
+// Simulator benchmark (issue 3): milliseconds per AAC run of 120 s on one core, runs per
+// second on all cores, and the scaling with the robot count. Every figure is also given as a
+// ratio to a fixed baseline workload timed in the same process, since the machines are shared
+// and noisy: compare ratios between commits, not milliseconds.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/arena/presets.hpp"
+#include "core/control/pfsm.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "core/sim/run.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace sms;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// The baseline: a fixed amount of generator draws and arithmetic, about 50 ms on this machine.
+double baseline_ms() {
+  double best = 1e9;
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    const auto start = Clock::now();
+    Rng rng(42);
+    double sink = 0;
+    for (int i = 0; i < 10'000'000; ++i) sink += rng.uniform() * 0.5;
+    if (sink < 0) std::printf("impossible\n");
+    best = std::min(best, seconds_since(start) * 1000);
+  }
+  return best;
+}
+
+struct Case {
+  const char* label;
+  const char* fsm;
+};
+
+constexpr Case kControllers[] = {
+    {"explore", "--nstates 1 --s0 0 --rwm0 50"},
+    {"explore-stop-on-black", "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1"},
+    {"phototaxis", "--nstates 1 --s0 2"},
+    {"attraction-3", "--nstates 1 --s0 4 --att0 3"},
+    {"stop-explore-neighbours",
+     "--nstates 2 --s0 1 --n0 1 --n0x0 0 --c0x0 4 --p0x0 3 --w0x0 5 --s1 0 --rwm1 20 --n1 1 --n1x0 0 --c1x0 3 --p1x0 2 --w1x0 10"},
+};
+
+control::PfsmFactory factory(const char* fsm) { return control::PfsmFactory(*parse_fsm_config(fsm).pfsm); }
+
+// Median milliseconds per run over `runs` seeds.
+double ms_per_run(const sim::CompiledArena& arena, const control::PfsmFactory& controllers, int robots, int runs) {
+  auto objective = missions::make_objective("AAC", arena.arena());
+  sim::RunSettings settings = sim::settings_for(arena.arena());
+  settings.robots = robots;
+  std::vector<double> times;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const auto start = Clock::now();
+    sim::run(arena, controllers, objective.objective.get(), static_cast<std::uint64_t>(seed), settings);
+    times.push_back(seconds_since(start) * 1000);
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+double runs_per_second_all_cores(const sim::CompiledArena& arena, const control::PfsmFactory& controllers, int runs_per_thread) {
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const auto start = Clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      auto objective = missions::make_objective("AAC", arena.arena());
+      const sim::RunSettings settings = sim::settings_for(arena.arena());
+      for (int k = 0; k < runs_per_thread; ++k)
+        sim::run(arena, controllers, objective.objective.get(), 1000 * t + static_cast<std::uint64_t>(k), settings);
+    });
+  }
+  for (auto& thread : pool) thread.join();
+  return threads * runs_per_thread / seconds_since(start);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+  const int runs = quick ? 5 : 30;
+  Arena aac = *make_preset("aac");
+  aac.mission.length_s = 120;
+  const sim::CompiledArena arena(aac);
+
+  const double base = baseline_ms();
+  std::printf("baseline workload: %.1f ms (the unit of the ratios below)\n\n", base);
+  std::printf("AAC, 20 robots, 120 s (1200 ticks), one core, median of %d runs\n", runs);
+  std::printf("%-26s %10s %10s\n", "controller", "ms/run", "ratio");
+  for (const Case& c : kControllers) {
+    const double ms = ms_per_run(arena, factory(c.fsm), 20, runs);
+    std::printf("%-26s %10.2f %10.3f\n", c.label, ms, ms / base);
+  }
+
+  const auto explore = factory(kControllers[0].fsm);
+  std::printf("\nall %u cores, explore: %.0f runs/s\n", std::max(1u, std::thread::hardware_concurrency()),
+              runs_per_second_all_cores(arena, explore, quick ? 5 : 20));
+
+  std::printf("\nscaling with the robot count (explore, one core)\n%-8s %10s %10s %14s\n", "robots", "ms/run", "ratio",
+              "ms/robot/run");
+  for (int robots : {5, 10, 20, 40, 80}) {
+    const double ms = ms_per_run(arena, explore, robots, quick ? 3 : 10);
+    std::printf("%-8d %10.2f %10.3f %14.3f\n", robots, ms, ms / base, ms / robots);
+  }
+  return EXIT_SUCCESS;
+}
