@@ -10,6 +10,11 @@ add_executable(unit_tests
   unit/test_fsm_config.cpp
   unit/test_presets.cpp
   unit/test_mutations.cpp
+  unit/test_sensors.cpp
+  unit/test_simulation.cpp
+  unit/test_controllers.cpp
+  unit/test_objectives.cpp
+  unit/test_calibration_table.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,3 +22,7 @@ doctest_discover_tests(unit_tests)
 
 add_test(NAME cli.commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+
+# The simulator against the reference ARGoS3 + AutoMoDe scores (docs/fidelity.md).
+add_test(NAME sim.calibration
+  COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)

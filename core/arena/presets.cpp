@@ -110,6 +110,7 @@ Arena sac() {
 
 Arena sca() {
   Arena arena = base("SCA", "SCA", 120);
+  arena.mission.obstacles_after_placement = true;  // as the reference Chocolate loop function
   add_patch(arena, FloorPatch{0, Quad{{0, 0}, 0.6, 0.15, 0}, FloorColor::White});
   disc_patch(arena, {0.8, -0.1}, FloorColor::Black);
   disc_patch(arena, {-0.8, -0.1}, FloorColor::Black);

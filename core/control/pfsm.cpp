@@ -12,6 +12,7 @@ Pfsm::Pfsm(const PfsmDescription& description) : description_(description) {
 
 WheelSpeeds Pfsm::step(const SensorReadings& readings, Rng& rng) {
   view_.update(readings);
+  ran_ = current_;
   if (entering_) {
     behaviours_[static_cast<std::size_t>(current_)].reset();
     entering_ = false;

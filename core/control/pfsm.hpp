@@ -14,7 +14,8 @@ class Pfsm final : public Controller {
   explicit Pfsm(const PfsmDescription& description);
 
   WheelSpeeds step(const SensorReadings& readings, Rng& rng) override;
-  int active_state() const override { return current_; }
+  // The state whose behaviour drove the last tick (on a transition tick, the one left).
+  int active_state() const override { return ran_; }
 
  private:
   // Shuffles the current state's transitions and returns the destination of the first that
@@ -26,6 +27,7 @@ class Pfsm final : public Controller {
   std::vector<int> order_;
   RobotView view_;
   int current_ = 0;
+  int ran_ = 0;
   bool entering_ = true;
 };
 

@@ -48,13 +48,15 @@ ordered shape_json(const ArenaShape& s) {
 }
 
 ordered mission_json(const MissionSettings& m) {
-  return {{"name", m.name},
-          {"objective", m.objective},
-          {"robots", m.robots},
-          {"length_s", m.length_s},
-          {"ticks_per_second", m.ticks_per_second},
-          {"seed", m.seed},
-          {"loop_functions", {{"library", m.loop_functions_library}, {"label", m.loop_functions_label}}}};
+  ordered j{{"name", m.name},
+            {"objective", m.objective},
+            {"robots", m.robots},
+            {"length_s", m.length_s},
+            {"ticks_per_second", m.ticks_per_second},
+            {"seed", m.seed}};
+  if (m.obstacles_after_placement) j["obstacles_after_placement"] = true;  // written only when set
+  j["loop_functions"] = {{"library", m.loop_functions_library}, {"label", m.loop_functions_label}};
+  return j;
 }
 
 // One line with ", " and ": " separators.
@@ -162,6 +164,13 @@ class Reader {
         (v > 0 && static_cast<std::uint64_t>(v) > static_cast<std::uint64_t>(std::numeric_limits<Int>::max())))
       return error(path + "/" + key, "is out of range: " + j->dump());
     out = static_cast<Int>(v);
+  }
+
+  void boolean(const json& obj, const char* key, const std::string& path, bool& out) {
+    const json* j = field(obj, key, path, false);
+    if (!j) return;
+    if (!j->is_boolean()) return error(path + "/" + key, std::string("must be true or false, not ") + j->dump());
+    out = j->get<bool>();
   }
 
   void text(const json& obj, const char* key, const std::string& path, std::string& out, bool required = false) {
@@ -351,13 +360,15 @@ class Reader {
     const json* j = field(root, "mission", "", false);
     if (!j || !expect_object(*j, "/mission")) return;
     MissionSettings& m = arena.mission;
-    reject_unknown(*j, "/mission", {"name", "objective", "robots", "length_s", "ticks_per_second", "seed", "loop_functions"});
+    reject_unknown(*j, "/mission",
+                   {"name", "objective", "robots", "length_s", "ticks_per_second", "seed", "obstacles_after_placement", "loop_functions"});
     text(*j, "name", "/mission", m.name);
     text(*j, "objective", "/mission", m.objective);
     integer(*j, "robots", "/mission", m.robots);
     number(*j, "length_s", "/mission", m.length_s);
     integer(*j, "ticks_per_second", "/mission", m.ticks_per_second);
     integer(*j, "seed", "/mission", m.seed);
+    boolean(*j, "obstacles_after_placement", "/mission", m.obstacles_after_placement);
     if (const json* lf = field(*j, "loop_functions", "/mission", false); lf && expect_object(*lf, "/mission/loop_functions")) {
       reject_unknown(*lf, "/mission/loop_functions", {"library", "label"});
       text(*lf, "library", "/mission/loop_functions", m.loop_functions_library);

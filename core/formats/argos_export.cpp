@@ -69,6 +69,7 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
   set(mission, "name", m.name);
   set(mission, "objective", m.objective);
   set(mission, "next_id", std::to_string(arena.next_id));
+  if (m.obstacles_after_placement) set(mission, "obstacles_after_placement", "true");
 
   const ArenaShape& s = arena.shape;
   auto shape = lf.append_child("arena_shape");

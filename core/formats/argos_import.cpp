@@ -271,6 +271,11 @@ class ArgosReader {
     }
     if (const auto mission = lf.child("mission")) {
       if (const char* name = attr_text(mission, "name", false)) m.name = name;
+      if (const char* later = attr_text(mission, "obstacles_after_placement", false)) {
+        if (std::string_view(later) == "true") m.obstacles_after_placement = true;
+        else if (std::string_view(later) != "false")
+          error(mission, std::string("attribute 'obstacles_after_placement' of <mission> must be true or false, not '") + later + "'");
+      }
       if (const char* objective = attr_text(mission, "objective", false)) m.objective = objective;
       if (auto v = integer(mission, "next_id", false); v && *v > 0 && *v < (1LL << 31)) arena.next_id = static_cast<ElementId>(*v);
     } else {

@@ -65,7 +65,9 @@ std::vector<Pose> place_robots(const Arena& arena, int count, Rng& rng) {
       const Vec2 p = arena.spawns.empty() ? uniform_in_disc({0, 0}, kDefaultStartRadius, rng)
                                           : uniform_in_spawns(arena.spawns, spawn_area, rng);
       const double heading = 2 * kPi * rng.uniform();
-      if (!region.robot_fits(p, epuck::kRadius) || !clear_of(placed, p)) continue;
+      const bool fits = arena.mission.obstacles_after_placement ? disc_inside_arena(arena, p, epuck::kRadius)
+                                                                 : region.robot_fits(p, epuck::kRadius);
+      if (!fits || !clear_of(placed, p)) continue;
       placed.push_back({p, heading});
       done = true;
     }

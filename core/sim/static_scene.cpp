@@ -14,6 +14,7 @@ StaticBox make_box(const OrientedRect& r, double height, bool is_wall) {
   box.axis_x = unit_vector(r.angle);
   box.axis_y = {-box.axis_x.y(), box.axis_x.x()};
   box.half = {r.width / 2, r.height / 2};
+  box.reach = box.half.norm();
   return box;
 }
 
@@ -107,7 +108,14 @@ bool StaticScene::blocks(const Segment& s) const {
 
 bool StaticScene::blocks_ray_3d(const Vec2& a, double height_a, const Vec2& b, double height_b) const {
   const Segment s{a, b};
+  const double length = (b - a).norm();
   for (const StaticBox& box : boxes_) {
+    // A rising ray clears a box beyond the distance where it passes the box's top.
+    if (height_b > height_a) {
+      if (box.height <= height_a) continue;
+      const double clears_at = (box.height - height_a) / (height_b - height_a) * length;
+      if ((box.footprint.center - a).norm() - box.reach > clears_at) continue;
+    }
     const auto span = clip(s, box);
     if (!span) continue;
     // The ray's height is linear along it, so its lowest point over the box is at an end.

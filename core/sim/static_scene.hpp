@@ -16,6 +16,7 @@ struct StaticBox {
   // The footprint's axes, kept so that ray casts need no trigonometry.
   Vec2 axis_x{1, 0}, axis_y{0, 1};
   Vec2 half{0, 0};
+  double reach = 0;  // half diagonal: no point of the box is farther from its centre
 };
 
 // Where a segment runs inside a box's footprint (Liang-Barsky in the box's frame).

@@ -75,5 +75,36 @@ expect_text "$work/err" "not valid JSON" "garbage message"
 expect_code 0 "presets --write" -- "$studio" presets --write "$work/presets"
 if diff -r "$src/assets/missions" "$work/presets" >/dev/null; then pass; else fail "assets/missions is stale"; fi
 
+# simulate: the reference's "Score X" on the last line, overrides, several seeds, trace, JSON
+stop_on_black="--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1"
+expect_code 0 "simulate" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --seed 1
+if tail -n 1 "$work/out" | grep -Eq '^Score [0-9]+$'; then pass; else fail "simulate prints Score X last"; cat "$work/out"; fi
+cp "$work/out" "$work/first"
+expect_code 0 "simulate again" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --seed 1
+if cmp -s "$work/out" "$work/first"; then pass; else fail "the same seed gives the same score"; fi
+expect_code 0 "simulate --runs" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --seed 1 --runs 3 --length 30 --robots 10
+[ "$(grep -c '^Score ' "$work/out")" -eq 3 ] && pass || fail "one Score line per seed"
+expect_text "$work/out" "Mean " "mean and SD after the runs"
+expect_code 0 "simulate --trace --json" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --length 2 --trace "$work/trace.json" --json
+expect_text "$work/trace.json" '"swarm-mission-studio/trace"' "trace format"
+expect_text "$work/out" '"summary"' "JSON summary"
+expect_code 0 "simulate evostick" -- "$studio" simulate "$aac" --length 5 --weights "$(printf '0.5 %.0s' $(seq 50))"
+expect_code 1 "simulate bad fsm" -- "$studio" simulate "$aac" --fsm-config "--nstates 1 --s0 0"
+expect_text "$work/err" "--rwm0" "bad fsm-config names what is missing"
+expect_code 1 "simulate no controller" -- "$studio" simulate "$aac"
+expect_code 1 "simulate bad weights" -- "$studio" simulate "$aac" --weights "1 2 3"
+expect_code 1 "simulate unknown objective" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --objective Nope
+expect_text "$work/err" "unknown objective 'Nope'" "unknown objective message"
+expect_code 1 "simulate objective without its patch" -- "$studio" simulate "$src/assets/missions/lcn.json" --fsm-config "$stop_on_black" --objective AAC
+expect_code 1 "simulate too many robots" -- "$studio" simulate "$src/assets/missions/homing.json" --fsm-config "$stop_on_black" --robots 900
+expect_text "$work/err" "could not place robot" "placement failure message"
+expect_code 2 "simulate bad runs" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --runs 0
+expect_code 1 "simulate bad arena" -- "$studio" simulate "$work/garbage.json" --fsm-config "$stop_on_black"
+
+# calibrate: a malformed table is refused with its line
+printf 'mission\tcontroller\n' >"$work/table.tsv"
+expect_code 1 "calibrate bad table" -- "$studio" calibrate "$work/table.tsv"
+expect_text "$work/err" "line 1" "calibration table error line"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -84,6 +84,11 @@ TEST_CASE("JSON errors name the path of the bad field") {
     CHECK_FALSE(r.arena);
     CHECK(has_problem_at(r.problems, "/patches/0/color"));
   }
+  SUBCASE("a flag that is not a boolean") {
+    const auto r = read(R"(, "mission": {"obstacles_after_placement": "yes"})");
+    CHECK_FALSE(r.arena);
+    CHECK(has_problem_at(r.problems, "/mission/obstacles_after_placement"));
+  }
   SUBCASE("misspelt field") {
     const auto r = read(R"(, "patches": [{"kind": "disk", "center": [0, 0], "diamter": 0.5, "color": "black"}])");
     CHECK(has_problem_at(r.problems, "/patches/0/diamter"));
