@@ -23,6 +23,7 @@ void RobotView::update(const SensorReadings& readings) {
   const Vec2 p = polar_sum(readings.proximity);
   proximity_ = {std::min(1.0, p.norm()), std::atan2(p.y(), p.x())};
   const bool lit = std::any_of(readings.light.begin(), readings.light.end(), [](double v) { return v > 0.2; });
+  // (The direction of the light is the sum over all eight sensors, as the reference computes it.)
   if (lit) {
     const Vec2 l = polar_sum(readings.light);
     light_ = {1, std::atan2(l.y(), l.x())};
@@ -33,17 +34,21 @@ void RobotView::update(const SensorReadings& readings) {
   update_messages(readings.messages);
 }
 
+// Each tick's three samples are kept as their black and white counts; the vote is over the
+// last kGroundMemory ticks (fewer at the start of a run).
 void RobotView::update_ground(const std::array<double, 3>& ground) {
-  for (int k = 0; k < 3; ++k) ground_samples_[static_cast<std::size_t>(ground_next_ * 3 + k)] = ground[static_cast<std::size_t>(k)];
-  ground_next_ = (ground_next_ + 1) % kGroundMemory;
-  ground_count_ = std::min(ground_count_ + 1, kGroundMemory);
-  int black = 0, white = 0;
-  for (int i = 0; i < ground_count_ * 3; ++i) {
-    const double v = ground_samples_[static_cast<std::size_t>(i)];
-    black += v < 0.03 ? 1 : 0;
-    white += v > 0.85 ? 1 : 0;
+  TickVotes& slot = ground_votes_[static_cast<std::size_t>(ground_next_)];
+  black_total_ -= slot.black;
+  white_total_ -= slot.white;
+  slot = {};
+  for (double v : ground) {
+    slot.black += v < 0.03 ? 1 : 0;
+    slot.white += v > 0.85 ? 1 : 0;
   }
-  ground_ = black > 10 ? 0.0 : (white > 10 ? 1.0 : 0.5);
+  black_total_ += slot.black;
+  white_total_ += slot.white;
+  ground_next_ = (ground_next_ + 1) % kGroundMemory;
+  ground_ = black_total_ > 10 ? 0.0 : (white_total_ > 10 ? 1.0 : 0.5);
 }
 
 void RobotView::update_messages(const std::vector<RabMessage>& messages) {

@@ -42,8 +42,11 @@ class RobotView {
 
   const SensorReadings* raw_ = nullptr;
   PolarReading proximity_, light_;
-  std::array<double, 3 * kGroundMemory> ground_samples_{};
-  int ground_count_ = 0, ground_next_ = 0;
+  struct TickVotes {
+    int black = 0, white = 0;
+  };
+  std::array<TickVotes, kGroundMemory> ground_votes_{};
+  int black_total_ = 0, white_total_ = 0, ground_next_ = 0;
   double ground_ = 0.5;
   std::vector<Buffered> buffer_;
   int neighbours_ = 0;
