@@ -13,6 +13,9 @@ option(SMS_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SMS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's flow analysis misfires on std::variant, std::function and std::string inside
+  # sanitizer instrumentation (the same code is clean in the normal build).
+  add_compile_options(-Wno-maybe-uninitialized -Wno-restrict)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -82,6 +82,12 @@ if tail -n 1 "$work/out" | grep -Eq '^Score [0-9]+$'; then pass; else fail "simu
 cp "$work/out" "$work/first"
 expect_code 0 "simulate again" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --seed 1
 if cmp -s "$work/out" "$work/first"; then pass; else fail "the same seed gives the same score"; fi
+# irace's AutoMoDe target runner passes the controller as separate words, last
+expect_code 0 "simulate, quoted controller" -- "$studio" simulate "$aac" --seed 2 --length 10 --fsm-config "$stop_on_black"
+cp "$work/out" "$work/quoted"
+# shellcheck disable=SC2086
+expect_code 0 "simulate, controller as words" -- "$studio" simulate "$aac" --seed 2 --length 10 --fsm-config $stop_on_black
+if cmp -s "$work/out" "$work/quoted"; then pass; else fail "the controller as words runs the same"; fi
 expect_code 0 "simulate --runs" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --seed 1 --runs 3 --length 30 --robots 10
 [ "$(grep -c '^Score ' "$work/out")" -eq 3 ] && pass || fail "one Score line per seed"
 expect_text "$work/out" "Mean " "mean and SD after the runs"

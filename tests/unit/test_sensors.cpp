@@ -84,7 +84,8 @@ TEST_CASE("light: exp(-2 d) spread over the sensors within 90 degrees, blocked b
   Arena tall = a;
   add_obstacle(tall, Obstacle{0, {0.5, 0}, 0.3, 90, 0.01, 0.5});
   const CompiledArena blocked(tall);
-  for (double v : sense_once(blocked, poses({{{0, 0}, 0}}))[0].light) CHECK(v <= kNoise);
+  const auto shaded = sense_once(blocked, poses({{{0, 0}, 0}}))[0];
+  for (double v : shaded.light) CHECK(v <= kNoise);
 
   Arena low = a;
   add_obstacle(low, Obstacle{0, {0.5, 0}, 0.3, 90, 0.01, 0.05});  // the ray passes 21 cm above it
