@@ -19,6 +19,7 @@ add_library(sms_core STATIC
   formats/wall_detection.cpp
   formats/fsm_config.cpp
   formats/run_json.cpp
+  formats/design_json.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp
@@ -37,9 +38,17 @@ add_library(sms_core STATIC
   sim/physics.cpp
   sim/run.cpp
   sim/calibration.cpp
+  exec/simulation_target.cpp
+  exec/thread_pool_evaluator.cpp
+  design/race_statistics.cpp
+  design/parameter_space.cpp
+  design/chocolate_grammar.cpp
+  design/irace.cpp
+  design/objective_design.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core
   PUBLIC Eigen3::Eigen
-  PRIVATE box2d::box2d
+  PUBLIC Threads::Threads
+  PRIVATE box2d::box2d Boost::headers
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml)

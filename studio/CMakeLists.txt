@@ -5,6 +5,8 @@ add_executable(studio
   cli/simulate_command.cpp
   cli/calibrate_command.cpp
   cli/fsm_config_argv.cpp
+  cli/design_command.cpp
+  cli/progress_display.cpp
 )
 target_link_libraries(studio PRIVATE sms_core CLI11::CLI11)
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}")

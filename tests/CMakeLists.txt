@@ -15,6 +15,9 @@ add_executable(unit_tests
   unit/test_controllers.cpp
   unit/test_objectives.cpp
   unit/test_calibration_table.cpp
+  unit/test_race_statistics.cpp
+  unit/test_irace.cpp
+  unit/test_design.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,6 +14,7 @@
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/calibrate_command.hpp"
+#include "studio/cli/design_command.hpp"
 #include "studio/cli/simulate_command.hpp"
 
 namespace sms::cli {
@@ -122,6 +123,7 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_presets(app, exit_code);
   add_simulate(app, exit_code);
   add_calibrate(app, exit_code);
+  add_design(app, exit_code);
 }
 
 }  // namespace sms::cli

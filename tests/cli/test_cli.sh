@@ -107,6 +107,27 @@ expect_text "$work/err" "could not place robot" "placement failure message"
 expect_code 2 "simulate bad runs" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --runs 0
 expect_code 1 "simulate bad arena" -- "$studio" simulate "$work/garbage.json" --fsm-config "$stop_on_black"
 
+# design: a small Objective-Cho and Objective-Evo, a result file, bad input, Ctrl-C
+expect_code 0 "design chocolate" -- "$studio" design "$aac" --method chocolate --budget 120 --length 5 --seed 2 -o "$work/design.json"
+expect_text "$work/design.json" '"swarm-mission-studio/design"' "design result format"
+expect_text "$work/design.json" '"fsm_config"' "design result has the controller"
+expect_text "$work/err" "iteration 1:" "plain progress lines when not a terminal"
+best=$(sed -n 's/^fsm-config: //p' "$work/out")
+expect_code 0 "the designed controller simulates" -- "$studio" simulate "$aac" --length 5 --fsm-config "$best"
+expect_code 0 "design evostick" -- "$studio" design "$aac" --method evostick --budget 60 --length 5 -o "$work/evo.json"
+expect_text "$work/evo.json" '"weights"' "evostick result has weights"
+expect_code 2 "design unknown method" -- "$studio" design "$aac" --method annealing -o "$work/x.json"
+expect_code 1 "design with an unknown objective" -- "$studio" design "$aac" --objective Nope --budget 100 -o "$work/x.json"
+[ ! -e "$work/x.json" ] && pass || fail "a refused design writes no file"
+"$studio" design "$aac" --budget 100000 --length 60 -o "$work/stopped.json" >"$work/out" 2>"$work/err" &
+pid=$!
+sleep 3
+kill -INT "$pid"
+wait "$pid"
+code=$?
+[ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends a design with 130, not $code"; cat "$work/err"; }
+expect_text "$work/stopped.json" '"stopped": true' "a stopped design leaves a valid partial result"
+
 # calibrate: a malformed table is refused with its line
 printf 'mission\tcontroller\n' >"$work/table.tsv"
 expect_code 1 "calibrate bad table" -- "$studio" calibrate "$work/table.tsv"

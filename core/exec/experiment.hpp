@@ -1,0 +1,26 @@
+#pragma once
+// What the design methods ask of the simulator: run this controller on this seed. The
+// controller travels as text (an --fsm-config string or EvoStick weights) so that an
+// experiment can cross a process boundary unchanged (studio/cluster).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry/vec2.hpp"
+
+namespace sms::exec {
+
+enum class ControllerKind { Pfsm, Evostick };
+
+struct Experiment {
+  ControllerKind kind = ControllerKind::Pfsm;
+  std::string controller;  // --fsm-config, or 50 EvoStick weights
+  std::uint64_t seed = 0;
+};
+
+struct Outcome {
+  double score = 0;                  // the objective's score (0 when the target has none)
+  std::vector<Vec2> final_positions;  // where the robots ended
+};
+
+}  // namespace sms::exec

@@ -1,0 +1,116 @@
+#include "studio/cli/design_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "core/design/objective_design.hpp"
+#include "core/exec/thread_pool_evaluator.hpp"
+#include "core/formats/design_json.hpp"
+#include "core/formats/number_text.hpp"
+#include "core/missions/catalog.hpp"
+#include "studio/cli/arena_files.hpp"
+#include "studio/cli/commands.hpp"
+#include "studio/cli/progress_display.hpp"
+
+namespace sms::cli {
+
+namespace {
+
+struct DesignOptions {
+  std::string method = "chocolate", arena, output, objective;
+  int budget = 10000;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  double length_s = 0;
+};
+
+// Ctrl-C asks the running evaluator to stop; the design then ends with what it has.
+std::atomic<exec::Evaluator*> g_running{nullptr};
+extern "C" void on_interrupt(int) {
+  if (exec::Evaluator* e = g_running.load()) e->request_stop();
+}
+
+void design(const DesignOptions& o, int& exit_code) {
+  auto arena = load_or_report(o.arena, exit_code);
+  if (!arena) return;
+  if (!o.objective.empty()) arena->mission.objective = o.objective;
+  if (o.length_s > 0) arena->mission.length_s = o.length_s;
+  const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
+  if (!info) {
+    std::cerr << "studio: " << o.arena << ": "
+              << (arena->mission.objective.empty() ? "the arena names no objective" : "unknown objective '" + arena->mission.objective + "'")
+              << " (choose one with --objective)\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  exec::SimulationTarget target{*arena, arena->mission.objective, sim::settings_for(*arena)};
+  std::unique_ptr<exec::ThreadPoolEvaluator> pool;
+  try {
+    pool = std::make_unique<exec::ThreadPoolEvaluator>(target, o.threads);
+  } catch (const std::exception& e) {
+    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  design::DesignSettings settings{o.budget, o.seed, info->direction};
+  ProgressDisplay progress(stderr);
+  g_running.store(pool.get());
+  std::signal(SIGINT, on_interrupt);
+  const auto start = std::chrono::steady_clock::now();
+  design::DesignResult result;
+  try {
+    result = o.method == "chocolate" ? design::design_chocolate(*pool, settings, &progress)
+                                     : design::design_evostick(*pool, settings, &progress);
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::signal(SIGINT, SIG_DFL);
+    g_running.store(nullptr);
+    std::cerr << "studio: the design failed: " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  g_running.store(nullptr);
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const DesignContext context{arena->mission.name, arena->mission.objective, o.seed, seconds};
+  if (!write_or_report(o.output, write_design_json(result, context), exit_code)) return;
+  if (result.best.controller.empty()) {
+    std::cerr << "studio: stopped before any controller was assessed; " << o.output << " holds no design\n";
+  } else {
+    std::cout << (o.method == "chocolate" ? "fsm-config: " : "weights: ") << result.best.controller << "\n"
+              << "estimated score " << format_rounded(result.best.mean_score, 2) << " over " << result.best.runs << " runs; "
+              << result.budget_used << " of " << result.budget << " runs in " << format_rounded(seconds, 1) << " s\n";
+  }
+  if (result.stopped) {
+    std::cerr << "studio: stopped; the partial result is in " << o.output << "\n";
+    exit_code = 130;  // the convention for a run ended by Ctrl-C
+    return;
+  }
+  std::cout << "wrote " << o.output << "\n";
+}
+
+}  // namespace
+
+void add_design(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("design", "Design a controller for the arena's objective: AutoMoDe-Chocolate (irace) or EvoStick");
+  auto o = std::make_shared<DesignOptions>();
+  cmd->add_option("ARENA", o->arena, "The arena (.json or .argos)")->required();
+  cmd->add_option("--method", o->method, "chocolate (Objective-Cho) or evostick (Objective-Evo)")
+      ->check(CLI::IsMember({"chocolate", "evostick"}))
+      ->capture_default_str();
+  cmd->add_option("--budget", o->budget, "Simulation runs the design may use")->check(CLI::Range(10, 10000000))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "The result file (JSON) to write")->required();
+  cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
+  cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
+  cmd->add_option("--threads", o->threads, "Simulation threads (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->callback([o, &exit_code] { design(*o, exit_code); });
+}
+
+}  // namespace sms::cli

@@ -1,0 +1,30 @@
+#pragma once
+// Design progress on the terminal: a bar redrawn in place on a terminal, plain lines
+// otherwise (a log file, a pipe).
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "core/design/objective_design.hpp"
+
+namespace sms::cli {
+
+class ProgressDisplay final : public design::DesignObserver {
+ public:
+  explicit ProgressDisplay(std::FILE* out);
+  void on_progress(int used, int budget) override;
+  void on_iteration(const design::DesignIteration& iteration) override;
+  void finish();
+
+ private:
+  void draw(int used, int budget);
+
+  std::FILE* out_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  std::string best_;
+  int iteration_ = 0;
+  int used_ = 0, budget_ = 0;
+};
+
+}  // namespace sms::cli

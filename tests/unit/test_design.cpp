@@ -1,0 +1,86 @@
+// The thread pool and the two objective-based design methods on the real simulator.
+#include <doctest/doctest.h>
+
+#include "core/arena/presets.hpp"
+#include "core/design/objective_design.hpp"
+#include "core/exec/thread_pool_evaluator.hpp"
+#include "core/formats/fsm_config.hpp"
+
+using namespace sms;
+
+namespace {
+
+exec::SimulationTarget short_aac(double seconds = 10) {
+  exec::SimulationTarget t{*make_preset("aac"), "AAC", {}};
+  t.arena.mission.length_s = seconds;
+  t.settings = sim::settings_for(t.arena);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("the thread pool returns results in the batch's order, the same for 1, 2 and 8 threads") {
+  const auto target = short_aac();
+  std::vector<exec::Experiment> batch;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed)
+    batch.push_back({exec::ControllerKind::Pfsm, seed % 2 ? "--nstates 1 --s0 0 --rwm0 10" : "--nstates 1 --s0 2", seed});
+  std::vector<std::vector<exec::Outcome>> results;
+  for (int threads : {1, 2, 8}) {
+    exec::ThreadPoolEvaluator pool(target, threads);
+    CHECK(pool.parallelism() == threads);
+    results.push_back(pool.evaluate(batch));
+    CHECK(pool.evaluate(batch).front().score == results.back().front().score);  // and again
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    CHECK(results[0][i].score == results[1][i].score);
+    CHECK(results[0][i].score == results[2][i].score);
+    CHECK(results[0][i].final_positions == results[2][i].final_positions);
+  }
+}
+
+TEST_CASE("the thread pool reports a bad controller and a stop") {
+  const auto target = short_aac(1);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  CHECK_THROWS_AS(pool.evaluate({{exec::ControllerKind::Pfsm, "--nstates 1 --s0 9", 1}}), std::invalid_argument);
+  CHECK(pool.evaluate({{exec::ControllerKind::Pfsm, "--nstates 1 --s0 1", 1}}).size() == 1);  // still usable
+  pool.request_stop();
+  CHECK_THROWS_AS(pool.evaluate({{exec::ControllerKind::Pfsm, "--nstates 1 --s0 1", 1}}), exec::Cancelled);
+  exec::SimulationTarget bad = target;
+  bad.objective = "Nope";
+  CHECK_THROWS_AS(exec::ThreadPoolEvaluator(bad, 1), std::invalid_argument);
+}
+
+TEST_CASE("Objective-Cho: a small design is valid, within budget, and the same for 1 and 2 threads") {
+  const auto target = short_aac(15);
+  design::DesignSettings settings;
+  settings.budget = 300;
+  settings.seed = 7;
+  exec::ThreadPoolEvaluator one(target, 1), two(target, 2);
+  const auto a = design::design_chocolate(one, settings, nullptr);
+  const auto b = design::design_chocolate(two, settings, nullptr);
+  CHECK(a.best.controller == b.best.controller);
+  CHECK(a.best.mean_score == b.best.mean_score);
+  CHECK(a.budget_used <= 300);
+  CHECK_FALSE(parse_fsm_config(a.best.controller).error);
+  CHECK_FALSE(a.history.empty());
+  CHECK(a.history.back().elites.front().controller == a.best.controller);
+}
+
+TEST_CASE("Objective-Evo: generations of shared seeds, elites kept, deterministic") {
+  const auto target = short_aac(10);
+  design::DesignSettings settings;
+  settings.budget = 400;  // below one full generation: 40 individuals x 10 runs
+  settings.seed = 3;
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const auto a = design::design_evostick(pool, settings, nullptr);
+  const auto b = design::design_evostick(pool, settings, nullptr);
+  CHECK(a.best.controller == b.best.controller);
+  CHECK(a.budget_used == 400);
+  CHECK(a.history.size() == 1);
+  CHECK(a.kind == exec::ControllerKind::Evostick);
+  settings.budget = 2000;
+  const auto c = design::design_evostick(pool, settings, nullptr);
+  CHECK(c.history.size() == 2);
+  CHECK(c.history[1].budget_used == 2000);
+  CHECK(c.history[1].elites.size() == 20);
+}

@@ -1,0 +1,143 @@
+// irace: its budget formulas, the Chocolate grammar, and races on problems with a known answer.
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "core/design/chocolate_grammar.hpp"
+#include "core/design/irace.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "core/exec/evaluator.hpp"
+#include "core/random/rng.hpp"
+
+using namespace sms;
+using namespace sms::design;
+using doctest::Approx;
+
+TEST_CASE("budget formulas: 133 parameters give 9 iterations, and B = 10,000 gives N_1 = 185") {
+  CHECK(chocolate_space().size() == 133);
+  CHECK(irace_iterations(133) == 9);
+  const IraceSettings s;
+  CHECK(irace_configurations(1, 10000 / 9, s, 0, 0) == 185);
+  CHECK(irace_configurations(2, 1100, s, 9, 8) == (1100 + 9 * 8) / 9);  // max(mu + 2, 8 + 1) = 9
+}
+
+TEST_CASE("every point of the Chocolate grammar is a valid fsm-config, and comes back") {
+  Rng rng(9);
+  const ParameterSpace& space = chocolate_space();
+  std::set<int> state_counts;
+  for (int trial = 0; trial < 500; ++trial) {
+    Configuration c(space.size(), kInactive);
+    for (std::size_t i = 0; i < space.size(); ++i) {
+      const Parameter& p = space.parameters[i];
+      if (!p.active_in(c)) continue;
+      const double upper = p.upper_for(c);
+      c[i] = p.type == ParameterType::Real ? std::round(rng.uniform(p.lower, upper) * 100) / 100
+                                           : std::floor(rng.uniform(p.lower, upper + 1 - 1e-9));
+    }
+    const std::string text = to_fsm_config(c);
+    const auto parsed = parse_fsm_config(text);
+    REQUIRE_MESSAGE(!parsed.error, text);
+    const auto back = from_pfsm(*parsed.pfsm);
+    REQUIRE(back);
+    CHECK(same_configuration(*back, c));
+    state_counts.insert(static_cast<int>(c[0]));
+  }
+  CHECK(state_counts.size() == 4);
+  CHECK_FALSE(from_pfsm(control::PfsmDescription{}));
+}
+
+namespace {
+
+// A two-parameter space with a known optimum and noisy costs.
+ParameterSpace toy_space() {
+  ParameterSpace s;
+  s.parameters.push_back({"x", ParameterType::Real, 0, 10, 2, {}, {}});
+  s.parameters.push_back({"k", ParameterType::Categorical, 0, 3, 0, {}, {}});
+  s.parameters.push_back({"n", ParameterType::Integer, 1, 20, 0, [](const Configuration& c) { return c[1] == 2; }, {}});
+  return s;
+}
+
+double toy_cost(const Configuration& c, std::uint64_t seed) {
+  Rng noise(seed);
+  const double n = is_active(c[2]) ? c[2] : 20;
+  return (c[0] - 7.3) * (c[0] - 7.3) + (c[1] == 2 ? 0 : 3) + 0.1 * std::abs(n - 4) + noise.normal(0, 0.5);
+}
+
+}  // namespace
+
+TEST_CASE("irace finds the optimum of a noisy toy problem within its budget, deterministically") {
+  const ParameterSpace space = toy_space();
+  int calls = 0;
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+    ++calls;
+    std::vector<double> out;
+    for (const CostQuery& q : batch) out.push_back(toy_cost(*q.configuration, q.instance_seed));
+    return out;
+  };
+  IraceSettings s;
+  s.budget = 1500;
+  s.seed = 3;
+  const IraceResult a = run_irace(space, cost, s, nullptr);
+  CHECK(a.budget_used <= s.budget);
+  CHECK(a.budget_used > s.budget * 0.7);
+  CHECK(a.best.configuration[1] == 2);
+  CHECK(a.best.configuration[0] == Approx(7.3).epsilon(0.1));
+  CHECK(a.history.size() >= 3);
+  const IraceResult b = run_irace(space, cost, s, nullptr);
+  CHECK(same_configuration(a.best.configuration, b.best.configuration));
+  CHECK(a.budget_used == b.budget_used);
+}
+
+TEST_CASE("irace beats random search at equal budget on the toy problem") {
+  const ParameterSpace space = toy_space();
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+    std::vector<double> out;
+    for (const CostQuery& q : batch) out.push_back(toy_cost(*q.configuration, q.instance_seed));
+    return out;
+  };
+  int irace_wins = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    IraceSettings s;
+    s.budget = 600;
+    s.seed = seed;
+    const auto best = run_irace(space, cost, s, nullptr).best.configuration;
+    // Random search: 60 configurations x 10 instances, the best mean.
+    Rng rng(seed + 100);
+    double best_random = 1e9;
+    Configuration random_best;
+    for (int k = 0; k < 60; ++k) {
+      Configuration c{std::round(rng.uniform(0, 10) * 100) / 100, static_cast<double>(rng.below(4)), std::floor(rng.uniform(1, 21))};
+      normalise(space, c);
+      double mean = 0;
+      for (int i = 0; i < 10; ++i) mean += toy_cost(c, 1000 + static_cast<std::uint64_t>(i)) / 10;
+      if (mean < best_random) {
+        best_random = mean;
+        random_best = c;
+      }
+    }
+    double irace_true = 0, random_true = 0;
+    for (int i = 0; i < 200; ++i) {
+      irace_true += toy_cost(best, 50000 + static_cast<std::uint64_t>(i));
+      random_true += toy_cost(random_best, 50000 + static_cast<std::uint64_t>(i));
+    }
+    irace_wins += irace_true < random_true ? 1 : 0;
+  }
+  CHECK(irace_wins >= 4);
+}
+
+TEST_CASE("a stopped irace keeps the best configuration it knows") {
+  const ParameterSpace space = toy_space();
+  int batches = 0;
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) -> std::vector<double> {
+    if (++batches > 8) throw exec::Cancelled();
+    std::vector<double> out;
+    for (const CostQuery& q : batch) out.push_back(toy_cost(*q.configuration, q.instance_seed));
+    return out;
+  };
+  IraceSettings s;
+  s.budget = 5000;
+  const IraceResult r = run_irace(space, cost, s, nullptr);
+  CHECK(r.stopped);
+  CHECK(r.budget_used < 5000);
+  CHECK_FALSE(r.best.configuration.empty());
+}
