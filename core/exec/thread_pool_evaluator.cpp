@@ -1,6 +1,7 @@
 #include "core/exec/thread_pool_evaluator.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace sms::exec {
 
@@ -57,11 +58,14 @@ void ThreadPoolEvaluator::work(int) {
       lock.unlock();
       Outcome outcome;
       std::exception_ptr error;
+      const auto start = std::chrono::steady_clock::now();
       try {
         outcome = worker.run(experiment);
       } catch (...) {
         error = std::current_exception();
       }
+      busy_nanoseconds_ += static_cast<std::uint64_t>(
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
       lock.lock();
       if (error && !failure_) failure_ = error;
       (*results_)[index] = std::move(outcome);

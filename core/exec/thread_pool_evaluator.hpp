@@ -22,6 +22,8 @@ class ThreadPoolEvaluator final : public Evaluator {
 
   std::vector<Outcome> evaluate(const std::vector<Experiment>& batch) override;
   int parallelism() const override { return static_cast<int>(threads_.size()); }
+  // Seconds the threads have spent inside simulation runs, summed over threads.
+  double busy_seconds() const { return static_cast<double>(busy_nanoseconds_.load()) * 1e-9; }
 
  private:
   void work(int index);
@@ -36,6 +38,7 @@ class ThreadPoolEvaluator final : public Evaluator {
   std::uint64_t generation_ = 0;
   bool shutting_down_ = false;
   SimulationTarget target_;
+  std::atomic<std::uint64_t> busy_nanoseconds_{0};
 };
 
 }  // namespace sms::exec

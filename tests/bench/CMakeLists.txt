@@ -1,3 +1,5 @@
 # Benchmarks: run with scripts/bench.sh (not part of ctest; timing is not a test).
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE sms_core)
+add_executable(design_bench design_bench.cpp)
+target_link_libraries(design_bench PRIVATE sms_core)
