@@ -20,6 +20,7 @@ add_library(sms_core STATIC
   formats/fsm_config.cpp
   formats/run_json.cpp
   formats/design_json.cpp
+  formats/irace_parameters.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp

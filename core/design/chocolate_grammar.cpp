@@ -24,33 +24,41 @@ struct Layout {
 
 Layout build(ParameterSpace& space) {
   Layout at;
-  auto add = [&](Parameter p) {
+  auto add = [&](Parameter p, std::string flag = {}, std::string condition = {}, std::string upper = {}) {
+    p.flag = std::move(flag);
+    p.condition_text = std::move(condition);
+    p.upper_text = std::move(upper);
     space.parameters.push_back(std::move(p));
     return static_cast<int>(space.parameters.size() - 1);
   };
   auto value = [](const Configuration& c, int index) { return c[static_cast<std::size_t>(index)]; };
-  at.num_states = add({"NumStates", ParameterType::Integer, 1, 4, 0, {}, {}});
+  at.num_states = add({"NumStates", ParameterType::Integer, 1, 4, 0, {}, {}}, "--nstates ");
   const int ns = at.num_states;
   for (int s = 0; s < kStates; ++s) {
     const std::string i = std::to_string(s);
     const auto state_exists = [=](const Configuration& c) { return value(c, ns) > s; };
-    at.state[s] = add({"S" + i, ParameterType::Categorical, 0, 5, 0, state_exists, {}});
+    const std::string in_state = s == 0 ? "" : "NumStates > " + i;
+    const std::string and_state = s == 0 ? "" : " && NumStates > " + i;
+    at.state[s] = add({"S" + i, ParameterType::Categorical, 0, 5, 0, state_exists, {}}, "--s" + i + " ", in_state);
     const int st = at.state[s];
     const auto behaviour_is = [=](int b) {
       return [=](const Configuration& c) { return state_exists(c) && value(c, st) == b; };
     };
-    at.rwm[s] = add({"RWM" + i, ParameterType::Integer, 1, 100, 0, behaviour_is(0), {}});
-    at.att[s] = add({"ATT" + i, ParameterType::Real, 1, 5, 2, behaviour_is(4), {}});
-    at.rep[s] = add({"REP" + i, ParameterType::Real, 1, 5, 2, behaviour_is(5), {}});
+    at.rwm[s] = add({"RWM" + i, ParameterType::Integer, 1, 100, 0, behaviour_is(0), {}}, "--rwm" + i + " ", "S" + i + " == \"0\"");
+    at.att[s] = add({"ATT" + i, ParameterType::Real, 1, 5, 2, behaviour_is(4), {}}, "--att" + i + " ", "S" + i + " == \"4\"");
+    at.rep[s] = add({"REP" + i, ParameterType::Real, 1, 5, 2, behaviour_is(5), {}}, "--rep" + i + " ", "S" + i + " == \"5\"");
     at.connections[s] = add({"NumConnections" + i, ParameterType::Integer, 1, 4, 0,
-                             [=](const Configuration& c) { return value(c, ns) > 1 && state_exists(c); }, {}});
+                             [=](const Configuration& c) { return value(c, ns) > 1 && state_exists(c); }, {}},
+                            "--n" + i + " ", "NumStates > 1" + and_state);
     const int nc = at.connections[s];
     for (int t = 0; t < kTransitions; ++t) {
       const std::string ij = i + "x" + std::to_string(t);
       const auto exists = [=](const Configuration& c) { return value(c, ns) > 1 && state_exists(c) && value(c, nc) > t; };
+      const std::string exists_text = "NumConnections" + i + " > " + std::to_string(t);
       at.destination[s][t] = add({"N" + ij, ParameterType::Integer, 0, 2, 0, exists,
-                                  [=](const Configuration& c) { return value(c, ns) - 2; }});
-      at.condition[s][t] = add({"C" + ij, ParameterType::Categorical, 0, 5, 0, exists, {}});
+                                  [=](const Configuration& c) { return value(c, ns) - 2; }},
+                                 "--n" + ij + " ", exists_text, "NumStates - 2");
+      at.condition[s][t] = add({"C" + ij, ParameterType::Categorical, 0, 5, 0, exists, {}}, "--c" + ij + " ", exists_text);
       const int cd = at.condition[s][t];
       const auto condition_in = [=](std::initializer_list<int> ids) {
         const std::vector<int> list(ids);
@@ -61,11 +69,13 @@ Layout build(ParameterSpace& space) {
           return false;
         };
       };
-      at.p[s][t] = add({"P" + ij, ParameterType::Real, 0, 1, 2, condition_in({0, 1, 2, 5}), {}});
-      at.b[s][t] = add({"B" + ij, ParameterType::Integer, 1, 10, 0, condition_in({3}), {}});
-      at.w[s][t] = add({"W" + ij, ParameterType::Real, 0, 20, 2, condition_in({3}), {}});
-      at.bi[s][t] = add({"BI" + ij, ParameterType::Integer, 1, 10, 0, condition_in({4}), {}});
-      at.wi[s][t] = add({"WI" + ij, ParameterType::Real, 0, 20, 2, condition_in({4}), {}});
+      const std::string c_is = "C" + ij;
+      at.p[s][t] = add({"P" + ij, ParameterType::Real, 0, 1, 2, condition_in({0, 1, 2, 5}), {}}, "--p" + ij + " ",
+                       c_is + " %in% c(\"0\", \"1\", \"2\", \"5\")");
+      at.b[s][t] = add({"B" + ij, ParameterType::Integer, 1, 10, 0, condition_in({3}), {}}, "--p" + ij + " ", c_is + " == \"3\"");
+      at.w[s][t] = add({"W" + ij, ParameterType::Real, 0, 20, 2, condition_in({3}), {}}, "--w" + ij + " ", c_is + " == \"3\"");
+      at.bi[s][t] = add({"BI" + ij, ParameterType::Integer, 1, 10, 0, condition_in({4}), {}}, "--p" + ij + " ", c_is + " == \"4\"");
+      at.wi[s][t] = add({"WI" + ij, ParameterType::Real, 0, 20, 2, condition_in({4}), {}}, "--w" + ij + " ", c_is + " == \"4\"");
     }
   }
   return at;

@@ -31,6 +31,12 @@ struct Parameter {
   // The upper bound when it depends on earlier parameters (integers only).
   std::function<double(const Configuration&)> dependent_upper;
 
+  // The same, as irace's parameter file writes them (docs/design.md): the command-line switch,
+  // the condition and the dependent upper bound in R syntax (empty when there is none).
+  std::string flag{};
+  std::string condition_text{};
+  std::string upper_text{};
+
   double upper_for(const Configuration& c) const { return dependent_upper ? dependent_upper(c) : upper; }
   bool active_in(const Configuration& c) const { return !condition || condition(c); }
 };

@@ -8,7 +8,9 @@
 #include <iostream>
 #include <memory>
 
+#include "core/design/chocolate_grammar.hpp"
 #include "core/design/objective_design.hpp"
+#include "core/formats/irace_parameters.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
@@ -111,6 +113,10 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
   cmd->add_option("--threads", o->threads, "Simulation threads (default: one per core)")->check(CLI::Range(1, 256));
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
+
+  auto* parameters = app.add_subcommand("irace-parameters",
+                                        "Print the AutoMoDe-Chocolate design space as an irace R package parameter file");
+  parameters->callback([] { std::cout << write_irace_parameters(design::chocolate_space()); });
 }
 
 }  // namespace sms::cli

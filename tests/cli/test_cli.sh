@@ -128,6 +128,9 @@ code=$?
 [ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends a design with 130, not $code"; cat "$work/err"; }
 expect_text "$work/stopped.json" '"stopped": true' "a stopped design leaves a valid partial result"
 
+expect_code 0 "irace-parameters" -- "$studio" irace-parameters
+if cmp -s "$work/out" "$src/tests/irace/parameters-chocolate.txt"; then pass; else fail "irace-parameters matches tests/irace"; fi
+
 # calibrate: a malformed table is refused with its line
 printf 'mission\tcontroller\n' >"$work/table.tsv"
 expect_code 1 "calibrate bad table" -- "$studio" calibrate "$work/table.tsv"

@@ -6,6 +6,8 @@
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/irace.hpp"
 #include "core/formats/fsm_config.hpp"
+#include "core/formats/irace_parameters.hpp"
+#include "test_support.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/random/rng.hpp"
 
@@ -140,4 +142,10 @@ TEST_CASE("a stopped irace keeps the best configuration it knows") {
   CHECK(r.stopped);
   CHECK(r.budget_used < 5000);
   CHECK_FALSE(r.best.configuration.empty());
+}
+
+TEST_CASE("the committed irace parameter file is the Chocolate grammar") {
+  const std::string committed = test::read_file(test::source_dir() / "tests/irace/parameters-chocolate.txt");
+  CHECK(committed == write_irace_parameters(chocolate_space()));
+  CHECK(std::count(committed.begin(), committed.end(), '\n') == 134);  // a header and 133 parameters
 }
