@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/formats/arena_argos.hpp"
+#include "core/arena/validation.hpp"
 #include "core/formats/arena_json.hpp"
 #include "studio/cli/commands.hpp"
 
@@ -121,6 +122,13 @@ bool write_or_report(const fs::path& output, const std::string& content, int& ex
   if (write_text_file_atomically(output, content, error)) return true;
   std::cerr << "studio: " << error << "\n";
   exit_code = kExitIo;
+  return false;
+}
+
+bool valid_or_report(const fs::path& input, const Arena& arena, int& exit_code) {
+  if (report_problems(input, validate(arena)) == 0) return true;
+  std::cerr << "studio: " << input.string() << " has errors (see above); fix them before simulating\n";
+  exit_code = kExitBadInput;
   return false;
 }
 

@@ -31,6 +31,9 @@ int report_problems(const std::filesystem::path& file, const Problems& problems)
 // Loads a file and prints its problems; returns the arena only when it could be read without
 // errors, else sets `exit_code` (3: unreadable, 1: errors in it).
 std::optional<Arena> load_or_report(const std::filesystem::path& input, int& exit_code);
+// Validates an arena about to be simulated; prints every problem and returns false (setting
+// `exit_code` to 1) when there is an error.
+bool valid_or_report(const std::filesystem::path& input, const Arena& arena, int& exit_code);
 // Writes atomically; on failure prints why and sets `exit_code` to 3.
 bool write_or_report(const std::filesystem::path& output, const std::string& content, int& exit_code);
 

@@ -42,6 +42,7 @@ void design(const DesignOptions& o, int& exit_code) {
   if (!arena) return;
   if (!o.objective.empty()) arena->mission.objective = o.objective;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
+  if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
   if (!info) {
     std::cerr << "studio: " << o.arena << ": "

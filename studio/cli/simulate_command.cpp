@@ -61,6 +61,7 @@ void simulate(const SimulateOptions& o, int& exit_code) {
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (o.robots > 0) arena->mission.robots = o.robots;
   if (!o.objective.empty()) arena->mission.objective = o.objective;
+  if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const sim::CompiledArena compiled(std::move(*arena));
   auto objective = missions::make_objective(compiled.arena().mission.objective, compiled.arena());
   if (!objective.objective) {

@@ -103,8 +103,10 @@ expect_code 1 "simulate unknown objective" -- "$studio" simulate "$aac" --fsm-co
 expect_text "$work/err" "unknown objective 'Nope'" "unknown objective message"
 expect_code 1 "simulate objective without its patch" -- "$studio" simulate "$src/assets/missions/lcn.json" --fsm-config "$stop_on_black" --objective AAC
 expect_code 1 "simulate too many robots" -- "$studio" simulate "$src/assets/missions/homing.json" --fsm-config "$stop_on_black" --robots 900
-expect_text "$work/err" "could not place robot" "placement failure message"
+expect_text "$work/err" "spawn areas can hold about" "an arena too small for the robots is refused"
 expect_code 2 "simulate bad runs" -- "$studio" simulate "$aac" --fsm-config "$stop_on_black" --runs 0
+expect_code 1 "simulate an invalid arena" -- "$studio" simulate "$work/bad.json" --fsm-config "$stop_on_black"
+expect_text "$work/err" "/patches/0/diameter" "simulate lists the arena's problems"
 expect_code 1 "simulate bad arena" -- "$studio" simulate "$work/garbage.json" --fsm-config "$stop_on_black"
 
 # design: a small Objective-Cho and Objective-Evo, a result file, bad input, Ctrl-C
