@@ -46,6 +46,7 @@ add_library(sms_core STATIC
   design/chocolate_grammar.cpp
   design/irace.cpp
   design/objective_design.cpp
+  design/min_norm_point.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core

@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_race_statistics.cpp
   unit/test_irace.cpp
   unit/test_design.cpp
+  unit/test_min_norm_point.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
