@@ -47,6 +47,8 @@ add_library(sms_core STATIC
   design/irace.cpp
   design/objective_design.cpp
   design/min_norm_point.cpp
+  design/assignment.cpp
+  design/features.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core

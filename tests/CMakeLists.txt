@@ -19,6 +19,7 @@ add_executable(unit_tests
   unit/test_irace.cpp
   unit/test_design.cpp
   unit/test_min_norm_point.cpp
+  unit/test_features.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

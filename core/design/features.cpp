@@ -1,0 +1,87 @@
+#include "core/design/features.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/arena/arena_queries.hpp"
+#include "core/arena/arena_shape.hpp"
+#include "core/design/assignment.hpp"
+
+namespace sms::design {
+
+double feature_decay(double x, double d) { return std::exp(-2 * std::log(10.0) * x / d); }
+
+FeatureMap::FeatureMap(const Arena& arena, FeatureKind kind, std::vector<Vec2> reference)
+    : arena_(arena), kind_(kind), reference_(std::move(reference)), d_(inner_circle_diameter(arena.shape)) {}
+
+Eigen::VectorXd FeatureMap::features(const std::vector<Vec2>& positions) const {
+  std::vector<double> out;
+  switch (kind_) {
+    case FeatureKind::PatchesObstaclesNeighbours:
+      patch_features(positions, true, out);
+      neighbour_features(positions, out);
+      break;
+    case FeatureKind::Patches: patch_features(positions, false, out); break;
+    case FeatureKind::Hungarian: hungarian_features(positions, out); break;
+  }
+  return Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+// Per patch, robots in order of their distance to it: 1 inside, 0 when an obstacle or a wall
+// stands between the robot and the patch's nearest point (with_obstacles), f(distance) otherwise.
+void FeatureMap::patch_features(const std::vector<Vec2>& positions, bool with_obstacles, std::vector<double>& out) const {
+  for (const FloorPatch& patch : arena_.patches) {
+    std::vector<std::pair<double, std::size_t>> by_distance;
+    for (std::size_t i = 0; i < positions.size(); ++i) by_distance.emplace_back(distance(patch.area, positions[i]), i);
+    std::stable_sort(by_distance.begin(), by_distance.end());
+    for (const auto& [x, i] : by_distance) {
+      if (contains(patch.area, positions[i])) {
+        out.push_back(1);
+      } else if (with_obstacles && blocked_by_obstacle_or_wall(arena_, Segment{positions[i], closest_point(patch.area, positions[i])})) {
+        out.push_back(0);
+      } else {
+        out.push_back(feature_decay(x, d_));
+      }
+    }
+  }
+}
+
+void FeatureMap::neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < positions.size(); ++j)
+      if (j != i) best = std::min(best, (positions[i] - positions[j]).norm());
+    nearest.push_back(positions.size() > 1 ? best : d_);
+  }
+  std::sort(nearest.begin(), nearest.end());
+  for (double x : nearest) out.push_back(feature_decay(x, d_));
+}
+
+void FeatureMap::hungarian_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {
+  if (positions.size() != reference_.size())
+    throw std::invalid_argument("Hungarian features need as many robots (" + std::to_string(positions.size()) +
+                                ") as the demonstration (" + std::to_string(reference_.size()) + ")");
+  std::vector<std::vector<double>> cost(positions.size(), std::vector<double>(reference_.size()));
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (std::size_t j = 0; j < reference_.size(); ++j) cost[i][j] = (positions[i] - reference_[j]).norm();
+  const auto assigned = min_cost_assignment(cost);
+  std::vector<double> distances;
+  for (std::size_t i = 0; i < positions.size(); ++i) distances.push_back(cost[i][static_cast<std::size_t>(assigned[i])]);
+  std::sort(distances.begin(), distances.end());
+  for (double x : distances) out.push_back(feature_decay(x, d_));
+}
+
+Eigen::VectorXd mean_features(const std::vector<Eigen::VectorXd>& vectors) {
+  if (vectors.empty()) throw std::invalid_argument("no feature vectors to average");
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(vectors.front().size());
+  for (const auto& v : vectors) {
+    if (v.size() != sum.size()) throw std::invalid_argument("feature vectors of different sizes");
+    sum += v;
+  }
+  return sum / static_cast<double>(vectors.size());
+}
+
+}  // namespace sms::design

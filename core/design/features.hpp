@@ -1,0 +1,46 @@
+#pragma once
+// Features of a final swarm state (thesis 6.2, design-core.md section 3): what Demonstration-Cho
+// compares between the user's demonstrations and the swarm's runs.
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/arena/arena.hpp"
+
+namespace sms::design {
+
+enum class FeatureKind {
+  PatchesObstaclesNeighbours,  // the thesis's final features, eq. 6.4-6.6 (the default)
+  Patches,                     // eq. 6.2-6.3: patch features without obstacles or neighbours
+  Hungarian,                   // eq. 6.1: distances to an assigned demonstration robot
+};
+
+// f(x) = exp(-2 ln 10 x / d): 1 at 0, 0.1 at d/2 (d: the diameter of the arena's inner circle).
+double feature_decay(double x, double d);
+
+class FeatureMap {
+ public:
+  // `reference` is the demonstration the Hungarian features assign robots to (unused otherwise).
+  FeatureMap(const Arena& arena, FeatureKind kind, std::vector<Vec2> reference = {});
+
+  // The feature vector of final positions: n(k + 1) values for n robots and k patches (n(k)
+  // without neighbours, n for the Hungarian kind, which needs as many robots as the reference).
+  Eigen::VectorXd features(const std::vector<Vec2>& positions) const;
+  FeatureKind kind() const { return kind_; }
+
+ private:
+  void patch_features(const std::vector<Vec2>& positions, bool with_obstacles, std::vector<double>& out) const;
+  void neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
+  void hungarian_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
+
+  const Arena& arena_;
+  FeatureKind kind_;
+  std::vector<Vec2> reference_;
+  double d_;
+};
+
+// The mean of feature vectors of equal size (an expected feature vector over runs).
+Eigen::VectorXd mean_features(const std::vector<Eigen::VectorXd>& vectors);
+
+}  // namespace sms::design
