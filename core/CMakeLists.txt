@@ -49,6 +49,7 @@ add_library(sms_core STATIC
   design/min_norm_point.cpp
   design/assignment.cpp
   design/features.cpp
+  design/demonstration_cho.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "core/control/evostick.hpp"
 #include "core/design/chocolate_grammar.hpp"
@@ -54,6 +56,9 @@ DesignResult design_chocolate(exec::Evaluator& evaluator, const DesignSettings& 
   irace.seed = settings.seed;
   IraceToDesign bridge(observer, sign, result);
   const IraceResult r = run_irace(chocolate_space(), cost, irace, &bridge);
+  if (r.best.configuration.empty() && !r.stopped)
+    throw std::invalid_argument("a budget of " + std::to_string(settings.budget) +
+                                " runs is too small for irace over the Chocolate grammar's 133 parameters");
   result.budget_used = r.budget_used;
   result.stopped = r.stopped;
   if (!r.best.configuration.empty()) result.best = {to_fsm_config(r.best.configuration), sign * r.best.mean_cost, r.best.instances};

@@ -36,4 +36,42 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
   return out.dump(1) + "\n";
 }
 
+namespace {
+
+ordered_json optional_number(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); }
+
+const char* feature_name(design::FeatureKind k) {
+  switch (k) {
+    case design::FeatureKind::PatchesObstaclesNeighbours: return "final";
+    case design::FeatureKind::Patches: return "patches";
+    case design::FeatureKind::Hungarian: return "hungarian";
+  }
+  return "final";
+}
+
+}  // namespace
+
+std::string write_demo_cho_json(const design::DemoChoResult& r, const design::DemoChoSettings& s, const DesignContext& context) {
+  ordered_json out{{"format", "swarm-mission-studio/design"},
+                   {"version", 1},
+                   {"method", "demo-cho"},
+                   {"arena", context.arena},
+                   {"objective", context.objective},
+                   {"seed", context.seed},
+                   {"iterations", s.iterations},
+                   {"budget_per_iteration", s.budget_per_iteration},
+                   {"features", feature_name(s.features)},
+                   {"runs_used", r.runs_used},
+                   {"stopped", r.stopped},
+                   {"seconds", context.seconds}};
+  out["best"] = r.best_design.empty() ? ordered_json(nullptr)
+                                      : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
+  ordered_json curve = ordered_json::array();
+  for (const auto& e : r.events)
+    curve.push_back({{"iteration", e.iteration}, {"t", e.t}, {"w_norm", e.w_norm}, {"design", e.design}, {"best_design", e.best_design},
+                     {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used}});
+  out["t_curve"] = curve;
+  return out.dump(1) + "\n";
+}
+
 }  // namespace sms

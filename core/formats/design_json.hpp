@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/design/demonstration_cho.hpp"
 #include "core/design/objective_design.hpp"
 
 namespace sms {
@@ -15,5 +16,9 @@ struct DesignContext {
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);
+// Demonstration-Cho: the same header, "best" with its t and true score, and "t_curve": one
+// event per iteration (docs/design.md).
+std::string write_demo_cho_json(const design::DemoChoResult& result, const design::DemoChoSettings& settings,
+                                const DesignContext& context);
 
 }  // namespace sms

@@ -24,8 +24,9 @@ namespace sms::cli {
 namespace {
 
 struct DesignOptions {
-  std::string method = "chocolate", arena, output, objective;
+  std::string method = "chocolate", arena, output, objective, features = "final";
   int budget = 10000;
+  int iterations = 50;
   std::uint64_t seed = 0;
   int threads = 0;
   double length_s = 0;
@@ -37,6 +38,63 @@ extern "C" void on_interrupt(int) {
   if (exec::Evaluator* e = g_running.load()) e->request_stop();
 }
 
+// Demonstration-Cho's events as lines (after the bar's line on a terminal).
+class DemoChoProgress final : public design::DemoChoObserver {
+ public:
+  explicit DemoChoProgress(ProgressDisplay& bar) : bar_(bar) {}
+  void on_progress(int used, int planned) override { bar_.on_progress(used, planned); }
+  void on_event(const design::DemoChoEvent& e) override {
+    std::fprintf(stderr, "%siteration %d: t = %s, best t = %s%s, %d runs%s\n", bar_.terminal() ? "\r" : "", e.iteration,
+                 format_rounded(e.t, 4).c_str(),
+                 format_rounded(e.best_t, 4).c_str(),
+                 e.best_true_score ? (", best design's score " + format_rounded(*e.best_true_score, 2)).c_str() : "", e.runs_used,
+                 bar_.terminal() ? "\033[K" : "");
+    std::fflush(stderr);
+  }
+
+ private:
+  ProgressDisplay& bar_;
+};
+
+design::FeatureKind feature_kind(const std::string& name) {
+  if (name == "patches") return design::FeatureKind::Patches;
+  if (name == "hungarian") return design::FeatureKind::Hungarian;
+  return design::FeatureKind::PatchesObstaclesNeighbours;
+}
+
+void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
+  design::DemoChoSettings settings;
+  settings.iterations = o.iterations;
+  settings.budget_per_iteration = o.budget;
+  settings.features = feature_kind(o.features);
+  settings.seed = o.seed;
+  if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
+  ProgressDisplay bar(stderr);
+  DemoChoProgress progress(bar);
+  const auto start = std::chrono::steady_clock::now();
+  design::DemoChoResult result;
+  try {
+    result = design::demonstration_cho(arena, pool, settings, &progress);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds};
+  if (!write_or_report(o.output, write_demo_cho_json(result, settings, context), exit_code)) return;
+  if (!result.best_design.empty())
+    std::cout << "fsm-config: " << result.best_design << "\nbest t " << format_rounded(result.best_t, 4) << " after "
+              << result.events.size() << " iterations, " << result.runs_used << " runs in " << format_rounded(seconds, 1) << " s\n";
+  if (result.stopped) {
+    std::cerr << "studio: stopped; the partial result is in " << o.output << "\n";
+    exit_code = 130;
+    return;
+  }
+  std::cout << "wrote " << o.output << "\n";
+}
+
 void design(const DesignOptions& o, int& exit_code) {
   auto arena = load_or_report(o.arena, exit_code);
   if (!arena) return;
@@ -44,6 +102,21 @@ void design(const DesignOptions& o, int& exit_code) {
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
+  if (o.method == "demo-cho") {
+    if (arena->demonstrations.empty()) {
+      std::cerr << "studio: " << o.arena << ": the arena has no demonstration; Demonstration-Cho learns from them\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
+    exec::ThreadPoolEvaluator pool(target, o.threads);
+    g_running.store(&pool);
+    std::signal(SIGINT, on_interrupt);
+    demo_cho(o, *arena, pool, exit_code);
+    std::signal(SIGINT, SIG_DFL);
+    g_running.store(nullptr);
+    return;
+  }
   if (!info) {
     std::cerr << "studio: " << o.arena << ": "
               << (arena->mission.objective.empty() ? "the arena names no objective" : "unknown objective '" + arena->mission.objective + "'")
@@ -104,10 +177,14 @@ void add_design(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("design", "Design a controller for the arena's objective: AutoMoDe-Chocolate (irace) or EvoStick");
   auto o = std::make_shared<DesignOptions>();
   cmd->add_option("ARENA", o->arena, "The arena (.json or .argos)")->required();
-  cmd->add_option("--method", o->method, "chocolate (Objective-Cho) or evostick (Objective-Evo)")
-      ->check(CLI::IsMember({"chocolate", "evostick"}))
+  cmd->add_option("--method", o->method, "chocolate (Objective-Cho), evostick (Objective-Evo) or demo-cho (Demonstration-Cho)")
+      ->check(CLI::IsMember({"chocolate", "evostick", "demo-cho"}))
       ->capture_default_str();
-  cmd->add_option("--budget", o->budget, "Simulation runs the design may use")->check(CLI::Range(10, 10000000))->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "demo-cho: iterations N")->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd->add_option("--features", o->features, "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3) or hungarian (6.1)")
+      ->check(CLI::IsMember({"final", "patches", "hungarian"}))
+      ->capture_default_str();
+  cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "The result file (JSON) to write")->required();
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");

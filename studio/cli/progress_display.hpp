@@ -15,6 +15,7 @@ class ProgressDisplay final : public design::DesignObserver {
   void on_progress(int used, int budget) override;
   void on_iteration(const design::DesignIteration& iteration) override;
   void finish();
+  bool terminal() const { return terminal_; }
 
  private:
   void draw(int used, int budget);

@@ -130,6 +130,13 @@ code=$?
 [ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends a design with 130, not $code"; cat "$work/err"; }
 expect_text "$work/stopped.json" '"stopped": true' "a stopped design leaves a valid partial result"
 
+expect_code 0 "design demo-cho" -- "$studio" design "$aac" --method demo-cho --iterations 2 --budget 100 --length 5 -o "$work/demo.json"
+expect_text "$work/demo.json" '"t_curve"' "demo-cho writes its t-curve"
+expect_text "$work/err" "iteration 2: t = " "demo-cho reports every iteration"
+if grep -q $'\r' "$work/err"; then fail "no terminal control characters in a log"; else pass; fi
+expect_code 1 "demo-cho without demonstrations" -- "$studio" design "$src/assets/missions/sca.json" --method demo-cho --budget 100 -o "$work/y.json"
+expect_text "$work/err" "no demonstration" "demo-cho without demonstrations says why"
+[ ! -e "$work/y.json" ] && pass || fail "a refused demo-cho writes no file"
 expect_code 0 "irace-parameters" -- "$studio" irace-parameters
 if cmp -s "$work/out" "$src/tests/irace/parameters-chocolate.txt"; then pass; else fail "irace-parameters matches tests/irace"; fi
 

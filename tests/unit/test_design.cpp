@@ -2,6 +2,9 @@
 #include <doctest/doctest.h>
 
 #include "core/arena/presets.hpp"
+#include <algorithm>
+
+#include "core/design/demonstration_cho.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/fsm_config.hpp"
@@ -83,4 +86,44 @@ TEST_CASE("Objective-Evo: generations of shared seeds, elites kept, deterministi
   CHECK(c.history.size() == 2);
   CHECK(c.history[1].budget_used == 2000);
   CHECK(c.history[1].elites.size() == 20);
+}
+
+TEST_CASE("Demonstration-Cho: one event per iteration, the best t never rises, the true score is reported") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings;
+  settings.iterations = 2;
+  settings.budget_per_iteration = 120;
+  settings.feature_runs = 4;
+  settings.evaluation_runs = 4;
+  settings.seed = 5;
+  settings.objective_direction = missions::Direction::Maximise;
+  const auto a = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  REQUIRE(a.events.size() == 3);
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    CHECK(a.events[i].iteration == static_cast<int>(i));
+    CHECK(a.events[i].t >= 0);
+    CHECK(a.events[i].w_norm == doctest::Approx(a.events[i].t > 0 ? 1.0 : 0.0));
+    CHECK_FALSE(parse_fsm_config(a.events[i].design).error);
+    if (i > 0) CHECK(a.events[i].best_t <= a.events[i - 1].best_t);
+    CHECK(a.events[i].best_true_score.has_value());
+  }
+  CHECK(a.best_design == a.events.back().best_design);
+  CHECK(a.runs_used >= 3 * 4 + 4);  // features of 3 designs and at least one held-out evaluation
+  CHECK(a.runs_used <= 3 * 4 + 2 * 120 + 3 * 4);
+  const auto b = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  CHECK(b.best_design == a.best_design);
+  CHECK(b.best_t == a.best_t);
+}
+
+TEST_CASE("Demonstration-Cho refuses an arena without demonstrations or with a demonstration of another size") {
+  auto target = short_aac(5);
+  exec::ThreadPoolEvaluator pool(target, 1);
+  Arena none = target.arena;
+  none.demonstrations.clear();
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(none, pool, {}, nullptr), doctest::Contains("no demonstration"), std::invalid_argument);
+  Arena fewer = target.arena;
+  fewer.demonstrations[2].robots.pop_back();
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(fewer, pool, {}, nullptr), doctest::Contains("places 19 robots but the mission uses 20"),
+                       std::invalid_argument);
 }

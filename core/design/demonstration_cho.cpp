@@ -1,0 +1,145 @@
+#include "core/design/demonstration_cho.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "core/design/chocolate_grammar.hpp"
+#include "core/design/irace.hpp"
+#include "core/design/min_norm_point.hpp"
+#include "core/random/rng.hpp"
+
+namespace sms::design {
+
+namespace {
+
+std::vector<Vec2> positions_of(const Demonstration& d) {
+  std::vector<Vec2> p;
+  for (const RobotPose& r : d.robots) p.push_back(r.position);
+  return p;
+}
+
+Configuration random_configuration(Rng& rng) {
+  const ParameterSpace& space = chocolate_space();
+  Configuration c(space.size(), kInactive);
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    const Parameter& p = space.parameters[i];
+    if (!p.active_in(c)) continue;
+    const double upper = p.upper_for(c);
+    c[i] = p.type == ParameterType::Real ? std::round(rng.uniform(p.lower, upper) * 100) / 100
+                                         : std::min(upper, std::floor(rng.uniform(p.lower, upper + 1)));
+  }
+  return c;
+}
+
+class Loop {
+ public:
+  Loop(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, DemoChoObserver* observer)
+      : arena_(arena), evaluator_(evaluator), s_(settings), observer_(observer), rng_(settings.seed),
+        map_(arena, settings.features, arena.demonstrations.empty() ? std::vector<Vec2>{} : positions_of(arena.demonstrations[0])) {
+    if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: place robots and save one first");
+    for (std::size_t k = 0; k < arena.demonstrations.size(); ++k) {
+      const auto& d = arena.demonstrations[k];
+      if (static_cast<int>(d.robots.size()) != arena.mission.robots)
+        throw std::invalid_argument("demonstration " + std::to_string(k + 1) + " ('" + d.name + "') places " +
+                                    std::to_string(d.robots.size()) + " robots but the mission uses " +
+                                    std::to_string(arena.mission.robots) + ": every demonstration must place them all");
+    }
+    std::vector<Eigen::VectorXd> demos;
+    for (const auto& d : arena.demonstrations) demos.push_back(map_.features(positions_of(d)));
+    expert_ = mean_features(demos);
+    planned_ = s_.iterations * (s_.budget_per_iteration + s_.feature_runs) + s_.feature_runs;
+  }
+
+  DemoChoResult run() {
+    DemoChoResult result;
+    try {
+      std::string design = to_fsm_config(random_configuration(rng_));
+      for (int i = 0;; ++i) {
+        generated_.push_back(expected_features(design));
+        const MaxMargin margin = max_margin(expert_, generated_);
+        DemoChoEvent event{i, margin.t, margin.w.norm(), design, {}, 0, {}, 0};
+        if (result.best_design.empty() || margin.t < result.best_t) {
+          result.best_design = design;
+          result.best_t = margin.t;
+          if (s_.objective_direction) result.best_true_score = true_score(design);
+        }
+        event.best_design = result.best_design;
+        event.best_t = result.best_t;
+        event.best_true_score = result.best_true_score;
+        event.runs_used = used_;
+        result.events.push_back(event);
+        if (observer_) observer_->on_event(event);
+        if (i == s_.iterations || margin.t == 0) break;  // t = 0: the expert is matched, w undefined
+        design = improve(margin.w, i);
+      }
+    } catch (const exec::Cancelled&) {
+      result.stopped = true;
+    }
+    result.runs_used = used_;
+    return result;
+  }
+
+ private:
+  Eigen::VectorXd expected_features(const std::string& design) {
+    std::vector<exec::Experiment> batch;
+    for (int r = 0; r < s_.feature_runs; ++r) batch.push_back({exec::ControllerKind::Pfsm, design, rng_.next() >> 1});
+    std::vector<Eigen::VectorXd> runs;
+    for (const auto& o : evaluate(batch)) runs.push_back(map_.features(o.final_positions));
+    return mean_features(runs);
+  }
+
+  double true_score(const std::string& design) {
+    std::vector<exec::Experiment> batch;
+    for (int r = 0; r < s_.evaluation_runs; ++r) batch.push_back({exec::ControllerKind::Pfsm, design, 0x7000000000000000ULL + static_cast<std::uint64_t>(r)});
+    double sum = 0;
+    for (const auto& o : evaluate(batch)) sum += o.score;
+    return sum / s_.evaluation_runs;
+  }
+
+  // irace on the reward w . phi(final state): its cost is the reward negated.
+  std::string improve(const Eigen::VectorXd& w, int iteration) {
+    const BatchCost cost = [&](const std::vector<CostQuery>& queries) {
+      std::vector<exec::Experiment> batch;
+      for (const CostQuery& q : queries) batch.push_back({exec::ControllerKind::Pfsm, to_fsm_config(*q.configuration), q.instance_seed});
+      std::vector<double> costs;
+      for (const auto& o : evaluate(batch)) costs.push_back(-w.dot(map_.features(o.final_positions)));
+      return costs;
+    };
+    IraceSettings irace;
+    irace.budget = s_.budget_per_iteration;
+    irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
+    const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
+    if (r.stopped) throw exec::Cancelled();
+    if (r.best.configuration.empty())
+      throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) +
+                                  " runs per iteration is too small for irace over the Chocolate grammar");
+    return to_fsm_config(r.best.configuration);
+  }
+
+  std::vector<exec::Outcome> evaluate(const std::vector<exec::Experiment>& batch) {
+    auto outcomes = evaluator_.evaluate(batch);
+    used_ += static_cast<int>(batch.size());
+    if (observer_) observer_->on_progress(used_, planned_);
+    return outcomes;
+  }
+
+  const Arena& arena_;
+  exec::Evaluator& evaluator_;
+  DemoChoSettings s_;
+  DemoChoObserver* observer_;
+  Rng rng_;
+  FeatureMap map_;
+  Eigen::VectorXd expert_;
+  std::vector<Eigen::VectorXd> generated_;
+  int used_ = 0;
+  int planned_ = 0;
+};
+
+}  // namespace
+
+DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
+                                DemoChoObserver* observer) {
+  return Loop(arena, evaluator, settings, observer).run();
+}
+
+}  // namespace sms::design

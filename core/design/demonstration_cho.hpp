@@ -1,0 +1,61 @@
+#pragma once
+// Demonstration-Cho (thesis 6.3, design-core.md section 2): apprenticeship learning over
+// AutoMoDe-Chocolate. No objective: the user's demonstrations give the expert's feature
+// vector; each iteration fits the max-margin separator against the designs so far and runs
+// irace on the reward w . phi(final state).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/arena/arena.hpp"
+#include "core/design/features.hpp"
+#include "core/exec/evaluator.hpp"
+#include "core/missions/catalog.hpp"
+
+namespace sms::design {
+
+struct DemoChoSettings {
+  int iterations = 50;             // N
+  int budget_per_iteration = 10000;  // irace's budget B in each iteration
+  int feature_runs = 10;           // runs averaged into a design's expected features
+  int evaluation_runs = 10;        // held-out runs of the best design on the explicit objective
+  FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
+  std::uint64_t seed = 0;
+  // Set when the mission has an explicit objective: the best design is scored on it.
+  std::optional<missions::Direction> objective_direction;
+};
+
+struct DemoChoEvent {
+  int iteration = 0;  // i: 0 for the random PFSM_0
+  double t = 0;       // the margin t_i
+  double w_norm = 0;  // ||w_i|| (1, or 0 once the expert lies in the hull)
+  std::string design;       // PFSM_i
+  std::string best_design;  // the lowest-t design so far
+  double best_t = 0;
+  std::optional<double> best_true_score;  // the best design's mean score on held-out seeds
+  int runs_used = 0;                      // simulations so far, all kinds
+};
+
+class DemoChoObserver {
+ public:
+  virtual ~DemoChoObserver() = default;
+  virtual void on_event(const DemoChoEvent& event) = 0;
+  virtual void on_progress(int used, int planned) { (void)used, (void)planned; }
+};
+
+struct DemoChoResult {
+  std::vector<DemoChoEvent> events;  // one per iteration: the t-curve
+  std::string best_design;
+  double best_t = 0;
+  std::optional<double> best_true_score;
+  int runs_used = 0;
+  bool stopped = false;
+};
+
+// Throws std::invalid_argument when the arena has no demonstration or a demonstration places
+// another number of robots than the mission uses.
+DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
+                                DemoChoObserver* observer);
+
+}  // namespace sms::design
