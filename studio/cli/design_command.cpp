@@ -174,7 +174,9 @@ void design(const DesignOptions& o, int& exit_code) {
 }  // namespace
 
 void add_design(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("design", "Design a controller for the arena's objective: AutoMoDe-Chocolate (irace) or EvoStick");
+  auto* cmd = app.add_subcommand("design",
+                                 "Design a controller: for the arena's objective (AutoMoDe-Chocolate, EvoStick) "
+                                 "or from its demonstrations (Demonstration-Cho)");
   auto o = std::make_shared<DesignOptions>();
   cmd->add_option("ARENA", o->arena, "The arena (.json or .argos)")->required();
   cmd->add_option("--method", o->method, "chocolate (Objective-Cho), evostick (Objective-Evo) or demo-cho (Demonstration-Cho)")
