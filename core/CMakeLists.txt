@@ -21,6 +21,7 @@ add_library(sms_core STATIC
   formats/run_json.cpp
   formats/design_json.cpp
   formats/irace_parameters.cpp
+  formats/experiment_files.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp
@@ -50,6 +51,7 @@ add_library(sms_core STATIC
   design/assignment.cpp
   design/features.cpp
   design/demonstration_cho.cpp
+  design/experiment.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core

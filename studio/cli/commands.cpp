@@ -15,6 +15,7 @@
 #include "studio/cli/commands.hpp"
 #include "studio/cli/calibrate_command.hpp"
 #include "studio/cli/design_command.hpp"
+#include "studio/cli/experiment_command.hpp"
 #include "studio/cli/simulate_command.hpp"
 
 namespace sms::cli {
@@ -124,6 +125,7 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_simulate(app, exit_code);
   add_calibrate(app, exit_code);
   add_design(app, exit_code);
+  add_experiment(app, exit_code);
 }
 
 }  // namespace sms::cli

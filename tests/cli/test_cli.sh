@@ -137,6 +137,16 @@ if grep -q $'\r' "$work/err"; then fail "no terminal control characters in a log
 expect_code 1 "demo-cho without demonstrations" -- "$studio" design "$src/assets/missions/sca.json" --method demo-cho --budget 100 -o "$work/y.json"
 expect_text "$work/err" "no demonstration" "demo-cho without demonstrations says why"
 [ ! -e "$work/y.json" ] && pass || fail "a refused demo-cho writes no file"
+expect_code 0 "experiment" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 -o "$work/experiment"
+[ "$(grep -c '^demo-cho,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two demo-cho designs in scores.csv"
+[ "$(grep -c '^evostick,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two evostick designs in scores.csv"
+expect_text "$work/experiment/t_curves.csv" "design,iteration,t,best_t" "t-curves header"
+expect_text "$work/experiment/experiment.json" '"swarm-mission-studio/experiment"' "experiment JSON"
+expect_code 1 "experiment without demonstrations" -- "$studio" experiment sca --designs 1 --budget 60 -o "$work/experiment2"
+expect_text "$work/err" "no demonstration" "experiment without demonstrations says why"
+[ ! -e "$work/experiment2" ] && pass || fail "a refused experiment creates no directory"
+expect_code 1 "experiment of an unknown mission" -- "$studio" experiment nowhere --designs 1 -o "$work/experiment3"
+expect_text "$work/err" "neither a preset" "unknown mission message"
 expect_code 0 "irace-parameters" -- "$studio" irace-parameters
 if cmp -s "$work/out" "$src/tests/irace/parameters-chocolate.txt"; then pass; else fail "irace-parameters matches tests/irace"; fi
 

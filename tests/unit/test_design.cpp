@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/experiment.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/fsm_config.hpp"
@@ -126,4 +127,33 @@ TEST_CASE("Demonstration-Cho refuses an arena without demonstrations or with a d
   fewer.demonstrations[2].robots.pop_back();
   CHECK_THROWS_WITH_AS(design::demonstration_cho(fewer, pool, {}, nullptr), doctest::Contains("places 19 robots but the mission uses 20"),
                        std::invalid_argument);
+}
+
+TEST_CASE("the experiment: K designs per method, each scored, with the Demonstration-Cho t-curves") {
+  auto target = short_aac(5);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::ExperimentSettings settings;
+  settings.designs = 2;
+  settings.iterations = 1;
+  settings.budget = 60;
+  settings.seed = 4;
+  const auto a = design::run_experiment(target.arena, pool, settings, nullptr);
+  REQUIRE(a.designs.size() == 6);
+  int demo = 0;
+  for (const auto& d : a.designs) {
+    CHECK_FALSE(d.controller.empty());
+    CHECK(d.score >= 0);
+    if (d.method == "demo-cho") {
+      ++demo;
+      CHECK(d.t_curve.size() == 2);
+    } else {
+      CHECK(d.t_curve.empty());
+    }
+  }
+  CHECK(demo == 2);
+  const auto b = design::run_experiment(target.arena, pool, settings, nullptr);
+  for (std::size_t i = 0; i < a.designs.size(); ++i) CHECK(a.designs[i].controller == b.designs[i].controller);
+  Arena no_objective = target.arena;
+  no_objective.mission.objective.clear();
+  CHECK_THROWS_AS(design::run_experiment(no_objective, pool, settings, nullptr), std::invalid_argument);
 }
