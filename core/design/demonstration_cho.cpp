@@ -18,19 +18,6 @@ std::vector<Vec2> positions_of(const Demonstration& d) {
   return p;
 }
 
-Configuration random_configuration(Rng& rng) {
-  const ParameterSpace& space = chocolate_space();
-  Configuration c(space.size(), kInactive);
-  for (std::size_t i = 0; i < space.size(); ++i) {
-    const Parameter& p = space.parameters[i];
-    if (!p.active_in(c)) continue;
-    const double upper = p.upper_for(c);
-    c[i] = p.type == ParameterType::Real ? std::round(rng.uniform(p.lower, upper) * 100) / 100
-                                         : std::min(upper, std::floor(rng.uniform(p.lower, upper + 1)));
-  }
-  return c;
-}
-
 class Loop {
  public:
   Loop(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, DemoChoObserver* observer)
@@ -53,7 +40,7 @@ class Loop {
   DemoChoResult run() {
     DemoChoResult result;
     try {
-      std::string design = to_fsm_config(random_configuration(rng_));
+      std::string design = to_fsm_config(uniform_configuration(chocolate_space(), rng_));
       for (int i = 0;; ++i) {
         generated_.push_back(expected_features(design));
         const MaxMargin margin = max_margin(expert_, generated_);

@@ -97,29 +97,7 @@ class Irace {
     return m;
   }
 
-  double round_to_digits(const Parameter& p, double v) const {
-    const double scale = std::pow(10.0, p.digits);
-    return std::clamp(std::round(v * scale) / scale, p.lower, p.upper);
-  }
-
-  double uniform_value(const Parameter& p, const Configuration& c) {
-    const double upper = p.upper_for(c);
-    switch (p.type) {
-      case ParameterType::Integer: return std::min(upper, std::floor(rng_.uniform(p.lower, upper + 1)));
-      case ParameterType::Real: return round_to_digits(p, rng_.uniform(p.lower, upper));
-      case ParameterType::Categorical: return static_cast<double>(rng_.below(static_cast<std::uint64_t>(p.upper + 1)));
-    }
-    return p.lower;
-  }
-
-  Configuration sample_uniform() {
-    Configuration c(space_.size(), kInactive);
-    for (std::size_t i = 0; i < space_.size(); ++i) {
-      const Parameter& p = space_.parameters[i];
-      if (p.active_in(c)) c[i] = uniform_value(p, c);
-    }
-    return c;
-  }
+  Configuration sample_uniform() { return uniform_configuration(space_, rng_); }
 
   double truncated_normal(double mean, double sigma, double low, double high) {
     if (sigma <= 0 || high <= low) return std::clamp(mean, low, high);
@@ -140,7 +118,7 @@ class Irace {
       if (p.type == ParameterType::Categorical) {
         c[i] = static_cast<double>(pick(parent.model.probabilities[i]));
       } else if (!is_active(from)) {
-        c[i] = uniform_value(p, c);
+        c[i] = uniform_value(p, c, rng_);
       } else if (p.type == ParameterType::Integer) {
         const double v = truncated_normal(from + 0.5, parent.model.sigma[i], p.lower, upper + 1 - 1e-9);
         c[i] = std::min(upper, std::floor(v));

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/random/rng.hpp"
+
 namespace sms::design {
 
 // One value per parameter; NaN where the parameter is inactive. Categorical values are the
@@ -49,6 +51,14 @@ struct ParameterSpace {
 // Sets every inactive parameter to NaN and clamps active ones to their (dependent) domain,
 // in order, so that a configuration edited by a sampler is always valid.
 void normalise(const ParameterSpace& space, Configuration& c);
+
+// A value drawn uniformly from the parameter's domain given the earlier values (integers on
+// their whole range, reals rounded to their digits, categories equally likely).
+double uniform_value(const Parameter& p, const Configuration& c, Rng& rng);
+// A configuration drawn uniformly, parameter by parameter in order, respecting conditions.
+Configuration uniform_configuration(const ParameterSpace& space, Rng& rng);
+// A real rounded to the parameter's digits, within its bounds.
+double round_to_digits(const Parameter& p, double v);
 
 // True when both have the same active parameters with the same values.
 bool same_configuration(const Configuration& a, const Configuration& b);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/arena/presets.hpp"
+#include "tests/bench/baseline_workload.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
@@ -23,18 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-double baseline_ms() {
-  double best = 1e9;
-  for (int repeat = 0; repeat < 5; ++repeat) {
-    const auto start = Clock::now();
-    Rng rng(42);
-    double sink = 0;
-    for (int i = 0; i < 10'000'000; ++i) sink += rng.uniform() * 0.5;
-    if (sink < 0) std::printf("impossible\n");
-    best = std::min(best, seconds_since(start) * 1000);
-  }
-  return best;
-}
 
 double held_out_mean(exec::Evaluator& pool, exec::ControllerKind kind, const std::string& controller) {
   std::vector<exec::Experiment> batch;
@@ -107,7 +96,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const double base = baseline_ms();
+  const double base = bench::baseline_ms();
   std::printf("baseline workload: %.1f ms\nbudget %d runs per design, 20 robots, 120 s\n\n", base, budget);
   for (const std::string& key : missions) {
     exec::SimulationTarget target{*make_preset(key), "", {}};

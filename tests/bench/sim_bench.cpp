@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/arena/presets.hpp"
+#include "tests/bench/baseline_workload.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/formats/fsm_config.hpp"
 #include "core/sim/run.hpp"
@@ -21,20 +22,6 @@ using Clock = std::chrono::steady_clock;
 using namespace sms;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// The baseline: a fixed amount of generator draws and arithmetic, about 50 ms on this machine.
-double baseline_ms() {
-  double best = 1e9;
-  for (int repeat = 0; repeat < 5; ++repeat) {
-    const auto start = Clock::now();
-    Rng rng(42);
-    double sink = 0;
-    for (int i = 0; i < 10'000'000; ++i) sink += rng.uniform() * 0.5;
-    if (sink < 0) std::printf("impossible\n");
-    best = std::min(best, seconds_since(start) * 1000);
-  }
-  return best;
-}
 
 struct Case {
   const char* label;
@@ -92,7 +79,7 @@ int main(int argc, char** argv) {
   aac.mission.length_s = 120;
   const sim::CompiledArena arena(aac);
 
-  const double base = baseline_ms();
+  const double base = bench::baseline_ms();
   std::printf("baseline workload: %.1f ms (the unit of the ratios below)\n\n", base);
   std::printf("AAC, 20 robots, 120 s (1200 ticks), one core, median of %d runs\n", runs);
   std::printf("%-26s %10s %10s\n", "controller", "ms/run", "ratio");
