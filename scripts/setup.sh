@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libpugixml-dev libcli11-dev libboost-dev
   doctest-dev
+  libcpp-httplib-dev libsqlite3-dev curl wrk
   r-cran-irace
 )
 

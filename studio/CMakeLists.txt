@@ -1,3 +1,19 @@
+# The server: SQLite store, REST (cpp-httplib), WebSocket (Boost.Beast) and design jobs.
+# A library so the integration tests can use the store directly.
+add_library(sms_server STATIC
+  store/sqlite.cpp
+  store/studio_store.cpp
+  server/access_policy.cpp
+  server/arena_service.cpp
+  server/job_manager.cpp
+  server/simulate_service.cpp
+  server/ws_hub.cpp
+  server/http_api.cpp
+  server/studio_server.cpp
+)
+target_include_directories(sms_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_server PUBLIC sms_core nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
+
 add_executable(studio
   main.cpp
   cli/arena_files.cpp
@@ -8,6 +24,7 @@ add_executable(studio
   cli/design_command.cpp
   cli/progress_display.cpp
   cli/experiment_command.cpp
+  cli/serve_command.cpp
 )
-target_link_libraries(studio PRIVATE sms_core CLI11::CLI11)
-target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(studio PRIVATE sms_core sms_server CLI11::CLI11)
+target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

@@ -38,3 +38,20 @@ if(NOT SMS_SANITIZE)
   add_test(NAME irace.r_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/irace/run-irace.sh $<TARGET_FILE:studio>)
   set_tests_properties(irace.r_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# The server against itself over real HTTP and WebSocket (each test starts `studio serve`).
+add_executable(server_tests
+  server/test_main.cpp
+  server/server_process.cpp
+  server/ws_client.cpp
+  server/test_store.cpp
+  server/test_rest_api.cpp
+  server/test_websocket.cpp
+  server/test_durability.cpp
+  server/test_security.cpp
+)
+target_link_libraries(server_tests PRIVATE sms_server doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)
+target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(server_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
+add_dependencies(server_tests studio)
+doctest_discover_tests(server_tests TEST_PREFIX "server." PROPERTIES TIMEOUT 600)

@@ -8,10 +8,24 @@
 
 namespace sms {
 
-StartRegion::StartRegion(const Arena& arena) : arena_(arena), floor_(inner_floor(arena.shape)) {}
+StartRegion::StartRegion(const Arena& arena) : arena_(arena) {
+  const std::vector<Vec2> v = inner_floor(arena.shape).vertices;  // counter-clockwise
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 edge = v[(i + 1) % v.size()] - v[i];
+    const double length = edge.norm();
+    if (!(length > 0)) continue;
+    const Vec2 normal{edge.y() / length, -edge.x() / length};
+    walls_.push_back({normal, normal.dot(v[i])});
+  }
+}
+
+bool StartRegion::inside_walls(const Vec2& p, double radius) const {
+  if (walls_.size() < 3) return false;
+  return std::all_of(walls_.begin(), walls_.end(), [&](const WallPlane& w) { return w.normal.dot(p) <= w.offset - radius; });
+}
 
 bool StartRegion::robot_fits(const Vec2& p, double radius) const {
-  if (!sms::contains(floor_, p) || distance_to_boundary(floor_, p) < radius) return false;
+  if (!inside_walls(p, radius)) return false;
   return std::none_of(arena_.obstacles.begin(), arena_.obstacles.end(),
                       [&](const Obstacle& o) { return distance(footprint(o), p) < radius; });
 }
@@ -33,8 +47,11 @@ double StartRegion::area() const {
   const int cells = static_cast<int>(std::ceil(2 * extent / step));
   long inside = 0;
   for (int i = 0; i < cells; ++i) {
+    const double x = -extent + (i + 0.5) * step;
+    // With no spawn areas the region is the default disc: skip the columns outside it.
+    if (arena_.spawns.empty() && std::abs(x) > kDefaultStartRadius) continue;
     for (int j = 0; j < cells; ++j) {
-      if (contains(Vec2{-extent + (i + 0.5) * step, -extent + (j + 0.5) * step})) ++inside;
+      if (contains(Vec2{x, -extent + (j + 0.5) * step})) ++inside;
     }
   }
   return inside * step * step;

@@ -2,6 +2,8 @@
 // Where robots may start: the union of the spawn areas (or, with none, the reference missions'
 // disc of radius 1.2 m), clipped to places where a robot fits between the walls and clear of
 // every obstacle.
+#include <vector>
+
 #include "core/arena/arena.hpp"
 #include "core/geometry/convex_polygon.hpp"
 
@@ -24,8 +26,17 @@ class StartRegion {
   int capacity() const;
 
  private:
+  // The floor as half-planes normal . p <= offset (unit outward normals): a disc of radius r
+  // fits inside the convex floor exactly when normal . p <= offset - r for every wall, which
+  // is a dozen dot products instead of a dozen point-to-segment distances.
+  struct WallPlane {
+    Vec2 normal;
+    double offset = 0;
+  };
+  bool inside_walls(const Vec2& p, double radius) const;
+
   const Arena& arena_;
-  ConvexPolygon floor_;
+  std::vector<WallPlane> walls_;
 };
 
 }  // namespace sms

@@ -21,4 +21,8 @@ std::string write_design_json(const design::DesignResult& result, const DesignCo
 std::string write_demo_cho_json(const design::DemoChoResult& result, const design::DemoChoSettings& settings,
                                 const DesignContext& context);
 
+// One history entry, or one t-curve event, as compact JSON: what a server job streams.
+std::string write_design_iteration_json(const design::DesignIteration& iteration, exec::ControllerKind kind);
+std::string write_demo_cho_event_json(const design::DemoChoEvent& event);
+
 }  // namespace sms

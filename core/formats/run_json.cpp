@@ -12,11 +12,14 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Millimetres and tenths of a degree are all a trace needs, and keep the files small.
+// Tenths of a millimetre and tenths of a degree are all a trace needs, and keep the files
+// small. Dividing by the power of ten (not multiplying by its inverse) gives the double that
+// prints as the short decimal; headings are wrapped to (-180, 180].
 ordered_json pose_triple(const sim::Pose& p) {
-  const auto round_to = [](double v, double step) { return std::round(v / step) * step; };
-  return ordered_json::array({round_to(p.position.x(), 1e-4), round_to(p.position.y(), 1e-4),
-                              round_to(radians_to_degrees(p.heading), 0.1)});
+  const auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
+  double heading = std::remainder(radians_to_degrees(p.heading), 360.0);
+  if (heading <= -180.0) heading += 360.0;
+  return ordered_json::array({rounded(p.position.x(), 1e4), rounded(p.position.y(), 1e4), rounded(heading, 10)});
 }
 
 ordered_json poses(const std::vector<sim::Pose>& list) {

@@ -1,0 +1,201 @@
+#include "studio/server/http_api.hpp"
+
+#include <httplib.h>
+
+#include <charconv>
+#include <iostream>
+
+#include "core/formats/fsm_config.hpp"
+#include "core/arena/presets.hpp"
+#include "studio/server/simulate_service.hpp"
+#include "studio/store/sqlite.hpp"
+
+namespace sms::server {
+
+namespace {
+
+constexpr const char* kJson = "application/json";
+
+void send_json(httplib::Response& res, int status, const Json& body) {
+  res.status = status;
+  res.set_content(body.dump() + "\n", kJson);
+}
+
+void send_error(httplib::Response& res, const ApiError& e) { send_json(res, e.status(), e.body()); }
+
+std::int64_t id_in(const httplib::Request& req, std::size_t group) {
+  const std::string text = req.matches[static_cast<int>(group)];
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) throw ApiError(404, "not_found", "no resource has id " + text);
+  return value;
+}
+
+// The revision a write was made against: If-Match: "7" (an ETag we sent) or ?revision=7.
+std::int64_t expected_revision(const httplib::Request& req) {
+  std::string text;
+  if (req.has_header("If-Match")) {
+    text = req.get_header_value("If-Match");
+    if (text.rfind("W/", 0) == 0) text = text.substr(2);
+    if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
+  } else if (req.has_param("revision")) {
+    text = req.get_param_value("revision");
+  } else {
+    throw ApiError(428, "revision_required",
+                   "say which revision this change was made against: an If-Match: \"<revision>\" header or ?revision=<revision>");
+  }
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || value < 1)
+    throw ApiError(400, "bad_revision", "the revision '" + text + "' is not a positive integer");
+  return value;
+}
+
+std::string client_of(const httplib::Request& req) { return req.get_header_value("X-Client-Id"); }
+
+Json body_of(const httplib::Request& req) {
+  if (req.body.empty()) return Json::object();
+  return parse_body(req.body);
+}
+
+// Runs a handler and turns what it throws into a JSON error: ApiError is the client's
+// fault; anything else is ours (500, logged, no internals in the body).
+httplib::Server::Handler guarded(std::function<void(const httplib::Request&, httplib::Response&)> handler) {
+  return [handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+    try {
+      handler(req, res);
+    } catch (const ApiError& e) {
+      send_error(res, e);
+    } catch (const store::StoreError& e) {
+      std::cerr << "studio serve: " << req.method << " " << req.path << ": " << e.what() << "\n";
+      send_error(res, ApiError(500, "store_error", "the store could not complete the request; nothing was changed"));
+    } catch (const std::exception& e) {
+      std::cerr << "studio serve: " << req.method << " " << req.path << ": " << e.what() << "\n";
+      send_error(res, ApiError(500, "internal_error", "the server failed on this request; nothing was changed"));
+    }
+  };
+}
+
+void send_arena(httplib::Response& res, int status, const Json& view) {
+  res.set_header("ETag", "\"" + std::to_string(view["revision"].get<std::int64_t>()) + "\"");
+  send_json(res, status, view);
+}
+
+void install_arena_routes(httplib::Server& s, ApiContext& c) {
+  const std::string arena = R"(/api/v1/arenas/(\d+))";
+  s.Get("/api/v1/arenas", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.arenas.list()); }));
+  s.Post("/api/v1/arenas", guarded([&c](const auto& req, auto& res) { send_arena(res, 201, c.arenas.create(body_of(req), client_of(req))); }));
+  s.Post("/api/v1/import", guarded([&c](const auto& req, auto& res) { send_arena(res, 201, c.arenas.import(req.body, client_of(req))); }));
+  s.Get(arena, guarded([&c](const auto& req, auto& res) { send_arena(res, 200, c.arenas.get(id_in(req, 1))); }));
+  s.Put(arena, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.replace(id_in(req, 1), expected_revision(req), body_of(req), client_of(req)));
+  }));
+  s.Patch(arena, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.patch(id_in(req, 1), expected_revision(req), body_of(req), client_of(req)));
+  }));
+  s.Delete(arena, guarded([&c](const auto& req, auto& res) {
+    send_json(res, 200, c.arenas.remove(id_in(req, 1), expected_revision(req), client_of(req)));
+  }));
+  s.Get(arena + "/revisions", guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.arenas.revisions(id_in(req, 1))); }));
+  s.Get(arena + R"(/revisions/(\d+))", guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.get_at(id_in(req, 1), id_in(req, 2)));
+  }));
+  s.Get(arena + R"(/export\.argos)", guarded([&c](const auto& req, auto& res) {
+    const std::string fsm = req.get_param_value("fsm_config");
+    if (!fsm.empty() && parse_fsm_config(fsm).error)
+      throw ApiError(422, "invalid_fsm_config", "fsm_config: " + describe(*parse_fsm_config(fsm).error), "/fsm_config");
+    res.set_header("Content-Disposition", "attachment; filename=\"arena-" + std::to_string(id_in(req, 1)) + ".argos\"");
+    res.set_content(c.arenas.export_argos(id_in(req, 1), fsm), "application/xml");
+  }));
+  s.Get(arena + R"(/export\.json)", guarded([&c](const auto& req, auto& res) {
+    res.set_header("Content-Disposition", "attachment; filename=\"arena-" + std::to_string(id_in(req, 1)) + ".json\"");
+    res.set_content(c.arenas.export_json(id_in(req, 1)), kJson);
+  }));
+
+  const std::string collection = arena + R"(/([a-z_]+))";
+  s.Post(collection, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 201, c.arenas.add_element(id_in(req, 1), expected_revision(req), req.matches[2], body_of(req), client_of(req)));
+  }));
+  const std::string element = collection + R"(/(\d+))";
+  s.Put(element, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.change_element(id_in(req, 1), expected_revision(req), req.matches[2], id_in(req, 3), body_of(req), false,
+                                                 client_of(req)));
+  }));
+  s.Patch(element, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.change_element(id_in(req, 1), expected_revision(req), req.matches[2], id_in(req, 3), body_of(req), true,
+                                                 client_of(req)));
+  }));
+  s.Delete(element, guarded([&c](const auto& req, auto& res) {
+    send_arena(res, 200, c.arenas.delete_element(id_in(req, 1), expected_revision(req), req.matches[2], id_in(req, 3), client_of(req)));
+  }));
+}
+
+void install_job_routes(httplib::Server& s, ApiContext& c) {
+  const std::string job = R"(/api/v1/jobs/(\d+))";
+  s.Get("/api/v1/jobs", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.jobs.list()); }));
+  s.Post("/api/v1/jobs", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.create(body_of(req))); }));
+  s.Get(job, guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.jobs.get(id_in(req, 1))); }));
+  s.Post(job + "/cancel", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.cancel(id_in(req, 1))); }));
+  s.Post(job + "/restart", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.restart(id_in(req, 1))); }));
+  s.Get(job + "/result", guarded([&c](const auto& req, auto& res) { res.set_content(c.jobs.result(id_in(req, 1)), kJson); }));
+}
+
+void install_misc_routes(httplib::Server& s, ApiContext& c) {
+  s.Get("/api/v1/info", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.info()); }));
+  s.Get("/api/v1/presets", guarded([](const auto&, auto& res) {
+    Json items = Json::array();
+    for (const PresetInfo& p : preset_catalog()) items.push_back({{"key", p.key}, {"title", p.title}});
+    send_json(res, 200, {{"presets", items}});
+  }));
+  s.Post("/api/v1/simulate", guarded([&c](const auto& req, auto& res) { send_json(res, 200, simulate(body_of(req), c.arenas)); }));
+}
+
+std::string default_code(int status) {
+  switch (status) {
+    case 400: return "bad_request";
+    case 401: return "unauthorized";
+    case 403: return "forbidden";
+    case 404: return "not_found";
+    case 405: return "method_not_allowed";
+    case 413: return "payload_too_large";
+    case 414: return "uri_too_long";
+    default: return status >= 500 ? "internal_error" : "error";
+  }
+}
+
+}  // namespace
+
+void install_api(httplib::Server& s, ApiContext& c) {
+  s.set_payload_max_length(c.max_body_bytes);
+  s.set_pre_routing_handler([&c](const httplib::Request& req, httplib::Response& res) {
+    if (!c.access.token_accepted(req.get_header_value("Authorization"), req.get_param_value("token"))) {
+      send_error(res, ApiError(401, "unauthorized", "this server needs its token: Authorization: Bearer <token> or ?token=<token>"));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    const bool reads = req.method == "GET" || req.method == "HEAD";
+    if (!reads && !c.access.origin_accepted(req.get_header_value("Origin"))) {
+      send_error(res, ApiError(403, "foreign_origin", "requests from the page at " + req.get_header_value("Origin") + " are refused"));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  install_misc_routes(s, c);
+  install_arena_routes(s, c);
+  install_job_routes(s, c);
+  // Failures httplib produces itself (no route, body too large, unparsable request) get the
+  // same JSON error shape as the API's own.
+  s.set_error_handler([&c](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    std::string message = "the request failed";
+    if (res.status == 404) message = "there is no " + req.path + " (the API is under /api/v1; GET /api/v1/info)";
+    if (res.status == 413) message = "the request body is larger than the limit of " + std::to_string(c.max_body_bytes) + " bytes";
+    if (res.status == 400) message = "the request is malformed";
+    send_json(res, res.status, ApiError(res.status, default_code(res.status), message).body());
+  });
+  s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr) {
+    std::cerr << "studio serve: " << req.method << " " << req.path << ": unexpected failure\n";
+    send_json(res, 500, ApiError(500, "internal_error", "the server failed on this request; nothing was changed").body());
+  });
+}
+
+}  // namespace sms::server

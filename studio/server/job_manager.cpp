@@ -1,0 +1,389 @@
+#include "studio/server/job_manager.hpp"
+
+#include <chrono>
+
+#include "core/arena/validation.hpp"
+#include "core/design/demonstration_cho.hpp"
+#include "core/design/objective_design.hpp"
+#include "core/exec/thread_pool_evaluator.hpp"
+#include "core/formats/arena_json.hpp"
+#include "core/formats/design_json.hpp"
+#include "core/missions/catalog.hpp"
+
+namespace sms::server {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct JobSettings {
+  std::string method;
+  int budget = 1000;
+  int iterations = 10;
+  std::uint64_t seed = 0;
+  std::string features = "final";
+  double length_s = 0;  // 0: the arena's
+
+  Json to_json() const {
+    Json out{{"budget", budget}, {"seed", seed}, {"length_s", length_s}};
+    if (method == "demo-cho") {
+      out["iterations"] = iterations;
+      out["features"] = features;
+    }
+    return out;
+  }
+};
+
+std::int64_t integer_field(const Json& body, const char* name, std::int64_t fallback, std::int64_t low, std::int64_t high) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  const std::string path = std::string("/") + name;
+  if (!it->is_number_integer()) throw ApiError(422, "invalid_job", std::string(name) + " must be an integer", path);
+  const std::int64_t v = it->get<std::int64_t>();
+  if (v < low || v > high)
+    throw ApiError(422, "invalid_job", std::string(name) + " must be in " + std::to_string(low) + " .. " + std::to_string(high), path);
+  return v;
+}
+
+JobSettings parse_settings(const std::string& method, const Json& body) {
+  JobSettings s;
+  s.method = method;
+  s.budget = static_cast<int>(integer_field(body, "budget", s.budget, 10, 10'000'000));
+  s.iterations = static_cast<int>(integer_field(body, "iterations", s.iterations, 1, 10'000));
+  s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  if (const auto it = body.find("features"); it != body.end()) {
+    if (!it->is_string() || (*it != "final" && *it != "patches" && *it != "hungarian"))
+      throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
+    s.features = it->get<std::string>();
+  }
+  if (const auto it = body.find("length_s"); it != body.end()) {
+    if (!it->is_number() || it->get<double>() < 0 || it->get<double>() > 3600)
+      throw ApiError(422, "invalid_job", "length_s must be a number of seconds in 0 .. 3600 (0: the arena's)", "/length_s");
+    s.length_s = it->get<double>();
+  }
+  return s;
+}
+
+design::FeatureKind feature_kind(const std::string& name) {
+  if (name == "patches") return design::FeatureKind::Patches;
+  if (name == "hungarian") return design::FeatureKind::Hungarian;
+  return design::FeatureKind::PatchesObstaclesNeighbours;
+}
+
+// The arena a job runs in, with the settings' overrides, checked for what the method needs.
+Arena job_arena(const std::string& arena_json, const JobSettings& s) {
+  ArenaReadResult read = read_arena_json(arena_json);
+  if (!read.arena) throw ApiError(422, "invalid_arena", "the stored arena does not read", "/arena_id");
+  Arena arena = *read.arena;
+  if (s.length_s > 0) arena.mission.length_s = s.length_s;
+  for (const Problem& p : validate(arena))
+    if (p.severity == Severity::Error) throw ApiError(422, "invalid_arena", "the arena is invalid: " + p.message, p.path);
+  if (s.method == "demo-cho") {
+    if (arena.demonstrations.empty())
+      throw ApiError(422, "invalid_job", "the arena has no demonstration; Demonstration-Cho learns from them", "/arena_id");
+    for (std::size_t k = 0; k < arena.demonstrations.size(); ++k)
+      if (static_cast<int>(arena.demonstrations[k].robots.size()) != arena.mission.robots)
+        throw ApiError(422, "invalid_job",
+                       "demonstration '" + arena.demonstrations[k].name + "' places " + std::to_string(arena.demonstrations[k].robots.size()) +
+                           " robots but the mission has " + std::to_string(arena.mission.robots),
+                       "/demonstrations/" + std::to_string(k));
+  } else if (!missions::find_objective(arena.mission.objective)) {
+    throw ApiError(422, "invalid_job",
+                   arena.mission.objective.empty() ? "the arena names no objective: " + s.method + " designs for one"
+                                                   : "unknown objective '" + arena.mission.objective + "'",
+                   "/mission/objective");
+  }
+  return arena;
+}
+
+Json best_of(const Json& event) {
+  if (event.contains("best_design"))
+    return {{"fsm_config", event["best_design"]}, {"t", event["best_t"]}, {"true_score", event["best_true_score"]}};
+  if (event.contains("elites") && !event["elites"].empty()) return event["elites"][0];
+  return nullptr;
+}
+
+std::string topic_of(std::int64_t id) { return "job:" + std::to_string(id); }
+
+// Turns the design's callbacks into stored, published events and throttled progress.
+class JobObserver final : public design::DesignObserver, public design::DemoChoObserver {
+ public:
+  JobObserver(store::StudioStore& store, const JobManager::Publisher& publish, std::int64_t id, exec::ControllerKind kind)
+      : store_(store), publish_(publish), id_(id), kind_(kind) {}
+
+  void on_progress(int used, int planned) override {
+    used_ = used;
+    planned_ = planned;
+    const auto now = Clock::now();
+    if (now - last_publish_ < std::chrono::milliseconds(200) && used < planned) return;
+    last_publish_ = now;
+    publish_(topic_of(id_), {{"type", "job.progress"}, {"topic", topic_of(id_)}, {"used", used}, {"planned", planned}}, 0);
+    if (now - last_store_ >= std::chrono::seconds(1) || used >= planned) {
+      last_store_ = now;
+      store_.set_job_progress(id_, used, planned);
+    }
+  }
+  void on_iteration(const design::DesignIteration& iteration) override { record(write_design_iteration_json(iteration, kind_)); }
+  void on_event(const design::DemoChoEvent& event) override { record(write_demo_cho_event_json(event)); }
+  void flush() { store_.set_job_progress(id_, used_, planned_); }
+
+ private:
+  void record(const std::string& text) {
+    const std::int64_t seq = store_.append_job_event(id_, text);
+    publish_(topic_of(id_), {{"type", "job.event"}, {"topic", topic_of(id_)}, {"seq", seq}, {"event", Json::parse(text)}}, seq);
+  }
+
+  store::StudioStore& store_;
+  const JobManager::Publisher& publish_;
+  std::int64_t id_;
+  exec::ControllerKind kind_;
+  int used_ = 0, planned_ = 0;
+  Clock::time_point last_publish_{}, last_store_{};
+};
+
+}  // namespace
+
+Json job_view(const store::JobRecord& r, const std::vector<store::JobEvent>* events) {
+  Json view{{"id", r.id},
+            {"method", r.spec.method},
+            {"arena_id", r.spec.arena_id},
+            {"arena_revision", r.spec.arena_revision},
+            {"settings", Json::parse(r.spec.settings_json)},
+            {"status", r.status},
+            {"error", r.error},
+            {"created_at", r.created_at},
+            {"started_at", r.started_at},
+            {"finished_at", r.finished_at},
+            {"progress", {{"used", r.progress_used}, {"planned", r.progress_planned}}},
+            {"event_count", r.event_count},
+            {"restarted_from", r.spec.restarted_from ? Json(*r.spec.restarted_from) : Json(nullptr)}};
+  if (events) {
+    Json list = Json::array();
+    for (const auto& e : *events) list.push_back({{"seq", e.seq}, {"event", Json::parse(e.json)}});
+    view["best"] = events->empty() ? Json(nullptr) : best_of(list.back()["event"]);
+    view["events"] = list;
+    view["has_result"] = r.result_json.has_value();
+  }
+  return view;
+}
+
+JobManager::JobManager(store::StudioStore& store, JobOptions options, Publisher publisher)
+    : store_(store), options_(options), publisher_(std::move(publisher)) {
+  for (int k = 0; k < std::max(1, options_.concurrent); ++k) workers_.emplace_back([this] { work(); });
+}
+
+JobManager::~JobManager() { shutdown(); }
+
+void JobManager::shutdown() {
+  std::vector<std::int64_t> never_started;
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+    for (auto& [id, running] : running_)
+      if (running.evaluator) running.evaluator->request_stop();
+    never_started.assign(queue_.begin(), queue_.end());
+    queue_.clear();
+  }
+  wake_.notify_all();
+  for (auto& w : workers_) w.join();
+  for (std::int64_t id : never_started) store_.set_job_status(id, "interrupted", "the server stopped before the job started");
+}
+
+Json JobManager::create(const Json& body) {
+  if (!body.is_object()) throw ApiError(400, "bad_request", "the body must be a JSON object");
+  const auto method_it = body.find("method");
+  if (method_it == body.end() || !method_it->is_string() ||
+      (*method_it != "chocolate" && *method_it != "evostick" && *method_it != "demo-cho"))
+    throw ApiError(422, "invalid_job", "method must be \"demo-cho\", \"chocolate\" or \"evostick\"", "/method");
+  const std::string method = method_it->get<std::string>();
+  const auto arena_it = body.find("arena_id");
+  if (arena_it == body.end() || !arena_it->is_number_integer())
+    throw ApiError(422, "invalid_job", "arena_id must name a stored arena", "/arena_id");
+  for (const auto& [key, value] : body.items()) {
+    static const std::vector<std::string> known = {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s"};
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
+  }
+  const auto arena = store_.arena(arena_it->get<std::int64_t>());
+  if (!arena) throw ApiError(422, "invalid_job", "there is no arena " + std::to_string(arena_it->get<std::int64_t>()), "/arena_id");
+  const JobSettings settings = parse_settings(method, body);
+  job_arena(arena->json, settings);
+  {
+    std::lock_guard lock(mutex_);
+    if (queue_.size() >= options_.max_queued)
+      throw ApiError(503, "queue_full", std::to_string(queue_.size()) + " jobs are already waiting: try again later");
+  }
+  return enqueue(store_.create_job({method, arena->id, arena->revision, arena->json, settings.to_json().dump(), std::nullopt}));
+}
+
+Json JobManager::enqueue(const store::JobRecord& record) {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(record.id);
+  }
+  wake_.notify_one();
+  publish_status(record.id);
+  const std::vector<store::JobEvent> none;
+  return job_view(record, &none);
+}
+
+Json JobManager::restart(std::int64_t id) {
+  const auto old = store_.job(id);
+  if (!old) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  if (old->status == "queued" || old->status == "running" || old->status == "finished")
+    throw ApiError(409, "not_restartable", "job " + std::to_string(id) + " is " + old->status + "; only an interrupted, cancelled or failed job restarts");
+  store::JobSpec spec = old->spec;
+  spec.restarted_from = id;
+  return enqueue(store_.create_job(spec));
+}
+
+Json JobManager::list() {
+  Json items = Json::array();
+  for (const auto& r : store_.jobs()) items.push_back(job_view(r, nullptr));
+  return {{"jobs", items}};
+}
+
+Json JobManager::get(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  const auto events = store_.job_events(id);
+  return job_view(*record, &events);
+}
+
+Json JobManager::cancel(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  bool was_queued = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (const auto it = std::find(queue_.begin(), queue_.end(), id); it != queue_.end()) {
+      queue_.erase(it);
+      was_queued = true;
+    } else if (const auto r = running_.find(id); r != running_.end()) {
+      r->second.cancel_requested = true;
+      if (r->second.evaluator) r->second.evaluator->request_stop();
+    }
+  }
+  if (was_queued) {
+    store_.set_job_status(id, "cancelled", "cancelled before it started");
+    publish_status(id);
+  }
+  return get(id);
+}
+
+std::string JobManager::result(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  if (!record->result_json)
+    throw ApiError(409, "no_result", "job " + std::to_string(id) + " is " + record->status + " and has no result yet");
+  return *record->result_json;
+}
+
+std::optional<JobManager::History> JobManager::history(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) return std::nullopt;
+  const auto events = store_.job_events(id);
+  History h;
+  h.messages.push_back({{"type", "job.status"}, {"topic", topic_of(id)}, {"job", job_view(*record, &events)}});
+  for (const auto& e : events) {
+    h.messages.push_back({{"type", "job.event"}, {"topic", topic_of(id)}, {"seq", e.seq}, {"event", Json::parse(e.json)}});
+    h.last_seq = e.seq;
+  }
+  return h;
+}
+
+void JobManager::publish_status(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) return;
+  const auto events = store_.job_events(id);
+  Json view = job_view(*record, &events);
+  view.erase("events");
+  publisher_(topic_of(id), {{"type", "job.status"}, {"topic", topic_of(id)}, {"job", view}}, 0);
+}
+
+void JobManager::work() {
+  for (;;) {
+    std::int64_t id = 0;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      id = queue_.front();
+      queue_.pop_front();
+      running_[id] = {};
+    }
+    run_job(id);
+    std::lock_guard lock(mutex_);
+    running_.erase(id);
+  }
+}
+
+void JobManager::run_job(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) return;
+  const Json settings_json = Json::parse(record->spec.settings_json);
+  JobSettings s = parse_settings(record->spec.method, settings_json);
+  std::string final_status = "finished", error;
+  try {
+    const Arena arena = job_arena(record->spec.arena_json, s);
+    store_.set_job_status(id, "running");
+    publish_status(id);
+    const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
+    exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
+    exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
+    {
+      std::lock_guard lock(mutex_);
+      running_[id].evaluator = &pool;
+      if (stopping_ || running_[id].cancel_requested) pool.request_stop();
+    }
+    const exec::ControllerKind kind = s.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
+    JobObserver observer(store_, publisher_, id, kind);
+    const auto start = Clock::now();
+    bool stopped = false;
+    std::string result_json;
+    if (s.method == "demo-cho") {
+      design::DemoChoSettings d;
+      d.iterations = s.iterations;
+      d.budget_per_iteration = s.budget;
+      d.features = feature_kind(s.features);
+      d.seed = s.seed;
+      if (info) d.objective_direction = info->direction;
+      const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
+      stopped = r.stopped;
+      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      result_json = write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds});
+    } else {
+      const design::DesignSettings d{s.budget, s.seed, info->direction};
+      const design::DesignResult r = s.method == "chocolate" ? design::design_chocolate(pool, d, &observer)
+                                                             : design::design_evostick(pool, d, &observer);
+      stopped = r.stopped;
+      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      result_json = write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds});
+    }
+    observer.flush();
+    {
+      std::lock_guard lock(mutex_);
+      running_[id].evaluator = nullptr;
+      if (stopped) {
+        final_status = running_[id].cancel_requested ? "cancelled" : "interrupted";
+        error = running_[id].cancel_requested ? "cancelled; the result holds the best design so far" : "the server stopped during the job";
+      }
+    }
+    store_.set_job_result(id, result_json);
+  } catch (const ApiError& e) {
+    final_status = "failed";
+    error = e.what();
+  } catch (const std::exception& e) {
+    final_status = "failed";
+    error = std::string("the design failed: ") + e.what();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    running_[id].evaluator = nullptr;
+  }
+  store_.set_job_status(id, final_status, error);
+  publish_status(id);
+}
+
+}  // namespace sms::server

@@ -1,0 +1,79 @@
+#pragma once
+// Design jobs: created from a stored arena, queued, run a few at a time on worker threads,
+// each with its own simulation thread pool. Every progress event is committed to the store
+// before it is published, so the stored history is what subscribers were sent, in order.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/exec/evaluator.hpp"
+#include "studio/server/api_error.hpp"
+#include "studio/store/studio_store.hpp"
+
+namespace sms::server {
+
+struct JobOptions {
+  int concurrent = 1;        // jobs running at once
+  int threads_per_job = 0;   // simulation threads of each (0: one per core)
+  std::size_t max_queued = 100;
+};
+
+class JobManager {
+ public:
+  // Receives every message for a "job:<id>" topic; seq > 0 for stored events.
+  using Publisher = std::function<void(const std::string& topic, const Json& message, std::int64_t seq)>;
+
+  JobManager(store::StudioStore& store, JobOptions options, Publisher publisher);
+  ~JobManager();  // stops: running jobs end as "interrupted", with their partial results
+  JobManager(const JobManager&) = delete;
+  JobManager& operator=(const JobManager&) = delete;
+
+  // body: {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s"}.
+  Json create(const Json& body);
+  Json restart(std::int64_t id);
+  Json list();
+  Json get(std::int64_t id);  // with its events
+  Json cancel(std::int64_t id);
+  std::string result(std::int64_t id);
+
+  // What a late "job:<id>" subscriber is sent first; nullopt for an unknown job.
+  struct History {
+    std::vector<Json> messages;
+    std::int64_t last_seq = 0;
+  };
+  std::optional<History> history(std::int64_t id);
+
+  void shutdown();
+
+ private:
+  struct Running {
+    exec::Evaluator* evaluator = nullptr;
+    bool cancel_requested = false;
+  };
+  void work();
+  void run_job(std::int64_t id);
+  Json enqueue(const store::JobRecord& record);
+  void publish_status(std::int64_t id);
+
+  store::StudioStore& store_;
+  JobOptions options_;
+  Publisher publisher_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::int64_t> queue_;
+  std::map<std::int64_t, Running> running_;
+  bool stopping_ = false;
+  std::vector<std::thread> workers_;
+};
+
+// The job as the API shows it; with_events adds its stored events.
+Json job_view(const store::JobRecord& record, const std::vector<store::JobEvent>* events);
+
+}  // namespace sms::server

@@ -1,0 +1,113 @@
+#include "studio/server/simulate_service.hpp"
+
+#include <memory>
+
+#include "core/arena/validation.hpp"
+#include "core/control/evostick.hpp"
+#include "core/control/pfsm.hpp"
+#include "core/formats/arena_json.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "core/formats/run_json.hpp"
+#include "core/missions/objective.hpp"
+#include "core/sim/compiled_arena.hpp"
+#include "core/sim/placement.hpp"
+#include "core/sim/run.hpp"
+
+namespace sms::server {
+
+namespace {
+
+std::unique_ptr<control::ControllerFactory> controllers_of(const Json& body) {
+  const bool has_fsm = body.contains("fsm_config"), has_weights = body.contains("weights");
+  if (has_fsm == has_weights)
+    throw ApiError(422, "invalid_simulation", "give exactly one controller: \"fsm_config\" (AutoMoDe) or \"weights\" (EvoStick)", "/fsm_config");
+  const char* field = has_fsm ? "fsm_config" : "weights";
+  if (!body[field].is_string()) throw ApiError(422, "invalid_simulation", std::string(field) + " must be a string", std::string("/") + field);
+  const std::string text = body[field].get<std::string>();
+  if (has_weights) {
+    auto parsed = control::parse_evostick_weights(text);
+    if (!parsed.weights) throw ApiError(422, "invalid_simulation", "weights: " + parsed.error, "/weights");
+    return std::make_unique<control::EvostickFactory>(*parsed.weights);
+  }
+  auto parsed = parse_fsm_config(text);
+  if (parsed.error) throw ApiError(422, "invalid_simulation", "fsm_config: " + describe(*parsed.error), "/fsm_config");
+  return std::make_unique<control::PfsmFactory>(std::move(*parsed.pfsm));
+}
+
+double number_field(const Json& body, const char* name, double fallback, double low, double high) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  if (!it->is_number() || it->get<double>() < low || it->get<double>() > high)
+    throw ApiError(422, "invalid_simulation",
+                   std::string(name) + " must be a number in " + std::to_string(low) + " .. " + std::to_string(high), std::string("/") + name);
+  return it->get<double>();
+}
+
+Arena arena_of(const Json& body, ArenaService& arenas) {
+  std::string text;
+  if (body.contains("arena_id")) {
+    if (!body["arena_id"].is_number_integer()) throw ApiError(422, "invalid_simulation", "arena_id must be an integer", "/arena_id");
+    try {
+      text = arenas.record(body["arena_id"].get<std::int64_t>()).json;
+    } catch (const ApiError& e) {
+      throw ApiError(422, "invalid_simulation", e.what(), "/arena_id");
+    }
+  } else if (body.contains("arena")) {
+    text = checked_arena_text(body["arena"]).canonical;
+  } else {
+    throw ApiError(422, "invalid_simulation", "give the arena: \"arena_id\" of a stored one or \"arena\" (a document)", "/arena_id");
+  }
+  return *read_arena_json(text).arena;
+}
+
+}  // namespace
+
+Json simulate(const Json& body, ArenaService& arenas) {
+  if (!body.is_object()) throw ApiError(400, "bad_request", "the body must be a JSON object");
+  for (const auto& [key, value] : body.items()) {
+    static const std::vector<std::string> known = {"arena_id", "arena", "fsm_config", "weights", "seed", "runs",
+                                                   "length_s", "robots", "objective", "trace"};
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw ApiError(422, "invalid_simulation", "unknown field '" + key + "'", "/" + key);
+  }
+  auto controllers = controllers_of(body);
+  Arena arena = arena_of(body, arenas);
+  arena.mission.length_s = number_field(body, "length_s", arena.mission.length_s, 0.1, kSimulateMaxLength);
+  arena.mission.robots = static_cast<int>(number_field(body, "robots", arena.mission.robots, 1, 1000));
+  if (body.contains("objective")) {
+    if (!body["objective"].is_string()) throw ApiError(422, "invalid_simulation", "objective must be a string", "/objective");
+    arena.mission.objective = body["objective"].get<std::string>();
+  }
+  const int runs = static_cast<int>(number_field(body, "runs", 1, 1, kSimulateMaxRuns));
+  const auto seed = static_cast<std::uint64_t>(number_field(body, "seed", 0, 0, 9.0e15));
+  const bool trace = body.contains("trace") && body["trace"].is_boolean() && body["trace"].get<bool>();
+  for (const Problem& p : validate(arena))
+    if (p.severity == Severity::Error) throw ApiError(422, "invalid_arena", "the arena is invalid: " + p.message, p.path);
+
+  const sim::CompiledArena compiled(arena);
+  // A demonstration-only arena (no objective) still runs: its scores are null.
+  missions::ObjectiveLookup objective;
+  if (!arena.mission.objective.empty()) {
+    objective = missions::make_objective(arena.mission.objective, compiled.arena());
+    if (!objective.objective) throw ApiError(422, "invalid_simulation", objective.error, "/objective");
+  }
+  sim::RunSettings settings = sim::settings_for(compiled.arena());
+  std::vector<SeededRun> results;
+  try {
+    for (int k = 0; k < runs; ++k) {
+      settings.record_trace = trace && k == 0;
+      const std::uint64_t s = seed + static_cast<std::uint64_t>(k);
+      results.push_back({s, sim::run(compiled, *controllers, objective.objective.get(), s, settings)});
+    }
+  } catch (const sim::PlacementError& e) {
+    throw ApiError(422, "invalid_arena", e.what(), "/spawns");
+  }
+  Json out = Json::parse(write_runs_json(arena.mission.name, arena.mission.objective, settings, results));
+  if (trace) {
+    settings.record_trace = true;
+    out["trace"] = Json::parse(write_trace_json(results.front(), settings));
+  }
+  return out;
+}
+
+}  // namespace sms::server
