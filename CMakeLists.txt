@@ -30,6 +30,11 @@ find_package(PkgConfig REQUIRED)
 # cpp-httplib ships a compiled library with a pkg-config file and no CMake config.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# Off-screen rendering: Dear ImGui (static library + pkg-config), OSMesa (never libGL in the
+# same binary: its GL calls would then do nothing), libpng.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(studio)

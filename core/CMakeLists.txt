@@ -22,6 +22,7 @@ add_library(sms_core STATIC
   formats/design_json.cpp
   formats/irace_parameters.cpp
   formats/experiment_files.cpp
+  formats/chart_data.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp

@@ -7,13 +7,14 @@
 #   server  `studio serve` under wrk on loopback: requests per second and p99 latency of
 #           reading and editing an arena with 50 connections, against GET /api/v1/info
 #           (server SECONDS: the length of each load, default 10)
+#   render  the off-screen renderer: first frame, warm 800 x 800 snapshots with PNG
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | design | server) ;;
-  *) echo "usage: scripts/bench.sh [sim|design|server] [ARGS...]" >&2; exit 2 ;;
+  sim | design | server | render) ;;
+  *) echo "usage: scripts/bench.sh [sim|design|server|render] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh" build

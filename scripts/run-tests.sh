@@ -14,4 +14,5 @@ echo "== build (ASan + UBSan)"
 "$root/scripts/build.sh" build-asan -DSMS_SANITIZE=ON -DSMS_BUILD_BENCH=OFF
 echo "== tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
   ctest --test-dir "$root/build-asan" --output-on-failure -j2

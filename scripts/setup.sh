@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libpugixml-dev libcli11-dev libboost-dev
   doctest-dev
   libcpp-httplib-dev libsqlite3-dev curl wrk
+  libosmesa6-dev libimgui-dev libpng-dev fonts-dejavu-core
   r-cran-irace
 )
 

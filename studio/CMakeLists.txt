@@ -1,3 +1,20 @@
+# Off-screen pictures: OSMesa + ImGui draw lists, PNG. The scene and chart drawing
+# (scene/, charts/) only touch ImDrawList, so the desktop window can share it.
+add_library(sms_render STATIC
+  render/png_codec.cpp
+  render/draw_data_gl.cpp
+  render/offscreen_renderer.cpp
+  render/render_thread.cpp
+  render/scene/arena_drawing.cpp
+  render/charts/plot_frame.cpp
+  render/charts/curve_chart.cpp
+  render/charts/box_chart.cpp
+  render/charts/pfsm_diagram.cpp
+  render/pictures.cpp
+)
+target_include_directories(sms_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_render PUBLIC sms_core PkgConfig::IMGUI PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
+
 # The server: SQLite store, REST (cpp-httplib), WebSocket (Boost.Beast) and design jobs.
 # A library so the integration tests can use the store directly.
 add_library(sms_server STATIC
@@ -9,10 +26,11 @@ add_library(sms_server STATIC
   server/simulate_service.cpp
   server/ws_hub.cpp
   server/http_api.cpp
+  server/picture_service.cpp
   server/studio_server.cpp
 )
 target_include_directories(sms_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sms_server PUBLIC sms_core nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
+target_link_libraries(sms_server PUBLIC sms_core sms_render nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
 
 add_executable(studio
   main.cpp
@@ -25,6 +43,7 @@ add_executable(studio
   cli/progress_display.cpp
   cli/experiment_command.cpp
   cli/serve_command.cpp
+  cli/render_commands.cpp
 )
-target_link_libraries(studio PRIVATE sms_core sms_server CLI11::CLI11)
+target_link_libraries(studio PRIVATE sms_core sms_server sms_render CLI11::CLI11)
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

@@ -55,3 +55,10 @@ target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(server_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
 add_dependencies(server_tests studio)
 doctest_discover_tests(server_tests TEST_PREFIX "server." PROPERTIES TIMEOUT 600)
+
+# The off-screen renderer (OSMesa + ImGui): pixels, golden images, limits.
+add_executable(render_tests render/test_render.cpp)
+target_link_libraries(render_tests PRIVATE sms_render doctest::doctest)
+target_compile_definitions(render_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
+add_dependencies(render_tests studio)
+doctest_discover_tests(render_tests TEST_PREFIX "render.")

@@ -130,6 +130,42 @@ void install_arena_routes(httplib::Server& s, ApiContext& c) {
   }));
 }
 
+int integer_param(const httplib::Request& req, const char* name, int fallback, int low, int high) {
+  if (!req.has_param(name)) return fallback;
+  const std::string text = req.get_param_value(name);
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || value < low || value > high)
+    throw ApiError(422, "invalid_parameter", std::string(name) + " must be an integer in " + std::to_string(low) + " .. " + std::to_string(high) +
+                                                 ", not '" + text + "'",
+                   std::string("/") + name);
+  return value;
+}
+
+PictureSize picture_size(const httplib::Request& req, PictureSize fallback) {
+  return {integer_param(req, "width", fallback.width, render::kMinImageSide, render::kMaxImageSide),
+          integer_param(req, "height", fallback.height, render::kMinImageSide, render::kMaxImageSide)};
+}
+
+void send_png(httplib::Response& res, std::string bytes) {
+  res.set_header("Cache-Control", "no-cache");
+  res.set_content(std::move(bytes), "image/png");
+}
+
+void install_picture_routes(httplib::Server& s, ApiContext& c) {
+  s.Get(R"(/api/v1/arenas/(\d+)/snapshot\.png)", guarded([&c](const auto& req, auto& res) {
+    const bool ids = req.has_param("ids") && req.get_param_value("ids") != "0" && req.get_param_value("ids") != "false";
+    send_png(res, c.pictures.arena_snapshot(id_in(req, 1), integer_param(req, "revision", 0, 0, 1 << 30), picture_size(req, {800, 800}),
+                                            integer_param(req, "demo", 0, 0, 1 << 20), ids));
+  }));
+  s.Get(R"(/api/v1/jobs/(\d+)/tplot\.png)", guarded([&c](const auto& req, auto& res) {
+    send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600})));
+  }));
+  s.Get(R"(/api/v1/jobs/(\d+)/fsm\.png)", guarded([&c](const auto& req, auto& res) {
+    send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600})));
+  }));
+}
+
 void install_job_routes(httplib::Server& s, ApiContext& c) {
   const std::string job = R"(/api/v1/jobs/(\d+))";
   s.Get("/api/v1/jobs", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.jobs.list()); }));
@@ -182,6 +218,7 @@ void install_api(httplib::Server& s, ApiContext& c) {
   install_misc_routes(s, c);
   install_arena_routes(s, c);
   install_job_routes(s, c);
+  install_picture_routes(s, c);
   // Failures httplib produces itself (no route, body too large, unparsable request) get the
   // same JSON error shape as the API's own.
   s.set_error_handler([&c](const httplib::Request& req, httplib::Response& res) {

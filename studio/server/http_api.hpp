@@ -8,6 +8,7 @@
 #include "studio/server/api_error.hpp"
 #include "studio/server/arena_service.hpp"
 #include "studio/server/job_manager.hpp"
+#include "studio/server/picture_service.hpp"
 
 namespace httplib {
 class Server;
@@ -18,6 +19,7 @@ namespace sms::server {
 struct ApiContext {
   ArenaService& arenas;
   JobManager& jobs;
+  PictureService& pictures;
   std::function<Json()> info;
   const AccessPolicy& access;
   std::size_t max_body_bytes;

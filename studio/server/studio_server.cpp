@@ -8,7 +8,9 @@
 #include "core/missions/catalog.hpp"
 #include "studio/server/access_policy.hpp"
 #include "studio/server/arena_service.hpp"
+#include "studio/render/render_thread.hpp"
 #include "studio/server/http_api.hpp"
+#include "studio/server/picture_service.hpp"
 #include "studio/server/simulate_service.hpp"
 #include "studio/server/ws_hub.hpp"
 #include "studio/store/studio_store.hpp"
@@ -62,7 +64,8 @@ struct StudioServer::Parts {
         hub([this](const std::string& topic) { return history(topic); },
             [this](const UpgradeRequest& r) { return authorise(r); }, o.ws_queue),
         arenas(store, [this](const ArenaChange& change) { publish_arena(change); }),
-        jobs(store, o.jobs, [this](const std::string& topic, const Json& message, std::int64_t seq) { hub.publish(topic, message.dump(), seq); }) {}
+        jobs(store, o.jobs, [this](const std::string& topic, const Json& message, std::int64_t seq) { hub.publish(topic, message.dump(), seq); }),
+        pictures(arenas, jobs, renders) {}
 
   std::optional<WsHub::History> history(const std::string& topic) {
     WsHub::History h;
@@ -107,6 +110,8 @@ struct StudioServer::Parts {
   WsHub hub;
   ArenaService arenas;
   JobManager jobs;
+  render::RenderThread renders;
+  PictureService pictures;
   httplib::Server http;
   std::unique_ptr<ApiContext> api;
 };
@@ -128,7 +133,7 @@ StudioServer::~StudioServer() { stop(); }
 
 void StudioServer::bind() {
   Parts& p = *parts_;
-  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, {}, p.access, options_.max_body_bytes});
+  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes});
   p.api->info = [this] {
     Json missions = Json::array();
     for (const auto& m : missions::objective_catalog())

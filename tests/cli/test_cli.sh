@@ -155,5 +155,33 @@ printf 'mission\tcontroller\n' >"$work/table.tsv"
 expect_code 1 "calibrate bad table" -- "$studio" calibrate "$work/table.tsv"
 expect_text "$work/err" "line 1" "calibration table error line"
 
+# render: pictures as PNG; bad input refused, nothing written
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+expect_code 0 "render sac demo" -- "$studio" render "$src/assets/missions/sac.json" -o "$work/sac.png" --demo 1
+is_png "$work/sac.png" && pass || fail "render writes a PNG"
+expect_text "$work/out" "800 x 800" "render reports the size"
+expect_code 0 "simulate with a trace" -- "$studio" simulate "$aac" --seed 2 --length 5 --trace "$work/trace.json" \
+  --fsm-config "--nstates 1 --s0 0 --rwm0 50"
+expect_code 0 "render a trace" -- "$studio" render "$aac" --trace "$work/trace.json" -o "$work/trace.png" --width 400 --height 300
+is_png "$work/trace.png" && pass || fail "render --trace writes a PNG"
+expect_code 1 "render a missing demonstration" -- "$studio" render "$aac" --demo 9 -o "$work/none.png"
+expect_text "$work/err" "no demonstration 9" "render names the missing demonstration"
+[ ! -e "$work/none.png" ] && pass || fail "a refused render writes nothing"
+expect_code 2 "render a zero width" -- "$studio" render "$aac" --width 0 -o "$work/none.png"
+expect_code 1 "render a bad trace" -- "$studio" render "$aac" --trace "$aac" -o "$work/none.png"
+expect_text "$work/err" "not a trace" "render --trace says what is wrong"
+expect_code 0 "render-tplot" -- "$studio" render-tplot "$work/experiment" -o "$work/tplot.png"
+is_png "$work/tplot.png" && pass || fail "render-tplot writes a PNG"
+expect_code 0 "render-boxplot" -- "$studio" render-boxplot "$work/experiment" -o "$work/box.png"
+is_png "$work/box.png" && pass || fail "render-boxplot writes a PNG"
+expect_code 1 "render-boxplot of a design result" -- "$studio" render-boxplot "$aac" -o "$work/none.png"
+expect_text "$work/err" "not an experiment" "render-boxplot says what the file is not"
+expect_code 3 "render-tplot of a missing file" -- "$studio" render-tplot "$work/nowhere.json" -o "$work/none.png"
+expect_code 0 "render-fsm" -- "$studio" render-fsm --fsm-config "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1" -o "$work/fsm.png"
+is_png "$work/fsm.png" && pass || fail "render-fsm writes a PNG"
+expect_code 1 "render-fsm of a bad PFSM" -- "$studio" render-fsm --fsm-config "--nstates 2 --s0 9" -o "$work/none.png"
+expect_text "$work/err" "--fsm-config" "render-fsm names the option"
+[ ! -e "$work/none.png" ] && pass || fail "no picture from bad input"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -4,8 +4,10 @@
 #include <atomic>
 #include <fstream>
 #include <sstream>
+#include <chrono>
 #include <thread>
 
+#include "studio/render/png_codec.hpp"
 #include "tests/server/api_client.hpp"
 #include "tests/server/server_process.hpp"
 
@@ -220,4 +222,41 @@ TEST_CASE("simulate runs a controller in a stored arena and returns scores and f
   const Reply free = api.post("/api/v1/simulate", json{{"arena", doc}, {"fsm_config", kExplore}, {"length_s", 5}});
   REQUIRE(free.status == 200);
   CHECK(free.body["runs"][0]["final"].size() == 20);
+}
+
+TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t-plot and its best PFSM") {
+  TempDir data;
+  ServerProcess server(data.path());
+  Api api(server.http_port());
+  const Reply created = api.post("/api/v1/arenas", json{{"preset", "sac"}});
+  const std::string base = "/api/v1/arenas/" + std::to_string(created.body["id"].get<int>());
+  const Reply snapshot = api.get(base + "/snapshot.png?demo=1&width=640&height=480");
+  REQUIRE(snapshot.status == 200);
+  std::string error;
+  const auto image = sms::render::decode_png(snapshot.text, error);
+  REQUIRE_MESSAGE(image, error);
+  CHECK(image->width == 640);
+  CHECK(image->height == 480);
+  CHECK(api.get(base + "/snapshot.png?revision=1").status == 200);
+  CHECK(api.get(base + "/snapshot.png?demo=42").error()["code"] == "invalid_picture");
+  CHECK(api.get(base + "/snapshot.png?width=9000").error()["code"] == "invalid_parameter");
+  CHECK(api.get(base + "/snapshot.png?revision=7").status == 404);
+
+  REQUIRE(api.patch(base, json{{"mission", {{"length_s", 6.0}}}}, Api::at(1)).status == 200);
+  const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 2}, {"budget", 100}});
+  const std::string path = "/api/v1/jobs/" + std::to_string(job.body["id"].get<int>());
+  for (int k = 0; k < 600 && api.get(path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(api.get(path).body["status"] == "finished");
+  const Reply tplot = api.get(path + "/tplot.png");
+  REQUIRE(tplot.status == 200);
+  CHECK(sms::render::decode_png(tplot.text, error)->width == 800);
+  const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
+  REQUIRE(fsm.status == 200);
+  CHECK(sms::render::decode_png(fsm.text, error)->height == 300);
+
+  const Reply evo = api.post("/api/v1/jobs", json{{"method", "evostick"}, {"arena_id", created.body["id"]}, {"budget", 10000000}});
+  const std::string evo_path = "/api/v1/jobs/" + std::to_string(evo.body["id"].get<int>());
+  CHECK(api.get(evo_path + "/fsm.png").error()["code"] == "not_a_pfsm");
+  CHECK(api.post(evo_path + "/cancel", json::object()).status == 202);
+  CHECK(api.get("/api/v1/jobs/999/tplot.png").status == 404);
 }

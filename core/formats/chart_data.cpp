@@ -1,0 +1,153 @@
+#include "core/formats/chart_data.hpp"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+namespace sms {
+
+namespace {
+
+using nlohmann::json;
+
+std::optional<json> parse(std::string_view text, std::string& error) {
+  json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded()) {
+    error = "not valid JSON";
+    return std::nullopt;
+  }
+  if (!doc.is_object()) {
+    error = "not a JSON object";
+    return std::nullopt;
+  }
+  return doc;
+}
+
+std::string format_of(const json& doc) { return doc.contains("format") && doc["format"].is_string() ? doc["format"].get<std::string>() : ""; }
+
+bool numbers(const json& array, std::vector<double>& out) {
+  if (!array.is_array()) return false;
+  for (const json& v : array) {
+    if (!v.is_number()) return false;
+    out.push_back(v.get<double>());
+  }
+  return true;
+}
+
+std::string title_of(const json& doc) {
+  const std::string arena = doc.value("arena", std::string());
+  const std::string objective = doc.value("objective", std::string());
+  return objective.empty() || objective == arena ? arena : arena + " (" + objective + ")";
+}
+
+}  // namespace
+
+SeriesRead read_t_curves(std::string_view text) {
+  SeriesRead out;
+  const auto doc = parse(text, out.error);
+  if (!doc) return out;
+  out.title = title_of(*doc);
+  const std::string format = format_of(*doc);
+  if (format == "swarm-mission-studio/design") {
+    if (doc->value("method", std::string()) != "demo-cho" || !(*doc)["t_curve"].is_array()) {
+      out.error = "this design result has no t-curve (only Demonstration-Cho designs have one)";
+      return out;
+    }
+    NamedSeries curve{"design", {}};
+    for (const json& event : (*doc)["t_curve"]) {
+      if (!event.is_object() || !event.contains("t") || !event["t"].is_number()) {
+        out.error = "/t_curve: every event needs a number \"t\"";
+        return out;
+      }
+      curve.values.push_back(event["t"].get<double>());
+    }
+    out.series.push_back(std::move(curve));
+  } else if (format == "swarm-mission-studio/experiment") {
+    const json& designs = (*doc)["designs"];
+    for (std::size_t k = 0; designs.is_array() && k < designs.size(); ++k) {
+      if (!designs[k].contains("t_curve")) continue;
+      NamedSeries curve{"design " + std::to_string(designs[k].value("design", static_cast<int>(k) + 1)), {}};
+      if (!numbers(designs[k]["t_curve"], curve.values)) {
+        out.error = "/designs/" + std::to_string(k) + "/t_curve: must be an array of numbers";
+        out.series.clear();
+        return out;
+      }
+      out.series.push_back(std::move(curve));
+    }
+    if (out.series.empty()) out.error = "the experiment has no Demonstration-Cho design with a t-curve";
+  } else {
+    out.error = "not a design result or an experiment of the studio (\"format\" is '" + format + "')";
+  }
+  return out;
+}
+
+SeriesRead read_method_scores(std::string_view text) {
+  SeriesRead out;
+  const auto doc = parse(text, out.error);
+  if (!doc) return out;
+  if (format_of(*doc) != "swarm-mission-studio/experiment") {
+    out.error = "not an experiment of the studio (studio experiment writes experiment.json)";
+    return out;
+  }
+  out.title = title_of(*doc);
+  const json& designs = (*doc)["designs"];
+  if (!designs.is_array() || designs.empty()) {
+    out.error = "/designs: the experiment has no designs";
+    return out;
+  }
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    const json& d = designs[k];
+    if (!d.is_object() || !d.contains("method") || !d["method"].is_string() || !d.contains("score") || !d["score"].is_number()) {
+      out.error = "/designs/" + std::to_string(k) + ": needs a string \"method\" and a number \"score\"";
+      out.series.clear();
+      return out;
+    }
+    const std::string method = d["method"].get<std::string>();
+    auto it = std::find_if(out.series.begin(), out.series.end(), [&](const NamedSeries& s) { return s.label == method; });
+    if (it == out.series.end()) it = out.series.insert(out.series.end(), NamedSeries{method, {}});
+    it->values.push_back(d["score"].get<double>());
+  }
+  return out;
+}
+
+std::optional<TraceFile> read_trace_json(std::string_view text, std::string& error) {
+  const auto doc = parse(text, error);
+  if (!doc) return std::nullopt;
+  if (format_of(*doc) != "swarm-mission-studio/trace") {
+    error = "not a trace of the studio (studio simulate --trace writes one)";
+    return std::nullopt;
+  }
+  const auto poses = [&](const json& list, const std::string& path, std::vector<RobotPose>& out) {
+    if (!list.is_array()) {
+      error = path + ": must be an array of [x, y, heading_deg]";
+      return false;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const json& p = list[k];
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+        error = path + "/" + std::to_string(k) + ": must be [x, y, heading_deg]";
+        return false;
+      }
+      out.push_back({Vec2(p[0].get<double>(), p[1].get<double>()), p[2].get<double>()});
+    }
+    return true;
+  };
+  TraceFile trace;
+  trace.ticks_per_second = doc->value("ticks_per_second", 10);
+  if (!poses((*doc)["start"], "/start", trace.start)) return std::nullopt;
+  const json& ticks = (*doc)["ticks"];
+  if (!ticks.is_array()) {
+    error = "/ticks: must be an array";
+    return std::nullopt;
+  }
+  for (std::size_t k = 0; k < ticks.size(); ++k) {
+    trace.ticks.emplace_back();
+    if (!ticks[k].is_object() || !poses(ticks[k]["poses"], "/ticks/" + std::to_string(k) + "/poses", trace.ticks.back())) {
+      if (error.empty()) error = "/ticks/" + std::to_string(k) + ": must be an object with \"poses\"";
+      return std::nullopt;
+    }
+  }
+  return trace;
+}
+
+}  // namespace sms

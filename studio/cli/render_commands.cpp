@@ -1,0 +1,168 @@
+#include "studio/cli/render_commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/formats/chart_data.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "studio/cli/arena_files.hpp"
+#include "studio/cli/commands.hpp"
+#include "studio/render/offscreen_renderer.hpp"
+#include "studio/render/pictures.hpp"
+#include "studio/render/png_codec.hpp"
+
+namespace sms::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Size {
+  int width = 800, height = 600;
+};
+
+void add_size(CLI::App* cmd, Size& size) {
+  const auto range = CLI::Range(render::kMinImageSide, render::kMaxImageSide);
+  cmd->add_option("--width", size.width, "Image width in pixels")->check(range)->capture_default_str();
+  cmd->add_option("--height", size.height, "Image height in pixels")->check(range)->capture_default_str();
+}
+
+// Renders and writes the PNG atomically; reports failures as "studio: ...".
+void render_to(const fs::path& output, const Size& size, const render::DrawFunction& draw, int& exit_code) {
+  std::string png;
+  try {
+    render::OffscreenRenderer renderer;
+    png = render::encode_png(renderer.render(size.width, size.height, draw));
+  } catch (const render::RenderError& e) {
+    std::cerr << "studio: " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  if (write_or_report(output, png, exit_code)) std::cout << "wrote " << output.string() << " (" << size.width << " x " << size.height << ")\n";
+}
+
+// A file, or for a directory the experiment.json in it.
+std::optional<std::string> read_result(fs::path input, int& exit_code) {
+  if (fs::is_directory(input)) input /= "experiment.json";
+  std::string error;
+  auto text = read_text_file(input, error);
+  if (!text) {
+    std::cerr << "studio: " << error << "\n";
+    exit_code = kExitIo;
+  }
+  return text;
+}
+
+struct ArenaRenderOptions {
+  std::string arena, output, trace;
+  Size size{800, 800};
+  int demo = 0;
+  bool ids = false;
+};
+
+void render_arena(const ArenaRenderOptions& o, int& exit_code) {
+  auto arena = load_or_report(o.arena, exit_code);
+  if (!arena) return;
+  render::SnapshotOptions options;
+  options.demo = o.demo;
+  options.robot_ids = o.ids;
+  if (!o.trace.empty()) {
+    std::string error;
+    const auto text = read_text_file(o.trace, error);
+    if (!text) {
+      std::cerr << "studio: " << error << "\n";
+      exit_code = kExitIo;
+      return;
+    }
+    options.trace = read_trace_json(*text, error);
+    if (!options.trace) {
+      std::cerr << "studio: " << o.trace << ": " << error << "\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+  }
+  try {
+    render_to(o.output, o.size, render::arena_snapshot(*arena, options), exit_code);
+  } catch (const render::RenderError& e) {
+    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+  }
+}
+
+struct ChartOptions {
+  std::string input, output, fsm_config, title;
+  Size size;
+};
+
+void render_chart(const ChartOptions& o, bool box, int& exit_code) {
+  const auto text = read_result(o.input, exit_code);
+  if (!text) return;
+  const SeriesRead read = box ? read_method_scores(*text) : read_t_curves(*text);
+  if (!read.error.empty()) {
+    std::cerr << "studio: " << o.input << ": " << read.error << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  try {
+    const std::string title = o.title.empty() ? (box ? "Design scores" : "Demonstration-Cho t-plot") + std::string(read.title.empty() ? "" : ": " + read.title)
+                                              : o.title;
+    render_to(o.output, o.size, box ? render::box_picture(read.series, title, "score on the objective") : render::curve_picture(read.series, title, "t (margin)"),
+              exit_code);
+  } catch (const render::RenderError& e) {
+    std::cerr << "studio: " << o.input << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+  }
+}
+
+void render_fsm(const ChartOptions& o, int& exit_code) {
+  const auto parsed = parse_fsm_config(o.fsm_config);
+  if (parsed.error) {
+    std::cerr << "studio: --fsm-config: " << describe(*parsed.error) << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  render_to(o.output, o.size, render::pfsm_picture(*parsed.pfsm, o.title.empty() ? "PFSM" : o.title), exit_code);
+}
+
+}  // namespace
+
+void add_render_commands(CLI::App& app, int& exit_code) {
+  auto* arena = app.add_subcommand("render", "Draw an arena (with a demonstration or a run's trace) as a PNG, to scale");
+  auto a = std::make_shared<ArenaRenderOptions>();
+  arena->add_option("ARENA", a->arena, "The arena (.json or .argos)")->required();
+  arena->add_option("-o,--output", a->output, "The PNG file to write")->required();
+  add_size(arena, a->size);
+  arena->add_option("--demo", a->demo, "Show demonstration K (1 = the first)")->check(CLI::PositiveNumber);
+  arena->add_option("--trace", a->trace, "Show a run's trajectories and final poses (a studio simulate --trace file)");
+  arena->add_flag("--ids", a->ids, "Number the robots (when they are drawn large enough to read)");
+  arena->callback([a, &exit_code] { render_arena(*a, exit_code); });
+
+  auto* tplot = app.add_subcommand("render-tplot", "Draw the t-plot of a Demonstration-Cho result or of an experiment (one curve per design)");
+  auto t = std::make_shared<ChartOptions>();
+  tplot->add_option("RESULT", t->input, "A design result (studio design -o), an experiment.json or its directory")->required();
+  tplot->add_option("-o,--output", t->output, "The PNG file to write")->required();
+  tplot->add_option("--title", t->title, "The chart's title");
+  add_size(tplot, t->size);
+  tplot->callback([t, &exit_code] { render_chart(*t, false, exit_code); });
+
+  auto* box = app.add_subcommand("render-boxplot", "Draw notched box plots of an experiment's design scores per method");
+  auto b = std::make_shared<ChartOptions>();
+  box->add_option("EXPERIMENT", b->input, "The directory studio experiment wrote (or its experiment.json)")->required();
+  box->add_option("-o,--output", b->output, "The PNG file to write")->required();
+  box->add_option("--title", b->title, "The chart's title");
+  add_size(box, b->size);
+  box->callback([b, &exit_code] { render_chart(*b, true, exit_code); });
+
+  auto* fsm = app.add_subcommand("render-fsm", "Draw an AutoMoDe PFSM: behaviours as circles, conditions as diamonds");
+  auto f = std::make_shared<ChartOptions>();
+  fsm->add_option("--fsm-config", f->fsm_config, "The PFSM, e.g. \"--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1\"")->required();
+  fsm->add_option("-o,--output", f->output, "The PNG file to write")->required();
+  fsm->add_option("--title", f->title, "The picture's title");
+  add_size(fsm, f->size);
+  fsm->callback([f, &exit_code] { render_fsm(*f, exit_code); });
+}
+
+}  // namespace sms::cli

@@ -1,0 +1,115 @@
+#include "studio/render/charts/plot_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "studio/render/palette.hpp"
+
+namespace sms::render {
+
+namespace {
+
+double nice_step(double span, int target) {
+  const double raw = span / std::max(1, target);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * decade >= raw) return m * decade;
+  return 10 * decade;
+}
+
+ImVec2 text_size(ImFont* font, const std::string& text) { return font->CalcTextSizeA(font->FontSize, 1e9f, 0, text.c_str()); }
+
+}  // namespace
+
+std::vector<double> nice_ticks(double min, double max, int target) {
+  if (!(max > min) || !std::isfinite(min) || !std::isfinite(max)) return {min};
+  const double step = nice_step(max - min, target);
+  std::vector<double> ticks;
+  for (double v = std::ceil(min / step - 1e-9) * step; v <= max + step * 1e-9; v += step) ticks.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
+  return ticks;
+}
+
+Axis rounded_axis(double min, double max, std::string label) {
+  if (!std::isfinite(min) || !std::isfinite(max)) min = 0, max = 1;
+  if (max <= min) {
+    const double pad = std::max(1.0, std::abs(min) * 0.1);
+    min -= pad;
+    max += pad;
+  }
+  const double step = nice_step(max - min, 6);
+  return {std::floor(min / step) * step, std::ceil(max / step) * step, std::move(label)};
+}
+
+std::string tick_text(double value) {
+  char text[32];
+  if (std::abs(value) >= 10000) std::snprintf(text, sizeof text, "%.0f", value);
+  else std::snprintf(text, sizeof text, "%g", std::abs(value) < 1e-12 ? 0.0 : value);
+  return text;
+}
+
+ImVec2 PlotFrame::to_screen(double vx, double vy) const {
+  const double fx = (vx - x.min) / (x.max - x.min), fy = (vy - y.min) / (y.max - y.min);
+  return {min.x + static_cast<float>(fx) * (max.x - min.x), max.y - static_cast<float>(fy) * (max.y - min.y)};
+}
+
+PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& x, const Axis& y, const std::vector<std::string>& x_labels) {
+  ImDrawList& draw = canvas.draw;
+  const Fonts& f = canvas.fonts;
+  draw.AddRectFilled(ImVec2(0, 0), ImVec2(canvas.width, canvas.height), palette::kBackground);
+  const std::vector<double> y_ticks = nice_ticks(y.min, y.max, 6);
+  float widest = 0;
+  for (double t : y_ticks) widest = std::max(widest, text_size(f.body, tick_text(t)).x);
+  PlotFrame frame{ImVec2(24 + widest, f.title->FontSize + f.body->FontSize + 30), ImVec2(canvas.width - 24, canvas.height - 2 * f.body->FontSize - 26), x, y};
+  draw.AddText(f.title, f.title->FontSize, ImVec2(frame.min.x, 8), palette::kText, title.c_str());
+  draw.AddText(f.body, f.body->FontSize, ImVec2(frame.min.x - widest - 12, frame.min.y - f.body->FontSize - 10), palette::kTextMuted, y.label.c_str());
+
+  for (double t : y_ticks) {
+    const ImVec2 p = frame.to_screen(x.min, t);
+    draw.AddLine(ImVec2(frame.min.x, p.y), ImVec2(frame.max.x, p.y), palette::kGrid, 1.0f);
+    const std::string label = tick_text(t);
+    const ImVec2 size = text_size(f.body, label);
+    draw.AddText(f.body, f.body->FontSize, ImVec2(frame.min.x - size.x - 8, p.y - size.y / 2), palette::kText, label.c_str());
+  }
+  if (x_labels.empty()) {
+    for (double t : nice_ticks(x.min, x.max, 8)) {
+      if (x.integer && std::abs(t - std::round(t)) > 1e-9) continue;
+      const ImVec2 p = frame.to_screen(t, y.min);
+      draw.AddLine(ImVec2(p.x, frame.min.y), ImVec2(p.x, frame.max.y), palette::kGrid, 1.0f);
+      const std::string label = tick_text(t);
+      const ImVec2 size = text_size(f.body, label);
+      draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, frame.max.y + 6), palette::kText, label.c_str());
+    }
+  } else {
+    for (std::size_t k = 0; k < x_labels.size(); ++k) {
+      const ImVec2 p = frame.to_screen(static_cast<double>(k + 1), y.min);
+      const ImVec2 size = text_size(f.body, x_labels[k]);
+      draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, frame.max.y + 6), palette::kText, x_labels[k].c_str());
+    }
+  }
+  draw.AddRect(frame.min, frame.max, palette::kAxis, 0, 0, 1.5f);
+  const ImVec2 x_size = text_size(f.body, x.label);
+  draw.AddText(f.body, f.body->FontSize, ImVec2((frame.min.x + frame.max.x - x_size.x) / 2, frame.max.y + f.body->FontSize + 14), palette::kTextMuted,
+               x.label.c_str());
+  return frame;
+}
+
+void draw_legend(Canvas& canvas, const PlotFrame& frame, const std::vector<std::pair<std::string, ImU32>>& entries) {
+  if (entries.empty()) return;
+  ImFont* font = canvas.fonts.body;
+  float widest = 0;
+  for (const auto& [label, colour] : entries) widest = std::max(widest, text_size(font, label).x);
+  const float line = font->FontSize + 6, swatch = 22;
+  const ImVec2 top_right(frame.max.x - 10, frame.min.y + 10);
+  const ImVec2 box_min(top_right.x - widest - swatch - 22, top_right.y);
+  const ImVec2 box_max(top_right.x, top_right.y + line * static_cast<float>(entries.size()) + 8);
+  canvas.draw.AddRectFilled(box_min, box_max, IM_COL32(255, 255, 255, 230));
+  canvas.draw.AddRect(box_min, box_max, palette::kGrid);
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const float y = box_min.y + 4 + line * static_cast<float>(k) + line / 2;
+    canvas.draw.AddLine(ImVec2(box_min.x + 8, y), ImVec2(box_min.x + 8 + swatch, y), entries[k].second, 3.0f);
+    canvas.draw.AddText(font, font->FontSize, ImVec2(box_min.x + 14 + swatch, y - font->FontSize / 2), palette::kText, entries[k].first.c_str());
+  }
+}
+
+}  // namespace sms::render

@@ -1,0 +1,73 @@
+#include "studio/render/pictures.hpp"
+
+#include "studio/render/charts/box_chart.hpp"
+#include "studio/render/charts/curve_chart.hpp"
+#include "studio/render/charts/pfsm_diagram.hpp"
+#include "studio/render/scene/arena_drawing.hpp"
+
+namespace sms::render {
+
+std::string method_title(const std::string& method) {
+  if (method == "demo-cho") return "Demonstration-Cho";
+  if (method == "chocolate") return "Objective-Cho";
+  if (method == "evostick") return "Objective-Evo";
+  return method;
+}
+
+DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options) {
+  ArenaPicture picture;
+  picture.robot_ids = options.robot_ids;
+  picture.caption = arena.mission.name;
+  if (options.demo > 0) {
+    if (static_cast<std::size_t>(options.demo) > arena.demonstrations.size())
+      throw RenderError("the arena has " + std::to_string(arena.demonstrations.size()) + " demonstration(s); there is no demonstration " +
+                        std::to_string(options.demo));
+    const Demonstration& d = arena.demonstrations[static_cast<std::size_t>(options.demo - 1)];
+    picture.robots = d.robots;
+    picture.caption += " -- demonstration " + std::to_string(options.demo) + (d.name.empty() ? "" : ": " + d.name);
+  } else if (options.trace) {
+    const TraceFile& t = *options.trace;
+    picture.robots = t.ticks.empty() ? t.start : t.ticks.back();
+    picture.trajectories.resize(t.start.size());
+    for (std::size_t r = 0; r < t.start.size(); ++r) {
+      picture.trajectories[r].push_back(t.start[r].position);
+      for (const auto& tick : t.ticks)
+        if (r < tick.size()) picture.trajectories[r].push_back(tick[r].position);
+    }
+    const double seconds = static_cast<double>(t.ticks.size()) / std::max(1, t.ticks_per_second);
+    picture.caption += " -- a run of " + std::to_string(static_cast<int>(seconds + 0.5)) + " s";
+  } else {
+    picture.robots = arena.placed_robots;
+  }
+  return [arena, picture](Canvas& canvas) { draw_arena_picture(canvas, arena, picture); };
+}
+
+DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label) {
+  CurveChart chart;
+  chart.title = title;
+  chart.y_label = y_label;
+  for (const NamedSeries& s : curves)
+    if (!s.values.empty()) chart.curves.push_back({s.label, s.values});
+  if (chart.curves.empty()) throw RenderError("there is no curve to draw: no iteration has been recorded yet");
+  return [chart](Canvas& canvas) { draw_curve_chart(canvas, chart); };
+}
+
+DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::string& title, const std::string& y_label) {
+  BoxChart chart;
+  chart.title = title;
+  chart.y_label = y_label;
+  bool any = false;
+  for (const NamedSeries& g : groups) {
+    chart.groups.push_back({method_title(g.label), g.values});
+    any = any || !g.values.empty();
+  }
+  if (!any) throw RenderError("there are no scores to draw");
+  return [chart](Canvas& canvas) { draw_box_chart(canvas, chart); };
+}
+
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title) {
+  if (pfsm.states.empty()) throw RenderError("the PFSM has no state");
+  return [pfsm, title](Canvas& canvas) { draw_pfsm_diagram(canvas, pfsm, title); };
+}
+
+}  // namespace sms::render

@@ -1,0 +1,32 @@
+#pragma once
+// The pictures the studio makes, as drawings ready for a renderer: shared by the command line
+// (studio render*) and the server (snapshot.png, tplot.png, fsm.png).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/arena/arena.hpp"
+#include "core/control/pfsm_description.hpp"
+#include "core/formats/chart_data.hpp"
+#include "studio/render/offscreen_renderer.hpp"
+
+namespace sms::render {
+
+struct SnapshotOptions {
+  int demo = 0;  // 1-based demonstration to show; 0: the hand-placed robots
+  bool robot_ids = false;
+  std::optional<TraceFile> trace;  // trajectories and final poses of a run
+};
+
+// Throws RenderError naming the problem (a demonstration that does not exist).
+DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options);
+// One curve per series over iterations 0, 1, ...; throws RenderError when there is none.
+DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label);
+// One notched box per series; throws RenderError when every series is empty.
+DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::string& title, const std::string& y_label);
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title);
+
+// "Demonstration-Cho" for "demo-cho" and so on; other names unchanged.
+std::string method_title(const std::string& method);
+
+}  // namespace sms::render

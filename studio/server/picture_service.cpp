@@ -1,0 +1,66 @@
+#include "studio/server/picture_service.hpp"
+
+#include "core/formats/arena_json.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "studio/render/pictures.hpp"
+#include "studio/render/png_codec.hpp"
+
+namespace sms::server {
+
+std::string PictureService::png(const PictureSize& size, render::DrawFunction draw) {
+  try {
+    return render::encode_png(renders_.render(size.width, size.height, std::move(draw)));
+  } catch (const render::RenderError& e) {
+    throw ApiError(422, "invalid_picture", e.what());
+  }
+}
+
+std::string PictureService::arena_snapshot(std::int64_t id, std::int64_t revision, const PictureSize& size, int demo, bool ids) {
+  const Json view = revision > 0 ? arenas_.get_at(id, revision) : arenas_.get(id);
+  const ArenaReadResult read = read_arena_json(view["arena"].dump());
+  if (!read.arena) throw ApiError(422, "invalid_arena", "the stored arena does not read");
+  render::SnapshotOptions options;
+  options.demo = demo;
+  options.robot_ids = ids;
+  try {
+    return png(size, render::arena_snapshot(*read.arena, options));
+  } catch (const render::RenderError& e) {
+    throw ApiError(422, "invalid_picture", e.what(), "/demo");
+  }
+}
+
+std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size) {
+  const Json job = jobs_.get(id);
+  const Json& events = job["events"];
+  if (events.empty())
+    throw ApiError(409, "no_events", "job " + std::to_string(id) + " has no finished iteration yet: its t-plot starts with the first");
+  const bool demo_cho = job["method"] == "demo-cho";
+  NamedSeries curve{demo_cho ? "t" : "best estimated score", {}};
+  for (const Json& e : events) {
+    const Json& event = e["event"];
+    if (demo_cho) curve.values.push_back(event["t"].get<double>());
+    else if (!event["elites"].empty()) curve.values.push_back(event["elites"][0]["mean_score"].get<double>());
+  }
+  const std::vector<NamedSeries> curves{curve};
+  const std::string title = render::method_title(job["method"].get<std::string>()) + ", job " + std::to_string(id) +
+                            (demo_cho ? ": t-plot" : ": best score per iteration");
+  try {
+    return png(size, render::curve_picture(curves, title, demo_cho ? "t (margin)" : "estimated score"));
+  } catch (const render::RenderError& e) {
+    throw ApiError(409, "no_events", e.what());
+  }
+}
+
+std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size) {
+  const Json job = jobs_.get(id);
+  if (job["method"] == "evostick")
+    throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick perceptron, which has no states to draw");
+  const Json& best = job["best"];
+  if (!best.is_object() || !best.contains("fsm_config"))
+    throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
+  const auto parsed = parse_fsm_config(best["fsm_config"].get<std::string>());
+  if (parsed.error) throw ApiError(500, "internal_error", "the job's best design does not parse");
+  return png(size, render::pfsm_picture(*parsed.pfsm, "Best design of job " + std::to_string(id)));
+}
+
+}  // namespace sms::server

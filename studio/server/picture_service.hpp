@@ -1,0 +1,34 @@
+#pragma once
+// The server's pictures as PNG: an arena snapshot, a job's t-plot (or score curve) and its best
+// PFSM, all drawn on the one render thread.
+#include <cstdint>
+#include <string>
+
+#include "studio/render/render_thread.hpp"
+#include "studio/server/arena_service.hpp"
+#include "studio/server/job_manager.hpp"
+
+namespace sms::server {
+
+struct PictureSize {
+  int width = 800, height = 800;
+};
+
+class PictureService {
+ public:
+  PictureService(ArenaService& arenas, JobManager& jobs, render::RenderThread& renders) : arenas_(arenas), jobs_(jobs), renders_(renders) {}
+
+  // demo: 1-based demonstration (0: the hand-placed robots); revision 0: the current one.
+  std::string arena_snapshot(std::int64_t id, std::int64_t revision, const PictureSize& size, int demo, bool ids);
+  std::string job_tplot(std::int64_t id, const PictureSize& size);
+  std::string job_fsm(std::int64_t id, const PictureSize& size);
+
+ private:
+  std::string png(const PictureSize& size, render::DrawFunction draw);
+
+  ArenaService& arenas_;
+  JobManager& jobs_;
+  render::RenderThread& renders_;
+};
+
+}  // namespace sms::server
