@@ -16,7 +16,7 @@ case "$which" in
   sim | design | server | render) ;;
   *) echo "usage: scripts/bench.sh [sim|design|server|render] [ARGS...]" >&2; exit 2 ;;
 esac
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
 if [ "$which" = server ]; then
   exec bash "$root/tests/bench/server_load.sh" "$root/build/studio/studio" "$@"

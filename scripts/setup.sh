@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the studio needs, only when some are missing (idempotent:
 # a machine that has them all is left untouched and this takes well under a second).
+# With --tests, also what only the tests need: Debian's chromium, Node.js and npm (unless a
+# node is already installed), R irace, curl and wrk.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libpugixml-dev libcli11-dev libboost-dev
   doctest-dev
-  libcpp-httplib-dev libsqlite3-dev curl wrk
+  libcpp-httplib-dev libsqlite3-dev
   libosmesa6-dev libimgui-dev libpng-dev fonts-dejavu-core
-  r-cran-irace
 )
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(r-cran-irace curl wrk chromium)
+  # Debian's nodejs and npm, unless this machine already has a node (another packaging of it
+  # would conflict with Debian's npm).
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || packages+=(npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

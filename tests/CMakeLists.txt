@@ -62,3 +62,10 @@ target_link_libraries(render_tests PRIVATE sms_render doctest::doctest)
 target_compile_definitions(render_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
 add_dependencies(render_tests studio)
 doctest_discover_tests(render_tests TEST_PREFIX "render.")
+
+# The browser studio end to end: Debian's chromium driven by playwright-core against a real
+# studio serve (tests/web). Skipped (77) without node or chromium; not in the sanitizer build.
+if(NOT SMS_SANITIZE)
+  add_test(NAME web.editor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh $<TARGET_FILE:studio>)
+  set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 
+#include "core/arena/arena_queries.hpp"
 #include "core/arena/presets.hpp"
 #include "core/arena/validation.hpp"
 #include "core/formats/arena_argos.hpp"
@@ -39,8 +41,10 @@ Json problems_json(const Problems& problems) {
 CheckedArena checked(const Arena& arena, const std::string& what) {
   const Problems problems = validate(arena);
   if (has_errors(problems)) invalid(problems, what);
-  return {write_arena_json(arena), problems_json(problems)};
+  return {write_arena_json(arena), problems_json(problems), arena_geometry(arena)};
 }
+
+Json point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 
 std::int64_t element_id_of(const Json& element) {
   const auto it = element.find("id");
@@ -69,6 +73,17 @@ bool is_element_collection(const std::string& name) {
   return std::any_of(kCollections.begin(), kCollections.end(), [&](const char* c) { return name == c; });
 }
 
+Json arena_geometry(const Arena& arena) {
+  Json floor = Json::array(), wall_list = Json::array();
+  for (const Vec2& v : inner_floor(arena.shape).vertices) floor.push_back(point(v));
+  for (const Wall& w : walls(arena.shape)) {
+    Json corners_json = Json::array();
+    for (const Vec2& c : corners(w.footprint)) corners_json.push_back(point(c));
+    wall_list.push_back(corners_json);
+  }
+  return {{"floor", floor}, {"walls", wall_list}, {"outer_radius", outer_radius(arena.shape)}};
+}
+
 CheckedArena checked_arena_text(const Json& document) {
   if (!document.is_object()) throw ApiError(400, "bad_request", "an arena document must be a JSON object");
   ArenaReadResult read = read_arena_json(document.dump());
@@ -76,10 +91,12 @@ CheckedArena checked_arena_text(const Json& document) {
   return checked(*read.arena, "the arena");
 }
 
-void ArenaService::remember_problems(const store::ArenaRecord& record, const Json& problems) {
+void ArenaService::remember(const store::ArenaRecord& record, const CheckedArena& derived) {
   std::lock_guard lock(cache_mutex_);
-  if (problems_.size() >= 1024) problems_.erase(problems_.begin());
-  problems_[{record.id, record.revision}] = problems;
+  if (derived_.size() >= 1024) derived_.erase(derived_.begin());
+  CheckedArena kept = derived;
+  kept.canonical.clear();  // the record has the text
+  derived_[{record.id, record.revision}] = std::move(kept);
 }
 
 Json ArenaService::view(const store::ArenaRecord& record) {
@@ -92,14 +109,18 @@ Json ArenaService::view(const store::ArenaRecord& record) {
   out["arena"] = parse_stored(record.json);
   {
     std::lock_guard lock(cache_mutex_);
-    if (const auto it = problems_.find({record.id, record.revision}); it != problems_.end()) {
-      out["problems"] = it->second;
+    if (const auto it = derived_.find({record.id, record.revision}); it != derived_.end()) {
+      out["problems"] = it->second.problems;
+      out["geometry"] = it->second.geometry;
       return out;
     }
   }
   const ArenaReadResult read = read_arena_json(record.json);
-  out["problems"] = read.arena ? problems_json(validate(*read.arena)) : problems_json(read.problems);
-  remember_problems(record, out["problems"]);
+  CheckedArena derived{"", read.arena ? problems_json(validate(*read.arena)) : problems_json(read.problems),
+                       read.arena ? arena_geometry(*read.arena) : Json(nullptr)};
+  out["problems"] = derived.problems;
+  out["geometry"] = derived.geometry;
+  remember(record, derived);
   return out;
 }
 
@@ -132,11 +153,11 @@ Json ArenaService::revisions(std::int64_t id) {
   return {{"id", id}, {"revisions", items}};
 }
 
-Json ArenaService::created(const std::string& canonical, const Json& problems, const std::string& change, const std::string& by) {
-  const Json document = parse_stored(canonical);
+Json ArenaService::created(const CheckedArena& arena, const std::string& change, const std::string& by) {
+  const Json document = parse_stored(arena.canonical);
   const std::string name = document["mission"]["name"].get<std::string>();
-  const store::ArenaRecord r = store_.create_arena(name, canonical, change);
-  remember_problems(r, problems);
+  const store::ArenaRecord r = store_.create_arena(name, arena.canonical, change);
+  remember(r, arena);
   if (listener_) listener_({r.id, r.revision, "created", "", 0, by, document});
   return view(r);
 }
@@ -166,8 +187,7 @@ Json ArenaService::create(const Json& body, const std::string& by) {
     if (!body["name"].is_string()) throw ApiError(400, "bad_request", "name must be a string", "/name");
     if (document.is_object()) document["mission"]["name"] = body["name"];
   }
-  const CheckedArena arena = checked_arena_text(document);
-  return created(arena.canonical, arena.problems, change, by);
+  return created(checked_arena_text(document), change, by);
 }
 
 Json ArenaService::import(const std::string& text, const std::string& by) {
@@ -176,11 +196,9 @@ Json ArenaService::import(const std::string& text, const std::string& by) {
   if (text[first] == '<') {
     ArgosReadResult read = read_arena_argos(text);
     if (!read.arena) invalid(read.problems, "the .argos file");
-    const CheckedArena arena = checked(*read.arena, "the imported arena");
-    return created(arena.canonical, arena.problems, "imported from .argos", by);
+    return created(checked(*read.arena, "the imported arena"), "imported from .argos", by);
   }
-  const CheckedArena arena = checked_arena_text(parse_body(text));
-  return created(arena.canonical, arena.problems, "imported from JSON", by);
+  return created(checked_arena_text(parse_body(text)), "imported from JSON", by);
 }
 
 Json ArenaService::write(std::int64_t id, std::int64_t expected, const Json& document, ArenaChange change) {
@@ -197,7 +215,7 @@ Json ArenaService::write(std::int64_t id, std::int64_t expected, const CheckedAr
                    "arena " + std::to_string(id) + " is at revision " + std::to_string(result.record.revision) + ", not " +
                        std::to_string(expected) + ": reload it and apply the change again",
                    "", {{"current_revision", result.record.revision}});
-  remember_problems(result.record, arena.problems);
+  remember(result.record, arena);
   change.arena_id = id;
   change.revision = result.record.revision;
   change.arena = stored;
@@ -280,5 +298,48 @@ std::string ArenaService::export_argos(std::int64_t id, const std::string& fsm_c
 }
 
 std::string ArenaService::export_json(std::int64_t id) { return record(id).json; }
+
+namespace {
+
+std::string build_name(const Json& body) {
+  if (!body.is_object() || !body.contains("name") || !body["name"].is_string())
+    throw ApiError(422, "invalid_build", "give the file a name: {\"name\": \"my_arena\"}", "/name");
+  std::string name = body["name"].get<std::string>();
+  if (name.size() > 6 && name.ends_with(".argos")) name.resize(name.size() - 6);
+  const bool allowed = !name.empty() && name.size() <= 100 && name.front() != '.' &&
+                       std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
+  if (!allowed)
+    throw ApiError(422, "invalid_build", "a build name is 1 to 100 letters, digits, '_', '-' or '.', not starting with '.': '" + name + "'", "/name");
+  return name;
+}
+
+Json build_json(const store::BuildRecord& b) {
+  return {{"name", b.name}, {"arena_id", b.arena_id}, {"revision", b.revision}, {"created_at", b.created_at},
+          {"url", "/api/v1/builds/" + b.name + ".argos"}};
+}
+
+}  // namespace
+
+Json ArenaService::save_build(std::int64_t id, const Json& body) {
+  const std::string name = build_name(body);
+  const store::ArenaRecord r = record(id);
+  const ArenaReadResult read = read_arena_json(r.json);
+  store::BuildRecord b{name, r.id, r.revision, write_arena_argos(*read.arena), ""};
+  Json out = build_json(store_.save_build(b));
+  out["bytes"] = b.argos.size();
+  return out;
+}
+
+Json ArenaService::builds() {
+  Json items = Json::array();
+  for (const auto& b : store_.builds()) items.push_back(build_json(b));
+  return {{"builds", items}};
+}
+
+std::string ArenaService::build_file(const std::string& name) {
+  const auto b = store_.build(name);
+  if (!b) throw ApiError(404, "not_found", "there is no build '" + name + "'");
+  return b->argos;
+}
 
 }  // namespace sms::server

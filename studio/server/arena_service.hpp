@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "core/arena/arena.hpp"
 #include "studio/server/api_error.hpp"
 #include "studio/store/studio_store.hpp"
 
@@ -34,8 +35,12 @@ bool is_element_collection(const std::string& name);
 struct CheckedArena {
   std::string canonical;
   Json problems;
+  Json geometry;  // what editors draw: the floor polygon and the walls (arena_geometry)
 };
 CheckedArena checked_arena_text(const Json& document);
+// The arena's walls and floor as the core computes them, so that no client re-derives the
+// geometry: {"floor": [[x, y]...], "walls": [[[x, y] x 4]...], "outer_radius"}.
+Json arena_geometry(const Arena& arena);
 
 class ArenaService {
  public:
@@ -64,23 +69,28 @@ class ArenaService {
 
   std::string export_argos(std::int64_t id, const std::string& fsm_config);
   std::string export_json(std::int64_t id);
+  // "Build": stores the arena's .argos under a name ([A-Za-z0-9_.-], 1 to 100 characters,
+  // ".argos" optional), replacing an earlier build of that name.
+  Json save_build(std::int64_t id, const Json& body);
+  Json builds();
+  std::string build_file(const std::string& name);
   // The stored record; 404 when there is none.
   store::ArenaRecord record(std::int64_t id);
 
  private:
   Json write(std::int64_t id, std::int64_t expected, const Json& document, ArenaChange change);
   Json write(std::int64_t id, std::int64_t expected, const CheckedArena& arena, ArenaChange change);
-  Json created(const std::string& canonical, const Json& problems, const std::string& change, const std::string& by);
+  Json created(const CheckedArena& arena, const std::string& change, const std::string& by);
   // The view of a record the API returns: id, revision, name, times, arena and its problems.
   Json view(const store::ArenaRecord& record);
-  void remember_problems(const store::ArenaRecord& record, const Json& problems);
+  void remember(const store::ArenaRecord& record, const CheckedArena& derived);
 
   store::StudioStore& store_;
   ChangeListener listener_;
   // Validation takes milliseconds (the start-capacity estimate) and a revision never
-  // changes, so reads reuse the problems found when it was written.
+  // changes, so reads reuse the problems and geometry found when it was written.
   std::mutex cache_mutex_;
-  std::map<std::pair<std::int64_t, std::int64_t>, Json> problems_;
+  std::map<std::pair<std::int64_t, std::int64_t>, CheckedArena> derived_;
 };
 
 

@@ -112,6 +112,14 @@ void install_arena_routes(httplib::Server& s, ApiContext& c) {
     res.set_content(c.arenas.export_json(id_in(req, 1)), kJson);
   }));
 
+  s.Post(arena + "/builds", guarded([&c](const auto& req, auto& res) { send_json(res, 201, c.arenas.save_build(id_in(req, 1), body_of(req))); }));
+  s.Get("/api/v1/builds", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.arenas.builds()); }));
+  s.Get(R"(/api/v1/builds/([A-Za-z0-9_.-]+)\.argos)", guarded([&c](const auto& req, auto& res) {
+    const std::string name = req.matches[1];
+    res.set_header("Content-Disposition", "attachment; filename=\"" + name + ".argos\"");
+    res.set_content(c.arenas.build_file(name), "application/xml");
+  }));
+
   const std::string collection = arena + R"(/([a-z_]+))";
   s.Post(collection, guarded([&c](const auto& req, auto& res) {
     send_arena(res, 201, c.arenas.add_element(id_in(req, 1), expected_revision(req), req.matches[2], body_of(req), client_of(req)));

@@ -10,7 +10,7 @@ namespace {
 constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
 
 // Migration k brings the schema from version k to k + 1. Never edit a released one: append.
-const std::array<const char*, 1> kMigrations = {
+const std::array<const char*, 2> kMigrations = {
     R"sql(
 CREATE TABLE arenas (
   id INTEGER PRIMARY KEY AUTOINCREMENT,
@@ -51,6 +51,15 @@ CREATE TABLE job_events (
   json TEXT NOT NULL,
   created_at TEXT NOT NULL,
   PRIMARY KEY (job_id, seq)
+);
+)sql",
+    R"sql(
+CREATE TABLE builds (
+  name TEXT PRIMARY KEY,
+  arena_id INTEGER NOT NULL,
+  revision INTEGER NOT NULL,
+  argos TEXT NOT NULL,
+  created_at TEXT NOT NULL
 );
 )sql"};
 
@@ -210,6 +219,38 @@ ArenaWrite StudioStore::delete_arena(std::int64_t id, std::int64_t expected) {
   Statement(*db_, "DELETE FROM arenas WHERE id = ?1").bind(1, id).run();
   t.commit();
   return {WriteStatus::Written, *current};
+}
+
+BuildRecord StudioStore::save_build(const BuildRecord& b) {
+  std::lock_guard lock(mutex_);
+  Statement(*db_, std::string("INSERT OR REPLACE INTO builds (name, arena_id, revision, argos, created_at) VALUES (?1, ?2, ?3, ?4, ") + kNow + ")")
+      .bind(1, b.name)
+      .bind(2, b.arena_id)
+      .bind(3, b.revision)
+      .bind(4, b.argos)
+      .run();
+  Statement s(*db_, "SELECT created_at FROM builds WHERE name = ?1");
+  s.bind(1, b.name);
+  s.step();
+  BuildRecord out = b;
+  out.created_at = s.text(0);
+  return out;
+}
+
+std::optional<BuildRecord> StudioStore::build(const std::string& name) {
+  std::lock_guard lock(mutex_);
+  Statement s(*db_, "SELECT name, arena_id, revision, argos, created_at FROM builds WHERE name = ?1");
+  s.bind(1, name);
+  if (!s.step()) return std::nullopt;
+  return BuildRecord{s.text(0), s.integer(1), s.integer(2), s.text(3), s.text(4)};
+}
+
+std::vector<BuildRecord> StudioStore::builds() {
+  std::lock_guard lock(mutex_);
+  Statement s(*db_, "SELECT name, arena_id, revision, created_at FROM builds ORDER BY created_at DESC, name");
+  std::vector<BuildRecord> out;
+  while (s.step()) out.push_back({s.text(0), s.integer(1), s.integer(2), "", s.text(3)});
+  return out;
 }
 
 JobRecord StudioStore::create_job(const JobSpec& spec) {

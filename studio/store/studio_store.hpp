@@ -35,6 +35,15 @@ struct ArenaWrite {
   ArenaRecord record;  // the new record (Written) or the current one (Stale)
 };
 
+// An arena exported as .argos under a name the user chose ("Build" in the builder).
+struct BuildRecord {
+  std::string name;
+  std::int64_t arena_id = 0;
+  std::int64_t revision = 0;
+  std::string argos;  // empty in listings
+  std::string created_at;
+};
+
 struct JobSpec {
   std::string method;  // chocolate, evostick or demo-cho
   std::int64_t arena_id = 0;
@@ -66,7 +75,7 @@ class StudioStore {
   explicit StudioStore(const std::filesystem::path& data_dir);
   ~StudioStore();
 
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
   int schema_version();
 
   ArenaRecord create_arena(const std::string& name, const std::string& json, const std::string& change);
@@ -78,6 +87,11 @@ class StudioStore {
   ArenaWrite update_arena(std::int64_t id, std::int64_t expected, const std::string& name, const std::string& json,
                           const std::string& change);
   ArenaWrite delete_arena(std::int64_t id, std::int64_t expected);
+
+  // Replaces an earlier build of the same name.
+  BuildRecord save_build(const BuildRecord& build);
+  std::optional<BuildRecord> build(const std::string& name);
+  std::vector<BuildRecord> builds();  // without their text, newest first
 
   JobRecord create_job(const JobSpec& spec);
   std::optional<JobRecord> job(std::int64_t id);

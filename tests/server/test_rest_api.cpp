@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <chrono>
@@ -259,4 +260,29 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(api.get(evo_path + "/fsm.png").error()["code"] == "not_a_pfsm");
   CHECK(api.post(evo_path + "/cancel", json::object()).status == 202);
   CHECK(api.get("/api/v1/jobs/999/tplot.png").status == 404);
+}
+
+TEST_CASE("Build stores the arena as a named .argos on the server; arenas carry their wall geometry") {
+  TempDir data;
+  ServerProcess server(data.path());
+  Api api(server.http_port());
+  const Reply created = api.post("/api/v1/arenas", json{{"preset", "aac"}});
+  REQUIRE(created.status == 201);
+  CHECK(created.body["geometry"]["walls"].size() == 12);
+  CHECK(created.body["geometry"]["floor"].size() == 12);
+  CHECK(created.body["geometry"]["outer_radius"].get<double>() > 1.2);
+  const std::string base = "/api/v1/arenas/" + std::to_string(created.body["id"].get<int>());
+  const Reply built = api.post(base + "/builds", json{{"name", "my_aac.argos"}});
+  REQUIRE(built.status == 201);
+  CHECK(built.body["name"] == "my_aac");
+  CHECK(built.body["revision"] == 1);
+  const Reply file = api.get("/api/v1/builds/my_aac.argos");
+  REQUIRE(file.status == 200);
+  CHECK(file.text == api.get(base + "/export.argos").text);
+  CHECK(api.get("/api/v1/builds").body["builds"].size() == 1);
+  CHECK(api.post(base + "/builds", json{{"name", "../../etc/passwd"}}).error()["code"] == "invalid_build");
+  CHECK(api.post(base + "/builds", json{{"name", ".hidden"}}).error()["code"] == "invalid_build");
+  CHECK(api.post(base + "/builds", json::object()).error()["code"] == "invalid_build");
+  CHECK(api.get("/api/v1/builds/nothing.argos").status == 404);
+  CHECK(!std::filesystem::exists(data.path() / "my_aac.argos"));
 }

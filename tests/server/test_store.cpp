@@ -52,3 +52,28 @@ TEST_CASE("a store written by a newer studio is refused, not damaged") {
   }
   CHECK_THROWS_WITH_AS(StudioStore(data.path()), doctest::Contains("newer"), StoreError);
 }
+
+TEST_CASE("a store of an older schema is migrated in place, keeping its data") {
+  TempDir data;
+  std::int64_t arena = 0;
+  {
+    StudioStore store(data.path());
+    arena = store.create_arena("kept", "{\"a\":1}", "created").id;
+  }
+  {
+    // Back to what version 1 was: no builds table.
+    Database db(data.path() / "studio.sqlite");
+    db.execute("DROP TABLE builds");
+    db.set_user_version(1);
+  }
+  StudioStore migrated(data.path());
+  CHECK(migrated.schema_version() == 2);
+  CHECK(migrated.arena(arena)->json == "{\"a\":1}");
+  const BuildRecord saved = migrated.save_build({"my_arena", arena, 1, "<argos-configuration/>", ""});
+  CHECK(!saved.created_at.empty());
+  CHECK(migrated.build("my_arena")->argos == "<argos-configuration/>");
+  CHECK(migrated.builds().size() == 1);
+  migrated.save_build({"my_arena", arena, 1, "<argos-configuration>again</argos-configuration>", ""});
+  CHECK(migrated.builds().size() == 1);
+  CHECK(migrated.build("my_arena")->argos.find("again") != std::string::npos);
+}

@@ -1,0 +1,101 @@
+// What the browser tests need: a real `studio serve` on port 0 with its own store, Debian's
+// chromium through playwright-core, and helpers that click at arena coordinates (metres).
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+
+export const studioBinary = process.env.STUDIO ?? new URL('../../build/studio/studio', import.meta.url).pathname;
+export const sourceDir = new URL('../../', import.meta.url).pathname;
+
+export async function startServer(extra = []) {
+  const data = mkdtempSync(join(tmpdir(), 'sms-web-'));
+  const child = spawn(studioBinary, ['serve', '--port', '0', '--data', data, '--job-threads', '2', ...extra], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const port = await new Promise((resolve, reject) => {
+    let text = '';
+    const timer = setTimeout(() => reject(new Error(`studio serve did not start: ${text}`)), 30000);
+    child.stdout.on('data', (chunk) => {
+      text += chunk;
+      const m = /http:\/\/127\.0\.0\.1:(\d+)/.exec(text);
+      if (m) {
+        clearTimeout(timer);
+        resolve(Number(m[1]));
+      }
+    });
+    child.on('exit', (code) => reject(new Error(`studio serve exited with ${code}: ${text}`)));
+  });
+  const base = `http://127.0.0.1:${port}`;
+  return {
+    base,
+    async rest(method, path, body, headers = {}) {
+      const response = await fetch(`${base}/api/v1${path}`, { method, headers: { 'X-Client-Id': 'test-script', ...headers }, body: body === undefined ? undefined : JSON.stringify(body) });
+      return { status: response.status, body: await response.json().catch(() => null) };
+    },
+    async stop() {
+      child.kill('SIGTERM');
+      await new Promise((resolve) => child.once('exit', resolve));
+      rmSync(data, { recursive: true, force: true });
+    },
+  };
+}
+
+export async function openBrowser() {
+  return chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ['--no-sandbox'] });
+}
+
+// `withholding()` true keeps the server's WebSocket messages from the page (a client that has
+// not yet heard of a change), through Playwright's WebSocket routing.
+export async function openStudio(browser, server, arenaId, { withholding } = {}) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  const page = await context.newPage();
+  if (withholding) {
+    await page.routeWebSocket(/.*/, (ws) => {
+      const upstream = ws.connectToServer();
+      upstream.onMessage((m) => { if (!withholding()) ws.send(m); });
+      ws.onMessage((m) => upstream.send(m));
+    });
+  }
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`${server.base}/${arenaId ? `#arena=${arenaId}` : ''}`);
+  await page.waitForSelector('body[data-ready="true"]');
+  page.errors = errors;
+  return page;
+}
+
+// The client (pixel) position of an arena point, through the SVG's own transform.
+export async function screenOf(page, x, y) {
+  return page.evaluate(([wx, wy]) => {
+    const world = document.querySelector('#arena > g');
+    const p = new DOMPoint(wx, wy).matrixTransform(world.getScreenCTM());
+    return [p.x, p.y];
+  }, [x, y]);
+}
+
+export async function clickAt(page, x, y) {
+  const [px, py] = await screenOf(page, x, y);
+  await page.mouse.click(px, py);
+}
+
+export async function dragFrom(page, from, to) {
+  const [ax, ay] = await screenOf(page, ...from);
+  const [bx, by] = await screenOf(page, ...to);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move((ax + bx) / 2, (ay + by) / 2, { steps: 4 });
+  await page.mouse.move(bx, by, { steps: 4 });
+  await page.mouse.up();
+}
+
+// Waits until the server's copy of the arena satisfies `test`.
+export async function serverArena(server, id, test, timeout = 10000) {
+  const end = Date.now() + timeout;
+  let last;
+  while (Date.now() < end) {
+    last = (await server.rest('GET', `/arenas/${id}`)).body;
+    if (test(last)) return last;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`the stored arena never matched; last revision ${last?.revision}: ${JSON.stringify(last?.arena).slice(0, 400)}`);
+}

@@ -1,0 +1,128 @@
+// The design panel: start a design job on the open arena, watch its t-plot (or its best score)
+// grow over the WebSocket, cancel it, see the best PFSM as text and picture, and play a run
+// of it back in the arena view.
+import { api, withToken } from './api.js';
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+export class DesignPanel {
+  constructor(elements, editor, live, notify) {
+    this.el = elements;
+    this.editor = editor;
+    this.live = live;
+    this.notify = notify;
+    this.job = null;
+    this.points = [];
+    this.best = null;
+    this.el.start.onclick = () => this.start().catch((e) => notify(e.message, 'error'));
+    this.el.cancel.onclick = () => this.job && api.cancelJob(this.job.id).catch((e) => notify(e.message, 'error'));
+    this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
+    this.update();
+  }
+
+  async start() {
+    const method = this.el.method.value;
+    const body = { method, arena_id: this.editor.arenaId, budget: Number(this.el.budget.value), seed: Number(this.el.seed.value) };
+    if (method === 'demo-cho') body.iterations = Number(this.el.iterations.value);
+    if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
+    if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
+    this.job = await api.createJob(body);
+    this.points = [];
+    this.best = null;
+    this.live.subscribe(`job:${this.job.id}`, (m) => this.onMessage(m));
+    this.update();
+  }
+
+  onMessage(m) {
+    if (m.type === 'job.status') {
+      this.job = { ...this.job, ...m.job };
+      if (m.job.best) this.best = m.job.best;
+    } else if (m.type === 'job.event') {
+      if (this.points.some((p) => p.seq === m.seq)) return;
+      const e = m.event;
+      const value = e.t ?? e.elites?.[0]?.mean_score;
+      this.points.push({ seq: m.seq, iteration: e.iteration, value });
+      this.best = e.best_design !== undefined ? { fsm_config: e.best_design, t: e.best_t, true_score: e.best_true_score }
+                                              : { ...e.elites?.[0] };
+    } else if (m.type === 'job.progress') {
+      this.job = { ...this.job, progress: { used: m.used, planned: m.planned } };
+    }
+    this.update();
+  }
+
+  update() {
+    const job = this.job;
+    const running = job && (job.status === 'queued' || job.status === 'running');
+    this.el.start.disabled = !this.editor.arenaId || running;
+    this.el.cancel.disabled = !running;
+    this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
+    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}` : 'no design yet';
+    const p = job?.progress;
+    this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
+    this.drawChart();
+    const best = this.best;
+    this.el.best.textContent = best ? (best.fsm_config ?? best.weights ?? '') : '';
+    this.el.bestScore.textContent = best ? this.scoreText(best) : '';
+    this.el.simulate.disabled = !best?.fsm_config;
+    if (best?.fsm_config && job) {
+      const url = withToken(`/api/v1/jobs/${job.id}/fsm.png?width=520&height=390&v=${this.points.length}`);
+      if (this.el.fsm.dataset.src !== url) {
+        this.el.fsm.dataset.src = url;
+        this.el.fsm.src = url;
+      }
+      this.el.fsm.hidden = false;
+    } else this.el.fsm.hidden = true;
+  }
+
+  scoreText(best) {
+    const parts = [];
+    if (best.t !== undefined) parts.push(`t ${Number(best.t).toFixed(4)}`);
+    if (best.true_score !== undefined && best.true_score !== null) parts.push(`score on the objective ${Number(best.true_score).toFixed(1)}`);
+    if (best.mean_score !== undefined) parts.push(`estimated score ${Number(best.mean_score).toFixed(1)} over ${best.runs} runs`);
+    return parts.join(', ');
+  }
+
+  drawChart() {
+    const svg = this.el.chart, w = 360, h = 200, m = { l: 44, r: 10, t: 12, b: 28 };
+    svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
+    svg.replaceChildren();
+    const add = (name, attrs, text) => {
+      const e = document.createElementNS(SVG, name);
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+      if (text !== undefined) e.textContent = text;
+      svg.append(e);
+      return e;
+    };
+    const demo = this.job?.method === 'demo-cho' || this.el.method.value === 'demo-cho';
+    add('text', { x: 4, y: 10, class: 'axis-label' }, demo ? 't' : 'best estimated score');
+    add('text', { x: w - 4, y: h - 4, 'text-anchor': 'end', class: 'axis-label' }, 'iteration');
+    add('rect', { x: m.l, y: m.t, width: w - m.l - m.r, height: h - m.t - m.b, class: 'frame' });
+    const pts = this.points.filter((p) => Number.isFinite(p.value));
+    if (!pts.length) return;
+    const maxX = Math.max(1, ...pts.map((p) => p.iteration)), maxY = Math.max(...pts.map((p) => p.value)) * 1.05 || 1;
+    const minY = Math.min(0, ...pts.map((p) => p.value));
+    const sx = (x) => m.l + (x / maxX) * (w - m.l - m.r), sy = (y) => h - m.b - ((y - minY) / (maxY - minY)) * (h - m.t - m.b);
+    for (const v of [minY, (minY + maxY) / 2, maxY]) add('text', { x: m.l - 4, y: sy(v) + 4, 'text-anchor': 'end', class: 'tick' }, v.toPrecision(3));
+    add('text', { x: sx(maxX), y: h - m.b + 14, 'text-anchor': 'middle', class: 'tick' }, String(maxX));
+    add('polyline', { points: pts.map((p) => `${sx(p.iteration)},${sy(p.value)}`).join(' '), class: 'curve' });
+    for (const p of pts) add('circle', { cx: sx(p.iteration), cy: sy(p.value), r: 2.5, class: 'dot' });
+  }
+
+  async simulateBest() {
+    const result = await api.simulate({ arena_id: this.editor.arenaId, fsm_config: this.best.fsm_config, seed: Number(this.el.seed.value), trace: true });
+    const ticks = result.trace.ticks;
+    const toRobots = (poses) => poses.map(([x, y, h]) => ({ position: [x, y], heading_deg: h }));
+    const score = result.runs[0].score;
+    this.notify(`Run of the best design: score ${score === null || score === undefined ? '(no objective)' : score}. Playing it back.`, 'info');
+    const started = performance.now(), speed = 10 * result.trace.ticks_per_second;  // ten times real time
+    const step = () => {
+      const k = Math.min(ticks.length - 1, Math.floor(((performance.now() - started) / 1000) * speed));
+      this.editor.playback = toRobots(ticks[k].poses);
+      this.editor.render();
+      this.el.playback.textContent = `playback ${(k / result.trace.ticks_per_second).toFixed(1)} s`;
+      if (k < ticks.length - 1) requestAnimationFrame(step);
+      else this.el.playback.textContent = `played ${(ticks.length / result.trace.ticks_per_second).toFixed(0)} s (the robots stay shown; Escape clears)`;
+    };
+    requestAnimationFrame(step);
+  }
+}

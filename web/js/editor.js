@@ -1,0 +1,311 @@
+// The arena builder: tools, selection, dragging, the element menu, pending e-pucks and
+// demonstrations, undo/redo, and every change sent to the server against the revision it was
+// made on. A change refused as stale is re-applied to the newer arena (merged) or, when the
+// element it was for is gone, reported as refused: never silently lost.
+import { ApiError, api, clientId } from './api.js';
+import { applyEdit, EditConflict, inverse, placeProblems } from './document.js';
+import { COLLECTIONS, hits, moved, newElement, point, positionOf } from './elements.js';
+
+export class Editor {
+  constructor(view, notify) {
+    this.view = view;
+    this.notify = notify;
+    this.doc = null;
+    this.revision = 0;
+    this.geometry = null;
+    this.problems = [];
+    this.tool = 'select';
+    this.selection = null;
+    this.pending = [];
+    this.preview = null;
+    this.playback = null;
+    this.snap = 0.05;
+    this.undoStack = [];
+    this.redoStack = [];
+    this.queue = Promise.resolve();
+    this.inFlight = 0;
+    this.listeners = [];
+    this.drag = null;
+  }
+
+  onchange(listener) { this.listeners.push(listener); }
+  changed() {
+    this.render();
+    for (const l of this.listeners) l(this);
+  }
+
+  render() {
+    if (!this.doc) return;
+    const doc = this.drag?.preview ?? this.doc;
+    this.view.render({ doc, geometry: this.geometry, selection: this.selection, problems: this.problems, pending: this.pending,
+                       preview: this.preview, playback: this.playback, snap: this.snap });
+  }
+
+  adopt(view) {
+    this.arenaId = view.id;
+    this.doc = view.arena;
+    this.revision = view.revision;
+    this.geometry = view.geometry ?? this.geometry;
+    this.problems = placeProblems(view.arena, view.problems ?? []);
+    if (this.selection && this.selection.collection !== 'pending' && !this.element(this.selection)) this.selection = null;
+  }
+
+  async open(id) {
+    const view = await api.arena(id);
+    this.undoStack = [];
+    this.redoStack = [];
+    this.pending = [];
+    this.preview = null;
+    this.playback = null;
+    this.selection = null;
+    this.adopt(view);
+    this.changed();
+  }
+
+  element(selection) {
+    if (!selection) return null;
+    if (selection.collection === 'pending') return this.pending[selection.id] ?? null;
+    return this.doc[selection.collection]?.find((e) => e.id === selection.id) ?? null;
+  }
+
+  // --- sending changes -------------------------------------------------------------------
+
+  edit(edit, { record = true } = {}) {
+    if (record) {
+      this.undoStack.push(edit);
+      this.redoStack = [];
+    }
+    this.inFlight++;
+    const run = this.queue.then(() => this.commit(typeof edit === 'function' ? edit() : edit)).finally(() => { this.inFlight--; });
+    this.queue = run.catch(() => {});
+    return run;
+  }
+
+  async commit(edit) {
+    const base = this.doc;
+    let next;
+    try {
+      next = applyEdit(base, edit);
+    } catch (e) {
+      this.refused(edit, e.message);
+      return;
+    }
+    this.doc = next;
+    this.render();
+    try {
+      this.accept(edit, base, await api.replaceArena(this.arenaId, this.revision, next));
+    } catch (e) {
+      if (e instanceof ApiError && e.status === 409) return this.merge(edit);
+      this.doc = base;
+      if (e instanceof ApiError && e.problems.length) this.problems = placeProblems(next, e.problems);
+      this.dropFromHistory(edit);
+      this.notify(`Not saved: ${e.message}`, 'error');
+      this.changed();
+    }
+  }
+
+  // The server's answer: the stored arena, and for an added element the id it was given.
+  accept(edit, base, view) {
+    if (edit.collection && edit.before === null && edit.id === null) {
+      const known = new Set(base[edit.collection].map((e) => e.id));
+      edit.id = view.arena[edit.collection].find((e) => !known.has(e.id))?.id ?? null;
+      if (this.selection?.pendingAdd === edit) this.selection = { collection: edit.collection, id: edit.id };
+    }
+    this.adopt(view);
+    this.changed();
+  }
+
+  async merge(edit) {
+    const fresh = await api.arena(this.arenaId);
+    this.adopt(fresh);
+    try {
+      const base = this.doc;
+      this.accept(edit, base, await api.replaceArena(this.arenaId, this.revision, applyEdit(base, edit)));
+      this.notify('Another editor changed the arena meanwhile: your change was merged into theirs.', 'info');
+    } catch (e) {
+      this.refused(edit, e instanceof EditConflict || e instanceof ApiError ? e.message : String(e));
+    }
+  }
+
+  refused(edit, why) {
+    this.dropFromHistory(edit);
+    this.notify(`Your change was refused: ${why}.`, 'error');
+    this.changed();
+  }
+
+  dropFromHistory(edit) {
+    this.undoStack = this.undoStack.filter((e) => e !== edit);
+  }
+
+  undo() {
+    const edit = this.undoStack.pop();
+    if (!edit) return;
+    this.redoStack.push(edit);
+    if (edit.local) {
+      edit.revert();
+      this.changed();
+      return;
+    }
+    // Built when its turn comes: an add still in flight has no id yet.
+    this.edit(() => inverse(edit), { record: false });
+  }
+
+  redo() {
+    const edit = this.redoStack.pop();
+    if (!edit) return;
+    this.undoStack.push(edit);
+    if (edit.local) {
+      edit.apply();
+      this.changed();
+      return;
+    }
+    this.edit(edit, { record: false });  // an element re-added keeps its id
+  }
+
+  // A local change (pending e-pucks) that undo and redo know.
+  localEdit(apply, revert) {
+    const edit = { local: true, apply, revert };
+    apply();
+    this.undoStack.push(edit);
+    this.redoStack = [];
+    this.changed();
+  }
+
+  // --- the user's actions ------------------------------------------------------------------
+
+  snapped(p) {
+    if (!this.snap) return point(p);
+    return point([Math.round(p[0] / this.snap) * this.snap, Math.round(p[1] / this.snap) * this.snap]);
+  }
+
+  place(p) {
+    if (this.tool === 'epuck') {
+      const robot = { position: point(p), heading_deg: 0 };
+      this.localEdit(() => { this.pending.push(robot); this.selection = { collection: 'pending', id: this.pending.length - 1 }; },
+                     () => { this.pending.splice(this.pending.indexOf(robot), 1); this.selection = null; });
+      return;
+    }
+    const element = newElement(this.tool, this.snapped(p));
+    const collection = { disk: 'patches', quad: 'patches', 'spawn-disk': 'spawns', 'spawn-quad': 'spawns', obstacle: 'obstacles', light: 'lights' }[this.tool];
+    const edit = { collection, id: null, before: null, after: element };
+    this.selection = { collection, id: null, pendingAdd: edit };
+    this.edit(edit);
+  }
+
+  // The top-most thing at p: pending e-pucks, then lights, obstacles, spawns, patches.
+  pick(p) {
+    const slack = 6 / this.view.pixelsPerMetre();
+    const robot = this.pending.findIndex((r) => Math.hypot(r.position[0] - p[0], r.position[1] - p[1]) <= 0.035 + slack / 2);
+    if (robot >= 0) return { collection: 'pending', id: robot };
+    for (const collection of ['lights', 'obstacles', 'spawns', 'patches']) {
+      const items = this.doc[collection];
+      for (let k = items.length - 1; k >= 0; k--) if (hits(collection, items[k], p, slack)) return { collection, id: items[k].id };
+    }
+    return null;
+  }
+
+  select(selection) {
+    this.selection = selection;
+    this.changed();
+  }
+
+  startDrag(p) {
+    const target = this.pick(p);
+    this.select(target);
+    if (!target) return;
+    const element = this.element(target);
+    const origin = target.collection === 'pending' ? element.position : positionOf(target.collection, element);
+    this.drag = { target, element: structuredClone(element), offset: [origin[0] - p[0], origin[1] - p[1]], moved: false, preview: null };
+  }
+
+  dragTo(p) {
+    const d = this.drag;
+    if (!d) return;
+    const to = this.snapped([p[0] + d.offset[0], p[1] + d.offset[1]]);
+    d.moved = true;
+    if (d.target.collection === 'pending') {
+      this.pending[d.target.id] = { ...this.pending[d.target.id], position: to };
+    } else {
+      d.preview = structuredClone(this.doc);
+      const items = d.preview[d.target.collection];
+      items[items.findIndex((e) => e.id === d.target.id)] = moved(d.target.collection, d.element, to);
+    }
+    this.render();
+  }
+
+  endDrag() {
+    const d = this.drag;
+    this.drag = null;
+    if (!d || !d.moved) return;
+    if (d.target.collection === 'pending') {
+      const index = d.target.id, before = d.element, after = this.pending[index];
+      this.localEdit(() => { this.pending[index] = after; }, () => { this.pending[index] = before; });
+      return;
+    }
+    const after = d.preview[d.target.collection].find((e) => e.id === d.target.id);
+    this.edit({ collection: d.target.collection, id: d.target.id, before: d.element, after });
+  }
+
+  change(selection, updated) {
+    if (selection.collection === 'pending') {
+      const index = selection.id, before = this.pending[index];
+      this.localEdit(() => { this.pending[index] = updated; }, () => { this.pending[index] = before; });
+      return;
+    }
+    this.edit({ collection: selection.collection, id: selection.id, before: this.element(selection), after: updated });
+  }
+
+  remove(selection) {
+    if (!selection) return;
+    if (selection.collection === 'pending') {
+      const index = selection.id, robot = this.pending[index];
+      this.localEdit(() => { this.pending.splice(index, 1); this.selection = null; }, () => { this.pending.splice(index, 0, robot); });
+      return;
+    }
+    const element = this.element(selection);
+    if (!element) return;
+    this.selection = null;
+    this.edit({ collection: selection.collection, id: selection.id, before: element, after: null });
+  }
+
+  changeField(field, after) {
+    this.edit({ field, before: this.doc[field], after });
+  }
+
+  // "Demo": the placed e-pucks become a demonstration and leave the arena.
+  saveDemonstration(name) {
+    if (!this.pending.length) {
+      this.notify('Place e-pucks first (E-puck tool), then press Demo.', 'error');
+      return null;
+    }
+    const robots = this.pending.map((r) => ({ position: r.position, heading_deg: r.heading_deg }));
+    const edit = { collection: 'demonstrations', id: null, before: null, after: { name, robots } };
+    const kept = this.pending;
+    this.pending = [];
+    this.selection = null;
+    const done = this.edit(edit);
+    done.then(() => {
+      if (!this.doc.demonstrations.some((d) => d.id === edit.id && edit.id !== null)) this.pending = kept;  // refused: keep them
+      this.changed();
+    });
+    this.changed();
+    return done;
+  }
+
+  // A change by another client arrived over the WebSocket.
+  async remoteChange(message) {
+    if (message.type !== 'arena.changed' && message.type !== 'arena.deleted') return;
+    if (message.by === clientId || message.revision <= this.revision || this.inFlight > 0) return;
+    if (message.type === 'arena.deleted') {
+      this.notify('Another editor deleted this arena.', 'error');
+      return;
+    }
+    this.adopt(await api.arena(this.arenaId));
+    this.notify(`Arena changed by ${message.by || 'another client'} (revision ${message.revision}).`, 'info');
+    this.changed();
+  }
+
+  elementCount() {
+    return COLLECTIONS.reduce((n, c) => n + (c === 'demonstrations' ? 0 : this.doc[c].length), 0);
+  }
+}

@@ -1,0 +1,328 @@
+// The browser studio: wires the arena view, the editor, its panels, the design panel and the
+// live streams together.
+import { api, withToken } from './api.js';
+import { ArenaView } from './arena_view.js';
+import { DesignPanel } from './design.js';
+import { Editor } from './editor.js';
+import { fieldsOf, getField, setField, TOOLS } from './elements.js';
+import { Live } from './live.js';
+
+const $ = (selector) => document.querySelector(selector);
+const create = (tag, attrs = {}, text) => {
+  const e = document.createElement(tag);
+  Object.assign(e, attrs);
+  if (text !== undefined) e.textContent = text;
+  return e;
+};
+
+const SHAPES = {
+  dodecagon: { kind: 'regular_polygon', sides: 12, side_length: 0.66 },
+  decagon: { kind: 'regular_polygon', sides: 10, side_length: 0.8 },
+  octagon: { kind: 'regular_polygon', sides: 8, side_length: 1.0 },
+  hexagon: { kind: 'regular_polygon', sides: 6, side_length: 1.3 },
+  square: { kind: 'rectangle', width: 2.4, height: 2.4 },
+  rectangle: { kind: 'rectangle', width: 3.0, height: 2.0 },
+};
+
+function shapeName(shape) {
+  for (const [name, s] of Object.entries(SHAPES))
+    if (s.kind === shape.kind && (s.kind === 'rectangle' ? s.width === shape.width && s.height === shape.height : s.sides === shape.sides)) return name;
+  return shape.kind === 'rectangle' ? 'rectangle' : 'custom';
+}
+
+let toastTimer;
+function notify(text, kind = 'info') {
+  const t = $('#toast');
+  t.textContent = text;
+  t.className = kind;
+  clearTimeout(toastTimer);
+  toastTimer = setTimeout(() => { t.textContent = ''; t.className = ''; }, kind === 'error' ? 9000 : 5000);
+}
+
+const view = new ArenaView($('#arena'));
+const editor = new Editor(view, notify);
+let live;
+
+// --- palette and canvas ------------------------------------------------------------------
+
+function buildPalette() {
+  const palette = $('#palette');
+  for (const tool of TOOLS) {
+    const b = create('button', { type: 'button', title: `${tool.label} (${tool.shortcut})` }, tool.label);
+    b.dataset.tool = tool.key;
+    b.onclick = () => setTool(tool.key);
+    palette.append(b);
+  }
+  setTool('select');
+}
+
+function setTool(key) {
+  editor.tool = key;
+  for (const b of document.querySelectorAll('#palette button')) b.setAttribute('aria-pressed', String(b.dataset.tool === key));
+  $('#arena').dataset.tool = key;
+}
+
+function wireCanvas() {
+  const svg = $('#arena');
+  svg.addEventListener('pointerdown', (e) => {
+    if (!editor.doc || e.button !== 0) return;
+    const p = view.toWorld(e.clientX, e.clientY);
+    svg.setPointerCapture(e.pointerId);
+    if (editor.tool === 'select') editor.startDrag(p);
+    else editor.place(p);
+  });
+  svg.addEventListener('pointermove', (e) => {
+    if (!editor.doc) return;
+    const p = view.toWorld(e.clientX, e.clientY);
+    $('#cursor').textContent = `x ${p[0].toFixed(3)} m, y ${p[1].toFixed(3)} m`;
+    editor.dragTo(p);
+  });
+  svg.addEventListener('pointerup', () => editor.endDrag());
+}
+
+function wireKeyboard() {
+  document.addEventListener('keydown', (e) => {
+    const typing = ['INPUT', 'SELECT', 'TEXTAREA'].includes(document.activeElement?.tagName);
+    if (e.key === 'Escape') {
+      if (typing) document.activeElement.blur();
+      editor.playback = null;
+      setTool('select');
+      editor.select(null);
+      return;
+    }
+    if (typing) return;
+    const mod = e.ctrlKey || e.metaKey;
+    if (mod && e.key.toLowerCase() === 'z') {
+      e.preventDefault();
+      if (e.shiftKey) editor.redo();
+      else editor.undo();
+    } else if (mod && e.key.toLowerCase() === 'y') {
+      e.preventDefault();
+      editor.redo();
+    } else if (e.key === 'Delete' || e.key === 'Backspace') {
+      e.preventDefault();
+      editor.remove(editor.selection);
+    } else if (!mod && (e.key === '[' || e.key === ']')) {
+      rotateSelection(e.key === ']' ? 15 : -15);
+    } else if (!mod) {
+      const tool = TOOLS.find((t) => t.shortcut === e.key.toLowerCase());
+      if (tool) setTool(tool.key);
+    }
+  });
+}
+
+function rotateSelection(degrees) {
+  const s = editor.selection, element = editor.element(s);
+  if (!element) return;
+  const key = s.collection === 'pending' ? 'heading_deg' : 'orientation_deg';
+  if (element[key] === undefined) return;
+  editor.change(s, { ...structuredClone(element), [key]: (element[key] + degrees) % 360 });
+}
+
+// --- panels ----------------------------------------------------------------------------------
+
+function renderInspector() {
+  const panel = $('#inspector');
+  panel.replaceChildren();
+  const s = editor.selection, element = editor.element(s);
+  if (!s || !element) {
+    panel.append(create('p', { className: 'hint' }, 'Click an element to edit it; pick a tool on the left to place one.'));
+    return;
+  }
+  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : `${s.collection.replace(/s$/, '')} ${s.id ?? '(saving)'}`;
+  panel.append(create('h3', {}, title));
+  const fields = s.collection === 'pending' ? [['heading (deg)', 'heading_deg', 'number', { step: 15 }], ['x (m)', 'position.0', 'number', { step: 0.01 }], ['y (m)', 'position.1', 'number', { step: 0.01 }]]
+                                            : fieldsOf(s.collection, element);
+  for (const [label, property, type, options] of fields) {
+    const row = create('label', {}, label);
+    let input;
+    if (type === 'choice') {
+      input = create('select');
+      for (const o of options) input.add(new Option(o, o));
+    } else {
+      input = create('input', { type: type === 'number' ? 'number' : 'text', step: options.step ?? 'any' });
+      if (options.min !== undefined) input.min = options.min;
+    }
+    input.name = property;
+    input.value = getField(element, property);
+    input.onchange = () => {
+      const value = type === 'number' ? Number(input.value) : input.value;
+      if (type === 'number' && !Number.isFinite(value)) return notify(`${label}: a number, please`, 'error');
+      editor.change(s, setField(element, property, value));
+    };
+    row.append(input);
+    panel.append(row);
+  }
+  const remove = create('button', { type: 'button', className: 'danger' }, 'Delete');
+  remove.onclick = () => editor.remove(s);
+  panel.append(remove);
+}
+
+function renderArenaPanel() {
+  const doc = editor.doc;
+  if (!doc) return;
+  $('#arena-name').value = doc.mission.name;
+  $('#arena-objective').value = doc.mission.objective;
+  $('#arena-robots').value = doc.mission.robots;
+  $('#arena-length').value = doc.mission.length_s;
+  $('#arena-shape').value = shapeName(doc.shape);
+  $('#revision').textContent = `arena ${editor.arenaId}, revision ${editor.revision}`;
+}
+
+function wireArenaPanel(info) {
+  const objective = $('#arena-objective');
+  objective.add(new Option('none (demonstrations only)', ''));
+  for (const m of info.missions) objective.add(new Option(`${m.name}: ${m.title}`, m.name));
+  const shape = $('#arena-shape');
+  for (const name of Object.keys(SHAPES)) shape.add(new Option(name, name));
+  shape.add(new Option('custom', 'custom'));
+  shape.onchange = () => {
+    if (!SHAPES[shape.value]) return;
+    editor.changeField('shape', { ...editor.doc.shape, ...SHAPES[shape.value] });
+  };
+  const mission = (key, parse) => () => editor.changeField('mission', { ...editor.doc.mission, [key]: parse($(`#arena-${key === 'length_s' ? 'length' : key}`).value) });
+  $('#arena-name').onchange = mission('name', String);
+  $('#arena-objective').onchange = mission('objective', String);
+  $('#arena-robots').onchange = mission('robots', Number);
+  $('#arena-length').onchange = mission('length_s', Number);
+}
+
+function renderDemonstrations() {
+  const list = $('#demos');
+  list.replaceChildren();
+  if (!editor.doc) return;
+  $('#pending-count').textContent = `${editor.pending.length} e-puck(s) placed`;
+  editor.doc.demonstrations.forEach((d, k) => {
+    const item = create('li');
+    item.dataset.id = d.id;
+    const name = create('input', { type: 'text', value: d.name, title: 'Rename' });
+    name.onchange = () => editor.change({ collection: 'demonstrations', id: d.id }, { ...d, name: name.value });
+    const count = create('span', { className: 'count' }, `${d.robots.length} robots`);
+    const preview = create('button', { type: 'button' }, editor.preview === d.robots ? 'Hide' : 'Preview');
+    preview.onclick = () => {
+      editor.preview = editor.preview === d.robots ? null : d.robots;
+      editor.changed();
+    };
+    const remove = create('button', { type: 'button', className: 'danger' }, 'Delete');
+    remove.onclick = () => editor.remove({ collection: 'demonstrations', id: d.id });
+    item.append(create('span', { className: 'index' }, `${k + 1}.`), name, count, preview, remove);
+    list.append(item);
+  });
+}
+
+function renderProblems() {
+  const list = $('#problems');
+  list.replaceChildren();
+  for (const p of editor.problems) {
+    const item = create('li', { className: p.severity }, `${p.label ?? p.path}: ${p.message}`);
+    if (p.element) {
+      item.tabIndex = 0;
+      item.onclick = () => {
+        const [collection, id] = p.element.split(':');
+        editor.select({ collection, id: Number(id) });
+      };
+    }
+    list.append(item);
+  }
+  if (!editor.problems.length) list.append(create('li', { className: 'ok' }, 'No problems.'));
+}
+
+// --- arenas: open, new, import, build ------------------------------------------------------
+
+async function refreshArenaList(selected) {
+  const { arenas } = await api.arenas();
+  const select = $('#arena-list');
+  select.replaceChildren(new Option('open an arena...', ''));
+  for (const a of arenas) select.add(new Option(`${a.id}: ${a.name} (rev ${a.revision})`, a.id));
+  if (selected) select.value = selected;
+}
+
+async function openArena(id) {
+  if (editor.arenaId) live.unsubscribe(`arena:${editor.arenaId}`);
+  await editor.open(id);
+  live.subscribe(`arena:${id}`, (m) => editor.remoteChange(m).catch((e) => notify(e.message, 'error')));
+  history.replaceState(null, '', `#arena=${id}`);
+  if (!$('#build-name').value) $('#build-name').value = editor.doc.mission.name.replace(/[^A-Za-z0-9_.-]+/g, '_');
+  await refreshArenaList(id);
+}
+
+function wireFiles(presets) {
+  const preset = $('#new-preset');
+  preset.add(new Option('empty dodecagon', ''));
+  for (const p of presets) preset.add(new Option(`${p.key.toUpperCase()}: ${p.title}`, p.key));
+  $('#new-arena').onclick = async () => {
+    try {
+      const arena = await api.createArena(preset.value ? { preset: preset.value } : {});
+      await openArena(arena.id);
+      notify(`Created arena ${arena.id}.`);
+    } catch (e) { notify(e.message, 'error'); }
+  };
+  $('#arena-list').onchange = (e) => e.target.value && openArena(Number(e.target.value)).catch((err) => notify(err.message, 'error'));
+  $('#open-file').onchange = async (e) => {
+    const file = e.target.files[0];
+    if (!file) return;
+    try {
+      const arena = await api.importFile(await file.text());
+      await openArena(arena.id);
+      notify(`Opened ${file.name} as arena ${arena.id}.`);
+    } catch (err) {
+      const detail = err.problems?.length ? ` (${err.problems.filter((p) => p.severity === 'error').slice(0, 3).map((p) => `${p.path}: ${p.message}`).join('; ')})` : '';
+      notify(`${file.name}: ${err.message}${detail}`, 'error');
+    }
+    e.target.value = '';
+  };
+  $('#build').onclick = async () => {
+    const name = $('#build-name').value.trim();
+    if (!editor.arenaId) return notify('Open or create an arena first.', 'error');
+    try {
+      await editor.queue;
+      const saved = await api.saveBuild(editor.arenaId, name);
+      const text = await (await fetch(withToken(`/api/v1/builds/${encodeURIComponent(saved.name)}.argos`))).text();
+      const link = create('a', { href: URL.createObjectURL(new Blob([text], { type: 'application/xml' })), download: `${saved.name}.argos` });
+      document.body.append(link);
+      link.click();
+      link.remove();
+      notify(`Built ${saved.name}.argos (revision ${saved.revision}, ${editor.doc.demonstrations.length} demonstrations): downloaded and stored on the server.`);
+    } catch (e) { notify(e.message, 'error'); }
+  };
+  $('#demo').onclick = () => editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
+  $('#undo').onclick = () => editor.undo();
+  $('#redo').onclick = () => editor.redo();
+  $('#snap').onchange = (e) => { editor.snap = Number(e.target.value); editor.render(); };
+}
+
+// --- start ----------------------------------------------------------------------------------
+
+async function start() {
+  const info = await api.info();
+  const { presets } = await api.presets();
+  live = new Live(info.websocket.port);
+  live.onstatus = (s) => { $('#connection').textContent = s; $('#connection').className = s; };
+  buildPalette();
+  wireCanvas();
+  wireKeyboard();
+  wireArenaPanel(info);
+  wireFiles(presets);
+  const design = new DesignPanel({
+    method: $('#design-method'), budget: $('#design-budget'), iterations: $('#design-iterations'), seed: $('#design-seed'),
+    length: $('#design-length'), start: $('#design-start'), cancel: $('#design-cancel'), status: $('#design-status'),
+    progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'),
+    simulate: $('#simulate-best'), playback: $('#playback'),
+  }, editor, live, notify);
+  $('#design-method').onchange = () => design.update();
+  editor.onchange(() => {
+    renderInspector();
+    renderArenaPanel();
+    renderDemonstrations();
+    renderProblems();
+    design.update();
+    $('#undo').disabled = !editor.undoStack.length;
+    $('#redo').disabled = !editor.redoStack.length;
+  });
+  await refreshArenaList();
+  const wanted = /arena=(\d+)/.exec(location.hash);
+  if (wanted) await openArena(Number(wanted[1]));
+  document.body.dataset.ready = 'true';
+}
+
+start().catch((e) => notify(`The studio could not start: ${e.message}`, 'error'));
