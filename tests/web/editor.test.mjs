@@ -17,6 +17,69 @@ after(async () => {
 const newArena = async (body = {}) => (await server.rest('POST', '/arenas', body)).body;
 const toolButton = (page, name) => page.locator(`#palette button[data-tool="${name}"]`);
 
+const artifacts = process.env.ARTIFACTS ?? '/tmp';
+const shot = (page, name) => page.screenshot({ path: `${artifacts}/${name}.png` });
+
+test('AAC built from an empty arena by clicks, with two 20-robot demonstrations, survives Build and import', async () => {
+  const page = await openStudio(browser, server);
+  await page.selectOption('#new-preset', '');
+  await page.click('#new-arena');
+  await page.waitForSelector('#arena .floor');
+  const id = Number(/arena=(\d+)/.exec(page.url())[1]);
+  await page.click('summary:has-text("Arena")');
+  await page.selectOption('#arena-shape', 'dodecagon');
+  await page.fill('#arena-name', 'AAC by hand');
+  await page.press('#arena-name', 'Enter');
+  await page.selectOption('#arena-objective', 'AAC');
+  await serverArena(server, id, (a) => a.arena.mission.objective === 'AAC' && a.arena.mission.name === 'AAC by hand');
+
+  // Two disks, black north and white south, 0.6 m across; a light south of the walls.
+  for (const [y, colour] of [[0.6, 'black'], [-0.6, 'white']]) {
+    await page.click('#palette button[data-tool="disk"]');
+    await clickAt(page, 0, y);
+    await page.selectOption('#inspector select[name="color"]', colour);
+    await page.fill('#inspector input[name="diameter"]', '0.6');
+    await page.press('#inspector input[name="diameter"]', 'Enter');
+  }
+  await page.click('#palette button[data-tool="light"]');
+  await clickAt(page, 0, -1.5);
+  await page.fill('#inspector input[name="intensity"]', '3');
+  await page.press('#inspector input[name="intensity"]', 'Enter');
+  let arena = await serverArena(server, id, (a) => a.arena.lights[0]?.intensity === 3 && a.arena.patches.length === 2 &&
+                                                   a.arena.patches[1].color === 'white' && a.arena.patches[1].diameter === 0.6);
+  assert.deepEqual(arena.arena.patches.map((p) => [p.center, p.diameter, p.color]), [[[0, 0.6], 0.6, 'black'], [[0, -0.6], 0.6, 'white']]);
+  assert.deepEqual(arena.arena.lights[0].position, [0, -1.5]);
+
+  // Two demonstrations of 20 e-pucks: packed on the black disc, then spread on it.
+  await page.selectOption('#snap', '0.01');
+  for (const [name, spacing] of [['packed on black', 0.08], ['spread on black', 0.1]]) {
+    await page.click('#palette button[data-tool="epuck"]');
+    for (let k = 0; k < 20; k++) await clickAt(page, (k % 5 - 2) * spacing, 0.6 + (Math.floor(k / 5) - 1.5) * spacing);
+    assert.equal(await page.locator('#arena .epuck.pending').count(), 20);
+    if (name === 'packed on black') await shot(page, 'aac-before-demo');
+    await page.fill('#demo-name', name);
+    await page.click('#demo');
+    await serverArena(server, id, (a) => a.arena.demonstrations.some((d) => d.name === name));
+  }
+  arena = await serverArena(server, id, (a) => a.arena.demonstrations.length === 2);
+  assert.deepEqual(arena.arena.demonstrations.map((d) => d.robots.length), [20, 20]);
+  assert.equal(arena.problems.filter((p) => p.severity === 'error').length, 0);
+
+  await page.fill('#build-name', 'aac_by_hand');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#build')]);
+  const text = readFileSync(await download.path(), 'utf8');
+  const imported = await fetch(`${server.base}/api/v1/import`, { method: 'POST', body: text }).then((r) => r.json());
+  const strip = (list) => list.map(({ id: _, ...rest }) => rest);
+  assert.deepEqual(strip(imported.arena.patches), strip(arena.arena.patches));
+  assert.deepEqual(strip(imported.arena.lights), strip(arena.arena.lights));
+  assert.deepEqual(strip(imported.arena.demonstrations), strip(arena.arena.demonstrations));
+  assert.equal(imported.arena.mission.objective, 'AAC');
+  await page.click('#demos li button:has-text("Preview")');
+  await shot(page, 'aac-built');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
 test('the palette places every kind of element where the user clicks, and its menu edits it', async () => {
   const page = await openStudio(browser, server);
   await page.selectOption('#new-preset', '');
@@ -185,7 +248,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.click('#simulate-best');
   await page.waitForFunction(() => /played/.test(document.querySelector('#playback').textContent), null, { timeout: 60000 });
   assert.equal(await page.locator('#arena .epuck.playback').count(), 20);
-  await page.screenshot({ path: process.env.SCREENSHOT ?? '/tmp/sms-editor.png' });
+  await shot(page, 'design-panel');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -4,6 +4,7 @@
 # Usage: tests/web/run.sh STUDIO_BINARY
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+studio=$(realpath "$1")
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   echo "tests/web: node and npm are needed (scripts/setup.sh --tests installs them)" >&2
   exit 77
@@ -16,4 +17,7 @@ cd "$here"
 if [ ! -d node_modules/playwright-core ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
   npm ci --no-audit --no-fund --loglevel=error
 fi
-STUDIO=$1 exec node --test editor.test.mjs
+export ARTIFACTS=${ARTIFACTS:-$(dirname "$studio")/../web-artifacts}
+mkdir -p "$ARTIFACTS"
+echo "tests/web: screenshots in $ARTIFACTS"
+STUDIO=$studio exec node --test editor.test.mjs

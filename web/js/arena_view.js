@@ -47,7 +47,8 @@ export class ArenaView {
   render(state) {
     const { doc, geometry } = state;
     const lights = doc.lights.map((l) => Math.max(Math.abs(l.position[0]), Math.abs(l.position[1])) + 0.1);
-    this.half = Math.max(geometry?.outer_radius ?? 1.3, ...lights) + 0.18;
+    // Room around the walls for a light outside them, as the reference missions place it.
+    this.half = Math.max((geometry?.outer_radius ?? 1.3) + 0.35, ...lights.map((l) => l + 0.1));
     const h = this.half;
     this.svg.setAttribute('viewBox', `${-h} ${-h} ${2 * h} ${2 * h}`);
     this.svg.replaceChildren();

@@ -167,6 +167,8 @@ function renderArenaPanel() {
   $('#arena-length').value = doc.mission.length_s;
   $('#arena-shape').value = shapeName(doc.shape);
   $('#revision').textContent = `arena ${editor.arenaId}, revision ${editor.revision}`;
+  const option = [...$('#arena-list').options].find((o) => Number(o.value) === editor.arenaId);
+  if (option) option.textContent = `${editor.arenaId}: ${doc.mission.name} (rev ${editor.revision})`;
 }
 
 function wireArenaPanel(info) {
@@ -285,7 +287,10 @@ function wireFiles(presets) {
       notify(`Built ${saved.name}.argos (revision ${saved.revision}, ${editor.doc.demonstrations.length} demonstrations): downloaded and stored on the server.`);
     } catch (e) { notify(e.message, 'error'); }
   };
-  $('#demo').onclick = () => editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
+  $('#demo').onclick = () => {
+    const saved = editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
+    if (saved) $('#demo-name').value = '';
+  };
   $('#undo').onclick = () => editor.undo();
   $('#redo').onclick = () => editor.redo();
   $('#snap').onchange = (e) => { editor.snap = Number(e.target.value); editor.render(); };
