@@ -54,6 +54,7 @@ std::vector<std::string> AccessPolicy::own_origins(const std::string& host, int 
 
 bool AccessPolicy::token_accepted(const std::string& authorization, const std::string& query_token) const {
   if (token_.empty()) return true;
+  if (authorization.empty() && query_token.empty()) return false;
   const std::string bearer = "Bearer ";
   if (authorization.rfind(bearer, 0) == 0 && same_secret(authorization.substr(bearer.size()), token_)) return true;
   return !query_token.empty() && same_secret(query_token, token_);
@@ -64,6 +65,19 @@ bool AccessPolicy::origin_accepted(const std::string& origin) const {
   // A bound wildcard address serves any host name, so the origin's port alone cannot be
   // trusted; only the listed origins are.
   return std::find(origins_.begin(), origins_.end(), origin) != origins_.end();
+}
+
+std::string cookie_value(const std::string& header, const std::string& name) {
+  std::size_t start = 0;
+  while (start < header.size()) {
+    const auto end = std::min(header.find(';', start), header.size());
+    std::string pair = header.substr(start, end - start);
+    pair.erase(0, pair.find_first_not_of(' '));
+    const auto eq = pair.find('=');
+    if (eq != std::string::npos && pair.substr(0, eq) == name) return pair.substr(eq + 1);
+    start = end + 1;
+  }
+  return {};
 }
 
 std::string query_value(const std::string& target, const std::string& name) {

@@ -26,6 +26,10 @@ class AccessPolicy {
   std::vector<std::string> origins_;
 };
 
+// The value of cookie `name` in a Cookie header ("a=1; sms_token=abc" -> "abc").
+std::string cookie_value(const std::string& header, const std::string& name);
+inline constexpr const char* kTokenCookie = "sms_token";
+
 // The value of `name` in a URL's query string ("/ws?token=abc" -> "abc"), percent-decoded.
 std::string query_value(const std::string& target, const std::string& name);
 

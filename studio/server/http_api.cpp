@@ -212,10 +212,16 @@ std::string default_code(int status) {
 void install_api(httplib::Server& s, ApiContext& c) {
   s.set_payload_max_length(c.max_body_bytes);
   s.set_pre_routing_handler([&c](const httplib::Request& req, httplib::Response& res) {
-    if (!c.access.token_accepted(req.get_header_value("Authorization"), req.get_param_value("token"))) {
+    const std::string query_token = req.get_param_value("token");
+    const bool by_cookie = c.access.token_accepted("", cookie_value(req.get_header_value("Cookie"), kTokenCookie));
+    if (!by_cookie && !c.access.token_accepted(req.get_header_value("Authorization"), query_token)) {
       send_error(res, ApiError(401, "unauthorized", "this server needs its token: Authorization: Bearer <token> or ?token=<token>"));
       return httplib::Server::HandlerResponse::Handled;
     }
+    // A page opened with ?token= loads its scripts and styles without it: a cookie carries
+    // the token for them (HttpOnly: no script reads it; Strict: no other site sends it).
+    if (c.access.needs_token() && !query_token.empty() && !by_cookie)
+      res.set_header("Set-Cookie", std::string(kTokenCookie) + "=" + query_token + "; Path=/; HttpOnly; SameSite=Strict");
     const bool reads = req.method == "GET" || req.method == "HEAD";
     if (!reads && !c.access.origin_accepted(req.get_header_value("Origin"))) {
       send_error(res, ApiError(403, "foreign_origin", "requests from the page at " + req.get_header_value("Origin") + " are refused"));

@@ -88,7 +88,8 @@ struct StudioServer::Parts {
   }
 
   std::optional<Refusal> authorise(const UpgradeRequest& r) const {
-    if (!access.token_accepted(r.authorization, query_value(r.target, "token")))
+    if (!access.token_accepted(r.authorization, query_value(r.target, "token")) &&
+        !access.token_accepted("", cookie_value(r.cookie, kTokenCookie)))
       return Refusal{401, "this server needs its token: ?token=<token> or Authorization: Bearer <token>"};
     if (!access.origin_accepted(r.origin)) return Refusal{403, "WebSocket connections from the page at " + r.origin + " are refused"};
     return std::nullopt;

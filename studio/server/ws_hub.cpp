@@ -106,7 +106,7 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return finish();
     if (!websocket::is_upgrade(request_)) return refuse(426, "upgrade_required", "this port speaks WebSocket: connect with ws://");
     const UpgradeRequest upgrade{std::string(request_.target()), std::string(request_[http::field::origin]),
-                                 std::string(request_[http::field::authorization])};
+                                 std::string(request_[http::field::authorization]), std::string(request_[http::field::cookie])};
     if (const auto refusal = hub_.authorise(upgrade)) return refuse(refusal->status, "refused", refusal->message);
     beast::get_lowest_layer(ws_).expires_never();
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));

@@ -16,6 +16,7 @@ struct UpgradeRequest {
   std::string target;         // "/ws?token=..."
   std::string origin;         // the Origin header ("" when absent)
   std::string authorization;  // the Authorization header
+  std::string cookie;         // the Cookie header
 };
 
 // Why an upgrade is refused: an HTTP status and a message.

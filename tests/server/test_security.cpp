@@ -44,6 +44,18 @@ TEST_CASE("with a token, every request and WebSocket upgrade must carry it") {
   CHECK(bearer.get("/api/v1/info").status == 200);
   CHECK(bearer.post("/api/v1/arenas", json{{"preset", "aac"}}).status == 201);
 
+  // A page opened with ?token= gets a cookie that carries the token for its scripts.
+  httplib::Client browser("127.0.0.1", server.http_port());
+  const auto page = browser.Get("/?token=s3cret");
+  REQUIRE(page);
+  CHECK(page->status == 200);
+  CHECK(page->get_header_value("Set-Cookie").find("sms_token=s3cret; Path=/; HttpOnly; SameSite=Strict") == 0);
+  const auto script = browser.Get("/js/main.js", {{"Cookie", "theme=dark; sms_token=s3cret"}});
+  REQUIRE(script);
+  CHECK(script->status == 200);
+  CHECK(browser.Get("/js/main.js", {{"Cookie", "sms_token=wrong"}})->status == 401);
+  CHECK(browser.Get("/js/main.js")->status == 401);
+
   CHECK_THROWS_AS(WsClient(server.ws_port()), std::runtime_error);
   CHECK(refused_upgrade_status(server.ws_port(), "/") == 401);
   CHECK(refused_upgrade_status(server.ws_port(), "/?token=guess") == 401);
