@@ -32,6 +32,12 @@ add_library(sms_server STATIC
 target_include_directories(sms_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_server PUBLIC sms_core sms_render nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
 
+# The desktop builder's UI (Dear ImGui windows over the core's Arena), shared by the window
+# and `studio render-ui`.
+add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp)
+target_include_directories(sms_desktop_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_desktop_ui PUBLIC sms_render)
+
 add_executable(studio
   main.cpp
   cli/arena_files.cpp
@@ -45,5 +51,5 @@ add_executable(studio
   cli/serve_command.cpp
   cli/render_commands.cpp
 )
-target_link_libraries(studio PRIVATE sms_core sms_server sms_render CLI11::CLI11)
+target_link_libraries(studio PRIVATE sms_core sms_server sms_render sms_desktop_ui CLI11::CLI11)
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

@@ -69,3 +69,13 @@ if(NOT SMS_SANITIZE)
   add_test(NAME web.editor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh $<TARGET_FILE:studio>)
   set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# The desktop builder's UI, driven headless with synthetic ImGui input.
+add_executable(desktop_tests desktop/test_builder_ui.cpp)
+target_link_libraries(desktop_tests PRIVATE sms_desktop_ui doctest::doctest)
+doctest_discover_tests(desktop_tests TEST_PREFIX "desktop.")
+
+# ctest splits test names at ';' (doctest_discover_tests), and a half-name matches no doctest
+# case, so that "test" passes without running anything: refuse such names.
+add_test(NAME tests.names_without_semicolons
+  COMMAND bash -c "! grep -rn --include=*.cpp -E 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")

@@ -10,6 +10,7 @@
 #include "core/formats/fsm_config.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
+#include "studio/desktop/builder_ui.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
@@ -127,9 +128,47 @@ void render_fsm(const ChartOptions& o, int& exit_code) {
   render_to(o.output, o.size, render::pfsm_picture(*parsed.pfsm, o.title.empty() ? "PFSM" : o.title), exit_code);
 }
 
+struct UiOptions {
+  std::string arena, output;
+  Size size{1280, 800};
+  std::string tool = "Select";
+};
+
+// The builder's whole window, drawn off-screen: two frames, so that ImGui has laid it out.
+void render_ui(const UiOptions& o, int& exit_code) {
+  auto arena = load_or_report(o.arena, exit_code);
+  if (!arena) return;
+  desktop::BuilderUi ui(*arena);
+  for (desktop::Tool t : {desktop::Tool::Select, desktop::Tool::Disk, desktop::Tool::Quad, desktop::Tool::SpawnDisk, desktop::Tool::SpawnQuad,
+                          desktop::Tool::Obstacle, desktop::Tool::Light, desktop::Tool::Epuck})
+    if (o.tool == desktop::tool_name(t)) ui.set_tool(t);
+  std::string png;
+  try {
+    render::OffscreenRenderer renderer;
+    const render::DrawFunction draw = [&](render::Canvas& canvas) { ui.frame(canvas.fonts, ImVec2(canvas.width, canvas.height)); };
+    renderer.render(o.size.width, o.size.height, draw);
+    png = render::encode_png(renderer.render(o.size.width, o.size.height, draw));
+  } catch (const render::RenderError& e) {
+    std::cerr << "studio: " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  if (write_or_report(o.output, png, exit_code)) std::cout << "wrote " << o.output << " (" << o.size.width << " x " << o.size.height << ")\n";
+}
+
 }  // namespace
 
 void add_render_commands(CLI::App& app, int& exit_code) {
+  auto* ui = app.add_subcommand("render-ui", "Draw the desktop builder's window (Dear ImGui) off-screen as a PNG, with the arena open");
+  auto u = std::make_shared<UiOptions>();
+  ui->add_option("ARENA", u->arena, "The arena (.json or .argos)")->required();
+  ui->add_option("-o,--output", u->output, "The PNG file to write")->required();
+  ui->add_option("--tool", u->tool, "The palette tool shown as chosen")
+      ->check(CLI::IsMember({"Select", "Disk", "Quad", "SpawnDisk", "SpawnQuad", "Obstacle", "Light", "E-puck"}))
+      ->capture_default_str();
+  add_size(ui, u->size);
+  ui->callback([u, &exit_code] { render_ui(*u, exit_code); });
+
   auto* arena = app.add_subcommand("render", "Draw an arena (with a demonstration or a run's trace) as a PNG, to scale");
   auto a = std::make_shared<ArenaRenderOptions>();
   arena->add_option("ARENA", a->arena, "The arena (.json or .argos)")->required();

@@ -52,6 +52,7 @@ OffscreenRenderer::OffscreenRenderer() : state_(std::make_unique<State>()) {
   io.IniFilename = nullptr;  // no imgui.ini written next to the user's files
   io.LogFilename = nullptr;
   io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
+  for (int key = 0; key < ImGuiKey_COUNT; ++key) io.KeyMap[key] = key;
   state_->fonts = load_fonts(io);
 }
 
@@ -63,7 +64,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   OSMesaDestroyContext(state_->context);
 }
 
-Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw) {
+Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw, const InputFunction& input) {
   if (width < kMinImageSide || height < kMinImageSide || width > kMaxImageSide || height > kMaxImageSide)
     throw RenderError("an image must be " + std::to_string(kMinImageSide) + " to " + std::to_string(kMaxImageSide) +
                       " pixels on each side, not " + std::to_string(width) + " x " + std::to_string(height));
@@ -78,6 +79,7 @@ Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw)
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = 1.0f / 60.0f;
+  if (input) input(io);
   ImGui::NewFrame();
   Canvas canvas{*ImGui::GetBackgroundDrawList(), s.fonts, static_cast<float>(width), static_cast<float>(height)};
   draw(canvas);

@@ -20,6 +20,9 @@ class RenderError : public std::runtime_error {
 };
 
 using DrawFunction = std::function<void(Canvas&)>;
+// Sets the frame's input (mouse, keys) before ImGui starts it: how tests drive a UI headless.
+// io.KeyMap maps every ImGuiKey to its own index, so io.KeysDown[ImGuiKey_Delete] presses Delete.
+using InputFunction = std::function<void(ImGuiIO&)>;
 
 class OffscreenRenderer {
  public:
@@ -29,7 +32,8 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Throws RenderError for a size outside kMinImageSide .. kMaxImageSide.
-  Image render(int width, int height, const DrawFunction& draw);
+  // One ImGui frame; the context (windows, focus, the mouse's history) persists between calls.
+  Image render(int width, int height, const DrawFunction& draw, const InputFunction& input = {});
 
   struct State;
 

@@ -117,7 +117,7 @@ TEST_CASE("the pictures match their golden images (regenerate with scripts/updat
     CHECK(share < 0.005);
     ++compared;
   }
-  CHECK(compared == 6);
+  CHECK(compared == 7);
   std::filesystem::remove_all(dir);
 }
 

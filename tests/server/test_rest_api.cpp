@@ -262,7 +262,7 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(api.get("/api/v1/jobs/999/tplot.png").status == 404);
 }
 
-TEST_CASE("Build stores the arena as a named .argos on the server; arenas carry their wall geometry") {
+TEST_CASE("Build stores the arena as a named .argos on the server, and arenas carry their wall geometry") {
   TempDir data;
   ServerProcess server(data.path());
   Api api(server.http_port());

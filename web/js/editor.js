@@ -47,7 +47,9 @@ export class Editor {
     this.revision = view.revision;
     this.geometry = view.geometry ?? this.geometry;
     this.problems = placeProblems(view.arena, view.problems ?? []);
-    if (this.selection && this.selection.collection !== 'pending' && !this.element(this.selection)) this.selection = null;
+    // A selection of an element still being added waits for its id; any other that is gone goes.
+    const s = this.selection;
+    if (s && s.collection !== 'pending' && !s.pendingAdd && !this.element(s)) this.selection = null;
   }
 
   async open(id) {
@@ -91,12 +93,13 @@ export class Editor {
       return;
     }
     this.doc = next;
-    this.render();
+    this.changed();
     try {
       this.accept(edit, base, await api.replaceArena(this.arenaId, this.revision, next));
     } catch (e) {
       if (e instanceof ApiError && e.status === 409) return this.merge(edit);
       this.doc = base;
+      if (this.selection?.pendingAdd === edit) this.selection = null;
       if (e instanceof ApiError && e.problems.length) this.problems = placeProblems(next, e.problems);
       this.dropFromHistory(edit);
       this.notify(`Not saved: ${e.message}`, 'error');
@@ -189,6 +192,7 @@ export class Editor {
     const collection = { disk: 'patches', quad: 'patches', 'spawn-disk': 'spawns', 'spawn-quad': 'spawns', obstacle: 'obstacles', light: 'lights' }[this.tool];
     const edit = { collection, id: null, before: null, after: element };
     this.selection = { collection, id: null, pendingAdd: edit };
+    this.changed();  // the menu now waits for the new element, not the last one
     this.edit(edit);
   }
 

@@ -1,0 +1,371 @@
+#include "studio/desktop/builder_ui.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "core/arena/arena_queries.hpp"
+#include "core/arena/validation.hpp"
+#include "studio/render/palette.hpp"
+#include "studio/render/scene/arena_drawing.hpp"
+
+namespace sms::desktop {
+
+namespace {
+
+constexpr float kPaletteWidth = 130, kPanelWidth = 340;
+constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+
+struct ShapeChoice {
+  const char* name;
+  ArenaShape shape;
+};
+
+std::vector<ShapeChoice> shape_choices() {
+  const auto polygon = [](int sides, double side) {
+    ArenaShape s = standard_dodecagon();
+    s.sides = sides;
+    s.side_length = side;
+    return s;
+  };
+  ArenaShape square = standard_dodecagon(), rectangle = standard_dodecagon();
+  square.kind = rectangle.kind = ShapeKind::Rectangle;
+  square.width = square.height = 2.4;
+  rectangle.width = 3.0;
+  rectangle.height = 2.0;
+  return {{"dodecagon", standard_dodecagon()}, {"decagon", polygon(10, 0.8)}, {"octagon", polygon(8, 1.0)},
+          {"hexagon", polygon(6, 1.3)},        {"square", square},             {"rectangle", rectangle}};
+}
+
+double snapped(double v) { return std::round(v / 0.01) * 0.01; }
+
+bool input_metres(const char* label, double& value, double low, double high) {
+  float v = static_cast<float>(value);
+  if (!ImGui::InputFloat(label, &v, 0.01f, 0.1f, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue)) return false;
+  value = std::clamp(static_cast<double>(v), low, high);
+  return true;
+}
+
+}  // namespace
+
+const char* tool_name(Tool tool) {
+  switch (tool) {
+    case Tool::Select: return "Select";
+    case Tool::Disk: return "Disk";
+    case Tool::Quad: return "Quad";
+    case Tool::SpawnDisk: return "SpawnDisk";
+    case Tool::SpawnQuad: return "SpawnQuad";
+    case Tool::Obstacle: return "Obstacle";
+    case Tool::Light: return "Light";
+    case Tool::Epuck: return "E-puck";
+  }
+  return "?";
+}
+
+BuilderUi::BuilderUi(Arena arena) : arena_(std::move(arena)) {}
+
+void BuilderUi::frame(const render::Fonts& fonts, ImVec2 display) {
+  (void)fonts;
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPaletteWidth, display.y));
+  ImGui::Begin("Palette", nullptr, kFixed);
+  palette();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(kPaletteWidth, 0));
+  ImGui::SetNextWindowSize(ImVec2(display.x - kPaletteWidth - kPanelWidth, display.y));
+  ImGui::Begin("Arena", nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  canvas();
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidth, 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y));
+  ImGui::Begin("Builder", nullptr, kFixed);
+  side_panel();
+  ImGui::End();
+  keyboard();
+}
+
+void BuilderUi::palette() {
+  for (Tool t : {Tool::Select, Tool::Disk, Tool::Quad, Tool::SpawnDisk, Tool::SpawnQuad, Tool::Obstacle, Tool::Light, Tool::Epuck}) {
+    const bool active = tool_ == t;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(tool_name(t), ImVec2(-1, 0))) tool_ = t;
+    if (active) ImGui::PopStyleColor();
+  }
+  ImGui::Separator();
+  if (ImGui::Button("Undo", ImVec2(-1, 0))) undo();
+  if (ImGui::Button("Redo", ImVec2(-1, 0))) redo();
+}
+
+Vec2 BuilderUi::world(ImVec2 s) const {
+  return {(s.x - view_.origin.x) / view_.pixels_per_metre, (view_.origin.y - s.y) / view_.pixels_per_metre};
+}
+
+void BuilderUi::canvas() {
+  const ImVec2 min = ImGui::GetCursorScreenPos();
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  const ImVec2 max(min.x + size.x, min.y + size.y - 24);
+  const render::WorldBox box = render::world_box(arena_);
+  view_ = render::ViewTransform::fit(box.half_x, box.half_y, min, max);
+  ImDrawList& draw = *ImGui::GetWindowDrawList();
+  draw.AddRectFilled(min, max, render::palette::kBackground);
+  render::draw_arena(draw, arena_, view_);
+  if (selection_) {
+    const auto outline = [&](const Vec2& c, double r) { draw.AddCircle(view_.to_screen(c), std::max(8.0f, view_.length(r)), render::palette::series(0), 48, 3.0f); };
+    for (const FloorPatch& p : arena_.patches) if (selection_->kind == Selection::Kind::Patch && p.id == selection_->id) outline(center(p.area), std::sqrt(area_of(p.area)) / 1.6);
+    for (const SpawnArea& s : arena_.spawns) if (selection_->kind == Selection::Kind::Spawn && s.id == selection_->id) outline(center(s.area), std::sqrt(area_of(s.area)) / 1.6);
+    for (const Obstacle& o : arena_.obstacles) if (selection_->kind == Selection::Kind::Obstacle && o.id == selection_->id) outline(o.center, o.length / 2);
+    for (const Light& l : arena_.lights) if (selection_->kind == Selection::Kind::Light && l.id == selection_->id) outline(l.position, 0.07);
+    if (selection_->kind == Selection::Kind::Pending && selection_->id < pending_.size()) outline(pending_[selection_->id].position, 0.05);
+  }
+  // Hand-placed e-pucks waiting for "Demo", in the robots' colour.
+  for (const RobotPose& r : pending_) {
+    const ImVec2 c = view_.to_screen(r.position);
+    const float radius = std::max(3.0f, view_.length(0.035));
+    draw.AddCircleFilled(c, radius, render::palette::kRobot, 24);
+    const double a = degrees_to_radians(r.heading_deg);
+    draw.AddLine(c, ImVec2(c.x + radius * static_cast<float>(std::cos(a)), c.y - radius * static_cast<float>(std::sin(a))), render::palette::kRobotRim, 2.0f);
+  }
+  ImGui::InvisibleButton("canvas", ImVec2(size.x, size.y - 24));
+  const Vec2 mouse = world(ImGui::GetIO().MousePos);
+  if (ImGui::IsItemActivated()) {
+    if (tool_ == Tool::Select) {
+      select_at(mouse);
+      drag_start_ = arena_;
+      dragging_ = selection_.has_value();
+    } else {
+      place(mouse);
+    }
+  }
+  if (dragging_ && ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
+    const Vec2 to(snapped(mouse.x()), snapped(mouse.y()));
+    const Selection s = *selection_;
+    for (FloorPatch& p : arena_.patches) if (s.kind == Selection::Kind::Patch && p.id == s.id) std::visit([&](auto& a) { a.center = to; }, p.area);
+    for (SpawnArea& p : arena_.spawns) if (s.kind == Selection::Kind::Spawn && p.id == s.id) std::visit([&](auto& a) { a.center = to; }, p.area);
+    for (Obstacle& o : arena_.obstacles) if (s.kind == Selection::Kind::Obstacle && o.id == s.id) o.center = to;
+    for (Light& l : arena_.lights) if (s.kind == Selection::Kind::Light && l.id == s.id) l.position = to;
+    if (s.kind == Selection::Kind::Pending && s.id < pending_.size()) pending_[s.id].position = to;
+  }
+  if (dragging_ && ImGui::IsItemDeactivated()) {
+    dragging_ = false;
+    if (drag_start_ && !(*drag_start_ == arena_)) {
+      const Arena moved = arena_;
+      arena_ = *drag_start_;
+      change([&](Arena& a) { a = moved; }, "moved");
+    }
+    drag_start_.reset();
+  }
+  char where[64] = "x -, y -";
+  if (ImGui::IsMousePosValid()) std::snprintf(where, sizeof where, "x %.3f m, y %.3f m", mouse.x(), mouse.y());
+  ImGui::Text("%s   tool %s   %s", where, tool_name(tool_), message_.c_str());
+}
+
+void BuilderUi::change(const std::function<void(Arena&)>& edit, const std::string& what) {
+  Arena next = arena_;
+  edit(next);
+  const Problems problems = validate(next);
+  const auto error = std::find_if(problems.begin(), problems.end(), [](const Problem& p) { return p.severity == Severity::Error; });
+  if (error != problems.end()) {
+    message_ = "refused: " + error->path + ": " + error->message;
+    return;
+  }
+  undo_.push_back(arena_);
+  redo_.clear();
+  arena_ = std::move(next);
+  message_ = what;
+}
+
+void BuilderUi::place(const Vec2& raw) {
+  const Vec2 at(snapped(raw.x()), snapped(raw.y()));
+  switch (tool_) {
+    case Tool::Disk: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Patch, add_patch(a, {0, Disk{at, 0.3}, FloorColor::Black})}; }, "disk placed"); break;
+    case Tool::Quad: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Patch, add_patch(a, {0, Quad{at, 0.4, 0.3, 0}, FloorColor::Black})}; }, "quad placed"); break;
+    case Tool::SpawnDisk: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Spawn, add_spawn(a, {0, Disk{at, 0.5}})}; }, "spawn disk placed"); break;
+    case Tool::SpawnQuad: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Spawn, add_spawn(a, {0, Quad{at, 0.5, 0.3, 0}})}; }, "spawn quad placed"); break;
+    case Tool::Obstacle: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Obstacle, add_obstacle(a, {0, at, 0.3, 0, 0.01, 0.08})}; }, "obstacle placed"); break;
+    case Tool::Light: change([&](Arena& a) { selection_ = Selection{Selection::Kind::Light, add_light(a, {0, at, 0.4, 1.0})}; }, "light placed"); break;
+    case Tool::Epuck:
+      pending_.push_back({at, 0});
+      selection_ = Selection{Selection::Kind::Pending, static_cast<ElementId>(pending_.size() - 1)};
+      message_ = std::to_string(pending_.size()) + " e-puck(s) placed: press Demo to save them";
+      break;
+    case Tool::Select: select_at(at); break;
+  }
+}
+
+void BuilderUi::select_at(const Vec2& at) {
+  const double slack = 6.0 / view_.pixels_per_metre;
+  selection_.reset();
+  for (std::size_t k = 0; k < pending_.size(); ++k)
+    if ((pending_[k].position - at).norm() <= 0.035 + slack) selection_ = Selection{Selection::Kind::Pending, static_cast<ElementId>(k)};
+  if (selection_) return;
+  for (const Light& l : arena_.lights) if ((l.position - at).norm() <= 0.06 + slack) selection_ = Selection{Selection::Kind::Light, l.id};
+  if (selection_) return;
+  for (const Obstacle& o : arena_.obstacles) if (distance(footprint(o), at) <= slack) selection_ = Selection{Selection::Kind::Obstacle, o.id};
+  if (selection_) return;
+  for (const SpawnArea& s : arena_.spawns) if (contains(s.area, at)) selection_ = Selection{Selection::Kind::Spawn, s.id};
+  if (selection_) return;
+  for (auto it = arena_.patches.rbegin(); it != arena_.patches.rend() && !selection_; ++it)
+    if (contains(it->area, at)) selection_ = Selection{Selection::Kind::Patch, it->id};
+}
+
+void BuilderUi::remove_selection() {
+  if (!selection_) return;
+  const Selection s = *selection_;
+  selection_.reset();
+  if (s.kind == Selection::Kind::Pending) {
+    if (s.id < pending_.size()) pending_.erase(pending_.begin() + s.id);
+    return;
+  }
+  change([&](Arena& a) {
+    std::erase_if(a.patches, [&](const FloorPatch& p) { return s.kind == Selection::Kind::Patch && p.id == s.id; });
+    std::erase_if(a.spawns, [&](const SpawnArea& p) { return s.kind == Selection::Kind::Spawn && p.id == s.id; });
+    std::erase_if(a.obstacles, [&](const Obstacle& o) { return s.kind == Selection::Kind::Obstacle && o.id == s.id; });
+    std::erase_if(a.lights, [&](const Light& l) { return s.kind == Selection::Kind::Light && l.id == s.id; });
+  }, "deleted");
+}
+
+void BuilderUi::save_demonstration() {
+  if (pending_.empty()) {
+    message_ = "place e-pucks first (E-puck tool), then press Demo";
+    return;
+  }
+  const std::string name = demo_name_[0] ? demo_name_ : "demonstration " + std::to_string(arena_.demonstrations.size() + 1);
+  const auto robots = pending_;
+  change([&](Arena& a) { add_demonstration(a, {0, name, robots}); }, "saved '" + name + "'");
+  if (arena_.demonstrations.size() && arena_.demonstrations.back().robots == robots) {
+    pending_.clear();
+    demo_name_[0] = 0;
+    selection_.reset();
+  }
+}
+
+void BuilderUi::undo() {
+  if (undo_.empty()) return;
+  redo_.push_back(arena_);
+  arena_ = undo_.back();
+  undo_.pop_back();
+  selection_.reset();
+  message_ = "undone";
+}
+
+void BuilderUi::redo() {
+  if (redo_.empty()) return;
+  undo_.push_back(arena_);
+  arena_ = redo_.back();
+  redo_.pop_back();
+  selection_.reset();
+  message_ = "redone";
+}
+
+void BuilderUi::side_panel() {
+  ImGui::TextUnformatted("File name");
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("##file", file_name_, sizeof file_name_);
+  ImGui::SameLine();
+  if (ImGui::Button("Build", ImVec2(-1, 0))) {
+    if (on_build) on_build(file_name_, arena_);
+    message_ = std::string("built ") + file_name_ + ".argos";
+  }
+  ImGui::Separator();
+  arena_settings();
+  ImGui::Separator();
+  element_menu();
+  ImGui::Separator();
+  demonstrations();
+}
+
+void BuilderUi::arena_settings() {
+  const auto choices = shape_choices();
+  std::string current = "custom";
+  for (const auto& c : choices) if (c.shape == arena_.shape) current = c.name;
+  if (ImGui::BeginCombo("shape", current.c_str())) {
+    for (const auto& c : choices)
+      if (ImGui::Selectable(c.name, current == c.name)) change([&](Arena& a) { a.shape = c.shape; }, std::string("shape ") + c.name);
+    ImGui::EndCombo();
+  }
+  ImGui::Text("%s: %d robots, %.0f s", arena_.mission.name.c_str(), arena_.mission.robots, arena_.mission.length_s);
+}
+
+void BuilderUi::element_menu() {
+  if (!selection_) {
+    ImGui::TextWrapped("Click an element to edit it; pick a tool to place one.");
+    return;
+  }
+  const Selection s = *selection_;
+  const auto area_fields = [&](Area& area, bool& changed) {
+    if (Disk* d = std::get_if<Disk>(&area)) changed |= input_metres("diameter", d->diameter, 0.01, 10);
+    if (Quad* q = std::get_if<Quad>(&area)) {
+      changed |= input_metres("width", q->width, 0.01, 10);
+      changed |= input_metres("height", q->height, 0.01, 10);
+      changed |= input_metres("orientation", q->orientation_deg, -360, 360);
+    }
+  };
+  Arena edited = arena_;
+  bool changed = false;
+  for (FloorPatch& p : edited.patches) {
+    if (s.kind != Selection::Kind::Patch || p.id != s.id) continue;
+    ImGui::Text("patch %u", p.id);
+    int colour = static_cast<int>(p.color);
+    if (ImGui::Combo("colour", &colour, "black\0white\0gray\0")) p.color = static_cast<FloorColor>(colour), changed = true;
+    area_fields(p.area, changed);
+  }
+  for (SpawnArea& a : edited.spawns) {
+    if (s.kind != Selection::Kind::Spawn || a.id != s.id) continue;
+    ImGui::Text("spawn area %u", a.id);
+    area_fields(a.area, changed);
+  }
+  for (Obstacle& o : edited.obstacles) {
+    if (s.kind != Selection::Kind::Obstacle || o.id != s.id) continue;
+    ImGui::Text("obstacle %u", o.id);
+    changed |= input_metres("length", o.length, 0.01, 10);
+    changed |= input_metres("orientation", o.orientation_deg, -360, 360);
+  }
+  for (Light& l : edited.lights) {
+    if (s.kind != Selection::Kind::Light || l.id != s.id) continue;
+    ImGui::Text("light %u", l.id);
+    changed |= input_metres("intensity", l.intensity, 0, 1000);
+    changed |= input_metres("height", l.height, 0, 10);
+  }
+  if (s.kind == Selection::Kind::Pending && s.id < pending_.size()) {
+    ImGui::Text("e-puck %u (press Demo to save)", s.id + 1);
+    input_metres("heading", pending_[s.id].heading_deg, -360, 360);
+  }
+  if (changed) change([&](Arena& a) { a = edited; }, "changed");
+  if (ImGui::Button("Delete")) remove_selection();
+}
+
+void BuilderUi::demonstrations() {
+  ImGui::Text("%zu e-puck(s) placed", pending_.size());
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##demo", demo_name_, sizeof demo_name_);
+  ImGui::SameLine();
+  if (ImGui::Button("Demo", ImVec2(-1, 0))) save_demonstration();
+  std::optional<ElementId> doomed;
+  for (const Demonstration& d : arena_.demonstrations) {
+    ImGui::PushID(static_cast<int>(d.id));
+    ImGui::Text("%s (%zu)", d.name.c_str(), d.robots.size());
+    ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
+    if (ImGui::SmallButton("Delete")) doomed = d.id;
+    ImGui::PopID();
+  }
+  if (doomed) change([&](Arena& a) { std::erase_if(a.demonstrations, [&](const Demonstration& d) { return d.id == *doomed; }); }, "demonstration deleted");
+}
+
+void BuilderUi::keyboard() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete))) remove_selection();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    tool_ = Tool::Select;
+    selection_.reset();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
+    if (io.KeyShift) redo();
+    else undo();
+  }
+}
+
+}  // namespace sms::desktop

@@ -1,0 +1,80 @@
+#pragma once
+// The Orchestra builder (thesis chapter 4) as Dear ImGui windows: shape drop-down, element
+// palette with click-to-place, the element menu with its parameters and Delete, e-puck
+// placement with "Demo", a file name with "Build", drag to move, undo/redo. It works on the
+// core's Arena directly (no server) and draws the arena with the off-screen renderer's scene
+// code, so the desktop window and `studio render-ui` show the same thing. One frame() per
+// ImGui frame, on the thread that owns the ImGui context.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/arena/arena.hpp"
+#include "studio/render/canvas.hpp"
+#include "studio/render/scene/view_transform.hpp"
+
+namespace sms::desktop {
+
+enum class Tool { Select, Disk, Quad, SpawnDisk, SpawnQuad, Obstacle, Light, Epuck };
+
+struct Selection {
+  enum class Kind { Patch, Spawn, Obstacle, Light, Pending } kind;
+  ElementId id = 0;      // the element's id; for Pending, the index of the e-puck
+  bool operator==(const Selection&) const = default;
+};
+
+class BuilderUi {
+ public:
+  explicit BuilderUi(Arena arena);
+
+  void frame(const render::Fonts& fonts, ImVec2 display);
+
+  const Arena& arena() const { return arena_; }
+  const std::vector<RobotPose>& pending() const { return pending_; }
+  const std::optional<Selection>& selection() const { return selection_; }
+  const std::string& message() const { return message_; }
+  Tool tool() const { return tool_; }
+  // Where the arena is drawn in the last frame: for tests that click at world points.
+  const render::ViewTransform& view() const { return view_; }
+
+  // "Build" with the typed file name: the window writes NAME.argos; tests record it.
+  std::function<void(const std::string& file_name, const Arena& arena)> on_build;
+
+  // The actions the widgets call, public so that scripts and tests can drive them too.
+  void set_tool(Tool tool) { tool_ = tool; }
+  void place(const Vec2& at);
+  void select_at(const Vec2& at);
+  void remove_selection();
+  void save_demonstration();
+  void undo();
+  void redo();
+
+ private:
+  void palette();
+  void canvas();
+  void side_panel();
+  void element_menu();
+  void demonstrations();
+  void arena_settings();
+  void keyboard();
+  void change(const std::function<void(Arena&)>& edit, const std::string& what);
+  Vec2 world(ImVec2 screen) const;
+
+  Arena arena_;
+  Tool tool_ = Tool::Select;
+  std::optional<Selection> selection_;
+  std::vector<RobotPose> pending_;
+  std::vector<Arena> undo_, redo_;
+  std::string message_;
+  char file_name_[128] = "arena";
+  char demo_name_[128] = "";
+  render::ViewTransform view_;
+  bool dragging_ = false;
+  Vec2 drag_offset_{0, 0};
+  std::optional<Arena> drag_start_;
+};
+
+const char* tool_name(Tool tool);
+
+}  // namespace sms::desktop

@@ -1,0 +1,147 @@
+// The desktop builder's UI driven headless: ImGui frames rendered off-screen with synthetic
+// mouse and key input, checked against the Arena it edits.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include "core/arena/presets.hpp"
+#include "core/formats/arena_argos.hpp"
+#include "studio/desktop/builder_ui.hpp"
+#include "studio/render/offscreen_renderer.hpp"
+
+using namespace sms;
+using desktop::BuilderUi;
+using desktop::Selection;
+using desktop::Tool;
+
+namespace {
+
+// Frames of the builder at 1280 x 800 with a scripted mouse and keyboard.
+class Driver {
+ public:
+  explicit Driver(Arena arena) : ui(std::move(arena)) { frame(); }
+
+  render::Image frame(const render::InputFunction& input = {}) {
+    return renderer.render(1280, 800, [&](render::Canvas& c) { ui.frame(c.fonts, ImVec2(c.width, c.height)); },
+                           [&](ImGuiIO& io) {
+                             io.MousePos = mouse;
+                             io.MouseDown[0] = down;
+                             for (bool& k : io.KeysDown) k = false;
+                             io.KeyCtrl = io.KeyShift = false;
+                             if (input) input(io);
+                           });
+  }
+  ImVec2 screen(double x, double y) const { return ui.view().to_screen(Vec2(x, y)); }
+  void click(double x, double y) {
+    mouse = screen(x, y);
+    frame();
+    down = true;
+    frame();
+    down = false;
+    frame();
+  }
+  void drag(Vec2 from, Vec2 to) {
+    mouse = screen(from.x(), from.y());
+    frame();
+    down = true;
+    frame();
+    for (int k = 1; k <= 5; ++k) {
+      const Vec2 p = from + (to - from) * (k / 5.0);
+      mouse = screen(p.x(), p.y());
+      frame();
+    }
+    down = false;
+    frame();
+  }
+  void press(ImGuiKey key, bool ctrl = false, bool shift = false) {
+    frame([&](ImGuiIO& io) {
+      io.KeysDown[key] = true;
+      io.KeyCtrl = ctrl;
+      io.KeyShift = shift;
+    });
+    frame();
+  }
+
+  render::OffscreenRenderer renderer;
+  BuilderUi ui;
+  ImVec2 mouse{-1, -1};
+  bool down = false;
+};
+
+Arena empty_arena() {
+  Arena a;
+  a.shape = standard_dodecagon();
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("clicks place elements where the arena is clicked, and a drag moves one") {
+  Driver d(empty_arena());
+  d.ui.set_tool(Tool::Disk);
+  d.click(0.0, 0.6);
+  REQUIRE(d.ui.arena().patches.size() == 1);
+  const Disk disk = std::get<Disk>(d.ui.arena().patches[0].area);
+  CHECK(disk.center.x() == doctest::Approx(0.0).epsilon(0.02));
+  CHECK(disk.center.y() == doctest::Approx(0.6).epsilon(0.02));
+  d.ui.set_tool(Tool::Light);
+  d.click(0.0, -1.0);
+  d.ui.set_tool(Tool::Obstacle);
+  d.click(0.5, 0.0);
+  CHECK(d.ui.arena().lights.size() == 1);
+  CHECK(d.ui.arena().obstacles.size() == 1);
+
+  d.ui.set_tool(Tool::Select);
+  d.drag(Vec2(0.0, 0.6), Vec2(-0.4, 0.3));
+  const Disk moved = std::get<Disk>(d.ui.arena().patches[0].area);
+  CHECK(moved.center.x() == doctest::Approx(-0.4).epsilon(0.03));
+  CHECK(moved.center.y() == doctest::Approx(0.3).epsilon(0.03));
+}
+
+TEST_CASE("Delete removes the selection, Ctrl+Z and Ctrl+Shift+Z undo and redo it") {
+  Driver d(*make_preset("aac"));
+  d.ui.set_tool(Tool::Select);
+  d.click(0.0, 0.6);  // the black disc
+  REQUIRE(d.ui.selection());
+  CHECK(d.ui.selection()->kind == Selection::Kind::Patch);
+  d.press(ImGuiKey_Delete);
+  CHECK(d.ui.arena().patches.size() == 1);
+  d.press(ImGuiKey_Z, true);
+  CHECK(d.ui.arena().patches.size() == 2);
+  d.press(ImGuiKey_Z, true, true);
+  CHECK(d.ui.arena().patches.size() == 1);
+  d.press(ImGuiKey_Escape);
+  CHECK(d.ui.tool() == Tool::Select);
+}
+
+TEST_CASE("e-pucks placed and saved with Demo become a demonstration, and Build hands over the arena") {
+  Driver d(empty_arena());
+  d.ui.set_tool(Tool::Epuck);
+  for (double x : {-0.2, 0.0, 0.2}) d.click(x, 0.1);
+  CHECK(d.ui.pending().size() == 3);
+  d.ui.save_demonstration();
+  REQUIRE(d.ui.arena().demonstrations.size() == 1);
+  CHECK(d.ui.arena().demonstrations[0].robots.size() == 3);
+  CHECK(d.ui.pending().empty());
+  std::string built;
+  d.ui.on_build = [&](const std::string& name, const Arena& arena) { built = name + ":" + write_arena_argos(arena); };
+  d.ui.save_demonstration();  // nothing placed: a message, no empty demonstration
+  CHECK(d.ui.arena().demonstrations.size() == 1);
+  CHECK(d.ui.message().find("place e-pucks first") != std::string::npos);
+  // The Build button, clicked where the panel draws it.
+  d.mouse = ImVec2(1230, 61);
+  d.frame();
+  d.down = true;
+  d.frame();
+  d.down = false;
+  d.frame();
+  REQUIRE(built.rfind("arena:", 0) == 0);
+  CHECK(built.find("<demonstration") != std::string::npos);
+}
+
+TEST_CASE("an impossible placement is refused with its reason and changes nothing") {
+  Driver d(empty_arena());
+  d.ui.set_tool(Tool::Disk);
+  d.click(1.25, 1.25);  // outside the walls
+  CHECK(d.ui.arena().patches.empty());
+  CHECK(d.ui.message().find("refused") == 0);
+}
