@@ -2,7 +2,7 @@
 # Installs the Debian packages the studio needs, only when some are missing (idempotent:
 # a machine that has them all is left untouched and this takes well under a second).
 # With --tests, also what only the tests need: Debian's chromium, Node.js and npm (unless a
-# node is already installed), R irace, curl and wrk.
+# node is already installed), R irace, curl, wrk, and Xvfb for the desktop window's test.
 set -euo pipefail
 
 packages=(
@@ -11,9 +11,10 @@ packages=(
   doctest-dev
   libcpp-httplib-dev libsqlite3-dev
   libosmesa6-dev libimgui-dev libpng-dev fonts-dejavu-core
+  libglfw3-dev libgl-dev
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(r-cran-irace curl wrk chromium)
+  packages+=(r-cran-irace curl wrk chromium xvfb xauth libgl1-mesa-dri)
   # Debian's nodejs and npm, unless this machine already has a node (another packaging of it
   # would conflict with Debian's npm).
   command -v node >/dev/null || packages+=(nodejs)

@@ -1,19 +1,26 @@
-# Off-screen pictures: OSMesa + ImGui draw lists, PNG. The scene and chart drawing
-# (scene/, charts/) only touch ImDrawList, so the desktop window can share it.
-add_library(sms_render STATIC
+# Drawing with ImGui draw lists, with no GL library of its own: the scene and the charts, the
+# fonts, ImGui's triangles on GL 1.x and PNG. Whoever links it brings the GL: OSMesa for the
+# off-screen renderer, libGL for the desktop window (never both in one binary).
+add_library(sms_scene STATIC
   render/png_codec.cpp
+  render/fonts.cpp
   render/draw_data_gl.cpp
-  render/offscreen_renderer.cpp
-  render/render_thread.cpp
   render/scene/arena_drawing.cpp
   render/charts/plot_frame.cpp
   render/charts/curve_chart.cpp
   render/charts/box_chart.cpp
   render/charts/pfsm_diagram.cpp
+)
+target_include_directories(sms_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_scene PUBLIC sms_core PkgConfig::IMGUI PRIVATE PNG::PNG)
+
+# Off-screen pictures: OSMesa (llvmpipe) renders the scenes; one render thread.
+add_library(sms_render STATIC
+  render/offscreen_renderer.cpp
+  render/render_thread.cpp
   render/pictures.cpp
 )
-target_include_directories(sms_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sms_render PUBLIC sms_core PkgConfig::IMGUI PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
+target_link_libraries(sms_render PUBLIC sms_scene PRIVATE PkgConfig::OSMESA Threads::Threads)
 
 # The server: SQLite store, REST (cpp-httplib), WebSocket (Boost.Beast) and design jobs.
 # A library so the integration tests can use the store directly.
@@ -36,7 +43,20 @@ target_link_libraries(sms_server PUBLIC sms_core sms_render nlohmann_json::nlohm
 # and `studio render-ui`.
 add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp)
 target_include_directories(sms_desktop_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sms_desktop_ui PUBLIC sms_render)
+target_link_libraries(sms_desktop_ui PUBLIC sms_scene)
+
+# The desktop window: GLFW + libGL, so a binary of its own (the studio links OSMesa);
+# `studio desktop` runs it. Built when GLFW and OpenGL are installed.
+find_package(glfw3 QUIET)
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+if(glfw3_FOUND AND OpenGL_FOUND)
+  add_executable(studio-desktop desktop/desktop_main.cpp desktop/input_script.cpp)
+  target_link_libraries(studio-desktop PRIVATE sms_desktop_ui glfw OpenGL::GL CLI11::CLI11)
+  target_compile_definitions(studio-desktop PRIVATE SMS_VERSION="${PROJECT_VERSION}")
+  set(SMS_HAVE_DESKTOP ON PARENT_SCOPE)
+else()
+  message(STATUS "GLFW or OpenGL not found: studio-desktop is not built (scripts/setup.sh installs them)")
+endif()
 
 add_executable(studio
   main.cpp
@@ -50,6 +70,7 @@ add_executable(studio
   cli/experiment_command.cpp
   cli/serve_command.cpp
   cli/render_commands.cpp
+  cli/desktop_command.cpp
 )
 target_link_libraries(studio PRIVATE sms_core sms_server sms_render sms_desktop_ui CLI11::CLI11)
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

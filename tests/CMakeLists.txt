@@ -72,10 +72,18 @@ endif()
 
 # The desktop builder's UI, driven headless with synthetic ImGui input.
 add_executable(desktop_tests desktop/test_builder_ui.cpp)
-target_link_libraries(desktop_tests PRIVATE sms_desktop_ui doctest::doctest)
+target_link_libraries(desktop_tests PRIVATE sms_desktop_ui sms_render doctest::doctest)
 doctest_discover_tests(desktop_tests TEST_PREFIX "desktop.")
 
 # ctest splits test names at ';' (doctest_discover_tests), and a half-name matches no doctest
 # case, so that "test" passes without running anything: refuse such names.
 add_test(NAME tests.names_without_semicolons
   COMMAND bash -c "! grep -rn --include=*.cpp -E 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")
+
+# The desktop window for real under Xvfb, driven by scripted input (skipped without xvfb-run;
+# not in the sanitizer build, where Mesa's and X's own allocations would swamp LeakSanitizer).
+if(TARGET studio-desktop AND NOT SMS_SANITIZE)
+  add_test(NAME desktop.window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/desktop/run_window.sh
+           $<TARGET_FILE:studio-desktop> $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(desktop.window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()

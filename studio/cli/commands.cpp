@@ -16,6 +16,7 @@
 #include "studio/cli/calibrate_command.hpp"
 #include "studio/cli/design_command.hpp"
 #include "studio/cli/experiment_command.hpp"
+#include "studio/cli/desktop_command.hpp"
 #include "studio/cli/render_commands.hpp"
 #include "studio/cli/serve_command.hpp"
 #include "studio/cli/simulate_command.hpp"
@@ -129,6 +130,7 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_design(app, exit_code);
   add_experiment(app, exit_code);
   add_render_commands(app, exit_code);
+  add_desktop(app, exit_code);
   add_serve(app, exit_code);
 }
 

@@ -242,6 +242,18 @@ void BuilderUi::save_demonstration() {
   }
 }
 
+void BuilderUi::build() {
+  if (!file_name_[0]) {
+    message_ = "type a file name first";
+    return;
+  }
+  if (on_build) on_build(file_name_, arena_);
+  message_ = std::string("built ") + file_name_ + ".argos";
+}
+
+void BuilderUi::set_file_name(const std::string& name) { std::snprintf(file_name_, sizeof file_name_, "%s", name.c_str()); }
+void BuilderUi::set_demonstration_name(const std::string& name) { std::snprintf(demo_name_, sizeof demo_name_, "%s", name.c_str()); }
+
 void BuilderUi::undo() {
   if (undo_.empty()) return;
   redo_.push_back(arena_);
@@ -265,10 +277,7 @@ void BuilderUi::side_panel() {
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##file", file_name_, sizeof file_name_);
   ImGui::SameLine();
-  if (ImGui::Button("Build", ImVec2(-1, 0))) {
-    if (on_build) on_build(file_name_, arena_);
-    message_ = std::string("built ") + file_name_ + ".argos";
-  }
+  if (ImGui::Button("Build", ImVec2(-1, 0))) build();
   ImGui::Separator();
   arena_settings();
   ImGui::Separator();

@@ -49,6 +49,9 @@ class BuilderUi {
   void save_demonstration();
   void undo();
   void redo();
+  void set_file_name(const std::string& name);
+  void set_demonstration_name(const std::string& name);
+  void build();  // what the Build button does
 
  private:
   void palette();

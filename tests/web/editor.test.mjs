@@ -175,7 +175,7 @@ test('Build saves the arena as a named .argos file, downloaded and stored on the
   assert.ok(builds.some((b) => b.name === 'my_shelter' && b.arena_id === id));
 
   await page.setInputFiles('#open-file', `${sourceDir}assets/missions/cfa.argos`);
-  await page.waitForFunction((old) => !location.hash.endsWith(`=${old}`), id);
+  await page.waitForFunction(() => /Opened cfa\.argos/.test(document.querySelector('#toast').textContent));
   assert.equal(await page.inputValue('#arena-name'), 'CFA');
   // A file that is not an arena: a clear message, nothing opened.
   await page.setInputFiles('#open-file', { name: 'broken.argos', mimeType: 'application/xml', buffer: Buffer.from('<argos-configuration><arena') });

@@ -87,6 +87,7 @@ export class Editor {
     const base = this.doc;
     let next;
     try {
+      edit.resolve?.(base);
       next = applyEdit(base, edit);
     } catch (e) {
       this.refused(edit, e.message);
@@ -123,6 +124,7 @@ export class Editor {
     this.adopt(fresh);
     try {
       const base = this.doc;
+      edit.resolve?.(base);
       this.accept(edit, base, await api.replaceArena(this.arenaId, this.revision, applyEdit(base, edit)));
       this.notify('Another editor changed the arena meanwhile: your change was merged into theirs.', 'info');
     } catch (e) {
@@ -259,6 +261,21 @@ export class Editor {
     this.edit({ collection: selection.collection, id: selection.id, before: this.element(selection), after: updated });
   }
 
+  // One field of an element, set on the element as it is when the change is sent (not as the
+  // menu showed it): typing in two fields quickly, or beside another editor, loses nothing.
+  setProperty(selection, update) {
+    if (selection.collection === 'pending') return this.change(selection, update(this.pending[selection.id]));
+    const edit = { collection: selection.collection, id: selection.id, before: null, after: null };
+    edit.resolve = (doc) => {
+      const current = doc[edit.collection].find((e) => e.id === edit.id);
+      if (!current) throw new EditConflict('another editor deleted the element this change was for');
+      edit.before = structuredClone(current);
+      edit.after = update(current);
+      delete edit.resolve;  // undo and redo replay the values it had
+    };
+    this.edit(edit);
+  }
+
   remove(selection) {
     if (!selection) return;
     if (selection.collection === 'pending') {
@@ -272,8 +289,15 @@ export class Editor {
     this.edit({ collection: selection.collection, id: selection.id, before: element, after: null });
   }
 
-  changeField(field, after) {
-    this.edit({ field, before: this.doc[field], after });
+  // The shape or the mission settings, updated as they are when the change is sent.
+  changeField(field, update) {
+    const edit = { field, before: null, after: null };
+    edit.resolve = (doc) => {
+      edit.before = structuredClone(doc[field]);
+      edit.after = update(structuredClone(doc[field]));
+      delete edit.resolve;
+    };
+    this.edit(edit);
   }
 
   // "Demo": the placed e-pucks become a demonstration and leave the arena.

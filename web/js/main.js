@@ -116,23 +116,39 @@ function rotateSelection(degrees) {
   if (!element) return;
   const key = s.collection === 'pending' ? 'heading_deg' : 'orientation_deg';
   if (element[key] === undefined) return;
-  editor.change(s, { ...structuredClone(element), [key]: (element[key] + degrees) % 360 });
+  editor.setProperty(s, (current) => ({ ...structuredClone(current), [key]: (current[key] + degrees) % 360 }));
 }
 
 // --- panels ----------------------------------------------------------------------------------
 
+let inspected = null;  // what the menu shows: "collection:id" and its fields
+
+function inspectorFields(s, element) {
+  if (s.collection === 'pending')
+    return [['heading (deg)', 'heading_deg', 'number', { step: 15 }], ['x (m)', 'position.0', 'number', { step: 0.01 }], ['y (m)', 'position.1', 'number', { step: 0.01 }]];
+  return fieldsOf(s.collection, element);
+}
+
 function renderInspector() {
   const panel = $('#inspector');
-  panel.replaceChildren();
   const s = editor.selection, element = editor.element(s);
   if (!s || !element) {
-    panel.append(create('p', { className: 'hint' }, 'Click an element to edit it; pick a tool on the left to place one.'));
+    inspected = null;
+    panel.replaceChildren(create('p', { className: 'hint' }, 'Click an element to edit it; pick a tool on the left to place one.'));
     return;
   }
-  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : `${s.collection.replace(/s$/, '')} ${s.id ?? '(saving)'}`;
+  const fields = inspectorFields(s, element);
+  const key = `${s.collection}:${s.id}:${fields.map((f) => f[1]).join(',')}`;
+  if (inspected === key) {
+    // The same element: refresh the values in place, never under the user's cursor.
+    for (const input of panel.querySelectorAll('[name]'))
+      if (input !== document.activeElement) input.value = getField(element, input.name);
+    return;
+  }
+  inspected = key;
+  panel.replaceChildren();
+  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : `${s.collection.replace(/s$/, '')} ${s.id}`;
   panel.append(create('h3', {}, title));
-  const fields = s.collection === 'pending' ? [['heading (deg)', 'heading_deg', 'number', { step: 15 }], ['x (m)', 'position.0', 'number', { step: 0.01 }], ['y (m)', 'position.1', 'number', { step: 0.01 }]]
-                                            : fieldsOf(s.collection, element);
   for (const [label, property, type, options] of fields) {
     const row = create('label', {}, label);
     let input;
@@ -148,7 +164,7 @@ function renderInspector() {
     input.onchange = () => {
       const value = type === 'number' ? Number(input.value) : input.value;
       if (type === 'number' && !Number.isFinite(value)) return notify(`${label}: a number, please`, 'error');
-      editor.change(s, setField(element, property, value));
+      editor.setProperty(s, (current) => setField(current, property, value));
     };
     row.append(input);
     panel.append(row);
@@ -161,11 +177,15 @@ function renderInspector() {
 function renderArenaPanel() {
   const doc = editor.doc;
   if (!doc) return;
-  $('#arena-name').value = doc.mission.name;
-  $('#arena-objective').value = doc.mission.objective;
-  $('#arena-robots').value = doc.mission.robots;
-  $('#arena-length').value = doc.mission.length_s;
-  $('#arena-shape').value = shapeName(doc.shape);
+  const show = (selector, value) => {
+    const input = $(selector);
+    if (input !== document.activeElement) input.value = value;  // never under the user's cursor
+  };
+  show('#arena-name', doc.mission.name);
+  show('#arena-objective', doc.mission.objective);
+  show('#arena-robots', doc.mission.robots);
+  show('#arena-length', doc.mission.length_s);
+  show('#arena-shape', shapeName(doc.shape));
   $('#revision').textContent = `arena ${editor.arenaId}, revision ${editor.revision}`;
   const option = [...$('#arena-list').options].find((o) => Number(o.value) === editor.arenaId);
   if (option) option.textContent = `${editor.arenaId}: ${doc.mission.name} (rev ${editor.revision})`;
@@ -180,9 +200,13 @@ function wireArenaPanel(info) {
   shape.add(new Option('custom', 'custom'));
   shape.onchange = () => {
     if (!SHAPES[shape.value]) return;
-    editor.changeField('shape', { ...editor.doc.shape, ...SHAPES[shape.value] });
+    const chosen = SHAPES[shape.value];
+    editor.changeField('shape', (current) => ({ ...current, ...chosen }));
   };
-  const mission = (key, parse) => () => editor.changeField('mission', { ...editor.doc.mission, [key]: parse($(`#arena-${key === 'length_s' ? 'length' : key}`).value) });
+  const mission = (key, parse) => () => {
+    const value = parse($(`#arena-${key === 'length_s' ? 'length' : key}`).value);
+    editor.changeField('mission', (current) => ({ ...current, [key]: value }));
+  };
   $('#arena-name').onchange = mission('name', String);
   $('#arena-objective').onchange = mission('objective', String);
   $('#arena-robots').onchange = mission('robots', Number);
@@ -198,7 +222,7 @@ function renderDemonstrations() {
     const item = create('li');
     item.dataset.id = d.id;
     const name = create('input', { type: 'text', value: d.name, title: 'Rename' });
-    name.onchange = () => editor.change({ collection: 'demonstrations', id: d.id }, { ...d, name: name.value });
+    name.onchange = () => editor.setProperty({ collection: 'demonstrations', id: d.id }, (current) => ({ ...current, name: name.value }));
     const count = create('span', { className: 'count' }, `${d.robots.length} robots`);
     const preview = create('button', { type: 'button' }, editor.preview === d.robots ? 'Hide' : 'Preview');
     preview.onclick = () => {
@@ -262,6 +286,7 @@ function wireFiles(presets) {
   $('#arena-list').onchange = (e) => e.target.value && openArena(Number(e.target.value)).catch((err) => notify(err.message, 'error'));
   $('#open-file').onchange = async (e) => {
     const file = e.target.files[0];
+    e.target.value = '';  // the same file may be opened again
     if (!file) return;
     try {
       const arena = await api.importFile(await file.text());
@@ -271,7 +296,6 @@ function wireFiles(presets) {
       const detail = err.problems?.length ? ` (${err.problems.filter((p) => p.severity === 'error').slice(0, 3).map((p) => `${p.path}: ${p.message}`).join('; ')})` : '';
       notify(`${file.name}: ${err.message}${detail}`, 'error');
     }
-    e.target.value = '';
   };
   $('#build').onclick = async () => {
     const name = $('#build-name').value.trim();
