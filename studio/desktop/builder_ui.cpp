@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cfloat>
 #include <cstring>
 
 #include "core/arena/arena_queries.hpp"
@@ -284,6 +285,48 @@ void BuilderUi::side_panel() {
   element_menu();
   ImGui::Separator();
   demonstrations();
+  ImGui::Separator();
+  design_panel();
+}
+
+bool BuilderUi::start_design(const DesignRequest& request) {
+  std::string error;
+  if (!design_.start(arena_, request, error)) {
+    message_ = "design not started: " + error;
+    return false;
+  }
+  message_ = "design started";
+  return true;
+}
+
+void BuilderUi::design_panel() {
+  if (!ImGui::CollapsingHeader("Design", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  static const char* const methods[] = {"demo-cho", "chocolate", "evostick"};
+  static const char* const titles[] = {"Demonstration-Cho", "Objective-Cho", "Objective-Evo"};
+  int method = 0;
+  for (int k = 0; k < 3; ++k) if (request_.method == methods[k]) method = k;
+  if (ImGui::Combo("method", &method, titles, 3)) request_.method = methods[method];
+  ImGui::InputInt("budget", &request_.budget, 100, 1000);
+  request_.budget = std::clamp(request_.budget, 10, 10'000'000);
+  if (request_.method == "demo-cho") {
+    ImGui::InputInt("iterations", &request_.iterations);
+    request_.iterations = std::clamp(request_.iterations, 1, 10000);
+  }
+  int seed = static_cast<int>(request_.seed);
+  if (ImGui::InputInt("seed", &seed)) request_.seed = static_cast<std::uint64_t>(std::max(0, seed));
+  const DesignRunner::Snapshot state = design_.snapshot();
+  if (state.running) {
+    if (ImGui::Button("Cancel")) design_.cancel();
+  } else if (ImGui::Button("Start")) {
+    start_design(request_);
+  }
+  ImGui::SameLine();
+  ImGui::ProgressBar(state.planned ? static_cast<float>(state.used) / static_cast<float>(state.planned) : 0.0f, ImVec2(-1, 0),
+                     state.status.empty() ? "no design yet" : state.status.c_str());
+  if (!state.curve.empty())
+    ImGui::PlotLines("##curve", state.curve.data(), static_cast<int>(state.curve.size()), 0,
+                     request_.method == "demo-cho" ? "t per iteration" : "best estimated score", FLT_MAX, FLT_MAX, ImVec2(-1, 90));
+  if (!state.best.empty()) ImGui::TextWrapped("best: %s", state.best.c_str());
 }
 
 void BuilderUi::arena_settings() {

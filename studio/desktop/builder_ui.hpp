@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "studio/desktop/design_runner.hpp"
 #include "studio/render/canvas.hpp"
 #include "studio/render/scene/view_transform.hpp"
 
@@ -52,6 +53,10 @@ class BuilderUi {
   void set_file_name(const std::string& name);
   void set_demonstration_name(const std::string& name);
   void build();  // what the Build button does
+  // The design panel's Start: a design of the arena as it is now, on a worker thread.
+  bool start_design(const DesignRequest& request);
+  void cancel_design() { design_.cancel(); }
+  DesignRunner::Snapshot design_state() const { return design_.snapshot(); }
 
  private:
   void palette();
@@ -61,6 +66,7 @@ class BuilderUi {
   void demonstrations();
   void arena_settings();
   void keyboard();
+  void design_panel();
   void change(const std::function<void(Arena&)>& edit, const std::string& what);
   Vec2 world(ImVec2 screen) const;
 
@@ -76,6 +82,8 @@ class BuilderUi {
   bool dragging_ = false;
   Vec2 drag_offset_{0, 0};
   std::optional<Arena> drag_start_;
+  DesignRunner design_;
+  DesignRequest request_;
 };
 
 const char* tool_name(Tool tool);

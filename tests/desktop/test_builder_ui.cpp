@@ -145,3 +145,26 @@ TEST_CASE("an impossible placement is refused with its reason and changes nothin
   CHECK(d.ui.arena().patches.empty());
   CHECK(d.ui.message().find("refused") == 0);
 }
+
+TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while frames go on") {
+  Arena aac = *make_preset("aac");
+  aac.mission.length_s = 5;
+  Driver d(aac);
+  desktop::DesignRequest request;
+  request.method = "demo-cho";
+  request.budget = 60;
+  request.iterations = 1;
+  REQUIRE(d.ui.start_design(request));
+  for (int k = 0; k < 20000 && d.ui.design_state().running; ++k) d.frame();
+  const auto state = d.ui.design_state();
+  CHECK(state.status == "finished");
+  CHECK(state.curve.size() == 2);  // PFSM_0 and one iteration
+  CHECK(state.best.rfind("--nstates", 0) == 0);
+  // A method that needs an objective, on an arena without one: refused, said why.
+  Arena plain;
+  plain.shape = standard_dodecagon();
+  Driver e(plain);
+  request.method = "chocolate";
+  CHECK(!e.ui.start_design(request));
+  CHECK(e.ui.message().find("names none") != std::string::npos);
+}

@@ -1,0 +1,49 @@
+#pragma once
+// A design run by the embedded core on a worker thread, for the desktop window: started on a
+// copy of the arena, watched by polling snapshot() once a frame, cancelled at any time.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/arena/arena.hpp"
+#include "core/exec/evaluator.hpp"
+
+namespace sms::desktop {
+
+struct DesignRequest {
+  std::string method = "demo-cho";  // demo-cho, chocolate or evostick
+  int budget = 500;                 // runs (demo-cho: per iteration)
+  int iterations = 3;               // demo-cho
+  std::uint64_t seed = 1;
+  double length_s = 0;  // 0: the arena's
+};
+
+class DesignRunner {
+ public:
+  ~DesignRunner();
+
+  // False (and `error` set) when the arena cannot run that method, or a design is running.
+  bool start(const Arena& arena, const DesignRequest& request, std::string& error);
+  void cancel();
+
+  struct Snapshot {
+    bool running = false;
+    std::string status;         // "running", "finished", "cancelled", "failed: ..."
+    std::vector<float> curve;   // t per iteration (demo-cho) or the best estimated score
+    std::string best;           // the best design so far: --fsm-config or weights
+    int used = 0, planned = 0;  // simulation runs
+  };
+  Snapshot snapshot() const;
+
+  struct Shared;
+
+ private:
+  std::shared_ptr<Shared> shared_;
+  std::thread worker_;
+};
+
+}  // namespace sms::desktop
