@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cfloat>
 #include <cstring>
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/validation.hpp"
+#include "core/formats/fsm_config.hpp"
+#include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
 
@@ -67,7 +68,7 @@ const char* tool_name(Tool tool) {
 BuilderUi::BuilderUi(Arena arena) : arena_(std::move(arena)) {}
 
 void BuilderUi::frame(const render::Fonts& fonts, ImVec2 display) {
-  (void)fonts;
+  fonts_ = &fonts;
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(kPaletteWidth, display.y));
   ImGui::Begin("Palette", nullptr, kFixed);
@@ -252,6 +253,15 @@ void BuilderUi::build() {
   message_ = std::string("built ") + file_name_ + ".argos";
 }
 
+void BuilderUi::save() {
+  if (!file_name_[0]) {
+    message_ = "type a file name first";
+    return;
+  }
+  if (on_save) on_save(file_name_, arena_);
+  message_ = std::string("saved ") + file_name_ + ".json";
+}
+
 void BuilderUi::set_file_name(const std::string& name) { std::snprintf(file_name_, sizeof file_name_, "%s", name.c_str()); }
 void BuilderUi::set_demonstration_name(const std::string& name) { std::snprintf(demo_name_, sizeof demo_name_, "%s", name.c_str()); }
 
@@ -279,6 +289,7 @@ void BuilderUi::side_panel() {
   ImGui::InputText("##file", file_name_, sizeof file_name_);
   ImGui::SameLine();
   if (ImGui::Button("Build", ImVec2(-1, 0))) build();
+  if (ImGui::Button("Save JSON", ImVec2(-1, 0))) save();
   ImGui::Separator();
   arena_settings();
   ImGui::Separator();
@@ -321,12 +332,30 @@ void BuilderUi::design_panel() {
     start_design(request_);
   }
   ImGui::SameLine();
-  ImGui::ProgressBar(state.planned ? static_cast<float>(state.used) / static_cast<float>(state.planned) : 0.0f, ImVec2(-1, 0),
+  const float done = state.status == "finished" ? 1.0f : state.planned ? static_cast<float>(state.used) / static_cast<float>(state.planned) : 0.0f;
+  ImGui::ProgressBar(done, ImVec2(-1, 0),
                      state.status.empty() ? "no design yet" : state.status.c_str());
-  if (!state.curve.empty())
+  if (!state.curve.empty()) {
+    // From zero, so that a flat curve still shows as a line.
+    const float top = *std::max_element(state.curve.begin(), state.curve.end());
     ImGui::PlotLines("##curve", state.curve.data(), static_cast<int>(state.curve.size()), 0,
-                     request_.method == "demo-cho" ? "t per iteration" : "best estimated score", FLT_MAX, FLT_MAX, ImVec2(-1, 90));
-  if (!state.best.empty()) ImGui::TextWrapped("best: %s", state.best.c_str());
+                     request_.method == "demo-cho" ? "t per iteration" : "best estimated score", std::min(0.0f, top), top > 0 ? top * 1.1f : 1.0f,
+                     ImVec2(ImGui::GetContentRegionAvail().x, 90));
+  }
+  if (state.best.empty()) return;
+  ImGui::TextWrapped("best: %s", state.best.c_str());
+  const auto parsed = parse_fsm_config(state.best);
+  if (!parsed.pfsm || !fonts_) return;
+  // The PFSM diagram of the picture renderer, drawn into this window: the diagram draws from
+  // (0, 0), so its vertices are moved to the reserved place afterwards.
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float width = ImGui::GetContentRegionAvail().x, height = width * 0.75f;
+  ImDrawList& draw = *ImGui::GetWindowDrawList();
+  const int first = draw.VtxBuffer.Size;
+  render::Canvas canvas{draw, *fonts_, width, height};
+  render::draw_pfsm_diagram(canvas, *parsed.pfsm, "best design");
+  for (int k = first; k < draw.VtxBuffer.Size; ++k) draw.VtxBuffer[k].pos = ImVec2(draw.VtxBuffer[k].pos.x + at.x, draw.VtxBuffer[k].pos.y + at.y);
+  ImGui::Dummy(ImVec2(width, height));
 }
 
 void BuilderUi::arena_settings() {

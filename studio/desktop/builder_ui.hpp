@@ -41,6 +41,8 @@ class BuilderUi {
 
   // "Build" with the typed file name: the window writes NAME.argos; tests record it.
   std::function<void(const std::string& file_name, const Arena& arena)> on_build;
+  // "Save JSON" with the typed file name: the window writes NAME.json.
+  std::function<void(const std::string& file_name, const Arena& arena)> on_save;
 
   // The actions the widgets call, public so that scripts and tests can drive them too.
   void set_tool(Tool tool) { tool_ = tool; }
@@ -53,6 +55,7 @@ class BuilderUi {
   void set_file_name(const std::string& name);
   void set_demonstration_name(const std::string& name);
   void build();  // what the Build button does
+  void save();   // what the Save JSON button does
   // The design panel's Start: a design of the arena as it is now, on a worker thread.
   bool start_design(const DesignRequest& request);
   void cancel_design() { design_.cancel(); }
@@ -84,6 +87,7 @@ class BuilderUi {
   std::optional<Arena> drag_start_;
   DesignRunner design_;
   DesignRequest request_;
+  const render::Fonts* fonts_ = nullptr;
 };
 
 const char* tool_name(Tool tool);

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   int width = 1280, height = 800;
   app.add_option("FILE", file, "An arena to open (.json or .argos); default an empty dodecagon");
   app.add_option("--script", script_file, "Replay scripted input (docs/desktop.md) and close when it ends");
-  app.add_option("--out", out_dir, "Directory that Build writes NAME.argos into")->capture_default_str();
+  app.add_option("--out", out_dir, "Directory that Build (NAME.argos) and Save JSON (NAME.json) write into")->capture_default_str();
   app.add_option("--width", width, "Window width")->check(CLI::Range(320, 8192))->capture_default_str();
   app.add_option("--height", height, "Window height")->check(CLI::Range(240, 8192))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -118,6 +118,15 @@ int main(int argc, char** argv) {
   ui.on_build = [&](const std::string& name, const Arena& a) {
     const auto path = std::filesystem::path(out_dir) / (name + ".argos");
     if (write_atomically(path, write_arena_argos(a))) {
+      std::cout << "studio desktop: wrote " << path.string() << std::endl;
+    } else {
+      std::cerr << "studio desktop: cannot write " << path.string() << "\n";
+      exit_code = 3;
+    }
+  };
+  ui.on_save = [&](const std::string& name, const Arena& a) {
+    const auto path = std::filesystem::path(out_dir) / (name + ".json");
+    if (write_atomically(path, write_arena_json(a))) {
       std::cout << "studio desktop: wrote " << path.string() << std::endl;
     } else {
       std::cerr << "studio desktop: cannot write " << path.string() << "\n";

@@ -69,12 +69,13 @@ std::optional<InputScript> InputScript::parse(const std::string& text, std::stri
         io.KeysDown[io.KeyMap[code]] = false;
         io.KeyCtrl = io.KeyShift = false;
       });
-    } else if (command == "demo" || command == "build") {
+    } else if (command == "demo" || command == "build" || command == "save") {
       std::string name;
       std::getline(words >> std::ws, name);
-      if (command == "build" && name.empty()) return fail("build needs a file name");
+      if (command != "demo" && name.empty()) return fail(command + " needs a file name");
       if (command == "demo") f.push_back([name](ImGuiIO&, BuilderUi& ui) { ui.set_demonstration_name(name); ui.save_demonstration(); });
-      else f.push_back([name](ImGuiIO&, BuilderUi& ui) { ui.set_file_name(name); ui.build(); });
+      else if (command == "build") f.push_back([name](ImGuiIO&, BuilderUi& ui) { ui.set_file_name(name); ui.build(); });
+      else f.push_back([name](ImGuiIO&, BuilderUi& ui) { ui.set_file_name(name); ui.save(); });
     } else if (command == "wait") {
       int frames = 0;
       if (!(words >> frames) || frames < 0 || frames > 100000) return fail("wait needs a number of frames");
@@ -83,7 +84,7 @@ std::optional<InputScript> InputScript::parse(const std::string& text, std::stri
       f.push_back([](ImGuiIO&, BuilderUi&) {});
       break;
     } else {
-      return fail("unknown command '" + command + "' (tool, click, drag, key, demo, build, wait, quit)");
+      return fail("unknown command '" + command + "' (tool, click, drag, key, demo, build, save, wait, quit)");
     }
     // A frame between commands, so that ImGui sees every press and release.
     f.push_back([](ImGuiIO&, BuilderUi&) {});

@@ -2,7 +2,7 @@
 // Scripted input for the desktop window, frame by frame: how the window is tested under Xvfb
 // with the real GLFW + OpenGL path, and how a session can be replayed. One command a line:
 //   tool Disk | click X Y | drag X1 Y1 X2 Y2 | key Delete|Escape|Ctrl+Z|Ctrl+Shift+Z
-//   demo NAME | build NAME | wait FRAMES | quit
+//   demo NAME | build NAME | save NAME | wait FRAMES | quit
 // Coordinates are metres in the arena; '#' starts a comment.
 #include <deque>
 #include <functional>

@@ -18,5 +18,9 @@ check '"name": "three on black"' "the demonstration saved with Demo"
 check '"length": 0.3,' "the obstacle deleted, then restored by Ctrl+Z"
 robots=$(sed -n '/"demonstrations"/,$p' "$work/arena.json" | grep -c '"heading_deg"')
 [ "$robots" = 3 ] || { echo "FAIL: the demonstration has $robots robots, not 3"; fail=1; }
+# Save JSON wrote the same arena the .argos holds.
+"$studio" validate "$work/window_arena.json" >/dev/null 2>&1 || { echo "FAIL: the saved JSON does not read"; fail=1; }
+diff <(grep -E '"(center|position)"' "$work/window_arena.json") <(grep -E '"(center|position)"' "$work/arena.json") >/dev/null ||
+  { echo "FAIL: the saved JSON differs from the built .argos"; fail=1; }
 [ $fail -eq 0 ] && echo "the window built the arena as scripted"
 exit $fail

@@ -3,10 +3,14 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "core/arena/presets.hpp"
 #include "core/formats/arena_argos.hpp"
 #include "studio/desktop/builder_ui.hpp"
 #include "studio/render/offscreen_renderer.hpp"
+#include "studio/render/png_codec.hpp"
 
 using namespace sms;
 using desktop::BuilderUi;
@@ -158,8 +162,14 @@ TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while fram
   for (int k = 0; k < 20000 && d.ui.design_state().running; ++k) d.frame();
   const auto state = d.ui.design_state();
   CHECK(state.status == "finished");
-  CHECK(state.curve.size() == 2);  // PFSM_0 and one iteration
+  REQUIRE(state.curve.size() == 2);  // PFSM_0 and one iteration
+  CHECK(state.curve[0] > 0);
+  CHECK(state.curve[1] > 0);
+  MESSAGE("t: " << state.curve[0] << ", " << state.curve[1]);
   CHECK(state.best.rfind("--nstates", 0) == 0);
+  // The panel with its curve and PFSM diagram, kept for a look (a test artifact).
+  const render::Image shown = d.frame();
+  std::ofstream(std::filesystem::temp_directory_path() / "sms-desktop-design.png", std::ios::binary) << render::encode_png(shown);
   // A method that needs an objective, on an arena without one: refused, said why.
   Arena plain;
   plain.shape = standard_dodecagon();
