@@ -8,6 +8,9 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
+
+#include <GL/gl.h>
 
 #include "core/arena/arena.hpp"
 #include "core/formats/arena_argos.hpp"
@@ -16,6 +19,7 @@
 #include "studio/desktop/input_script.hpp"
 #include "studio/render/draw_data_gl.hpp"
 #include "studio/render/fonts.hpp"
+#include "studio/render/png_codec.hpp"
 
 namespace {
 
@@ -58,17 +62,35 @@ bool write_atomically(const std::filesystem::path& path, const std::string& text
   return !ec;
 }
 
+// The frame just drawn, read back from the window's back buffer (rows bottom-up in GL).
+void save_screenshot(const std::string& path, int width, int height) {
+  render::Image image;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  std::vector<std::uint8_t> rows(image.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride, image.pixels.data() + static_cast<std::size_t>(y) * stride);
+  if (write_atomically(path, render::encode_png(image))) std::cout << "studio desktop: wrote " << path << std::endl;
+  else std::cerr << "studio desktop: cannot write " << path << "\n";
+}
+
 void on_glfw_error(int code, const char* text) { std::cerr << "studio desktop: GLFW error " << code << ": " << text << "\n"; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Swarm Mission Studio's desktop builder (a window; studio render-ui draws it off-screen)", "studio desktop"};
-  std::string file, script_file, out_dir = ".";
+  std::string file, script_file, out_dir = ".", screenshot;
   int width = 1280, height = 800;
   app.add_option("FILE", file, "An arena to open (.json or .argos); default an empty dodecagon");
   app.add_option("--script", script_file, "Replay scripted input (docs/desktop.md) and close when it ends");
   app.add_option("--out", out_dir, "Directory that Build (NAME.argos) and Save JSON (NAME.json) write into")->capture_default_str();
+  app.add_option("--screenshot", screenshot, "With --script: write the window's last frame as PNG when the script ends");
   app.add_option("--width", width, "Window width")->check(CLI::Range(320, 8192))->capture_default_str();
   app.add_option("--height", height, "Window height")->check(CLI::Range(240, 8192))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -143,6 +165,7 @@ int main(int argc, char** argv) {
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
     render::render_draw_data(*ImGui::GetDrawData(), fb_width, fb_height);
+    if (!screenshot.empty() && glfwWindowShouldClose(window)) save_screenshot(screenshot, fb_width, fb_height);
     glfwSwapBuffers(window);
   }
   render::delete_texture(font_texture);

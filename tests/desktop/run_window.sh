@@ -7,7 +7,10 @@ desktop=$1 studio=$2 src=$3
 command -v xvfb-run >/dev/null || { echo "run_window.sh: xvfb-run is needed (scripts/setup.sh --tests installs xvfb)" >&2; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" "$desktop" --script "$src/tests/desktop/build_in_window.script" --out "$work"
+artifacts=${ARTIFACTS:-$(dirname "$desktop")/../desktop-artifacts}
+mkdir -p "$artifacts"
+timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" "$desktop" --script "$src/tests/desktop/build_in_window.script" --out "$work" \
+  --screenshot "$artifacts/window.png"
 "$studio" import "$work/window_arena.argos" -o "$work/arena.json" >/dev/null
 fail=0
 check() { if grep -qF -- "$1" "$work/arena.json"; then :; else echo "FAIL: $2"; fail=1; fi; }
@@ -22,5 +25,7 @@ robots=$(sed -n '/"demonstrations"/,$p' "$work/arena.json" | grep -c '"heading_d
 "$studio" validate "$work/window_arena.json" >/dev/null 2>&1 || { echo "FAIL: the saved JSON does not read"; fail=1; }
 diff <(grep -E '"(center|position)"' "$work/window_arena.json") <(grep -E '"(center|position)"' "$work/arena.json") >/dev/null ||
   { echo "FAIL: the saved JSON differs from the built .argos"; fail=1; }
-[ $fail -eq 0 ] && echo "the window built the arena as scripted"
+# The window's own last frame: a PNG of its size (kept in $artifacts for a look).
+[ "$(head -c 8 "$artifacts/window.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || { echo "FAIL: no screenshot of the window"; fail=1; }
+[ $fail -eq 0 ] && echo "the window built the arena as scripted (its last frame: $artifacts/window.png)"
 exit $fail
