@@ -41,6 +41,7 @@ add_library(sms_core STATIC
   sim/physics.cpp
   sim/run.cpp
   sim/calibration.cpp
+  exec/controller_text.cpp
   exec/simulation_target.cpp
   exec/thread_pool_evaluator.cpp
   design/race_statistics.cpp

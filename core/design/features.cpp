@@ -11,6 +11,22 @@
 
 namespace sms::design {
 
+std::string_view feature_kind_name(FeatureKind kind) {
+  switch (kind) {
+    case FeatureKind::PatchesObstaclesNeighbours: return "final";
+    case FeatureKind::Patches: return "patches";
+    case FeatureKind::Hungarian: return "hungarian";
+  }
+  return "final";
+}
+
+std::optional<FeatureKind> feature_kind_named(std::string_view name) {
+  for (FeatureKind k : {FeatureKind::PatchesObstaclesNeighbours, FeatureKind::Patches, FeatureKind::Hungarian})
+    if (feature_kind_name(k) == name) return k;
+  return std::nullopt;
+}
+
+
 double feature_decay(double x, double d) { return std::exp(-2 * std::log(10.0) * x / d); }
 
 FeatureMap::FeatureMap(const Arena& arena, FeatureKind kind, std::vector<Vec2> reference)

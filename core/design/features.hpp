@@ -1,6 +1,7 @@
 #pragma once
 // Features of a final swarm state (thesis 6.2, design-core.md section 3): what Demonstration-Cho
 // compares between the user's demonstrations and the swarm's runs.
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -15,6 +16,11 @@ enum class FeatureKind {
   Patches,                     // eq. 6.2-6.3: patch features without obstacles or neighbours
   Hungarian,                   // eq. 6.1: distances to an assigned demonstration robot
 };
+
+// The names the command line, the REST API and result files use: "final", "patches",
+// "hungarian". An unknown name gives nullopt.
+std::string_view feature_kind_name(FeatureKind kind);
+std::optional<FeatureKind> feature_kind_named(std::string_view name);
 
 // f(x) = exp(-2 ln 10 x / d): 1 at 0, 0.1 at d/2 (d: the diameter of the arena's inner circle).
 double feature_decay(double x, double d);

@@ -2,9 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/control/evostick.hpp"
-#include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/exec/controller_text.hpp"
 
 namespace sms::exec {
 
@@ -17,17 +15,10 @@ TargetWorker::TargetWorker(const SimulationTarget& target) : settings_(target.se
 }
 
 Outcome TargetWorker::run(const Experiment& experiment) {
-  std::unique_ptr<control::ControllerFactory> controllers;
-  if (experiment.kind == ControllerKind::Pfsm) {
-    auto parsed = parse_fsm_config(experiment.controller);
-    if (parsed.error) throw std::invalid_argument("fsm-config: " + describe(*parsed.error));
-    controllers = std::make_unique<control::PfsmFactory>(std::move(*parsed.pfsm));
-  } else {
-    auto parsed = control::parse_evostick_weights(experiment.controller);
-    if (!parsed.weights) throw std::invalid_argument("weights: " + parsed.error);
-    controllers = std::make_unique<control::EvostickFactory>(*parsed.weights);
-  }
-  const sim::RunResult result = sim::run(arena_, *controllers, objective_.get(), experiment.seed, settings_);
+  const ControllerParse parsed = parse_controller(experiment.kind, experiment.controller);
+  if (!parsed.factory)
+    throw std::invalid_argument((experiment.kind == ControllerKind::Pfsm ? "fsm-config: " : "weights: ") + parsed.error);
+  const sim::RunResult result = sim::run(arena_, *parsed.factory, objective_.get(), experiment.seed, settings_);
   Outcome outcome;
   outcome.score = result.score ? result.score->score : 0.0;
   for (const sim::Pose& p : result.final) outcome.final_positions.push_back(p.position);

@@ -51,18 +51,6 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
   return out.dump(1) + "\n";
 }
 
-namespace {
-
-const char* feature_name(design::FeatureKind k) {
-  switch (k) {
-    case design::FeatureKind::PatchesObstaclesNeighbours: return "final";
-    case design::FeatureKind::Patches: return "patches";
-    case design::FeatureKind::Hungarian: return "hungarian";
-  }
-  return "final";
-}
-
-}  // namespace
 
 std::string write_demo_cho_json(const design::DemoChoResult& r, const design::DemoChoSettings& s, const DesignContext& context) {
   ordered_json out{{"format", "swarm-mission-studio/design"},
@@ -73,7 +61,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"seed", context.seed},
                    {"iterations", s.iterations},
                    {"budget_per_iteration", s.budget_per_iteration},
-                   {"features", feature_name(s.features)},
+                   {"features", std::string(design::feature_kind_name(s.features))},
                    {"runs_used", r.runs_used},
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};

@@ -56,17 +56,11 @@ class DemoChoProgress final : public design::DemoChoObserver {
   ProgressDisplay& bar_;
 };
 
-design::FeatureKind feature_kind(const std::string& name) {
-  if (name == "patches") return design::FeatureKind::Patches;
-  if (name == "hungarian") return design::FeatureKind::Hungarian;
-  return design::FeatureKind::PatchesObstaclesNeighbours;
-}
-
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   design::DemoChoSettings settings;
   settings.iterations = o.iterations;
   settings.budget_per_iteration = o.budget;
-  settings.features = feature_kind(o.features);
+  settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the name
   settings.seed = o.seed;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
   ProgressDisplay bar(stderr);

@@ -5,9 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "core/control/evostick.hpp"
-#include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/exec/controller_text.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/run_json.hpp"
 #include "core/sim/run.hpp"
@@ -35,22 +33,13 @@ std::unique_ptr<control::ControllerFactory> make_controllers(const SimulateOptio
     exit_code = kExitBadInput;
     return nullptr;
   }
-  if (!o.weights.empty()) {
-    const auto parsed = control::parse_evostick_weights(o.weights);
-    if (!parsed.weights) {
-      std::cerr << "studio: --weights: " << parsed.error << "\n";
-      exit_code = kExitBadInput;
-      return nullptr;
-    }
-    return std::make_unique<control::EvostickFactory>(*parsed.weights);
-  }
-  const auto parsed = parse_fsm_config(o.fsm_config);
-  if (parsed.error) {
-    std::cerr << "studio: --fsm-config: " << describe(*parsed.error) << "\n";
+  const bool weights = !o.weights.empty();
+  auto parsed = exec::parse_controller(weights ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm, weights ? o.weights : o.fsm_config);
+  if (!parsed.factory) {
+    std::cerr << "studio: " << (weights ? "--weights: " : "--fsm-config: ") << parsed.error << "\n";
     exit_code = kExitBadInput;
-    return nullptr;
   }
-  return std::make_unique<control::PfsmFactory>(*parsed.pfsm);
+  return std::move(parsed.factory);
 }
 
 void simulate(const SimulateOptions& o, int& exit_code) {

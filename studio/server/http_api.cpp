@@ -102,8 +102,9 @@ void install_arena_routes(httplib::Server& s, ApiContext& c) {
   }));
   s.Get(arena + R"(/export\.argos)", guarded([&c](const auto& req, auto& res) {
     const std::string fsm = req.get_param_value("fsm_config");
-    if (!fsm.empty() && parse_fsm_config(fsm).error)
-      throw ApiError(422, "invalid_fsm_config", "fsm_config: " + describe(*parse_fsm_config(fsm).error), "/fsm_config");
+    if (!fsm.empty())
+      if (const auto parsed = parse_fsm_config(fsm); parsed.error)
+        throw ApiError(422, "invalid_fsm_config", "fsm_config: " + describe(*parsed.error), "/fsm_config");
     res.set_header("Content-Disposition", "attachment; filename=\"arena-" + std::to_string(id_in(req, 1)) + ".argos\"");
     res.set_content(c.arenas.export_argos(id_in(req, 1), fsm), "application/xml");
   }));

@@ -52,7 +52,7 @@ JobSettings parse_settings(const std::string& method, const Json& body) {
   s.iterations = static_cast<int>(integer_field(body, "iterations", s.iterations, 1, 10'000));
   s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
   if (const auto it = body.find("features"); it != body.end()) {
-    if (!it->is_string() || (*it != "final" && *it != "patches" && *it != "hungarian"))
+    if (!it->is_string() || !design::feature_kind_named(it->get<std::string>()))
       throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
     s.features = it->get<std::string>();
   }
@@ -62,12 +62,6 @@ JobSettings parse_settings(const std::string& method, const Json& body) {
     s.length_s = it->get<double>();
   }
   return s;
-}
-
-design::FeatureKind feature_kind(const std::string& name) {
-  if (name == "patches") return design::FeatureKind::Patches;
-  if (name == "hungarian") return design::FeatureKind::Hungarian;
-  return design::FeatureKind::PatchesObstaclesNeighbours;
 }
 
 // The arena a job runs in, with the settings' overrides, checked for what the method needs.
@@ -346,7 +340,7 @@ void JobManager::run_job(std::int64_t id) {
       design::DemoChoSettings d;
       d.iterations = s.iterations;
       d.budget_per_iteration = s.budget;
-      d.features = feature_kind(s.features);
+      d.features = *design::feature_kind_named(s.features);  // parse_settings checked it
       d.seed = s.seed;
       if (info) d.objective_direction = info->direction;
       const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);

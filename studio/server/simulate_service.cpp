@@ -3,10 +3,8 @@
 #include <memory>
 
 #include "core/arena/validation.hpp"
-#include "core/control/evostick.hpp"
-#include "core/control/pfsm.hpp"
+#include "core/exec/controller_text.hpp"
 #include "core/formats/arena_json.hpp"
-#include "core/formats/fsm_config.hpp"
 #include "core/formats/run_json.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/compiled_arena.hpp"
@@ -23,15 +21,9 @@ std::unique_ptr<control::ControllerFactory> controllers_of(const Json& body) {
     throw ApiError(422, "invalid_simulation", "give exactly one controller: \"fsm_config\" (AutoMoDe) or \"weights\" (EvoStick)", "/fsm_config");
   const char* field = has_fsm ? "fsm_config" : "weights";
   if (!body[field].is_string()) throw ApiError(422, "invalid_simulation", std::string(field) + " must be a string", std::string("/") + field);
-  const std::string text = body[field].get<std::string>();
-  if (has_weights) {
-    auto parsed = control::parse_evostick_weights(text);
-    if (!parsed.weights) throw ApiError(422, "invalid_simulation", "weights: " + parsed.error, "/weights");
-    return std::make_unique<control::EvostickFactory>(*parsed.weights);
-  }
-  auto parsed = parse_fsm_config(text);
-  if (parsed.error) throw ApiError(422, "invalid_simulation", "fsm_config: " + describe(*parsed.error), "/fsm_config");
-  return std::make_unique<control::PfsmFactory>(std::move(*parsed.pfsm));
+  auto parsed = exec::parse_controller(has_weights ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm, body[field].get<std::string>());
+  if (!parsed.factory) throw ApiError(422, "invalid_simulation", std::string(field) + ": " + parsed.error, std::string("/") + field);
+  return std::move(parsed.factory);
 }
 
 double number_field(const Json& body, const char* name, double fallback, double low, double high) {
