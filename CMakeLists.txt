@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SMS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMS_BUILD_TESTS "Build the unit tests" ON)
 option(SMS_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
+option(SMS_WITH_MPI "Build the MPI evaluator when Open MPI is installed (docs/cluster.md)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SMS_SANITIZE)

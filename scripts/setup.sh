@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the studio needs, only when some are missing (idempotent:
 # a machine that has them all is left untouched and this takes well under a second).
+# Open MPI is among them so that `mpirun studio design` works (docs/cluster.md); the build
+# itself does without it (cmake -DSMS_WITH_MPI=OFF, or when it is not installed).
 # With --tests, also what only the tests need: Debian's chromium, Node.js and npm (unless a
 # node is already installed), R irace, curl, wrk, and Xvfb for the desktop window's test.
 set -euo pipefail
@@ -12,6 +14,7 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev
   libosmesa6-dev libimgui-dev libpng-dev fonts-dejavu-core
   libglfw3-dev libgl-dev
+  libopenmpi-dev openmpi-bin
 )
 if [ "${1:-}" = "--tests" ]; then
   packages+=(r-cran-irace curl wrk chromium xvfb xauth libgl1-mesa-dri)

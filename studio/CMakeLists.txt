@@ -71,6 +71,27 @@ add_executable(studio
   cli/serve_command.cpp
   cli/render_commands.cpp
   cli/desktop_command.cpp
+  cli/evaluator_choice.cpp
 )
 target_link_libraries(studio PRIVATE sms_core sms_server sms_render sms_desktop_ui CLI11::CLI11)
+
+# One design over many machines (docs/cluster.md): Open MPI, optional. Without it the studio
+# is the same but for mpirun.
+if(SMS_WITH_MPI)
+  # MPI's C interface from C++ (the C++ bindings are deprecated and not used).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+endif()
+add_library(sms_cluster_wire STATIC cluster/wire.cpp)
+target_include_directories(sms_cluster_wire PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_cluster_wire PUBLIC sms_core)
+if(MPI_CXX_FOUND)
+  add_library(sms_cluster STATIC cluster/mpi_world.cpp cluster/mpi_protocol.cpp cluster/mpi_evaluator.cpp cluster/mpi_worker.cpp)
+  target_link_libraries(sms_cluster PUBLIC sms_cluster_wire MPI::MPI_CXX Threads::Threads)
+  target_link_libraries(studio PRIVATE sms_cluster)
+  target_compile_definitions(studio PRIVATE SMS_HAVE_MPI)
+  set(SMS_HAVE_MPI ON PARENT_SCOPE)
+else()
+  message(STATUS "MPI not found or SMS_WITH_MPI=OFF: the studio is built without mpirun support")
+endif()
 target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

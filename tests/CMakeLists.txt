@@ -20,8 +20,9 @@ add_executable(unit_tests
   unit/test_design.cpp
   unit/test_min_norm_point.cpp
   unit/test_features.cpp
+  unit/test_cluster_wire.cpp
 )
-target_link_libraries(unit_tests PRIVATE sms_core doctest::doctest)
+target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_wire doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(unit_tests)
 
@@ -68,6 +69,13 @@ doctest_discover_tests(render_tests TEST_PREFIX "render.")
 if(NOT SMS_SANITIZE)
   add_test(NAME web.editor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh $<TARGET_FILE:studio>)
   set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
+# The studio under mpirun (docs/cluster.md): the same designs as the thread pool, worker
+# failures. Only where the studio was built with MPI, and not under the sanitizers.
+if(SMS_HAVE_MPI AND NOT SMS_SANITIZE)
+  add_test(NAME cluster.mpirun COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_mpi.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster.mpirun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 # The desktop builder's UI, driven headless with synthetic ImGui input.

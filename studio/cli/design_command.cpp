@@ -11,12 +11,12 @@
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/formats/irace_parameters.hpp"
-#include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
+#include "studio/cli/evaluator_choice.hpp"
 #include "studio/cli/progress_display.hpp"
 
 namespace sms::cli {
@@ -28,14 +28,42 @@ struct DesignOptions {
   int budget = 10000;
   int iterations = 50;
   std::uint64_t seed = 0;
-  int threads = 0;
+  EvaluatorOptions evaluation;
   double length_s = 0;
 };
 
-// Ctrl-C asks the running evaluator to stop; the design then ends with what it has.
+// Ctrl-C (or SIGUSR1, which mpirun forwards to its ranks) asks the running evaluator to
+// stop; the design then ends with what it has.
 std::atomic<exec::Evaluator*> g_running{nullptr};
 extern "C" void on_interrupt(int) {
   if (exec::Evaluator* e = g_running.load()) e->request_stop();
+}
+
+class StopOnSignals {
+ public:
+  explicit StopOnSignals(exec::Evaluator& evaluator) {
+    g_running.store(&evaluator);
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGUSR1, on_interrupt);
+  }
+  ~StopOnSignals() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGUSR1, SIG_DFL);
+    g_running.store(nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
+// The evaluator for the command, or nullptr after reporting why there is none.
+std::unique_ptr<exec::Evaluator> evaluator_or_report(const DesignOptions& o, const exec::SimulationTarget& target, int& exit_code) {
+  try {
+    return make_evaluator(target, o.evaluation);
+  } catch (const std::exception& e) {
+    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return nullptr;
+  }
 }
 
 // Demonstration-Cho's events as lines (after the bar's line on a terminal).
@@ -70,8 +98,14 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   try {
     result = design::demonstration_cho(arena, pool, settings, &progress);
   } catch (const std::invalid_argument& e) {
+    bar.finish();
     std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
     exit_code = kExitBadInput;
+    return;
+  } catch (const std::exception& e) {
+    bar.finish();
+    std::cerr << "studio: the design failed: " << e.what() << "\n";
+    exit_code = kExitFailure;
     return;
   }
   bar.finish();
@@ -103,12 +137,10 @@ void design(const DesignOptions& o, int& exit_code) {
       return;
     }
     exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
-    exec::ThreadPoolEvaluator pool(target, o.threads);
-    g_running.store(&pool);
-    std::signal(SIGINT, on_interrupt);
-    demo_cho(o, *arena, pool, exit_code);
-    std::signal(SIGINT, SIG_DFL);
-    g_running.store(nullptr);
+    const auto pool = evaluator_or_report(o, target, exit_code);
+    if (!pool) return;
+    StopOnSignals stop(*pool);
+    demo_cho(o, *arena, *pool, exit_code);
     return;
   }
   if (!info) {
@@ -119,33 +151,27 @@ void design(const DesignOptions& o, int& exit_code) {
     return;
   }
   exec::SimulationTarget target{*arena, arena->mission.objective, sim::settings_for(*arena)};
-  std::unique_ptr<exec::ThreadPoolEvaluator> pool;
-  try {
-    pool = std::make_unique<exec::ThreadPoolEvaluator>(target, o.threads);
-  } catch (const std::exception& e) {
-    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
-    exit_code = kExitBadInput;
-    return;
-  }
+  const auto pool = evaluator_or_report(o, target, exit_code);
+  if (!pool) return;
   design::DesignSettings settings{o.budget, o.seed, info->direction};
   ProgressDisplay progress(stderr);
-  g_running.store(pool.get());
-  std::signal(SIGINT, on_interrupt);
   const auto start = std::chrono::steady_clock::now();
   design::DesignResult result;
   try {
+    StopOnSignals stop(*pool);
     result = o.method == "chocolate" ? design::design_chocolate(*pool, settings, &progress)
                                      : design::design_evostick(*pool, settings, &progress);
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {
     progress.finish();
-    std::signal(SIGINT, SIG_DFL);
-    g_running.store(nullptr);
     std::cerr << "studio: the design failed: " << e.what() << "\n";
     exit_code = kExitBadInput;
     return;
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::cerr << "studio: the design failed: " << e.what() << "\n";
+    exit_code = kExitFailure;
+    return;
   }
-  std::signal(SIGINT, SIG_DFL);
-  g_running.store(nullptr);
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const DesignContext context{arena->mission.name, arena->mission.objective, o.seed, seconds};
@@ -185,7 +211,7 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", o->output, "The result file (JSON) to write")->required();
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
-  cmd->add_option("--threads", o->threads, "Simulation threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 
   auto* parameters = app.add_subcommand("irace-parameters",

@@ -9,12 +9,12 @@
 
 #include "core/arena/presets.hpp"
 #include "core/design/experiment.hpp"
-#include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/experiment_files.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
+#include "studio/cli/evaluator_choice.hpp"
 
 namespace sms::cli {
 
@@ -25,7 +25,7 @@ namespace {
 struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
-  int threads = 0;
+  EvaluatorOptions evaluation;
   double length_s = 0;
 };
 
@@ -71,12 +71,16 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
   }
   design::ExperimentResult result;
   try {
-    exec::ThreadPoolEvaluator pool({*arena, arena->mission.objective, sim::settings_for(*arena)}, o.threads);
+    const auto pool = make_evaluator({*arena, arena->mission.objective, sim::settings_for(*arena)}, o.evaluation);
     Lines lines;
-    result = design::run_experiment(*arena, pool, o.settings, &lines);
+    result = design::run_experiment(*arena, *pool, o.settings, &lines);
   } catch (const std::invalid_argument& e) {
     std::cerr << "studio: " << o.mission << ": " << e.what() << "\n";
     exit_code = kExitBadInput;
+    return;
+  } catch (const std::exception& e) {
+    std::cerr << "studio: the experiment failed: " << e.what() << "\n";
+    exit_code = kExitFailure;
     return;
   }
   const fs::path dir(o.output);
@@ -108,7 +112,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", o->settings.seed, "The experiment's seed")->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
-  cmd->add_option("--threads", o->threads, "Simulation threads (default: one per core)")->check(CLI::Range(1, 256));
+  add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output, "The directory to write scores.csv, t_curves.csv and experiment.json to")->required();
   cmd->callback([o, &exit_code] { experiment(*o, exit_code); });
 }

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# The studio under Open MPI's mpirun, as a cluster user runs it: the same designs as the
+# thread pool with 2 and 3 ranks, a worker killed or frozen mid-design ends the job with a
+# clear error (never a hang), SIGUSR1 stops with a partial result, bad input is refused once.
+# Usage: test_mpi.sh STUDIO_BINARY SOURCE_DIR. Skipped (77) without mpirun.
+set -uo pipefail
+studio=$1
+src=$2
+command -v mpirun >/dev/null || { echo "mpirun not installed (scripts/setup.sh --tests installs Open MPI)"; exit 77; }
+# mpirun refuses root unless told; CI runs as root. --oversubscribe: 3 ranks on 2 cores.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# The loopback TCP and shared-memory transports only: no probing of other interfaces.
+export OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+work=$(mktemp -d)
+trap 'pkill -KILL -f "$work" 2>/dev/null; rm -rf "$work"' EXIT
+failures=0
+passes=0
+pass() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+mpi() { local n=$1; shift; timeout 300 mpirun -n "$n" --oversubscribe "$studio" "$@"; }
+aac="$src/assets/missions/aac.json"
+
+# A result without its wall time, for comparing designs run on different evaluators.
+timeless() { grep -v '"seconds":' "$1"; }
+same_design() {  # same_design WHAT FILE_A FILE_B
+  if [ -s "$2" ] && [ -s "$3" ] && cmp -s <(timeless "$2") <(timeless "$3"); then pass; else
+    fail "$1: $(basename "$2") and $(basename "$3") differ"; diff <(timeless "$2") <(timeless "$3") | head -5; fi
+}
+
+for method in chocolate evostick demo-cho; do
+  args=(design --method "$method" "$aac" --budget 240 --iterations 3 --seed 11 --length 20)
+  "$studio" "${args[@]}" -o "$work/$method-pool.json" >/dev/null 2>"$work/err" || { fail "$method on the thread pool"; cat "$work/err"; }
+  for ranks in 2 3; do
+    mpi "$ranks" "${args[@]}" -o "$work/$method-$ranks.json" >"$work/out" 2>"$work/err" || {
+      fail "$method with $ranks ranks: exit $?"; cat "$work/err"; }
+    same_design "$method, thread pool vs $ranks ranks" "$work/$method-pool.json" "$work/$method-$ranks.json"
+  done
+done
+
+# studio experiment unchanged under mpirun
+exp=(experiment aac --designs 1 --iterations 2 --budget 60 --seed 2 --length 10)
+"$studio" "${exp[@]}" -o "$work/exp-pool" >/dev/null 2>&1 || fail "experiment on the thread pool"
+mpi 3 "${exp[@]}" -o "$work/exp-3" >/dev/null 2>"$work/err" || { fail "experiment with 3 ranks"; cat "$work/err"; }
+for f in scores.csv t_curves.csv; do
+  cmp -s "$work/exp-pool/$f" "$work/exp-3/$f" && pass || fail "experiment $f differs between the thread pool and 3 ranks"
+done
+
+# Bad input: refused by rank 0 with one message, the workers end with it, no hang.
+mpi 3 design --method chocolate "$work/missing.json" --budget 100 -o "$work/x.json" >"$work/out" 2>"$work/err"
+code=$?
+[ "$code" -ne 0 ] && [ "$code" -ne 124 ] && pass || fail "a missing arena under mpirun: exit $code"
+[ "$(grep -c 'cannot read' "$work/err")" -eq 1 ] && pass || { fail "the error is said once"; cat "$work/err"; }
+
+# pid_of_rank OUTPUT RANK: the process of that rank in the job writing OUTPUT
+pid_of_rank() {
+  for p in $(pgrep -f -- "$1"); do
+    if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then echo "$p"; return; fi
+  done
+}
+# start_long OUTPUT [options]: a design long enough to be interfered with, in the background
+start_long() {
+  local out=$1; shift
+  timeout 120 mpirun -n 3 --oversubscribe "$studio" design --method chocolate "$aac" --budget 20000 --seed 4 --length 30 \
+    -o "$out" "$@" >"$out.log" 2>&1 &
+  job=$!
+  for _ in $(seq 100); do grep -q "runs" "$out.log" 2>/dev/null && return; sleep 0.2; done
+}
+seconds_since() { echo $(( $(date +%s) - $1 )); }
+
+# A worker killed with SIGKILL: mpirun ends the job and names the rank.
+start_long "$work/killed.json"
+victim=$(pid_of_rank "$work/killed.json" 1)
+if [ -n "$victim" ]; then
+  kill -KILL "$victim"
+  t0=$(date +%s); wait "$job"; code=$?
+  [ "$code" -ne 0 ] && [ "$code" -ne 124 ] && pass || fail "a killed worker: exit $code"
+  [ "$(seconds_since "$t0")" -lt 30 ] && pass || fail "a killed worker: the job took $(seconds_since "$t0") s to end"
+  grep -q "rank 1" "$work/killed.json.log" && pass || { fail "the message names rank 1"; cat "$work/killed.json.log"; }
+else
+  fail "no rank 1 process found to kill"; wait "$job"
+fi
+
+# A frozen worker (SIGSTOP): rank 0 gives up after --worker-timeout and says which rank.
+start_long "$work/frozen.json" --worker-timeout 3
+victim=$(pid_of_rank "$work/frozen.json" 2)
+if [ -n "$victim" ]; then
+  kill -STOP "$victim"
+  t0=$(date +%s); wait "$job"; code=$?
+  [ "$code" -eq 4 ] && pass || fail "a frozen worker: exit $code, wanted 4"
+  [ "$(seconds_since "$t0")" -lt 30 ] && pass || fail "a frozen worker: the job took $(seconds_since "$t0") s to end"
+  grep -q "MPI rank 2 did not answer for 3 s" "$work/frozen.json.log" && pass || { fail "the message names rank 2"; cat "$work/frozen.json.log"; }
+  for _ in $(seq 50); do kill -0 "$victim" 2>/dev/null || break; sleep 0.2; done
+  ! kill -0 "$victim" 2>/dev/null && pass || { fail "the frozen worker was left running"; kill -KILL "$victim"; }
+else
+  fail "no rank 2 process found to freeze"; wait "$job"
+fi
+
+# SIGUSR1 to mpirun reaches rank 0: the design stops and writes its partial result.
+start_long "$work/stopped.json"
+launcher=""
+for p in $(pgrep -f -- "$work/stopped.json"); do
+  case "$(cat "/proc/$p/comm" 2>/dev/null)" in mpirun | orterun) launcher=$p ;; esac
+done
+[ -n "$launcher" ] && kill -USR1 "$launcher" || fail "no mpirun process found"
+wait "$job"; code=$?
+[ "$code" -ne 124 ] && pass || fail "SIGUSR1: the job did not end"
+grep -q '"stopped": true' "$work/stopped.json" 2>/dev/null && pass || { fail "SIGUSR1: no partial result"; cat "$work/stopped.json.log"; }
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
