@@ -35,6 +35,7 @@ add_library(sms_server STATIC
   server/http_api.cpp
   server/picture_service.cpp
   server/studio_server.cpp
+  server/launched_design.cpp
 )
 target_include_directories(sms_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_server PUBLIC sms_core sms_render nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
@@ -67,6 +68,7 @@ add_executable(studio
   cli/fsm_config_argv.cpp
   cli/design_command.cpp
   cli/progress_display.cpp
+  cli/design_report.cpp
   cli/experiment_command.cpp
   cli/serve_command.cpp
   cli/render_commands.cpp

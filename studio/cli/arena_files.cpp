@@ -17,9 +17,30 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr std::uintmax_t kMaxFileSize = 64ull << 20;  // an arena file is kilobytes; refuse giants
+
+
+// "-": the whole of stdin (a program piping an arena in; mpirun forwards it to rank 0).
+std::optional<std::string> read_stdin(std::string& error) {
+  std::string content;
+  char buffer[65536];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    content.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (content.size() > kMaxFileSize) {
+      error = "cannot read the arena on stdin: larger than 64 MiB";
+      return std::nullopt;
+    }
+  }
+  if (std::cin.bad()) {
+    error = "cannot read the arena on stdin";
+    return std::nullopt;
+  }
+  return content;
 }
 
+}  // namespace
+
 std::optional<std::string> read_text_file(const fs::path& path, std::string& error) {
+  if (path == "-") return read_stdin(error);
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     error = "cannot read " + path.string() + ": " + (fs::exists(path, ec) ? "not a regular file" : "no such file");

@@ -17,7 +17,7 @@
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/evaluator_choice.hpp"
-#include "studio/cli/progress_display.hpp"
+#include "studio/cli/design_report.hpp"
 
 namespace sms::cli {
 
@@ -30,6 +30,7 @@ struct DesignOptions {
   std::uint64_t seed = 0;
   EvaluatorOptions evaluation;
   double length_s = 0;
+  bool json_lines = false;
 };
 
 // Ctrl-C (or SIGUSR1, which mpirun forwards to its ranks) asks the running evaluator to
@@ -66,23 +67,46 @@ std::unique_ptr<exec::Evaluator> evaluator_or_report(const DesignOptions& o, con
   }
 }
 
-// Demonstration-Cho's events as lines (after the bar's line on a terminal).
-class DemoChoProgress final : public design::DemoChoObserver {
- public:
-  explicit DemoChoProgress(ProgressDisplay& bar) : bar_(bar) {}
-  void on_progress(int used, int planned) override { bar_.on_progress(used, planned); }
-  void on_event(const design::DemoChoEvent& e) override {
-    std::fprintf(stderr, "%siteration %d: t = %s, best t = %s%s, %d runs%s\n", bar_.terminal() ? "\r" : "", e.iteration,
-                 format_rounded(e.t, 4).c_str(),
-                 format_rounded(e.best_t, 4).c_str(),
-                 e.best_true_score ? (", best design's score " + format_rounded(*e.best_true_score, 2)).c_str() : "", e.runs_used,
-                 bar_.terminal() ? "\033[K" : "");
-    std::fflush(stderr);
+// Writes the result (to -o and, with --json-lines, to stdout), says what came out, and sets
+// the exit code: 130 for a design stopped by a signal, as shells do.
+void conclude(const DesignOptions& o, DesignReport& report, const std::string& result_json, bool stopped,
+              const std::string& summary, int& exit_code) {
+  if (!o.output.empty() && !write_or_report(o.output, result_json, exit_code)) {
+    report.finish(nullptr);
+    return;
   }
+  report.finish(&result_json);
+  if (!summary.empty()) report.human() << summary;
+  const std::string where = o.output.empty() ? "the result on stdout" : o.output;
+  if (stopped) {
+    std::cerr << "studio: stopped; the partial result is in " << where << "\n";
+    exit_code = 130;
+    return;
+  }
+  if (!o.output.empty()) report.human() << "wrote " << o.output << "\n";
+}
 
- private:
-  ProgressDisplay& bar_;
-};
+// Runs one design method, turning its errors into messages and exit codes; false on error.
+template <typename Design>
+bool run_reporting_errors(const DesignOptions& o, DesignReport& report, int& exit_code, Design&& design) {
+  try {
+    design();
+    return true;
+  } catch (const std::invalid_argument& e) {
+    report.finish(nullptr);
+    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+  } catch (const std::exception& e) {
+    report.finish(nullptr);
+    std::cerr << "studio: the design failed: " << e.what() << "\n";
+    exit_code = kExitFailure;
+  }
+  return false;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   design::DemoChoSettings settings;
@@ -91,104 +115,78 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the name
   settings.seed = o.seed;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
-  ProgressDisplay bar(stderr);
-  DemoChoProgress progress(bar);
+  DesignReport report(o.json_lines, exec::ControllerKind::Pfsm);
   const auto start = std::chrono::steady_clock::now();
   design::DemoChoResult result;
-  try {
-    result = design::demonstration_cho(arena, pool, settings, &progress);
-  } catch (const std::invalid_argument& e) {
-    bar.finish();
-    std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
-    exit_code = kExitBadInput;
+  if (!run_reporting_errors(o, report, exit_code, [&] { result = design::demonstration_cho(arena, pool, settings, &report); }))
     return;
-  } catch (const std::exception& e) {
-    bar.finish();
-    std::cerr << "studio: the design failed: " << e.what() << "\n";
-    exit_code = kExitFailure;
-    return;
-  }
-  bar.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = seconds_since(start);
   const DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds};
-  if (!write_or_report(o.output, write_demo_cho_json(result, settings, context), exit_code)) return;
-  if (!result.best_design.empty())
-    std::cout << "fsm-config: " << result.best_design << "\nbest t " << format_rounded(result.best_t, 4) << " after "
-              << result.events.size() << " iterations, " << result.runs_used << " runs in " << format_rounded(seconds, 1) << " s\n";
-  if (result.stopped) {
-    std::cerr << "studio: stopped; the partial result is in " << o.output << "\n";
-    exit_code = 130;
+  const std::string summary = result.best_design.empty()
+                                  ? ""
+                                  : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
+                                        std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
+                                        " runs in " + format_rounded(seconds, 1) + " s\n";
+  conclude(o, report, write_demo_cho_json(result, settings, context), result.stopped, summary, exit_code);
+}
+
+void objective_design(const DesignOptions& o, const Arena& arena, const missions::ObjectiveInfo& info, exec::Evaluator& pool,
+                      int& exit_code) {
+  const design::DesignSettings settings{o.budget, o.seed, info.direction};
+  const bool chocolate = o.method == "chocolate";
+  DesignReport report(o.json_lines, chocolate ? exec::ControllerKind::Pfsm : exec::ControllerKind::Evostick);
+  const auto start = std::chrono::steady_clock::now();
+  design::DesignResult result;
+  if (!run_reporting_errors(o, report, exit_code, [&] {
+        result = chocolate ? design::design_chocolate(pool, settings, &report) : design::design_evostick(pool, settings, &report);
+      }))
     return;
-  }
-  std::cout << "wrote " << o.output << "\n";
+  const double seconds = seconds_since(start);
+  const DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds};
+  std::string summary;
+  if (result.best.controller.empty())
+    std::cerr << "studio: stopped before any controller was assessed; the result holds no design\n";
+  else
+    summary = (chocolate ? "fsm-config: " : "weights: ") + result.best.controller + "\nestimated score " +
+              format_rounded(result.best.mean_score, 2) + " over " + std::to_string(result.best.runs) + " runs; " +
+              std::to_string(result.budget_used) + " of " + std::to_string(result.budget) + " runs in " +
+              format_rounded(seconds, 1) + " s\n";
+  conclude(o, report, write_design_json(result, context), result.stopped, summary, exit_code);
 }
 
 void design(const DesignOptions& o, int& exit_code) {
+  if (o.output.empty() && !o.json_lines) {
+    std::cerr << "studio: design needs -o FILE, or --json-lines to have the result on stdout\n";
+    exit_code = kExitBadInput;
+    return;
+  }
   auto arena = load_or_report(o.arena, exit_code);
   if (!arena) return;
   if (!o.objective.empty()) arena->mission.objective = o.objective;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
-  if (o.method == "demo-cho") {
-    if (arena->demonstrations.empty()) {
-      std::cerr << "studio: " << o.arena << ": the arena has no demonstration; Demonstration-Cho learns from them\n";
-      exit_code = kExitBadInput;
-      return;
-    }
-    exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
-    const auto pool = evaluator_or_report(o, target, exit_code);
-    if (!pool) return;
-    StopOnSignals stop(*pool);
-    demo_cho(o, *arena, *pool, exit_code);
+  const bool demo = o.method == "demo-cho";
+  if (demo && arena->demonstrations.empty()) {
+    std::cerr << "studio: " << o.arena << ": the arena has no demonstration; Demonstration-Cho learns from them\n";
+    exit_code = kExitBadInput;
     return;
   }
-  if (!info) {
+  if (!demo && !info) {
     std::cerr << "studio: " << o.arena << ": "
               << (arena->mission.objective.empty() ? "the arena names no objective" : "unknown objective '" + arena->mission.objective + "'")
               << " (choose one with --objective)\n";
     exit_code = kExitBadInput;
     return;
   }
-  exec::SimulationTarget target{*arena, arena->mission.objective, sim::settings_for(*arena)};
+  const exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
   const auto pool = evaluator_or_report(o, target, exit_code);
   if (!pool) return;
-  design::DesignSettings settings{o.budget, o.seed, info->direction};
-  ProgressDisplay progress(stderr);
-  const auto start = std::chrono::steady_clock::now();
-  design::DesignResult result;
-  try {
-    StopOnSignals stop(*pool);
-    result = o.method == "chocolate" ? design::design_chocolate(*pool, settings, &progress)
-                                     : design::design_evostick(*pool, settings, &progress);
-  } catch (const std::invalid_argument& e) {
-    progress.finish();
-    std::cerr << "studio: the design failed: " << e.what() << "\n";
-    exit_code = kExitBadInput;
-    return;
-  } catch (const std::exception& e) {
-    progress.finish();
-    std::cerr << "studio: the design failed: " << e.what() << "\n";
-    exit_code = kExitFailure;
-    return;
-  }
-  progress.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const DesignContext context{arena->mission.name, arena->mission.objective, o.seed, seconds};
-  if (!write_or_report(o.output, write_design_json(result, context), exit_code)) return;
-  if (result.best.controller.empty()) {
-    std::cerr << "studio: stopped before any controller was assessed; " << o.output << " holds no design\n";
-  } else {
-    std::cout << (o.method == "chocolate" ? "fsm-config: " : "weights: ") << result.best.controller << "\n"
-              << "estimated score " << format_rounded(result.best.mean_score, 2) << " over " << result.best.runs << " runs; "
-              << result.budget_used << " of " << result.budget << " runs in " << format_rounded(seconds, 1) << " s\n";
-  }
-  if (result.stopped) {
-    std::cerr << "studio: stopped; the partial result is in " << o.output << "\n";
-    exit_code = 130;  // the convention for a run ended by Ctrl-C
-    return;
-  }
-  std::cout << "wrote " << o.output << "\n";
+  StopOnSignals stop(*pool);
+  if (demo)
+    demo_cho(o, *arena, *pool, exit_code);
+  else
+    objective_design(o, *arena, *info, *pool, exit_code);
 }
 
 }  // namespace
@@ -198,7 +196,7 @@ void add_design(CLI::App& app, int& exit_code) {
                                  "Design a controller: for the arena's objective (AutoMoDe-Chocolate, EvoStick) "
                                  "or from its demonstrations (Demonstration-Cho)");
   auto o = std::make_shared<DesignOptions>();
-  cmd->add_option("ARENA", o->arena, "The arena (.json or .argos)")->required();
+  cmd->add_option("ARENA", o->arena, "The arena (.json or .argos; - reads it from stdin)")->required();
   cmd->add_option("--method", o->method, "chocolate (Objective-Cho), evostick (Objective-Evo) or demo-cho (Demonstration-Cho)")
       ->check(CLI::IsMember({"chocolate", "evostick", "demo-cho"}))
       ->capture_default_str();
@@ -208,7 +206,9 @@ void add_design(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "The result file (JSON) to write")->required();
+  cmd->add_option("-o,--output", o->output, "The result file (JSON) to write");
+  cmd->add_flag("--json-lines", o->json_lines,
+                "Write progress, each iteration's event and finally the result to stdout, one JSON object per line");
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
   add_evaluator_options(*cmd, o->evaluation);

@@ -8,10 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <pthread.h>
+#include <sstream>
 #include <thread>
+#include <unistd.h>
 
 #include "studio/cli/commands.hpp"
 #include "studio/server/access_policy.hpp"
+#include "studio/server/launched_design.hpp"
 #include "studio/server/studio_server.hpp"
 
 namespace sms::cli {
@@ -21,7 +24,37 @@ namespace {
 struct ServeOptions {
   server::ServerOptions server;
   std::string web;
+  std::string job_launch;
 };
+
+// The program a launch command starts, found as posix_spawnp will find it.
+bool on_path(const std::string& program) {
+  if (program.find('/') != std::string::npos) return access(program.c_str(), X_OK) == 0;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+// --job-launch: its words, and this very studio as the program the launcher runs.
+bool configure_launch(ServeOptions& o, int& exit_code) {
+  o.server.jobs.launch = server::split_launch_command(o.job_launch);
+  if (o.server.jobs.launch.empty()) return true;
+  if (!on_path(o.server.jobs.launch.front())) {
+    std::cerr << "studio serve: --job-launch: cannot find '" << o.server.jobs.launch.front() << "' (not an executable on PATH)\n";
+    exit_code = kExitBadInput;
+    return false;
+  }
+  std::error_code ec;
+  o.server.jobs.studio_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) {
+    std::cerr << "studio serve: --job-launch: cannot tell where this studio program is: " << ec.message() << "\n";
+    exit_code = kExitIo;
+    return false;
+  }
+  return true;
+}
 
 // SIGINT and SIGTERM are blocked in every thread and taken by one waiting thread, which
 // stops the server cleanly: running jobs end as "interrupted" with their partial results.
@@ -41,6 +74,7 @@ void serve(ServeOptions& o, int& exit_code) {
   } else {
     o.server.web_dir = o.web;
   }
+  if (!configure_launch(o, exit_code)) return;
   if (!server::is_loopback_host(o.server.host) && o.server.token.empty()) {
     std::cerr << "studio serve: binding " << o.server.host
               << " would let any machine that reaches it edit arenas and start jobs: give --token SECRET (every request must "
@@ -91,7 +125,10 @@ void add_serve(CLI::App& app, int& exit_code) {
   cmd->add_option("--token", o->server.token, "Secret every request and WebSocket upgrade must carry (Authorization: Bearer, or ?token=)");
   cmd->add_option("--allow-origin", o->server.extra_origins, "Another browser origin allowed to write and to open WebSockets");
   cmd->add_option("--jobs", o->server.jobs.concurrent, "Design jobs run at once (more wait in a queue)")->check(CLI::Range(1, 64))->capture_default_str();
-  cmd->add_option("--job-threads", o->server.jobs.threads_per_job, "Simulation threads per job (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--job-threads", o->server.jobs.threads_per_job, "Simulation threads per job, or per MPI rank with --job-launch (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--job-launch", o->job_launch,
+                  "Run each job as a separate design launched by this command, e.g. \"mpirun -n 8 --hostfile hosts\" (words split at "
+                  "spaces; docs/cluster.md)");
   cmd->add_option("--max-body", o->server.max_body_bytes, "Largest request body in bytes (larger: 413)")->check(CLI::Range(1024, 1 << 30))->capture_default_str();
   cmd->add_option("--ws-queue", o->server.ws_queue, "Messages one WebSocket client may fall behind before it is dropped")
       ->check(CLI::Range(8, 1 << 20))

@@ -242,6 +242,11 @@ void install_api(httplib::Server& s, ApiContext& c) {
     if (res.status == 404) message = "there is no " + req.path + " (the API is under /api/v1; GET /api/v1/info)";
     if (res.status == 413) message = "the request body is larger than the limit of " + std::to_string(c.max_body_bytes) + " bytes";
     if (res.status == 400) message = "the request is malformed";
+    // cpp-httplib refuses a POST, PUT or PATCH that has neither a Content-Length nor a chunked
+    // body, even an empty one (curl -X POST without -d sends such a request).
+    if (res.status == 400 && (req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !req.has_header("Content-Length") &&
+        !req.has_header("Transfer-Encoding"))
+      message = "a " + req.method + " needs a Content-Length, even for an empty body (curl: -d '')";
     send_json(res, res.status, ApiError(res.status, default_code(res.status), message).body());
   });
   s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr) {

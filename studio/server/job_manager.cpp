@@ -9,12 +9,15 @@
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/missions/catalog.hpp"
+#include "studio/server/launched_design.hpp"
 
 namespace sms::server {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+}  // namespace
 
 struct JobSettings {
   std::string method;
@@ -33,6 +36,8 @@ struct JobSettings {
     return out;
   }
 };
+
+namespace {
 
 std::int64_t integer_field(const Json& body, const char* name, std::int64_t fallback, std::int64_t low, std::int64_t high) {
   const auto it = body.find(name);
@@ -99,6 +104,8 @@ Json best_of(const Json& event) {
 
 std::string topic_of(std::int64_t id) { return "job:" + std::to_string(id); }
 
+}  // namespace
+
 // Turns the design's callbacks into stored, published events and throttled progress.
 class JobObserver final : public design::DesignObserver, public design::DemoChoObserver {
  public:
@@ -120,12 +127,13 @@ class JobObserver final : public design::DesignObserver, public design::DemoChoO
   void on_iteration(const design::DesignIteration& iteration) override { record(write_design_iteration_json(iteration, kind_)); }
   void on_event(const design::DemoChoEvent& event) override { record(write_demo_cho_event_json(event)); }
   void flush() { store_.set_job_progress(id_, used_, planned_); }
-
- private:
+  // An event as JSON text: stored, then published.
   void record(const std::string& text) {
     const std::int64_t seq = store_.append_job_event(id_, text);
     publish_(topic_of(id_), {{"type", "job.event"}, {"topic", topic_of(id_)}, {"seq", seq}, {"event", Json::parse(text)}}, seq);
   }
+
+ private:
 
   store::StudioStore& store_;
   const JobManager::Publisher& publish_;
@@ -135,7 +143,6 @@ class JobObserver final : public design::DesignObserver, public design::DemoChoO
   Clock::time_point last_publish_{}, last_store_{};
 };
 
-}  // namespace
 
 Json job_view(const store::JobRecord& r, const std::vector<store::JobEvent>* events) {
   Json view{{"id", r.id},
@@ -175,7 +182,7 @@ void JobManager::shutdown() {
     if (stopping_) return;
     stopping_ = true;
     for (auto& [id, running] : running_)
-      if (running.evaluator) running.evaluator->request_stop();
+      if (running.stop) running.stop();
     never_started.assign(queue_.begin(), queue_.end());
     queue_.clear();
   }
@@ -256,7 +263,7 @@ Json JobManager::cancel(std::int64_t id) {
       was_queued = true;
     } else if (const auto r = running_.find(id); r != running_.end()) {
       r->second.cancel_requested = true;
-      if (r->second.evaluator) r->second.evaluator->request_stop();
+      if (r->second.stop) r->second.stop();
     }
   }
   if (was_queued) {
@@ -313,6 +320,111 @@ void JobManager::work() {
   }
 }
 
+// What a design leaves: its result (the partial one when stopped) and whether it was stopped.
+struct DesignEnd {
+  std::string result_json;
+  bool stopped = false;
+};
+
+namespace {
+
+DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer) {
+  const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
+  const auto start = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  if (s.method == "demo-cho") {
+    design::DemoChoSettings d;
+    d.iterations = s.iterations;
+    d.budget_per_iteration = s.budget;
+    d.features = *design::feature_kind_named(s.features);  // parse_settings checked it
+    d.seed = s.seed;
+    if (info) d.objective_direction = info->direction;
+    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
+    return {write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds()}), r.stopped};
+  }
+  const design::DesignSettings d{s.budget, s.seed, info->direction};
+  const design::DesignResult r =
+      s.method == "chocolate" ? design::design_chocolate(pool, d, &observer) : design::design_evostick(pool, d, &observer);
+  return {write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds()}), r.stopped};
+}
+
+// `LAUNCH... studio design - --json-lines ...`: the arena goes in on stdin (mpirun hands it
+// to rank 0, wherever that runs), events and the result come back as JSON lines.
+std::vector<std::string> launch_words(const JobOptions& options, const JobSettings& s) {
+  std::vector<std::string> argv = options.launch;
+  for (const std::string& word : {options.studio_binary, std::string("design"), std::string("-"), std::string("--json-lines"),
+                                  std::string("--method"), s.method, std::string("--budget"), std::to_string(s.budget),
+                                  std::string("--seed"), std::to_string(s.seed)})
+    argv.push_back(word);
+  if (s.method == "demo-cho") {
+    for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features})
+      argv.push_back(word);
+  }
+  if (options.threads_per_job > 0) {
+    argv.push_back("--threads");
+    argv.push_back(std::to_string(options.threads_per_job));
+  }
+  return argv;
+}
+
+std::string describe_end(const LaunchedDesign::Ended& end) {
+  std::string how = end.signal ? "was killed by signal " + std::to_string(end.signal) : "exited with status " + std::to_string(end.exit_code);
+  return "the launched design " + how + (end.stderr_tail.empty() ? "" : ": " + end.stderr_tail);
+}
+
+}  // namespace
+
+DesignEnd JobManager::run_launched(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer) {
+  LaunchedDesign child(launch_words(options_, s), write_arena_json(arena));
+  {
+    std::lock_guard lock(mutex_);
+    running_[id].stop = [&child] { child.request_stop(); };
+    if (stopping_ || running_[id].cancel_requested) child.request_stop();
+  }
+  std::optional<std::string> result;
+  const LaunchedDesign::Ended end = child.run([&](std::string_view line) {
+    const Json message = Json::parse(line, nullptr, false);
+    if (message.is_discarded() || !message.is_object()) return;  // mpirun's own words
+    const std::string type = message.value("type", "");
+    if (type == "progress")
+      observer.on_progress(message["runs"].value("used", 0), message["runs"].value("planned", 0));
+    else if (type == "event")
+      observer.record(message["event"].dump());
+    else if (type == "result")
+      result = message["result"].dump(1);
+  });
+  {
+    std::lock_guard lock(mutex_);
+    running_[id].stop = nullptr;
+  }
+  const bool stopped = end.exit_code == 130;
+  if ((end.exit_code != 0 && !stopped) || !result)
+    throw std::runtime_error(result ? describe_end(end) : describe_end(end) + " (and gave no result)");
+  return {*result, stopped};
+}
+
+DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer) {
+  const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
+  exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
+  exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
+  {
+    std::lock_guard lock(mutex_);
+    running_[id].stop = [&pool] { pool.request_stop(); };
+    if (stopping_ || running_[id].cancel_requested) pool.request_stop();
+  }
+  DesignEnd end;
+  try {
+    end = run_in_process(arena, s, pool, observer);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    running_[id].stop = nullptr;
+    throw;
+  }
+  std::lock_guard lock(mutex_);
+  running_[id].stop = nullptr;
+  return end;
+}
+
 void JobManager::run_job(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) return;
@@ -323,58 +435,22 @@ void JobManager::run_job(std::int64_t id) {
     const Arena arena = job_arena(record->spec.arena_json, s);
     store_.set_job_status(id, "running");
     publish_status(id);
-    const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
-    exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
-    exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
-    {
-      std::lock_guard lock(mutex_);
-      running_[id].evaluator = &pool;
-      if (stopping_ || running_[id].cancel_requested) pool.request_stop();
-    }
     const exec::ControllerKind kind = s.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
     JobObserver observer(store_, publisher_, id, kind);
-    const auto start = Clock::now();
-    bool stopped = false;
-    std::string result_json;
-    if (s.method == "demo-cho") {
-      design::DemoChoSettings d;
-      d.iterations = s.iterations;
-      d.budget_per_iteration = s.budget;
-      d.features = *design::feature_kind_named(s.features);  // parse_settings checked it
-      d.seed = s.seed;
-      if (info) d.objective_direction = info->direction;
-      const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
-      stopped = r.stopped;
-      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      result_json = write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds});
-    } else {
-      const design::DesignSettings d{s.budget, s.seed, info->direction};
-      const design::DesignResult r = s.method == "chocolate" ? design::design_chocolate(pool, d, &observer)
-                                                             : design::design_evostick(pool, d, &observer);
-      stopped = r.stopped;
-      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      result_json = write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds});
-    }
+    const DesignEnd end = options_.launch.empty() ? run_here(id, arena, s, observer) : run_launched(id, arena, s, observer);
     observer.flush();
-    {
+    if (end.stopped) {
       std::lock_guard lock(mutex_);
-      running_[id].evaluator = nullptr;
-      if (stopped) {
-        final_status = running_[id].cancel_requested ? "cancelled" : "interrupted";
-        error = running_[id].cancel_requested ? "cancelled; the result holds the best design so far" : "the server stopped during the job";
-      }
+      final_status = running_[id].cancel_requested ? "cancelled" : "interrupted";
+      error = running_[id].cancel_requested ? "cancelled; the result holds the best design so far" : "the server stopped during the job";
     }
-    store_.set_job_result(id, result_json);
+    store_.set_job_result(id, end.result_json);
   } catch (const ApiError& e) {
     final_status = "failed";
     error = e.what();
   } catch (const std::exception& e) {
     final_status = "failed";
     error = std::string("the design failed: ") + e.what();
-  }
-  {
-    std::lock_guard lock(mutex_);
-    running_[id].evaluator = nullptr;
   }
   store_.set_job_status(id, final_status, error);
   publish_status(id);

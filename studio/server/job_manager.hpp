@@ -13,16 +13,25 @@
 #include <thread>
 #include <vector>
 
+#include "core/arena/arena.hpp"
 #include "core/exec/evaluator.hpp"
 #include "studio/server/api_error.hpp"
 #include "studio/store/studio_store.hpp"
 
 namespace sms::server {
 
+struct DesignEnd;
+struct JobSettings;
+class JobObserver;
+
 struct JobOptions {
   int concurrent = 1;        // jobs running at once
-  int threads_per_job = 0;   // simulation threads of each (0: one per core)
+  int threads_per_job = 0;   // simulation threads of each (0: one per core); per MPI rank when launched
   std::size_t max_queued = 100;
+  // When not empty, each job runs as `launch... studio_binary design - --json-lines ...`
+  // (e.g. mpirun -n 8 --hostfile hosts) instead of on a thread pool in the server.
+  std::vector<std::string> launch;
+  std::string studio_binary;
 };
 
 class JobManager {
@@ -54,11 +63,13 @@ class JobManager {
 
  private:
   struct Running {
-    exec::Evaluator* evaluator = nullptr;
+    std::function<void()> stop;  // asks the running design to stop (set while it runs)
     bool cancel_requested = false;
   };
   void work();
   void run_job(std::int64_t id);
+  DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
+  DesignEnd run_launched(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
   Json enqueue(const store::JobRecord& record);
   void publish_status(std::int64_t id);
 

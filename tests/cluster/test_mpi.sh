@@ -106,5 +106,47 @@ wait "$job"; code=$?
 [ "$code" -ne 124 ] && pass || fail "SIGUSR1: the job did not end"
 grep -q '"stopped": true' "$work/stopped.json" 2>/dev/null && pass || { fail "SIGUSR1: no partial result"; cat "$work/stopped.json.log"; }
 
+# A server whose jobs are launched with mpirun: the same design as on the command line, and a
+# cancel that reaches rank 0 through mpirun (SIGUSR1) and keeps the partial result.
+"$studio" serve --port 0 --data "$work/server" --job-launch "mpirun -n 3 --oversubscribe" >"$work/serve.log" 2>&1 &
+server=$!
+port=""
+for _ in $(seq 100); do
+  port=$(sed -n 's|^studio serve: http://127.0.0.1:\([0-9]*\) .*|\1|p' "$work/serve.log")
+  [ -n "$port" ] && break
+  sleep 0.1
+done
+api="http://127.0.0.1:$port/api/v1"
+job_field() { curl -s "$api/jobs/$1" | grep -o "\"$2\": *\"[a-z]*\"" | head -1 | sed 's/.*"\([a-z]*\)"$/\1/'; }
+wait_job() {  # wait_job ID: until it has ended, 180 s at most
+  for _ in $(seq 1800); do
+    case "$(job_field "$1" status)" in finished | failed | cancelled | interrupted) return ;; esac
+    sleep 0.1
+  done
+}
+configs() { grep -o '"fsm_config": *"[^"]*"' "$1" | sed 's/": */":/'; }
+if [ -n "$port" ]; then
+  curl -s -X POST "$api/arenas" -d '{"preset": "aac"}' >/dev/null
+  curl -s -X POST "$api/jobs" -d '{"method": "chocolate", "arena_id": 1, "budget": 240, "seed": 11, "length_s": 20}' >/dev/null
+  wait_job 1
+  [ "$(job_field 1 status)" = finished ] && pass || { fail "the mpirun job: $(curl -s "$api/jobs/1" | head -c 400)"; }
+  curl -s "$api/jobs/1/result" >"$work/server-job.json"
+  if [ -n "$(configs "$work/server-job.json")" ] && [ "$(configs "$work/server-job.json")" = "$(configs "$work/chocolate-pool.json")" ]; then
+    pass
+  else
+    fail "the mpirun job's designs differ from the command line's"
+  fi
+  curl -s -X POST "$api/jobs" -d '{"method": "chocolate", "arena_id": 1, "budget": 20000, "seed": 2, "length_s": 10}' >/dev/null
+  for _ in $(seq 600); do curl -s "$api/jobs/2" | grep -q '"event_count": *[1-9]' && break; sleep 0.1; done
+  curl -s -X POST "$api/jobs/2/cancel" -d '' >/dev/null
+  wait_job 2
+  [ "$(job_field 2 status)" = cancelled ] && pass || fail "the cancelled mpirun job is $(job_field 2 status)"
+  curl -s "$api/jobs/2/result" | grep -q '"stopped": *true' && pass || fail "the cancelled mpirun job has no partial result"
+else
+  fail "the server did not start: $(cat "$work/serve.log")"
+fi
+kill "$server" 2>/dev/null
+wait "$server" 2>/dev/null
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
