@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|design] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|design|server|render|cluster] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   design  Objective-Cho with a budget of 10,000 on AAC and SCA against random search and the
 #           hand-written controllers (design --quick: 2,000 runs; --budget B, --designs K)
@@ -8,17 +8,25 @@
 #           reading and editing an arena with 50 connections, against GET /api/v1/info
 #           (server SECONDS: the length of each load, default 10)
 #   render  the off-screen renderer: first frame, warm 800 x 800 snapshots with PNG
+#   cluster the same design on the thread pool and under mpirun with 2 and 3 ranks, then the
+#           expected scaling on P cores from the race's batches, the run time and message
+#           sizes (cluster BUDGET: the design's budget, default 2,000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | design | server | render) ;;
-  *) echo "usage: scripts/bench.sh [sim|design|server|render] [ARGS...]" >&2; exit 2 ;;
+  sim | design | server | render | cluster) ;;
+  *) echo "usage: scripts/bench.sh [sim|design|server|render|cluster] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
 if [ "$which" = server ]; then
   exec bash "$root/tests/bench/server_load.sh" "$root/build/studio/studio" "$@"
+fi
+if [ "$which" = cluster ]; then
+  bash "$root/tests/bench/cluster_scaling.sh" "$root/build/studio/studio" "$root" "$@"
+  echo
+  exec "$root/build/tests/bench/cluster_model" --budget "${1:-2000}"
 fi
 exec "$root/build/tests/bench/${which}_bench" "$@"

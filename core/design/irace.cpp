@@ -242,20 +242,30 @@ class Irace {
     race_alive_ = alive;
     const int start_used = used_;
     int quiet_tests = 0;
+    // Instances between two statistical tests are run as one batch: nothing the race decides
+    // can change in between, and one large batch keeps many cores busy where one instance's
+    // handful of runs would not (docs/cluster.md). The runs and their seeds are the same.
+    std::vector<std::pair<std::size_t, std::size_t>> pending;  // (candidate, instance)
     for (int step = 0;; ++step) {
       const std::size_t instance = instance_at(step, iteration, old_instances, order);
       std::vector<std::size_t> to_run;
       for (std::size_t c : alive)
         if (!is_active(candidates_[c].costs[instance])) to_run.push_back(c);
-      if (used_ - start_used + static_cast<int>(to_run.size()) > iteration_budget) {
+      if (used_ - start_used + static_cast<int>(pending.size() + to_run.size()) > iteration_budget) {
         order.resize(static_cast<std::size_t>(step));  // this instance was not run
+        run_batch(pending);
         break;
       }
-      run_batch(to_run, instance);
+      for (std::size_t c : to_run) pending.emplace_back(c, instance);
       const int seen = step + 1;
       // Elites keep their old results; they cannot be dropped until the race has seen them.
       const bool elites_protected = iteration > 1 && seen < old_instances + 1;
-      if (seen >= s_.first_test && (seen - s_.first_test) % s_.each_test == 0 && alive.size() > 1) {
+      const bool test_now = seen >= s_.first_test && (seen - s_.first_test) % s_.each_test == 0 && alive.size() > 1;
+      const bool may_end = static_cast<int>(alive.size()) <= minimum_survivors_ && !elites_protected && seen >= s_.first_test;
+      if (!test_now && !may_end) continue;
+      run_batch(pending);
+      pending.clear();
+      if (test_now) {
         const std::size_t before = alive.size();
         alive = eliminate(alive, order, elites_protected);
         race_alive_ = alive;
@@ -284,13 +294,14 @@ class Irace {
     elites_ = rank(race_alive_, complete);
   }
 
-  void run_batch(const std::vector<std::size_t>& which, std::size_t instance) {
-    if (which.empty()) return;
+  // Runs (candidate, instance) pairs as one batch and records their costs.
+  void run_batch(const std::vector<std::pair<std::size_t, std::size_t>>& runs) {
+    if (runs.empty()) return;
     std::vector<CostQuery> batch;
-    for (std::size_t c : which) batch.push_back({&candidates_[c].configuration, seeds_[instance]});
+    for (const auto& [c, instance] : runs) batch.push_back({&candidates_[c].configuration, seeds_[instance]});
     const std::vector<double> costs = cost_(batch);
-    for (std::size_t k = 0; k < which.size(); ++k) candidates_[which[k]].costs[instance] = costs[k];
-    used_ += static_cast<int>(which.size());
+    for (std::size_t k = 0; k < runs.size(); ++k) candidates_[runs[k].first].costs[runs[k].second] = costs[k];
+    used_ += static_cast<int>(runs.size());
     if (observer_) observer_->on_experiments(used_, s_.budget);
   }
 

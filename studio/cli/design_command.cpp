@@ -187,6 +187,7 @@ void design(const DesignOptions& o, int& exit_code) {
     demo_cho(o, *arena, *pool, exit_code);
   else
     objective_design(o, *arena, *info, *pool, exit_code);
+  if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
 }
 
 }  // namespace

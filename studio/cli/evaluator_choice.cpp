@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/exec/thread_pool_evaluator.hpp"
+#include "core/formats/number_text.hpp"
 #ifdef SMS_HAVE_MPI
 #include "studio/cluster/mpi_evaluator.hpp"
 #endif
@@ -33,10 +34,22 @@ void add_evaluator_options(CLI::App& command, EvaluatorOptions& options) {
 std::string describe(const exec::Evaluator& evaluator) {
   const std::string threads = std::to_string(evaluator.parallelism()) + " threads";
 #ifdef SMS_HAVE_MPI
-  if (cluster::MpiWorld* world = cluster::active_world(); world && world->workers() > 0)
-    return std::to_string(world->workers()) + " MPI worker ranks, " + threads;
+  if (const auto* mpi = dynamic_cast<const cluster::MpiEvaluator*>(&evaluator)) {
+    const auto t = mpi->traffic();
+    auto megabytes = [](std::uint64_t bytes) { return format_rounded(static_cast<double>(bytes) / 1e6, 2) + " MB"; };
+    return std::to_string(cluster::active_world()->workers()) + " MPI worker ranks, " + threads + "; " + std::to_string(t.chunks) +
+           " chunks, " + megabytes(t.bytes_sent) + " out, " + megabytes(t.bytes_received) + " back";
+  }
 #endif
   return threads;
+}
+
+bool distributed([[maybe_unused]] const exec::Evaluator& evaluator) {
+#ifdef SMS_HAVE_MPI
+  return dynamic_cast<const cluster::MpiEvaluator*>(&evaluator) != nullptr;
+#else
+  return false;
+#endif
 }
 
 }  // namespace sms::cli

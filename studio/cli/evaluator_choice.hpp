@@ -24,7 +24,10 @@ std::unique_ptr<exec::Evaluator> make_evaluator(const exec::SimulationTarget& ta
 // Adds --threads and --worker-timeout to a command.
 void add_evaluator_options(CLI::App& command, EvaluatorOptions& options);
 
-// "4 threads" or "3 MPI workers, 8 threads", for progress lines.
+// "4 threads", or "2 MPI worker ranks, 4 threads; 310 chunks, 1.2 MB out, 0.9 MB back" for an
+// MPI evaluator: what the runs went to, for the end of a command's report.
 std::string describe(const exec::Evaluator& evaluator);
+// True for the MPI evaluator.
+bool distributed(const exec::Evaluator& evaluator);
 
 }  // namespace sms::cli

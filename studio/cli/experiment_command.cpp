@@ -74,6 +74,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
     const auto pool = make_evaluator({*arena, arena->mission.objective, sim::settings_for(*arena)}, o.evaluation);
     Lines lines;
     result = design::run_experiment(*arena, *pool, o.settings, &lines);
+    if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
   } catch (const std::invalid_argument& e) {
     std::cerr << "studio: " << o.mission << ": " << e.what() << "\n";
     exit_code = kExitBadInput;

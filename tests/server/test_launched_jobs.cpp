@@ -81,7 +81,7 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
   }
 }
 
-TEST_CASE("a launched job streams over WebSocket, stops with its partial result, and a launch that fails says why") {
+TEST_CASE("a launched job streams over WebSocket, is cancelled with its partial result, and ends interrupted when the server stops") {
   TempDir data;
   ServerProcess server(data.path(), {"--job-launch", "env"});
   Api api(server.http_port());
@@ -112,7 +112,7 @@ TEST_CASE("a launched job streams over WebSocket, stops with its partial result,
   CHECK(job.body["has_result"] == true);
 }
 
-TEST_CASE("a launch command that does not run a design fails the job with its exit status; a missing launcher is refused") {
+TEST_CASE("a launch command that does not run a design fails the job with its exit status, and a missing launcher is refused") {
   TempDir data;
   ServerProcess server(data.path(), {"--job-launch", "false"});
   Api api(server.http_port());

@@ -1,6 +1,7 @@
 // irace: its budget formulas, the Chocolate grammar, and races on problems with a known answer.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/design/chocolate_grammar.hpp"
@@ -148,4 +149,36 @@ TEST_CASE("the committed irace parameter file is the Chocolate grammar") {
   const std::string committed = test::read_file(test::source_dir() / "tests/irace/parameters-chocolate.txt");
   CHECK(committed == write_irace_parameters(chocolate_space()));
   CHECK(std::count(committed.begin(), committed.end(), '\n') == 134);  // a header and 133 parameters
+}
+
+TEST_CASE("a race runs the instances between two statistical tests as one batch") {
+  const ParameterSpace space = toy_space();
+  for (int each_test : {1, 2}) {
+    CAPTURE(each_test);
+    std::vector<std::vector<std::uint64_t>> batch_seeds;
+    std::vector<std::size_t> batch_sizes;
+    const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+      std::vector<std::uint64_t> seeds;
+      std::vector<double> out;
+      for (const CostQuery& q : batch) {
+        if (std::find(seeds.begin(), seeds.end(), q.instance_seed) == seeds.end()) seeds.push_back(q.instance_seed);
+        out.push_back(toy_cost(*q.configuration, q.instance_seed));
+      }
+      batch_seeds.push_back(seeds);
+      batch_sizes.push_back(batch.size());
+      return out;
+    };
+    IraceSettings s;
+    s.budget = 1500;
+    s.seed = 5;
+    s.each_test = each_test;
+    const IraceResult r = run_irace(space, cost, s, nullptr);
+    REQUIRE(batch_seeds.size() > 2);
+    // Before the first test: T_first instances, every configuration on each of them.
+    CHECK(batch_seeds[0].size() == static_cast<std::size_t>(s.first_test));
+    CHECK(batch_sizes[0] == static_cast<std::size_t>(s.first_test * r.history.front().configurations));
+    // Then one test every T_each instances (fewer at the end of a race or of the budget).
+    for (std::size_t b = 1; b < batch_seeds.size(); ++b) CHECK(batch_seeds[b].size() <= static_cast<std::size_t>(std::max(each_test, s.first_test)));
+    CHECK(r.budget_used <= s.budget);
+  }
 }
