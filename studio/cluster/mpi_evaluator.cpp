@@ -14,18 +14,13 @@ namespace sms::cluster {
 
 namespace {
 
-// Each worker holds two chunks, so that it starts the second while the first one's outcomes
-// travel back.
-constexpr int kChunksInFlight = 2;
+// Each worker holds three chunks: its threads take runs from all of them, so they stay busy
+// while one chunk's outcomes travel back and the next chunk travels out.
+constexpr int kChunksInFlight = 3;
 
-// A chunk fills the worker's threads a few times over: big enough that messages are rare,
-// small enough that the batch's end is shared among the workers.
-std::size_t chunk_size(std::size_t batch, int workers, int threads) {
-  const auto per_round = static_cast<std::size_t>(threads);
-  const std::size_t rounds =
-      std::clamp<std::size_t>(batch / (per_round * static_cast<std::size_t>(workers) * kChunksInFlight * 2), 1, 4);
-  return per_round * rounds;
-}
+// Half a worker's threads per chunk: small enough that the end of a batch is shared among
+// the workers, and messages stay cheap next to a run (hundreds of bytes against tens of ms).
+std::size_t chunk_size(int threads) { return static_cast<std::size_t>(std::max(1, (threads + 1) / 2)); }
 
 std::string rank_name(int rank) { return "MPI rank " + std::to_string(rank); }
 
@@ -113,7 +108,7 @@ std::vector<exec::Outcome> MpiEvaluator::evaluate(const std::vector<exec::Experi
   std::list<PendingSend> sends;  // a list: a request's buffer must not move
   auto hand_out = [&](int rank) {
     if (next >= batch.size() || failure || stop_requested()) return;
-    const std::size_t size = chunk_size(batch.size(), world_.workers(), worker_threads_[static_cast<std::size_t>(rank - 1)]);
+    const std::size_t size = chunk_size(worker_threads_[static_cast<std::size_t>(rank - 1)]);
     const std::size_t end = std::min(batch.size(), next + size);
     const Chunk chunk{next, {batch.begin() + static_cast<std::ptrdiff_t>(next), batch.begin() + static_cast<std::ptrdiff_t>(end)}};
     next = end;

@@ -6,26 +6,15 @@
 
 namespace sms::cluster::protocol {
 
-namespace {
-
-class Backoff {
- public:
-  void pause() {
-    if (spins_ < 64) {
-      ++spins_;
-      std::this_thread::yield();
-      return;
-    }
-    std::this_thread::sleep_for(sleep_);
-    sleep_ = std::min(sleep_ * 2, std::chrono::microseconds(1000));
+void Backoff::pause() {
+  if (spins_ < 64) {
+    ++spins_;
+    std::this_thread::yield();
+    return;
   }
-
- private:
-  int spins_ = 0;
-  std::chrono::microseconds sleep_{20};
-};
-
-}  // namespace
+  std::this_thread::sleep_for(sleep_);
+  sleep_ = std::min(sleep_ * 2, std::chrono::microseconds(1000));
+}
 
 MPI_Status probe(int source, int tag) { return *probe_until(source, tag, std::chrono::steady_clock::time_point::max()); }
 

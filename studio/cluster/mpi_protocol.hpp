@@ -23,6 +23,16 @@ inline constexpr int kFailed = 13;   // WorkerFailure
 // Open MPI's blocking calls spin a core while they wait; on a machine where the workers'
 // threads need every core, the waiting rank must sleep instead. These poll with a short
 // backoff (1 ms at most: a run takes tens of milliseconds).
+class Backoff {
+ public:
+  void pause();  // yields at first, then sleeps 20 us doubling up to 1 ms
+  void reset() { *this = Backoff{}; }
+
+ private:
+  int spins_ = 0;
+  std::chrono::microseconds sleep_{20};
+};
+
 MPI_Status probe(int source, int tag);
 // The same with a deadline: nullopt when nothing came by then.
 std::optional<MPI_Status> probe_until(int source, int tag, std::chrono::steady_clock::time_point deadline);

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/exec/thread_pool_evaluator.hpp"
 #include "studio/cluster/mpi_protocol.hpp"
+#include "studio/cluster/worker_pool.hpp"
 
 namespace sms::cluster {
 
@@ -20,16 +20,30 @@ void report_failure(bool invalid_argument, const std::string& message) {
   protocol::send(encode(WorkerFailure{invalid_argument, message}), 0, protocol::kFailed);
 }
 
-// Runs one message's worth of work, answering rank 0; any error becomes a kFailed answer.
-template <typename Work>
-void answering_failures(Work&& work) {
+void send_finished(WorkerPool::Finished& finished) {
+  if (finished.failure) {
+    report_failure(finished.failure->invalid_argument, finished.failure->message);
+    return;
+  }
+  protocol::send(encode(ChunkOutcomes{finished.first, std::move(finished.outcomes)}), 0, protocol::kOutcomes);
+}
+
+// A new pool for a target; answers kReady with its thread count, or kFailed.
+std::unique_ptr<WorkerPool> pool_for(const Bytes& message) {
   try {
-    work();
+    const TargetMessage target = decode_target(message);
+    auto pool = std::make_unique<WorkerPool>(target.target, target.threads > 0 ? target.threads : usable_cores());
+    const std::int32_t count = pool->threads();
+    Bytes reply(sizeof count);
+    std::memcpy(reply.data(), &count, sizeof count);
+    protocol::send(reply, 0, protocol::kReady);
+    return pool;
   } catch (const std::invalid_argument& e) {
     report_failure(true, e.what());
   } catch (const std::exception& e) {
     report_failure(false, e.what());
   }
+  return nullptr;
 }
 
 }  // namespace
@@ -40,34 +54,43 @@ int usable_cores() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+// The rank's main thread: messages from rank 0 in, finished chunks out; the pool's threads
+// run. While runs are in flight it waits on the pool (woken by a finished chunk) between
+// probes; idle, it sleeps with a backoff, so that a waiting rank leaves the cores to others.
 int run_worker(MpiWorld&) {
   // mpirun forwards SIGUSR1 to every rank; it asks rank 0's design to stop, and must not end
   // a worker in the middle of a chunk.
   std::signal(SIGUSR1, SIG_IGN);
-  std::unique_ptr<exec::ThreadPoolEvaluator> pool;
+  std::unique_ptr<WorkerPool> pool;
+  protocol::Backoff idle;
   for (;;) {
-    const MPI_Status status = protocol::probe(0, MPI_ANY_TAG);
+    if (pool)
+      while (auto finished = pool->take_finished(std::chrono::microseconds(0))) send_finished(*finished);
+    int found = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &found, &status);
+    if (!found) {
+      if (pool && pool->busy()) {
+        if (auto finished = pool->take_finished(std::chrono::microseconds(500))) send_finished(*finished);
+      } else {
+        idle.pause();
+      }
+      continue;
+    }
+    idle.reset();
     const Bytes message = protocol::receive(status);
     switch (status.MPI_TAG) {
       case protocol::kTarget:
-        answering_failures([&] {
-          pool.reset();
-          const TargetMessage target = decode_target(message);
-          const int threads = target.threads > 0 ? target.threads : usable_cores();
-          pool = std::make_unique<exec::ThreadPoolEvaluator>(target.target, threads);
-          const std::int32_t count = threads;
-          Bytes reply(sizeof count);
-          std::memcpy(reply.data(), &count, sizeof count);
-          protocol::send(reply, 0, protocol::kReady);
-        });
+        pool.reset();
+        pool = pool_for(message);
         break;
       case protocol::kWork:
-        answering_failures([&] {
+        try {
           if (!pool) throw std::logic_error("work arrived before a target");
-          Chunk chunk = decode_chunk(message);
-          ChunkOutcomes done{chunk.first, pool->evaluate(chunk.experiments)};
-          protocol::send(encode(done), 0, protocol::kOutcomes);
-        });
+          pool->submit(decode_chunk(message));
+        } catch (const std::exception& e) {
+          report_failure(false, e.what());
+        }
         break;
       case protocol::kRelease:
         pool.reset();
@@ -75,7 +98,7 @@ int run_worker(MpiWorld&) {
       case protocol::kShutdown:
         return 0;
       default:
-        return 1;  // a rank that is not ours; mpirun then ends the job
+        return 1;  // not our protocol; mpirun then ends the job
     }
   }
 }
