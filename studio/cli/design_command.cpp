@@ -207,7 +207,7 @@ void add_design(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "The result file (JSON) to write");
+  cmd->add_option("-o,--output", o->output, "The result file (JSON) to write (required unless --json-lines)");
   cmd->add_flag("--json-lines", o->json_lines,
                 "Write progress, each iteration's event and finally the result to stdout, one JSON object per line");
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
