@@ -21,8 +21,9 @@ add_executable(unit_tests
   unit/test_min_norm_point.cpp
   unit/test_features.cpp
   unit/test_cluster_wire.cpp
+  unit/test_worker_pool.cpp
 )
-target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_wire doctest::doctest)
+target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_base doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(unit_tests)
 

@@ -76,6 +76,9 @@ class Loop {
   }
 
   double true_score(const std::string& design) {
+    // Scoring on the objective is not part of the design's plan (it happens only when the best
+    // design changes): the plan grows by its runs, so progress never passes 100%.
+    planned_ += s_.evaluation_runs;
     std::vector<exec::Experiment> batch;
     for (int r = 0; r < s_.evaluation_runs; ++r) batch.push_back({exec::ControllerKind::Pfsm, design, 0x7000000000000000ULL + static_cast<std::uint64_t>(r)});
     double sum = 0;

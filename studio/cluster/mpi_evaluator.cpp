@@ -70,18 +70,23 @@ MpiEvaluator::MpiEvaluator(MpiWorld& world, const exec::SimulationTarget& target
   }
   worker_threads_.assign(static_cast<std::size_t>(world_.workers()), 0);
   std::optional<std::pair<WorkerFailure, int>> refused;
-  for (int answers = 0; answers < world_.workers(); ++answers) {
-    const Reply reply = next_reply(world_, owing, answer_timeout_);
-    owing[reply.rank] = 0;
-    std::int32_t threads = 0;
-    if (reply.tag == protocol::kReady && reply.bytes.size() == sizeof threads) {
-      std::memcpy(&threads, reply.bytes.data(), sizeof threads);
-      worker_threads_[static_cast<std::size_t>(reply.rank - 1)] = std::max(1, static_cast<int>(threads));
-    } else if (reply.tag == protocol::kFailed) {
-      if (!refused) refused.emplace(decode_failure(reply.bytes), reply.rank);
-    } else {
-      throw WireError(rank_name(reply.rank) + " answered a target with an unexpected message");
+  try {
+    for (int answers = 0; answers < world_.workers(); ++answers) {
+      const Reply reply = next_reply(world_, owing, answer_timeout_);
+      owing[reply.rank] = 0;
+      std::int32_t threads = 0;
+      if (reply.tag == protocol::kReady && reply.bytes.size() == sizeof threads) {
+        std::memcpy(&threads, reply.bytes.data(), sizeof threads);
+        worker_threads_[static_cast<std::size_t>(reply.rank - 1)] = std::max(1, static_cast<int>(threads));
+      } else if (reply.tag == protocol::kFailed) {
+        if (!refused) refused.emplace(decode_failure(reply.bytes), reply.rank);
+      } else {
+        throw WireError(rank_name(reply.rank) + " answered a target with an unexpected message");
+      }
     }
+  } catch (const WireError&) {
+    world_.mark_broken();
+    throw;
   }
   if (refused) {
     for (int rank = 1; rank < world_.size(); ++rank) protocol::send({}, rank, protocol::kRelease);
@@ -91,6 +96,7 @@ MpiEvaluator::MpiEvaluator(MpiWorld& world, const exec::SimulationTarget& target
 }
 
 MpiEvaluator::~MpiEvaluator() {
+  if (world_.broken()) return;  // nobody to tell: the world ends with MPI_Abort
   for (int rank = 1; rank < world_.size(); ++rank) protocol::send({}, rank, protocol::kRelease);
 }
 
@@ -99,6 +105,15 @@ MpiEvaluator::~MpiEvaluator() {
 // with no message of this one in flight. Sends do not block: a worker may be sending its
 // outcomes to us at the same moment.
 std::vector<exec::Outcome> MpiEvaluator::evaluate(const std::vector<exec::Experiment>& batch) {
+  try {
+    return gather(batch);
+  } catch (const WireError&) {
+    world_.mark_broken();  // messages of this batch may still be in flight: no clean ending
+    throw;
+  }
+}
+
+std::vector<exec::Outcome> MpiEvaluator::gather(const std::vector<exec::Experiment>& batch) {
   if (stop_requested()) throw exec::Cancelled();
   std::vector<exec::Outcome> results(batch.size());
   if (batch.empty()) return results;

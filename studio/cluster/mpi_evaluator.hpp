@@ -34,6 +34,8 @@ class MpiEvaluator final : public exec::Evaluator {
   Traffic traffic() const { return traffic_; }
 
  private:
+  std::vector<exec::Outcome> gather(const std::vector<exec::Experiment>& batch);
+
   MpiWorld& world_;
   std::chrono::milliseconds answer_timeout_;
   std::vector<int> worker_threads_;  // by worker rank - 1

@@ -25,6 +25,7 @@ class MpiWorld {
   // A worker stopped answering: the end is MPI_Abort (which ends every rank) instead of
   // MPI_Finalize (which would wait for the silent rank forever).
   void mark_broken() { broken_ = true; }
+  bool broken() const { return broken_; }
 
  private:
   int rank_ = 0, size_ = 1;
