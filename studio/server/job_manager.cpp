@@ -374,29 +374,53 @@ std::string describe_end(const LaunchedDesign::Ended& end) {
 
 }  // namespace
 
+// Makes a running design stoppable by cancel() and shutdown() for as long as it lives: declared
+// after the design's pool or process, it is gone before them, however the design ends.
+class JobManager::StopHook {
+ public:
+  StopHook(JobManager& jobs, std::int64_t id, std::function<void()> stop) : jobs_(jobs), id_(id) {
+    std::lock_guard lock(jobs_.mutex_);
+    Running& running = jobs_.running_[id_];
+    running.stop = stop;
+    if (jobs_.stopping_ || running.cancel_requested) stop();
+  }
+  ~StopHook() {
+    std::lock_guard lock(jobs_.mutex_);
+    jobs_.running_[id_].stop = nullptr;
+  }
+  StopHook(const StopHook&) = delete;
+  StopHook& operator=(const StopHook&) = delete;
+
+ private:
+  JobManager& jobs_;
+  std::int64_t id_;
+};
+
+namespace {
+
+// One line of a launched design's stdout; anything that is not one of its JSON objects
+// (mpirun's own words, a malformed line) is passed over.
+void take_line(std::string_view line, JobObserver& observer, std::optional<std::string>& result) {
+  const Json message = Json::parse(line, nullptr, false);
+  if (message.is_discarded() || !message.is_object()) return;
+  const std::string type = message.value("type", "");
+  if (type == "progress" && message.contains("runs") && message["runs"].is_object()) {
+    const Json& runs = message["runs"];
+    observer.on_progress(runs.value("used", 0), runs.value("planned", 0));
+  } else if (type == "event" && message.contains("event")) {
+    observer.record(message["event"].dump());
+  } else if (type == "result" && message.contains("result")) {
+    result = message["result"].dump(1);
+  }
+}
+
+}  // namespace
+
 DesignEnd JobManager::run_launched(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer) {
   LaunchedDesign child(launch_words(options_, s), write_arena_json(arena));
-  {
-    std::lock_guard lock(mutex_);
-    running_[id].stop = [&child] { child.request_stop(); };
-    if (stopping_ || running_[id].cancel_requested) child.request_stop();
-  }
+  const StopHook hook(*this, id, [&child] { child.request_stop(); });
   std::optional<std::string> result;
-  const LaunchedDesign::Ended end = child.run([&](std::string_view line) {
-    const Json message = Json::parse(line, nullptr, false);
-    if (message.is_discarded() || !message.is_object()) return;  // mpirun's own words
-    const std::string type = message.value("type", "");
-    if (type == "progress")
-      observer.on_progress(message["runs"].value("used", 0), message["runs"].value("planned", 0));
-    else if (type == "event")
-      observer.record(message["event"].dump());
-    else if (type == "result")
-      result = message["result"].dump(1);
-  });
-  {
-    std::lock_guard lock(mutex_);
-    running_[id].stop = nullptr;
-  }
+  const LaunchedDesign::Ended end = child.run([&](std::string_view line) { take_line(line, observer, result); });
   const bool stopped = end.exit_code == 130;
   if ((end.exit_code != 0 && !stopped) || !result)
     throw std::runtime_error(result ? describe_end(end) : describe_end(end) + " (and gave no result)");
@@ -407,22 +431,8 @@ DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSet
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
-  {
-    std::lock_guard lock(mutex_);
-    running_[id].stop = [&pool] { pool.request_stop(); };
-    if (stopping_ || running_[id].cancel_requested) pool.request_stop();
-  }
-  DesignEnd end;
-  try {
-    end = run_in_process(arena, s, pool, observer);
-  } catch (...) {
-    std::lock_guard lock(mutex_);
-    running_[id].stop = nullptr;
-    throw;
-  }
-  std::lock_guard lock(mutex_);
-  running_[id].stop = nullptr;
-  return end;
+  const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
+  return run_in_process(arena, s, pool, observer);
 }
 
 void JobManager::run_job(std::int64_t id) {

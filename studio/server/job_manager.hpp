@@ -66,6 +66,7 @@ class JobManager {
     std::function<void()> stop;  // asks the running design to stop (set while it runs)
     bool cancel_requested = false;
   };
+  class StopHook;
   void work();
   void run_job(std::int64_t id);
   DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
