@@ -70,6 +70,8 @@ add_executable(studio
   cli/progress_display.cpp
   cli/design_report.cpp
   cli/experiment_command.cpp
+  cli/experiment_report.cpp
+  cli/stop_on_signals.cpp
   cli/serve_command.cpp
   cli/render_commands.cpp
   cli/desktop_command.cpp

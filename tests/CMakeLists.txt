@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_race_statistics.cpp
   unit/test_irace.cpp
   unit/test_design.cpp
+  unit/test_experiment.cpp
   unit/test_min_norm_point.cpp
   unit/test_features.cpp
   unit/test_cluster_wire.cpp

@@ -59,6 +59,8 @@ class Loop {
         if (i == s_.iterations || margin.t == 0) break;  // t = 0: the expert is matched, w undefined
         design = improve(margin.w, i);
       }
+      // irace may end short of its budget, and t = 0 ends the loop early: the plan shrinks to what was used.
+      if (observer_) observer_->on_progress(used_, used_);
     } catch (const exec::Cancelled&) {
       result.stopped = true;
     }

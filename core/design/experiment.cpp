@@ -1,5 +1,6 @@
 #include "core/design/experiment.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/design/demonstration_cho.hpp"
@@ -18,40 +19,124 @@ double evaluate(exec::Evaluator& evaluator, exec::ControllerKind kind, const std
   return sum / runs;
 }
 
+struct Task {
+  int design;
+  std::string method;
+};
+
+// Runs a design is expected to take, its final scoring included.
+int nominal_runs(const std::string& method, const ExperimentSettings& s) {
+  const DemoChoSettings demo;
+  if (method == "demo-cho") return s.iterations * (s.budget + demo.feature_runs) + demo.feature_runs + s.evaluation_runs;
+  return s.budget + s.evaluation_runs;
+}
+
+// Turns one design's progress into the experiment's: the runs of the designs before it are
+// added, the nominal plans of the designs after it too.
+class RunCounter final : public DesignObserver, public DemoChoObserver {
+ public:
+  explicit RunCounter(ExperimentProgress* progress) : progress_(progress) {}
+  void start_design(int runs_before, int planned_after) {
+    before_ = runs_before;
+    after_ = planned_after;
+  }
+  void on_progress(int used, int planned) override {
+    if (progress_) progress_->on_runs(before_ + used, before_ + std::max(used, planned) + after_);
+  }
+  void on_event(const DemoChoEvent&) override {}
+
+ private:
+  ExperimentProgress* progress_;
+  int before_ = 0, after_ = 0;
+};
+
+class Protocol {
+ public:
+  Protocol(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s, ExperimentProgress* progress,
+           const missions::ObjectiveInfo& info)
+      : arena_(arena), evaluator_(evaluator), s_(s), info_(info), counter_(progress) {}
+
+  // Runs the design of `task`; returns its runs (final scoring included) through `runs`.
+  DesignOutcome run(const Task& task, int& runs) {
+    const std::uint64_t seed = experiment_design_seed(s_.seed, task.design);
+    DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}};
+    exec::ControllerKind kind = exec::ControllerKind::Pfsm;
+    if (task.method == "demo-cho") {
+      DemoChoSettings demo;
+      demo.iterations = s_.iterations;
+      demo.budget_per_iteration = s_.budget;
+      demo.features = s_.features;
+      demo.seed = seed;
+      const DemoChoResult d = demonstration_cho(arena_, evaluator_, demo, &counter_);
+      if (d.stopped) throw exec::Cancelled();
+      outcome.controller = d.best_design;
+      for (const auto& e : d.events) outcome.t_curve.push_back(e.t);
+      runs = d.runs_used;
+    } else {
+      const DesignSettings objective{s_.budget, seed, info_.direction};
+      const DesignResult r = task.method == "chocolate" ? design_chocolate(evaluator_, objective, &counter_)
+                                                        : design_evostick(evaluator_, objective, &counter_);
+      if (r.stopped) throw exec::Cancelled();
+      outcome.controller = r.best.controller;
+      kind = r.kind;
+      runs = r.budget_used;
+    }
+    outcome.score = evaluate(evaluator_, kind, outcome.controller, s_.evaluation_runs, seed);
+    runs += s_.evaluation_runs;
+    return outcome;
+  }
+
+  RunCounter& counter() { return counter_; }
+
+ private:
+  const Arena& arena_;
+  exec::Evaluator& evaluator_;
+  const ExperimentSettings& s_;
+  const missions::ObjectiveInfo& info_;
+  RunCounter counter_;
+};
+
+const DesignOutcome* find_earlier(const std::vector<DesignOutcome>& earlier, const Task& task, std::uint64_t seed) {
+  for (const DesignOutcome& d : earlier)
+    if (d.method == task.method && d.design == task.design && d.seed == seed) return &d;
+  return nullptr;
+}
+
 }  // namespace
 
+std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
+
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s,
-                                ExperimentProgress* progress) {
+                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   if (!info) throw std::invalid_argument("the experiment scores designs on the mission's objective, and the arena names none");
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration for Demonstration-Cho");
-  ExperimentResult result;
-  const int total = 3 * s.designs;
-  try {
-    for (int k = 1; k <= s.designs; ++k) {
-      const std::uint64_t seed = s.seed * 1000 + static_cast<std::uint64_t>(k);
-      DemoChoSettings demo;
-      demo.iterations = s.iterations;
-      demo.budget_per_iteration = s.budget;
-      demo.features = s.features;
-      demo.seed = seed;
-      const DemoChoResult d = demonstration_cho(arena, evaluator, demo, nullptr);
-      if (d.stopped) throw exec::Cancelled();
-      DesignOutcome outcome{"demo-cho", k, seed, d.best_design, 0, {}};
-      for (const auto& e : d.events) outcome.t_curve.push_back(e.t);
-      outcome.score = evaluate(evaluator, exec::ControllerKind::Pfsm, d.best_design, s.evaluation_runs, seed);
-      result.designs.push_back(outcome);
-      if (progress) progress->on_design(result.designs.back(), static_cast<int>(result.designs.size()), total);
+  std::vector<Task> tasks;
+  for (int k = 1; k <= s.designs; ++k)
+    for (const char* method : kExperimentMethods) tasks.push_back({k, method});
+  // What remains to run, at nominal plans: the progress's denominator.
+  int planned_after = 0;
+  for (const Task& t : tasks)
+    if (!find_earlier(earlier, t, experiment_design_seed(s.seed, t.design))) planned_after += nominal_runs(t.method, s);
 
-      const DesignSettings objective{s.budget, seed, info->direction};
-      for (const char* method : {"chocolate", "evostick"}) {
-        const DesignResult r = std::string(method) == "chocolate" ? design_chocolate(evaluator, objective, nullptr)
-                                                                  : design_evostick(evaluator, objective, nullptr);
-        if (r.stopped) throw exec::Cancelled();
-        DesignOutcome o{method, k, seed, r.best.controller, 0, {}};
-        o.score = evaluate(evaluator, r.kind, r.best.controller, s.evaluation_runs, seed);
-        result.designs.push_back(o);
-        if (progress) progress->on_design(result.designs.back(), static_cast<int>(result.designs.size()), total);
+  ExperimentResult result;
+  Protocol protocol(arena, evaluator, s, progress, *info);
+  const int total = static_cast<int>(tasks.size());
+  int runs_before = 0;
+  try {
+    for (const Task& task : tasks) {
+      if (const DesignOutcome* done = find_earlier(earlier, task, experiment_design_seed(s.seed, task.design))) {
+        result.designs.push_back(*done);
+        continue;
+      }
+      planned_after -= nominal_runs(task.method, s);
+      protocol.counter().start_design(runs_before, planned_after + s.evaluation_runs);  // its own scoring comes after
+      int runs = 0;
+      result.designs.push_back(protocol.run(task, runs));
+      runs_before += runs;
+      if (progress) {
+        progress->on_runs(runs_before, runs_before + planned_after);
+        progress->on_design(result, total);
       }
     }
   } catch (const exec::Cancelled&) {

@@ -30,18 +30,31 @@ struct DesignOutcome {
   std::vector<double> t_curve;  // Demonstration-Cho: t_i per iteration
 };
 
-struct ExperimentProgress {
-  virtual ~ExperimentProgress() = default;
-  virtual void on_design(const DesignOutcome& outcome, int done, int total) = 0;
-};
-
 struct ExperimentResult {
-  std::vector<DesignOutcome> designs;
+  std::vector<DesignOutcome> designs;  // in the protocol's order: per k, demo-cho, chocolate, evostick
   bool stopped = false;
 };
 
-// Throws std::invalid_argument when the arena has no objective or no demonstration.
+struct ExperimentProgress {
+  virtual ~ExperimentProgress() = default;
+  // After each design: `so_far` holds every design done (taken over ones included), the newest last.
+  virtual void on_design(const ExperimentResult& so_far, int total) = 0;
+  // Simulations of the designs run in this call: used so far and planned (a design still to
+  // come counts at its nominal plan, so `planned` settles as designs end).
+  virtual void on_runs(int used, int planned) { (void)used, (void)planned; }
+};
+
+// The methods in the order the protocol runs them for each k.
+inline constexpr const char* kExperimentMethods[] = {"demo-cho", "chocolate", "evostick"};
+
+// A design's seed in an experiment of seed `seed`: every design depends only on it, so designs
+// done before (`earlier`, e.g. read back from an interrupted experiment's files) can be taken
+// over instead of run again, and the result is the same as an uninterrupted run's.
+std::uint64_t experiment_design_seed(std::uint64_t seed, int design);
+
+// Throws std::invalid_argument when the arena has no objective or no demonstration. Designs of
+// `earlier` whose method, number and seed match a design of the protocol are reused.
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& settings,
-                                ExperimentProgress* progress);
+                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier = {});
 
 }  // namespace sms::design

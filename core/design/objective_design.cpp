@@ -61,6 +61,8 @@ DesignResult design_chocolate(exec::Evaluator& evaluator, const DesignSettings& 
                                 " runs is too small for irace over the Chocolate grammar's 133 parameters");
   result.budget_used = r.budget_used;
   result.stopped = r.stopped;
+  // irace may end a little short of its budget: the plan shrinks to what it used.
+  if (observer && !r.stopped) observer->on_progress(r.budget_used, r.budget_used);
   if (!r.best.configuration.empty()) result.best = {to_fsm_config(r.best.configuration), sign * r.best.mean_cost, r.best.instances};
   return result;
 }
@@ -129,6 +131,8 @@ DesignResult design_evostick(exec::Evaluator& evaluator, const DesignSettings& s
       for (std::size_t i = static_cast<std::size_t>(elites); i < people.size(); ++i)
         people[i].weights = mutated(people[rng.below(static_cast<std::uint64_t>(elites))].weights, rng);
     }
+    // Whole generations may not fill the budget: the plan shrinks to what was used.
+    if (observer) observer->on_progress(result.budget_used, result.budget_used);
   } catch (const exec::Cancelled&) {
     result.stopped = true;
   }

@@ -39,15 +39,17 @@ std::string write_experiment_t_curves_csv(const design::ExperimentResult& result
 }
 
 std::string write_experiment_json(const design::ExperimentResult& result, const design::ExperimentSettings& s,
-                                  const std::string& arena, const std::string& objective) {
+                                  const ExperimentHeader& header) {
   nlohmann::ordered_json out{{"format", "swarm-mission-studio/experiment"},
                              {"version", 1},
-                             {"arena", arena},
-                             {"objective", objective},
+                             {"arena", header.arena},
+                             {"objective", header.objective},
+                             {"arena_digest", header.arena_digest},
                              {"designs_per_method", s.designs},
                              {"iterations", s.iterations},
                              {"budget", s.budget},
                              {"evaluation_runs", s.evaluation_runs},
+                             {"features", std::string(design::feature_kind_name(s.features))},
                              {"seed", s.seed},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
@@ -59,6 +61,101 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
   }
   out["designs"] = designs;
   return out.dump(1) + "\n";
+}
+
+namespace {
+
+using nlohmann::json;
+
+// Reads doc[key] as T when it has json type `is`; else sets error naming the key.
+template <typename T>
+bool field(const json& doc, const std::string& where, const char* key, bool (json::*is)() const noexcept, const char* what, T& out,
+           std::string& error) {
+  const auto it = doc.find(key);
+  if (it == doc.end() || !((*it).*is)()) {
+    error = where + "/" + key + ": expected " + what;
+    return false;
+  }
+  out = it->get<T>();
+  return true;
+}
+
+bool read_design(const json& d, const std::string& where, design::DesignOutcome& out, std::string& error) {
+  if (!d.is_object()) {
+    error = where + ": expected an object";
+    return false;
+  }
+  if (!field(d, where, "method", &json::is_string, "a string", out.method, error) ||
+      !field(d, where, "design", &json::is_number_integer, "an integer", out.design, error) ||
+      !field(d, where, "seed", &json::is_number_unsigned, "an unsigned integer", out.seed, error) ||
+      !field(d, where, "score", &json::is_number, "a number", out.score, error) ||
+      !field(d, where, "controller", &json::is_string, "a string", out.controller, error))
+    return false;
+  if (std::find(std::begin(design::kExperimentMethods), std::end(design::kExperimentMethods), out.method) ==
+      std::end(design::kExperimentMethods)) {
+    error = where + "/method: '" + out.method + "' is not demo-cho, chocolate or evostick";
+    return false;
+  }
+  if (const auto curve = d.find("t_curve"); curve != d.end()) {
+    if (!curve->is_array()) {
+      error = where + "/t_curve: expected an array of numbers";
+      return false;
+    }
+    for (const json& t : *curve) {
+      if (!t.is_number()) {
+        error = where + "/t_curve: expected an array of numbers";
+        return false;
+      }
+      out.t_curve.push_back(t.get<double>());
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::string& error) {
+  const json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) {
+    error = doc.is_discarded() ? "not valid JSON" : "not a JSON object";
+    return std::nullopt;
+  }
+  if (doc.value("format", std::string()) != "swarm-mission-studio/experiment") {
+    error = "not an experiment of the studio (\"format\" is not \"swarm-mission-studio/experiment\")";
+    return std::nullopt;
+  }
+  ExperimentFile file;
+  std::string features;
+  design::ExperimentSettings& s = file.settings;
+  if (!field(doc, "", "arena", &json::is_string, "a string", file.header.arena, error) ||
+      !field(doc, "", "objective", &json::is_string, "a string", file.header.objective, error) ||
+      !field(doc, "", "arena_digest", &json::is_string, "a string (experiments written before 2026-12-15 have none)",
+             file.header.arena_digest, error) ||
+      !field(doc, "", "designs_per_method", &json::is_number_integer, "an integer", s.designs, error) ||
+      !field(doc, "", "iterations", &json::is_number_integer, "an integer", s.iterations, error) ||
+      !field(doc, "", "budget", &json::is_number_integer, "an integer", s.budget, error) ||
+      !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error) ||
+      !field(doc, "", "features", &json::is_string, "a string", features, error) ||
+      !field(doc, "", "seed", &json::is_number_unsigned, "an unsigned integer", s.seed, error) ||
+      !field(doc, "", "stopped", &json::is_boolean, "true or false", file.result.stopped, error))
+    return std::nullopt;
+  const auto kind = design::feature_kind_named(features);
+  if (!kind) {
+    error = "/features: '" + features + "' is not a feature kind of the studio";
+    return std::nullopt;
+  }
+  s.features = *kind;
+  const auto designs = doc.find("designs");
+  if (designs == doc.end() || !designs->is_array()) {
+    error = "/designs: expected an array";
+    return std::nullopt;
+  }
+  for (std::size_t k = 0; k < designs->size(); ++k) {
+    design::DesignOutcome d;
+    if (!read_design((*designs)[k], "/designs/" + std::to_string(k), d, error)) return std::nullopt;
+    file.result.designs.push_back(std::move(d));
+  }
+  return file;
 }
 
 }  // namespace sms

@@ -1,7 +1,9 @@
 #pragma once
 // The files `studio experiment -o DIR` writes (docs/design.md): the scores of every design and
 // the t-curves of the Demonstration-Cho designs, as CSV, and everything as one JSON document.
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/design/experiment.hpp"
 
@@ -11,7 +13,23 @@ namespace sms {
 std::string write_experiment_scores_csv(const design::ExperimentResult& result);
 // design,iteration,t,best_t
 std::string write_experiment_t_curves_csv(const design::ExperimentResult& result);
+
+// What experiment.json says about the experiment beside its designs.
+struct ExperimentHeader {
+  std::string arena;         // the mission's name
+  std::string objective;
+  std::string arena_digest;  // text_digest of the arena's JSON as the experiment ran it
+};
+
 std::string write_experiment_json(const design::ExperimentResult& result, const design::ExperimentSettings& settings,
-                                  const std::string& arena, const std::string& objective);
+                                  const ExperimentHeader& header);
+
+struct ExperimentFile {
+  ExperimentHeader header;
+  design::ExperimentSettings settings;
+  design::ExperimentResult result;
+};
+// Reads back what write_experiment_json wrote; nullopt with `error` saying what and where.
+std::optional<ExperimentFile> read_experiment_json(std::string_view json, std::string& error);
 
 }  // namespace sms

@@ -2,9 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -18,6 +16,7 @@
 #include "studio/cli/commands.hpp"
 #include "studio/cli/evaluator_choice.hpp"
 #include "studio/cli/design_report.hpp"
+#include "studio/cli/stop_on_signals.hpp"
 
 namespace sms::cli {
 
@@ -31,29 +30,6 @@ struct DesignOptions {
   EvaluatorOptions evaluation;
   double length_s = 0;
   bool json_lines = false;
-};
-
-// Ctrl-C (or SIGUSR1, which mpirun forwards to its ranks) asks the running evaluator to
-// stop; the design then ends with what it has.
-std::atomic<exec::Evaluator*> g_running{nullptr};
-extern "C" void on_interrupt(int) {
-  if (exec::Evaluator* e = g_running.load()) e->request_stop();
-}
-
-class StopOnSignals {
- public:
-  explicit StopOnSignals(exec::Evaluator& evaluator) {
-    g_running.store(&evaluator);
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGUSR1, on_interrupt);
-  }
-  ~StopOnSignals() {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGUSR1, SIG_DFL);
-    g_running.store(nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
 };
 
 // The evaluator for the command, or nullptr after reporting why there is none.

@@ -2,7 +2,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,11 +9,14 @@
 #include "core/arena/presets.hpp"
 #include "core/design/experiment.hpp"
 #include "core/formats/experiment_files.hpp"
-#include "core/formats/number_text.hpp"
+#include "core/formats/arena_json.hpp"
+#include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/evaluator_choice.hpp"
+#include "studio/cli/experiment_report.hpp"
+#include "studio/cli/stop_on_signals.hpp"
 
 namespace sms::cli {
 
@@ -27,14 +29,7 @@ struct ExperimentOptions {
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
   double length_s = 0;
-};
-
-class Lines final : public design::ExperimentProgress {
- public:
-  void on_design(const design::DesignOutcome& o, int done, int total) override {
-    std::fprintf(stderr, "%d/%d: %s design %d scores %s\n", done, total, o.method.c_str(), o.design, format_rounded(o.score, 2).c_str());
-    std::fflush(stderr);
-  }
+  bool resume = false;
 };
 
 // A preset key (aac, homing, ...) or an arena file.
@@ -48,20 +43,115 @@ std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
   return load_or_report(mission, exit_code);
 }
 
+// Why the experiment saved in `file` cannot be continued with these settings; empty if it can.
+std::string resume_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
+  const design::ExperimentSettings& was = file.settings;
+  const auto differs = [](const char* option, const std::string& then, const std::string& now) {
+    return "it was run with " + std::string(option) + " " + then + ", not " + now;
+  };
+  if (file.header.arena_digest != header.arena_digest)
+    return "it was run on another arena or run length (the mission or its file changed since)";
+  if (was.iterations != s.iterations) return differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
+  if (was.budget != s.budget) return differs("--budget", std::to_string(was.budget), std::to_string(s.budget));
+  if (was.evaluation_runs != s.evaluation_runs)
+    return differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
+  if (was.seed != s.seed) return differs("--seed", std::to_string(was.seed), std::to_string(s.seed));
+  if (was.features != s.features)
+    return differs("features", std::string(design::feature_kind_name(was.features)), std::string(design::feature_kind_name(s.features)));
+  for (const auto& d : file.result.designs)
+    if (d.design > s.designs)
+      return "it holds design " + std::to_string(d.design) + " of each method, which --designs " + std::to_string(s.designs) +
+             " would drop (give at least --designs " + std::to_string(was.designs) + ")";
+  return "";
+}
+
+// The designs an earlier run left in the output directory, or nullopt after reporting why
+// this run must not go on there. Without --resume an existing experiment is never overwritten.
+std::optional<std::vector<design::DesignOutcome>> earlier_designs(const ExperimentOptions& o, const ExperimentHeader& header,
+                                                                  int& exit_code) {
+  const fs::path saved = fs::path(o.output) / "experiment.json";
+  if (!fs::exists(saved)) {
+    if (o.resume) std::cerr << "studio: " << o.output << " holds no experiment yet; starting one\n";
+    return std::vector<design::DesignOutcome>{};
+  }
+  std::string error;
+  const auto text = read_text_file(saved, error);
+  const auto file = text ? read_experiment_json(*text, error) : std::nullopt;
+  if (!file) {
+    std::cerr << "studio: " << saved.string() << ": " << error << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  if (!o.resume) {
+    std::cerr << "studio: " << o.output << " already holds an experiment (" << file->result.designs.size()
+              << " designs); --resume goes on with it, or choose another directory\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  if (const std::string why = resume_mismatch(*file, o.settings, header); !why.empty()) {
+    std::cerr << "studio: cannot resume the experiment in " << o.output << ": " << why << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  std::cerr << "studio: resuming " << o.output << ": " << file->result.designs.size() << (file->result.designs.size() == 1 ? " design" : " designs") << " done\n";
+  return file->result.designs;
+}
+
+// Writes the three files; false after reporting a failure.
+bool save(const fs::path& dir, const design::ExperimentResult& result, const design::ExperimentSettings& settings,
+          const ExperimentHeader& header, int& exit_code) {
+  return write_or_report(dir / "scores.csv", write_experiment_scores_csv(result), exit_code) &&
+         write_or_report(dir / "t_curves.csv", write_experiment_t_curves_csv(result), exit_code) &&
+         write_or_report(dir / "experiment.json", write_experiment_json(result, settings, header), exit_code);
+}
+
+// Checks what run_experiment would check, before a directory is made and hours are spent.
+bool runnable_or_report(const ExperimentOptions& o, const Arena& arena, int& exit_code) {
+  if (missions::find_objective(arena.mission.objective) && !arena.demonstrations.empty()) return true;
+  std::cerr << "studio: " << o.mission << ": "
+            << (arena.demonstrations.empty() ? "the arena has no demonstration for Demonstration-Cho"
+                                             : "the experiment scores designs on the mission's objective, and the arena names none")
+            << "\n";
+  exit_code = kExitBadInput;
+  return false;
+}
+
+// Runs the designs still to run, saving all of them after each; the result, or nullopt after
+// reporting a failure (the designs done before it are saved).
+std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, const Arena& arena, const ExperimentHeader& header,
+                                                   const std::vector<design::DesignOutcome>& earlier, int& exit_code) {
+  try {
+    const auto pool = make_evaluator({arena, arena.mission.objective, sim::settings_for(arena)}, o.evaluation);
+    StopOnSignals stop(*pool);
+    bool saved = true;
+    ExperimentReport report(stderr, [&](const design::ExperimentResult& so_far) {
+      if (saved && !(saved = save(o.output, so_far, o.settings, header, exit_code))) pool->request_stop();
+    });
+    design::ExperimentResult result = design::run_experiment(arena, *pool, o.settings, &report, earlier);
+    report.finish();
+    if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
+    if (!saved) return std::nullopt;
+    if (result.stopped && !save(o.output, result, o.settings, header, exit_code)) return std::nullopt;
+    return result;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "studio: " << o.mission << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "studio: the experiment failed: " << e.what() << " (the designs done before are in " << o.output
+              << "; --resume goes on from them)\n";
+    exit_code = kExitFailure;
+  }
+  return std::nullopt;
+}
+
 void experiment(const ExperimentOptions& o, int& exit_code) {
   auto arena = mission_arena(o.mission, exit_code);
   if (!arena) return;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
-  if (!valid_or_report(o.mission, *arena, exit_code)) return;
-  // The checks run_experiment would make, before a directory is made and hours are spent.
-  if (!missions::find_objective(arena->mission.objective) || arena->demonstrations.empty()) {
-    std::cerr << "studio: " << o.mission << ": "
-              << (arena->demonstrations.empty() ? "the arena has no demonstration for Demonstration-Cho"
-                                                : "the experiment scores designs on the mission's objective, and the arena names none")
-              << "\n";
-    exit_code = kExitBadInput;
-    return;
-  }
+  if (!valid_or_report(o.mission, *arena, exit_code) || !runnable_or_report(o, *arena, exit_code)) return;
+  const ExperimentHeader header{arena->mission.name, arena->mission.objective, text_digest(write_arena_json(*arena))};
+  const auto earlier = earlier_designs(o, header, exit_code);
+  if (!earlier) return;
   std::error_code ec;
   fs::create_directories(o.output, ec);
   if (ec) {
@@ -69,28 +159,17 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
     exit_code = kExitIo;
     return;
   }
-  design::ExperimentResult result;
-  try {
-    const auto pool = make_evaluator({*arena, arena->mission.objective, sim::settings_for(*arena)}, o.evaluation);
-    Lines lines;
-    result = design::run_experiment(*arena, *pool, o.settings, &lines);
-    if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "studio: " << o.mission << ": " << e.what() << "\n";
-    exit_code = kExitBadInput;
-    return;
-  } catch (const std::exception& e) {
-    std::cerr << "studio: the experiment failed: " << e.what() << "\n";
-    exit_code = kExitFailure;
+  const auto result = run_saving(o, *arena, header, *earlier, exit_code);
+  if (!result) return;
+  const int total = 3 * o.settings.designs;
+  if (result->stopped) {
+    std::cerr << "studio: stopped after " << result->designs.size() << " of " << total << " designs; they are in " << o.output
+              << ", and the same command with --resume runs the rest\n";
+    exit_code = 130;
     return;
   }
-  const fs::path dir(o.output);
-  if (!write_or_report(dir / "scores.csv", write_experiment_scores_csv(result), exit_code)) return;
-  if (!write_or_report(dir / "t_curves.csv", write_experiment_t_curves_csv(result), exit_code)) return;
-  if (!write_or_report(dir / "experiment.json",
-                       write_experiment_json(result, o.settings, arena->mission.name, arena->mission.objective), exit_code))
-    return;
-  std::cout << "wrote " << result.designs.size() << " designs to " << o.output << " (scores.csv, t_curves.csv, experiment.json)\n";
+  if (result->designs.size() == earlier->size() && !save(o.output, *result, o.settings, header, exit_code)) return;
+  std::cout << "wrote " << result->designs.size() << " designs to " << o.output << " (scores.csv, t_curves.csv, experiment.json)\n";
 }
 
 }  // namespace
@@ -114,7 +193,12 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->settings.seed, "The experiment's seed")->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
   add_evaluator_options(*cmd, o->evaluation);
-  cmd->add_option("-o,--output", o->output, "The directory to write scores.csv, t_curves.csv and experiment.json to")->required();
+  cmd->add_option("-o,--output", o->output,
+                  "The directory to write scores.csv, t_curves.csv and experiment.json to (after every design)")
+      ->required();
+  cmd->add_flag("--resume", o->resume,
+                "Go on with the experiment already in the output directory: its designs are kept, the rest are run "
+                "(the same settings are required; the result equals an uninterrupted run's)");
   cmd->callback([o, &exit_code] { experiment(*o, exit_code); });
 }
 

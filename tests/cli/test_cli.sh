@@ -142,6 +142,33 @@ expect_code 0 "experiment" -- "$studio" experiment aac --designs 2 --iterations 
 [ "$(grep -c '^evostick,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two evostick designs in scores.csv"
 expect_text "$work/experiment/t_curves.csv" "design,iteration,t,best_t" "t-curves header"
 expect_text "$work/experiment/experiment.json" '"swarm-mission-studio/experiment"' "experiment JSON"
+expect_code 1 "an experiment never overwrites another" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 -o "$work/experiment"
+expect_text "$work/err" "already holds an experiment (6 designs); --resume" "an existing experiment is named, with --resume"
+expect_code 0 "resume a finished experiment" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 --resume -o "$work/experiment"
+expect_text "$work/err" "resuming" "resume says what it found"
+expect_code 1 "resume with another budget" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 5 --resume -o "$work/experiment"
+expect_text "$work/err" "it was run with --budget 60, not 80" "resume names the setting that differs"
+expect_code 1 "resume with another run length" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 6 --resume -o "$work/experiment"
+expect_text "$work/err" "another arena or run length" "resume refuses another arena"
+# Ctrl-C after the first design, then --resume: the same files as an uninterrupted run.
+exp=(experiment aac --designs 2 --iterations 2 --budget 300 --length 20 --seed 5 --threads 1)
+expect_code 0 "experiment run through" -- "$studio" "${exp[@]}" -o "$work/through"
+"$studio" "${exp[@]}" -o "$work/broken" >"$work/out" 2>"$work/err" &
+pid=$!
+for _ in $(seq 600); do grep -q "^1/6:" "$work/err" && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+code=$?
+[ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends an experiment with 130, not $code"; cat "$work/err"; }
+expect_text "$work/err" "the same command with --resume runs the rest" "a stopped experiment says how to go on"
+expect_text "$work/broken/experiment.json" '"stopped": true' "a stopped experiment keeps its designs"
+expect_code 0 "resume the stopped experiment" -- "$studio" "${exp[@]}" --resume -o "$work/broken"
+for f in scores.csv t_curves.csv experiment.json; do
+  cmp -s "$work/through/$f" "$work/broken/$f" && pass || fail "a resumed experiment's $f differs from an uninterrupted run's"
+done
+printf '{"format": "swarm-mission-studio/experiment", "arena": 3}' >"$work/broken/experiment.json"
+expect_code 1 "resume from a damaged experiment.json" -- "$studio" "${exp[@]}" --resume -o "$work/broken"
+expect_text "$work/err" "experiment.json: /arena: expected a string" "a damaged experiment.json is named, with where"
 expect_code 1 "experiment without demonstrations" -- "$studio" experiment sca --designs 1 --budget 60 -o "$work/experiment2"
 expect_text "$work/err" "no demonstration" "experiment without demonstrations says why"
 [ ! -e "$work/experiment2" ] && pass || fail "a refused experiment creates no directory"

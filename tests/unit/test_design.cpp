@@ -1,7 +1,6 @@
 // The thread pool and the two objective-based design methods on the real simulator.
 #include <doctest/doctest.h>
 
-#include "core/arena/presets.hpp"
 #include <algorithm>
 
 #include "core/design/demonstration_cho.hpp"
@@ -9,22 +8,13 @@
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/fsm_config.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
-
-namespace {
-
-exec::SimulationTarget short_aac(double seconds = 10) {
-  exec::SimulationTarget t{*make_preset("aac"), "AAC", {}};
-  t.arena.mission.length_s = seconds;
-  t.settings = sim::settings_for(t.arena);
-  return t;
-}
-
-}  // namespace
+using sms::test::short_aac;
 
 TEST_CASE("the thread pool returns results in the batch's order, the same for 1, 2 and 8 threads") {
-  const auto target = short_aac();
+  const auto target = short_aac(10);
   std::vector<exec::Experiment> batch;
   for (std::uint64_t seed = 1; seed <= 24; ++seed)
     batch.push_back({exec::ControllerKind::Pfsm, seed % 2 ? "--nstates 1 --s0 0 --rwm0 10" : "--nstates 1 --s0 2", seed});

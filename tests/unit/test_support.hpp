@@ -6,7 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "core/arena/presets.hpp"
 #include "core/arena/problem.hpp"
+#include "core/exec/simulation_target.hpp"
 
 namespace sms::test {
 
@@ -32,6 +34,14 @@ inline std::string all(const Problems& problems) {
 
 inline int error_count(const Problems& problems) {
   return static_cast<int>(std::count_if(problems.begin(), problems.end(), [](const Problem& p) { return p.severity == Severity::Error; }));
+}
+
+// The AAC preset scored on its objective, with runs of `seconds`: designs that take moments.
+inline exec::SimulationTarget short_aac(double seconds) {
+  exec::SimulationTarget t{*make_preset("aac"), "AAC", {}};
+  t.arena.mission.length_s = seconds;
+  t.settings = sim::settings_for(t.arena);
+  return t;
 }
 
 }  // namespace sms::test

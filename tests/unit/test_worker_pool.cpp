@@ -5,20 +5,14 @@
 #include <chrono>
 #include <set>
 
-#include "core/arena/presets.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "studio/cluster/worker_pool.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
+using sms::test::short_aac;
 
 namespace {
-
-exec::SimulationTarget short_aac() {
-  exec::SimulationTarget t{*make_preset("aac"), "AAC", {}};
-  t.arena.mission.length_s = 5;
-  t.settings = sim::settings_for(t.arena);
-  return t;
-}
 
 cluster::WorkerPool::Finished take(cluster::WorkerPool& pool) {
   for (int tries = 0; tries < 600; ++tries)
@@ -30,7 +24,7 @@ cluster::WorkerPool::Finished take(cluster::WorkerPool& pool) {
 }  // namespace
 
 TEST_CASE("the worker pool returns every chunk with the thread pool's outcomes, whatever thread ran what") {
-  const auto target = short_aac();
+  const auto target = short_aac(5);
   std::vector<exec::Experiment> all;
   for (std::uint64_t seed = 1; seed <= 14; ++seed)
     all.push_back({exec::ControllerKind::Pfsm, seed % 3 ? "--nstates 1 --s0 0 --rwm0 10" : "--nstates 1 --s0 2", seed});
@@ -64,7 +58,7 @@ TEST_CASE("the worker pool returns every chunk with the thread pool's outcomes, 
 }
 
 TEST_CASE("a run that fails fails its chunk with the error's kind, and the other chunks go on") {
-  cluster::WorkerPool pool(short_aac(), 2);
+  cluster::WorkerPool pool(short_aac(5), 2);
   pool.submit({0, {{exec::ControllerKind::Pfsm, "--nstates 1 --s0 0 --rwm0 10", 1}, {exec::ControllerKind::Pfsm, "--nstates banana", 2}}});
   pool.submit({2, {{exec::ControllerKind::Pfsm, "--nstates 1 --s0 2", 3}}});
   int failed = 0, good = 0;
@@ -85,7 +79,7 @@ TEST_CASE("a run that fails fails its chunk with the error's kind, and the other
 }
 
 TEST_CASE("a worker pool refuses a target it cannot run, before any thread starts") {
-  auto target = short_aac();
+  auto target = short_aac(5);
   target.objective = "no-such-objective";
   CHECK_THROWS_AS(cluster::WorkerPool(target, 2), std::invalid_argument);
 }

@@ -1,0 +1,56 @@
+#include "studio/cli/experiment_report.hpp"
+
+#include <unistd.h>
+
+#include <string>
+
+#include "core/formats/number_text.hpp"
+
+namespace sms::cli {
+
+ExperimentReport::ExperimentReport(std::FILE* out, DesignsDone on_done)
+    : out_(out), terminal_(isatty(fileno(out)) != 0), on_done_(std::move(on_done)), start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
+
+double ExperimentReport::seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+void ExperimentReport::on_runs(int used, int planned) {
+  used_ = used;
+  planned_ = planned;
+  const auto now = std::chrono::steady_clock::now();
+  // A terminal is redrawn at most 10 times a second; a log gets a line a minute.
+  if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(60000))) return;
+  last_draw_ = now;
+  draw(terminal_ ? "\033[K" : "\n");
+}
+
+// "[#####.........] 31% 37,210/120,300 runs, 1,204 s, about 2,690 s left"
+void ExperimentReport::draw(const char* end) {
+  constexpr int kWidth = 30;
+  const double share = planned_ > 0 ? static_cast<double>(used_) / planned_ : 0;
+  const int filled = static_cast<int>(share * kWidth);
+  const double elapsed = seconds();
+  std::string left;
+  if (used_ > 0 && planned_ > used_) left = ", about " + format_rounded(elapsed / used_ * (planned_ - used_), 0) + " s left";
+  std::fprintf(out_, "%s[%s%s] %3d%% %d/%d runs, %.0f s%s%s", terminal_ ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), static_cast<int>(share * 100), used_, planned_,
+               elapsed, left.c_str(), end);
+  std::fflush(out_);
+  drawn_ = terminal_;
+}
+
+void ExperimentReport::on_design(const design::ExperimentResult& so_far, int total) {
+  if (on_done_) on_done_(so_far);
+  const design::DesignOutcome& o = so_far.designs.back();
+  std::fprintf(out_, "%s%d/%d: %s design %d scores %s (%.0f s)\n", drawn_ ? "\r\033[K" : "", static_cast<int>(so_far.designs.size()),
+               total, o.method.c_str(), o.design, format_rounded(o.score, 2).c_str(), seconds());
+  std::fflush(out_);
+  if (terminal_) draw("\033[K");
+}
+
+void ExperimentReport::finish() {
+  if (drawn_) std::fprintf(out_, "\n");
+  drawn_ = false;
+}
+
+}  // namespace sms::cli

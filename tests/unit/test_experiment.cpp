@@ -1,0 +1,125 @@
+// The experiment protocol taken up again from designs done before, its progress, and
+// experiment.json read back.
+#include <doctest/doctest.h>
+
+#include "core/design/experiment.hpp"
+#include "core/exec/thread_pool_evaluator.hpp"
+#include "core/formats/experiment_files.hpp"
+#include "test_support.hpp"
+
+using namespace sms;
+using sms::test::short_aac;
+
+namespace {
+
+design::ExperimentSettings tiny() {
+  design::ExperimentSettings s;
+  s.designs = 2;
+  s.iterations = 1;
+  s.budget = 60;
+  s.seed = 7;
+  return s;
+}
+
+class Recorder final : public design::ExperimentProgress {
+ public:
+  void on_design(const design::ExperimentResult& so_far, int total) override {
+    done.push_back(static_cast<int>(so_far.designs.size()));
+    totals.push_back(total);
+  }
+  void on_runs(int used, int planned) override {
+    CHECK(used <= planned);
+    CHECK(used >= last_used);
+    last_used = used;
+    last_planned = planned;
+  }
+  std::vector<int> done, totals;
+  int last_used = 0, last_planned = 0;
+};
+
+void check_same(const design::ExperimentResult& a, const design::ExperimentResult& b) {
+  REQUIRE(a.designs.size() == b.designs.size());
+  for (std::size_t i = 0; i < a.designs.size(); ++i) {
+    CHECK(a.designs[i].method == b.designs[i].method);
+    CHECK(a.designs[i].design == b.designs[i].design);
+    CHECK(a.designs[i].controller == b.designs[i].controller);
+    CHECK(a.designs[i].score == b.designs[i].score);
+    CHECK(a.designs[i].t_curve == b.designs[i].t_curve);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("an experiment taken up from some of its designs gives the uninterrupted result and runs only the rest") {
+  const auto target = short_aac(5);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  Recorder whole;
+  const auto full = design::run_experiment(target.arena, pool, tiny(), &whole);
+  REQUIRE(full.designs.size() == 6);
+  CHECK(whole.done == std::vector<int>{1, 2, 3, 4, 5, 6});
+  CHECK(whole.last_used == whole.last_planned);
+
+  // The first k-block and the second demo-cho design were done before, out of order.
+  const std::vector<design::DesignOutcome> earlier{full.designs[3], full.designs[0], full.designs[1], full.designs[2]};
+  Recorder rest;
+  const auto resumed = design::run_experiment(target.arena, pool, tiny(), &rest, earlier);
+  check_same(full, resumed);
+  CHECK(rest.done == std::vector<int>{5, 6});  // only the designs run now are reported
+  CHECK(rest.last_used == rest.last_planned);
+  CHECK(rest.last_used < whole.last_used);
+
+  // A design of another seed is not the protocol's: it is run again.
+  auto foreign = full.designs[0];
+  foreign.seed += 1;
+  foreign.controller = "--nstates 1 --s0 0 --rwm0 10";
+  const auto rerun = design::run_experiment(target.arena, pool, tiny(), nullptr, {foreign});
+  check_same(full, rerun);
+}
+
+TEST_CASE("experiment.json reads back to what was written") {
+  design::ExperimentResult result;
+  result.stopped = true;
+  result.designs.push_back({"demo-cho", 1, 7001, "--nstates 1 --s0 0 --rwm0 10", 123.456789012345678, {1.5, 0.25, 0.1}});
+  result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}});
+  design::ExperimentSettings s = tiny();
+  s.features = design::FeatureKind::Hungarian;
+  const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
+  const std::string text = write_experiment_json(result, s, header);
+  std::string error;
+  const auto file = read_experiment_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->header.arena == "AAC");
+  CHECK(file->header.arena_digest == "00ff00ff00ff00ff");
+  CHECK(file->settings.designs == 2);
+  CHECK(file->settings.budget == 60);
+  CHECK(file->settings.seed == 7);
+  CHECK(file->settings.features == design::FeatureKind::Hungarian);
+  CHECK(file->result.stopped);
+  check_same(result, file->result);
+  CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
+}
+
+TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
+  const auto error_of = [](const std::string& text) {
+    std::string error;
+    CHECK_FALSE(read_experiment_json(text, error));
+    return error;
+  };
+  CHECK(error_of("{").find("not valid JSON") != std::string::npos);
+  CHECK(error_of("[]").find("not a JSON object") != std::string::npos);
+  CHECK(error_of(R"({"format": "swarm-mission-studio/design"})").find("not an experiment") != std::string::npos);
+  design::ExperimentResult one;
+  one.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}});
+  const std::string good = write_experiment_json(one, tiny(), {"AAC", "AAC", "0123456789abcdef"});
+  const auto damaged = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return error_of(text.replace(at, from.size(), to));
+  };
+  CHECK(damaged("\"budget\": 60", "\"budget\": \"60\"") == "/budget: expected an integer");
+  CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
+  CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
+  CHECK(damaged("\"score\": 5.0", "\"score\": null") == "/designs/0/score: expected a number");
+  CHECK(damaged("\"arena_digest\": \"0123456789abcdef\",", "").find("/arena_digest: expected a string") != std::string::npos);
+}
