@@ -104,6 +104,17 @@ const DesignOutcome* find_earlier(const std::vector<DesignOutcome>& earlier, con
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (const char* method : kExperimentMethods) {
+    std::vector<double> scores;
+    for (const DesignOutcome& d : result.designs)
+      if (d.method == method) scores.push_back(d.score);
+    if (!scores.empty()) out.emplace_back(method, std::move(scores));
+  }
+  return out;
+}
+
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
 
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s,

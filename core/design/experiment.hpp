@@ -4,6 +4,7 @@
 // mission's explicit objective, with Demonstration-Cho's t-curves.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/arena/arena.hpp"
@@ -43,6 +44,9 @@ struct ExperimentProgress {
   // come counts at its nominal plan, so `planned` settles as designs end).
   virtual void on_runs(int used, int planned) { (void)used, (void)planned; }
 };
+
+// The designs' scores grouped by method, in the protocol's order of the methods (those with designs).
+std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result);
 
 // The methods in the order the protocol runs them for each k.
 inline constexpr const char* kExperimentMethods[] = {"demo-cho", "chocolate", "evostick"};

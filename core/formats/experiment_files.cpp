@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/formats/number_text.hpp"
+#include "core/stats/box_stats.hpp"
+#include "core/stats/summary.hpp"
 
 namespace sms {
 
@@ -23,6 +25,19 @@ std::string write_experiment_scores_csv(const design::ExperimentResult& result) 
   for (const auto& d : result.designs)
     out += d.method + "," + std::to_string(d.design) + "," + std::to_string(d.seed) + "," + format_number(d.score) + "," +
            quoted(d.controller) + "\n";
+  return out;
+}
+
+std::string write_experiment_summary_csv(const design::ExperimentResult& result) {
+  std::string out = "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean\n";
+  for (const auto& [method, scores] : design::scores_by_method(result)) {
+    const stats::BoxStats box = stats::box_stats(scores);
+    const stats::Summary summary = stats::summarise(scores);
+    out += method + "," + std::to_string(scores.size());
+    for (double v : {box.median, box.notch_low, box.notch_high, box.lower_hinge, box.upper_hinge, summary.min, summary.max, summary.mean})
+      out += "," + format_number(v);
+    out += "\n";
+  }
   return out;
 }
 
@@ -125,20 +140,22 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
     return std::nullopt;
   }
   ExperimentFile file;
-  std::string features;
   design::ExperimentSettings& s = file.settings;
   if (!field(doc, "", "arena", &json::is_string, "a string", file.header.arena, error) ||
       !field(doc, "", "objective", &json::is_string, "a string", file.header.objective, error) ||
-      !field(doc, "", "arena_digest", &json::is_string, "a string (experiments written before 2026-12-15 have none)",
-             file.header.arena_digest, error) ||
       !field(doc, "", "designs_per_method", &json::is_number_integer, "an integer", s.designs, error) ||
       !field(doc, "", "iterations", &json::is_number_integer, "an integer", s.iterations, error) ||
       !field(doc, "", "budget", &json::is_number_integer, "an integer", s.budget, error) ||
       !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error) ||
-      !field(doc, "", "features", &json::is_string, "a string", features, error) ||
       !field(doc, "", "seed", &json::is_number_unsigned, "an unsigned integer", s.seed, error) ||
       !field(doc, "", "stopped", &json::is_boolean, "true or false", file.result.stopped, error))
     return std::nullopt;
+  // Experiments written before 2026-12-15 have neither: their features were the final ones.
+  if (doc.contains("arena_digest") &&
+      !field(doc, "", "arena_digest", &json::is_string, "a string", file.header.arena_digest, error))
+    return std::nullopt;
+  std::string features = "final";
+  if (doc.contains("features") && !field(doc, "", "features", &json::is_string, "a string", features, error)) return std::nullopt;
   const auto kind = design::feature_kind_named(features);
   if (!kind) {
     error = "/features: '" + features + "' is not a feature kind of the studio";

@@ -11,6 +11,10 @@ namespace sms {
 
 // method,design,seed,score,controller
 std::string write_experiment_scores_csv(const design::ExperimentResult& result);
+// method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean: per method,
+// the numbers of its notched box plot (R's boxplot.stats: two medians differ at about 95%
+// confidence when their notches do not overlap).
+std::string write_experiment_summary_csv(const design::ExperimentResult& result);
 // design,iteration,t,best_t
 std::string write_experiment_t_curves_csv(const design::ExperimentResult& result);
 
@@ -18,7 +22,7 @@ std::string write_experiment_t_curves_csv(const design::ExperimentResult& result
 struct ExperimentHeader {
   std::string arena;         // the mission's name
   std::string objective;
-  std::string arena_digest;  // text_digest of the arena's JSON as the experiment ran it
+  std::string arena_digest;  // text_digest of the arena's JSON as the experiment ran it (empty: not recorded)
 };
 
 std::string write_experiment_json(const design::ExperimentResult& result, const design::ExperimentSettings& settings,

@@ -49,6 +49,7 @@ std::string resume_mismatch(const ExperimentFile& file, const design::Experiment
   const auto differs = [](const char* option, const std::string& then, const std::string& now) {
     return "it was run with " + std::string(option) + " " + then + ", not " + now;
   };
+  if (file.header.arena_digest.empty()) return "it was written by an older studio, which did not record the arena it ran";
   if (file.header.arena_digest != header.arena_digest)
     return "it was run on another arena or run length (the mission or its file changed since)";
   if (was.iterations != s.iterations) return differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
@@ -65,6 +66,18 @@ std::string resume_mismatch(const ExperimentFile& file, const design::Experiment
   return "";
 }
 
+// An experiment.json, or nullopt after saying why it cannot be read.
+std::optional<ExperimentFile> read_experiment_or_report(const fs::path& path, int& exit_code) {
+  std::string error;
+  const auto text = read_text_file(path, error);
+  auto file = text ? read_experiment_json(*text, error) : std::nullopt;
+  if (!file) {
+    std::cerr << "studio: " << (text ? path.string() + ": " : "") << error << "\n";
+    exit_code = text ? kExitBadInput : kExitIo;
+  }
+  return file;
+}
+
 // The designs an earlier run left in the output directory, or nullopt after reporting why
 // this run must not go on there. Without --resume an existing experiment is never overwritten.
 std::optional<std::vector<design::DesignOutcome>> earlier_designs(const ExperimentOptions& o, const ExperimentHeader& header,
@@ -74,14 +87,8 @@ std::optional<std::vector<design::DesignOutcome>> earlier_designs(const Experime
     if (o.resume) std::cerr << "studio: " << o.output << " holds no experiment yet; starting one\n";
     return std::vector<design::DesignOutcome>{};
   }
-  std::string error;
-  const auto text = read_text_file(saved, error);
-  const auto file = text ? read_experiment_json(*text, error) : std::nullopt;
-  if (!file) {
-    std::cerr << "studio: " << saved.string() << ": " << error << "\n";
-    exit_code = kExitBadInput;
-    return std::nullopt;
-  }
+  const auto file = read_experiment_or_report(saved, exit_code);
+  if (!file) return std::nullopt;
   if (!o.resume) {
     std::cerr << "studio: " << o.output << " already holds an experiment (" << file->result.designs.size()
               << " designs); --resume goes on with it, or choose another directory\n";
@@ -97,11 +104,12 @@ std::optional<std::vector<design::DesignOutcome>> earlier_designs(const Experime
   return file->result.designs;
 }
 
-// Writes the three files; false after reporting a failure.
+// Writes the four files; false after reporting a failure.
 bool save(const fs::path& dir, const design::ExperimentResult& result, const design::ExperimentSettings& settings,
           const ExperimentHeader& header, int& exit_code) {
   return write_or_report(dir / "scores.csv", write_experiment_scores_csv(result), exit_code) &&
          write_or_report(dir / "t_curves.csv", write_experiment_t_curves_csv(result), exit_code) &&
+         write_or_report(dir / "summary.csv", write_experiment_summary_csv(result), exit_code) &&
          write_or_report(dir / "experiment.json", write_experiment_json(result, settings, header), exit_code);
 }
 
@@ -169,7 +177,29 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
     return;
   }
   if (result->designs.size() == earlier->size() && !save(o.output, *result, o.settings, header, exit_code)) return;
-  std::cout << "wrote " << result->designs.size() << " designs to " << o.output << " (scores.csv, t_curves.csv, experiment.json)\n";
+  std::cout << summary_table(*result) << "wrote " << result->designs.size() << " designs to " << o.output
+            << " (scores.csv, summary.csv, t_curves.csv, experiment.json)\n";
+}
+
+// `studio summary EXPERIMENT`: the table of an experiment's scores per method.
+void summary(const std::string& input, bool csv, int& exit_code) {
+  const fs::path path = fs::is_directory(input) ? fs::path(input) / "experiment.json" : fs::path(input);
+  const auto file = read_experiment_or_report(path, exit_code);
+  if (!file) return;
+  if (file->result.designs.empty()) {
+    std::cerr << "studio: " << path.string() << ": the experiment has no designs yet\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  if (csv) {
+    std::cout << write_experiment_summary_csv(file->result);
+    return;
+  }
+  const auto& s = file->settings;
+  std::cout << file->header.arena << " (" << file->header.objective << "): " << file->result.designs.size() << " of " << 3 * s.designs
+            << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
+            << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed << (file->result.stopped ? " (stopped)" : "") << "\n"
+            << summary_table(file->result);
 }
 
 }  // namespace
@@ -200,6 +230,13 @@ void add_experiment(CLI::App& app, int& exit_code) {
                 "Go on with the experiment already in the output directory: its designs are kept, the rest are run "
                 "(the same settings are required; the result equals an uninterrupted run's)");
   cmd->callback([o, &exit_code] { experiment(*o, exit_code); });
+
+  auto* table = app.add_subcommand("summary", "An experiment's scores per method: designs, median and its notch, hinges, min, max");
+  auto input = std::make_shared<std::string>();
+  auto csv = std::make_shared<bool>(false);
+  table->add_option("EXPERIMENT", *input, "The directory studio experiment wrote (or its experiment.json)")->required();
+  table->add_flag("--csv", *csv, "Print summary.csv's columns instead of a table");
+  table->callback([input, csv, &exit_code] { summary(*input, *csv, exit_code); });
 }
 
 }  // namespace sms::cli

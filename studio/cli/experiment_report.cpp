@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <string>
 
 #include "core/formats/number_text.hpp"
+#include "core/stats/box_stats.hpp"
 
 namespace sms::cli {
 
@@ -51,6 +53,23 @@ void ExperimentReport::on_design(const design::ExperimentResult& so_far, int tot
 void ExperimentReport::finish() {
   if (drawn_) std::fprintf(out_, "\n");
   drawn_ = false;
+}
+
+std::string summary_table(const design::ExperimentResult& result) {
+  const auto number = [](double v) { return format_rounded(v, 1); };
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %7s %10s  %-23s  %-23s %10s %10s\n", "method", "designs", "median", "notch", "hinges", "min",
+                "max");
+  std::string out = line;
+  for (const auto& [method, scores] : design::scores_by_method(result)) {
+    const stats::BoxStats b = stats::box_stats(scores);
+    const auto [min, max] = std::minmax_element(scores.begin(), scores.end());
+    std::snprintf(line, sizeof line, "%-10s %7zu %10s  %-23s  %-23s %10s %10s\n", method.c_str(), scores.size(), number(b.median).c_str(),
+                  (number(b.notch_low) + " .. " + number(b.notch_high)).c_str(),
+                  (number(b.lower_hinge) + " .. " + number(b.upper_hinge)).c_str(), number(*min).c_str(), number(*max).c_str());
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace sms::cli

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <string>
 
 #include "core/design/experiment.hpp"
 
@@ -33,5 +34,9 @@ class ExperimentReport final : public design::ExperimentProgress {
   int used_ = 0, planned_ = 0;
   bool drawn_ = false;
 };
+
+// The scores per method as a table for people: designs, median with its notch (the median's
+// ~95% interval: two methods differ when these do not overlap), hinges, min and max.
+std::string summary_table(const design::ExperimentResult& result);
 
 }  // namespace sms::cli

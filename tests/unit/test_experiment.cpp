@@ -2,9 +2,12 @@
 // experiment.json read back.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "core/design/experiment.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/experiment_files.hpp"
+#include "core/formats/number_text.hpp"
 #include "test_support.hpp"
 
 using namespace sms;
@@ -121,5 +124,31 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
   CHECK(damaged("\"score\": 5.0", "\"score\": null") == "/designs/0/score: expected a number");
-  CHECK(damaged("\"arena_digest\": \"0123456789abcdef\",", "").find("/arena_digest: expected a string") != std::string::npos);
+  CHECK(damaged("\"arena_digest\": \"0123456789abcdef\"", "\"arena_digest\": 12") == "/arena_digest: expected a string");
+  // Written before the fingerprint and the feature kind were recorded: still readable.
+  std::string old_file = good;
+  for (const std::string field : {"\"arena_digest\": \"0123456789abcdef\",", "\"features\": \"final\","})
+    old_file.erase(old_file.find(field), field.size());
+  std::string error;
+  const auto file = read_experiment_json(old_file, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->header.arena_digest.empty());
+  CHECK(file->settings.features == design::FeatureKind::PatchesObstaclesNeighbours);
+}
+
+TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them") {
+  design::ExperimentResult result;
+  const double scores[] = {1, 2, 3, 4, 100};
+  for (int k = 0; k < 5; ++k) {
+    result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}});
+    result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}});
+  }
+  // R: boxplot.stats(c(1, 2, 3, 4, 100)): hinges 2 and 4, conf 3 -+ 1.58 * 2 / sqrt(5).
+  const std::string csv = write_experiment_summary_csv(result);
+  CHECK(csv ==
+        "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean\n"
+        "demo-cho,5,30," + format_number(30 - 1.58 * 20 / std::sqrt(5.0)) + "," + format_number(30 + 1.58 * 20 / std::sqrt(5.0)) +
+            ",20,40,10,50,30\n"
+        "chocolate,5,3," + format_number(3 - 1.58 * 2 / std::sqrt(5.0)) + "," + format_number(3 + 1.58 * 2 / std::sqrt(5.0)) +
+            ",2,4,1,100,22\n");
 }
