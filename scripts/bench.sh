@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|design|server|render|cluster] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|design|server|render|cluster|experiment] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   design  Objective-Cho with a budget of 10,000 on AAC and SCA against random search and the
 #           hand-written controllers (design --quick: 2,000 runs; --budget B, --designs K)
@@ -11,18 +11,27 @@
 #   cluster the same design on the thread pool and under mpirun with 2 and 3 ranks, then the
 #           expected scaling on P cores from the race's batches, the run time and message
 #           sizes (cluster BUDGET: the design's budget, default 2,000)
+#   experiment  the thesis's experiment at a reduced scale on AAC, Homing, SAC and CFA (K = 5,
+#           N = 10, B = 2,000; hours): medians and notches per method, box plots, t-plots in
+#           DIR (experiment [DIR] [--designs K --iterations N --budget B --missions "..."];
+#           DIR defaults to experiments/; running it again resumes)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | design | server | render | cluster) ;;
-  *) echo "usage: scripts/bench.sh [sim|design|server|render|cluster] [ARGS...]" >&2; exit 2 ;;
+  sim | design | server | render | cluster | experiment) ;;
+  *) echo "usage: scripts/bench.sh [sim|design|server|render|cluster|experiment] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
 if [ "$which" = server ]; then
   exec bash "$root/tests/bench/server_load.sh" "$root/build/studio/studio" "$@"
+fi
+if [ "$which" = experiment ]; then
+  dir=experiments
+  if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
+  exec bash "$root/tests/bench/experiment_protocol.sh" "$root/build/studio/studio" "$dir" "$@"
 fi
 if [ "$which" = cluster ]; then
   bash "$root/tests/bench/cluster_scaling.sh" "$root/build/studio/studio" "$root" "$@"
