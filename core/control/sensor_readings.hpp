@@ -12,8 +12,7 @@ namespace sms::control {
 struct RabMessage {
   std::uint32_t sender = 0;
   double range_cm = 0;  // centre distance in cm minus 7 (two body radii)
-  double bearing = 0;   // radians, signed, in the receiver's frame
-  Vec2 direction{1, 0};  // the bearing as a unit vector (saves the controllers a sin and cos)
+  Vec2 direction{1, 0};  // towards the sender in the receiver's frame (x ahead, y to the left): the bearing as a unit vector
 };
 
 struct SensorReadings {

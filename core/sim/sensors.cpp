@@ -20,10 +20,19 @@ Vec2 unturn(const Vec2& v, const Vec2& facing) {
   return {facing.x() * v.x() + facing.y() * v.y(), -facing.y() * v.x() + facing.x() * v.y()};
 }
 
+// False only when a proximity ray along `direction` surely misses a robot at `offset`: the robot
+// is behind the ray's start or off its line by more than a radius. The micrometre of margin is
+// far above rounding, so first_hit() alone decides every close case and results do not change.
+bool may_hit(const Vec2& direction, const Vec2& offset) {
+  constexpr double kMargin = 1e-6;
+  return offset.dot(direction) >= m::kProximityRingRadius - m::kRadius - kMargin &&
+         std::abs(cross(direction, offset)) <= m::kRadius + kMargin;
+}
+
 double noisy(double value, Rng& rng) { return std::clamp(value + rng.uniform(-m::kSensorNoise, m::kSensorNoise), 0.0, 1.0); }
 
 control::RabMessage message_from(std::size_t sender, double range_cm, const Vec2& local_direction) {
-  return {static_cast<std::uint32_t>(sender + 1), range_cm, std::atan2(local_direction.y(), local_direction.x()), local_direction};
+  return {static_cast<std::uint32_t>(sender + 1), range_cm, local_direction};
 }
 
 }  // namespace
@@ -60,7 +69,7 @@ void SwarmSensing::proximity(const SwarmPoses& swarm, std::size_t i, Rng& rng, s
       const Segment ray{p + m::kProximityRingRadius * direction, p + m::kProximityReach * direction};
       if (!static_clear) hit = boxes.first_hit(ray);
       for (std::uint32_t j : near_) {
-        if (j == i) continue;
+        if (j == i || !may_hit(direction, swarm.positions[j] - p)) continue;
         if (const auto t = first_hit(ray, Circle{swarm.positions[j], m::kRadius})) hit = std::min(hit, *t);
       }
     }
@@ -121,9 +130,14 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
 
 bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const {
   const Segment line{swarm.positions[i], swarm.positions[j]};
+  // A robot can only be in the way if its centre is within a radius of the line's bounds.
+  const Vec2 margin{m::kRadius, m::kRadius};
+  const Vec2 low = line.a.cwiseMin(line.b) - margin, high = line.a.cwiseMax(line.b) + margin;
   for (std::uint32_t k : near_) {
     if (k == i || k == j) continue;
-    if (distance(line, swarm.positions[k]) < m::kRadius) return true;
+    const Vec2& q = swarm.positions[k];
+    if (q.x() < low.x() || q.x() > high.x() || q.y() < low.y() || q.y() > high.y()) continue;
+    if (distance(line, q) < m::kRadius) return true;
   }
   return arena_.scene().blocks(line);
 }

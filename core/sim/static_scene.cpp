@@ -15,7 +15,23 @@ StaticBox make_box(const OrientedRect& r, double height, bool is_wall) {
   box.axis_y = {-box.axis_x.y(), box.axis_x.x()};
   box.half = {r.width / 2, r.height / 2};
   box.reach = box.half.norm();
+  // Padded so that the cheap test against it can never reject a segment clip() would accept.
+  const Vec2 pad{1e-9, 1e-9};
+  const auto c = corners(r);
+  box.low = c[0];
+  box.high = c[0];
+  for (const Vec2& corner : c) {
+    box.low = box.low.cwiseMin(corner);
+    box.high = box.high.cwiseMax(corner);
+  }
+  box.low -= pad;
+  box.high += pad;
   return box;
+}
+
+bool bounds_overlap(const Segment& s, const StaticBox& box) {
+  return std::max(s.a.x(), s.b.x()) >= box.low.x() && std::min(s.a.x(), s.b.x()) <= box.high.x() &&
+         std::max(s.a.y(), s.b.y()) >= box.low.y() && std::min(s.a.y(), s.b.y()) <= box.high.y();
 }
 
 }  // namespace
@@ -97,19 +113,22 @@ StaticScene::Nearby StaticScene::nearby(const Vec2& p) const {
 double StaticScene::Nearby::first_hit(const Segment& s) const {
   double best = 2;
   for (std::uint32_t k = begin_; k < end_; ++k) {
-    if (const auto span = clip(s, scene_->boxes_[scene_->cell_boxes_[k]])) best = std::min(best, span->enter);
+    const StaticBox& box = scene_->boxes_[scene_->cell_boxes_[k]];
+    if (!bounds_overlap(s, box)) continue;
+    if (const auto span = clip(s, box)) best = std::min(best, span->enter);
   }
   return best;
 }
 
 bool StaticScene::blocks(const Segment& s) const {
-  return std::any_of(boxes_.begin(), boxes_.end(), [&](const StaticBox& box) { return clip(s, box).has_value(); });
+  return std::any_of(boxes_.begin(), boxes_.end(), [&](const StaticBox& box) { return bounds_overlap(s, box) && clip(s, box).has_value(); });
 }
 
 bool StaticScene::blocks_ray_3d(const Vec2& a, double height_a, const Vec2& b, double height_b) const {
   const Segment s{a, b};
   const double length = (b - a).norm();
   for (const StaticBox& box : boxes_) {
+    if (!bounds_overlap(s, box)) continue;
     // A rising ray clears a box beyond the distance where it passes the box's top.
     if (height_b > height_a) {
       if (box.height <= height_a) continue;

@@ -17,6 +17,7 @@ struct StaticBox {
   Vec2 axis_x{1, 0}, axis_y{0, 1};
   Vec2 half{0, 0};
   double reach = 0;  // half diagonal: no point of the box is farther from its centre
+  Vec2 low{0, 0}, high{0, 0};  // an axis-aligned box around the footprint (a little larger)
 };
 
 // Where a segment runs inside a box's footprint (Liang-Barsky in the box's frame).

@@ -23,7 +23,7 @@ SensorReadings grey_floor() {
 
 // One message from `sender` straight at `bearing`, `range_cm` away.
 RabMessage message(std::uint32_t sender, double range_cm, double bearing) {
-  return {sender, range_cm, bearing, unit_vector(bearing)};
+  return {sender, range_cm, unit_vector(bearing)};
 }
 
 }  // namespace

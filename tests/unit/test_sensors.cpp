@@ -129,9 +129,9 @@ TEST_CASE("range and bearing: 15% of messages arrive, range in cm minus 7, beari
       ++received;
       CHECK(m.sender == 2);
       CHECK(m.range_cm == Approx(43));
-      CHECK(m.bearing == Approx(kPi / 2));
+      CHECK(std::atan2(m.direction.y(), m.direction.x()) == Approx(kPi / 2));
     }
-    for (const auto& m : out[1].messages) CHECK(m.bearing == Approx(kPi / 2));  // facing down, the other is on its left
+    for (const auto& m : out[1].messages) CHECK(std::atan2(m.direction.y(), m.direction.x()) == Approx(kPi / 2));  // facing down, the other is on its left
   }
   CHECK(static_cast<double>(received) / ticks == Approx(0.15).epsilon(0.15));
 }
