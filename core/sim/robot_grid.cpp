@@ -23,17 +23,19 @@ void RobotGrid::rebuild(const std::vector<Vec2>& positions) {
   const auto cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
   // Counting sort by cell keeps the indices within a cell in increasing order.
   cell_start_.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of(positions.size());
+  cell_of_.resize(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const int column = static_cast<int>((positions[i].x() - origin_.x()) / cell_);
     const int row = static_cast<int>((positions[i].y() - origin_.y()) / cell_);
-    cell_of[i] = static_cast<std::uint32_t>(row * columns_ + column);
-    ++cell_start_[cell_of[i] + 1];
+    cell_of_[i] = static_cast<std::uint32_t>(row * columns_ + column);
+    ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   members_.resize(positions.size());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < positions.size(); ++i) members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    members_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
 }
 
 void RobotGrid::near(const std::vector<Vec2>& positions, const Vec2& p, double radius, std::vector<std::uint32_t>& out) const {

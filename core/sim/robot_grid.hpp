@@ -22,7 +22,8 @@ class RobotGrid {
   Vec2 origin_{0, 0};
   int columns_ = 0, rows_ = 0;
   std::vector<std::uint32_t> cell_start_;  // columns_*rows_ + 1 offsets into members_
-  std::vector<std::uint32_t> members_;
+  std::vector<std::uint32_t> members_;  // robot indices by cell, increasing within a cell
+  std::vector<std::uint32_t> cell_of_, fill_;  // rebuild's scratch, kept to spare allocations
 };
 
 }  // namespace sms::sim
