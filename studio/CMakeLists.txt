@@ -4,6 +4,7 @@
 add_library(sms_scene STATIC
   render/png_codec.cpp
   render/fonts.cpp
+  render/text_fit.cpp
   render/draw_data_gl.cpp
   render/scene/arena_drawing.cpp
   render/charts/plot_frame.cpp

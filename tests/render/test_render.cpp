@@ -23,6 +23,8 @@
 #include "studio/render/png_codec.hpp"
 #include "studio/render/render_thread.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
+#include "studio/render/fonts.hpp"
+#include "studio/render/text_fit.hpp"
 
 using namespace sms;
 using namespace sms::render;
@@ -189,4 +191,26 @@ TEST_CASE("PFSM pictures name every state's behaviour and every transition's con
   // Two states on a line through the middle, the left one at x = 400 - 0.30 * 550.
   CHECK(close_to(image.at(235, 330), {222, 235, 250, 255}, 20));
   CHECK(close_to(image.at(565, 330), {222, 235, 250, 255}, 20));
+}
+
+TEST_CASE("a title too long for the picture ends in ... at a character boundary, a short one is kept") {
+  ImGuiContext* context = ImGui::CreateContext();
+  const Fonts fonts = load_fonts(ImGui::GetIO());
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  const auto width_of = [&](const std::string& s) { return fonts.title->CalcTextSizeA(fonts.title->FontSize, 1e9f, 0, s.c_str()).x; };
+  CHECK(fit_text(fonts.title, "AAC", 300) == "AAC");
+  const std::string long_name = "AAC -- demonstration 1: tight cluster on the black disc, all twenty robots";
+  const std::string cut = fit_text(fonts.title, long_name, 380);
+  CHECK(cut.size() < long_name.size());
+  CHECK(cut.substr(cut.size() - 3) == "...");
+  CHECK(long_name.rfind(cut.substr(0, cut.size() - 3), 0) == 0);
+  CHECK(width_of(cut) <= 380);
+  std::string accents;
+  for (int i = 0; i < 40; ++i) accents += "\xc3\xa9";  // e acute, two bytes each
+  const std::string cut_accents = fit_text(fonts.title, accents, 100);
+  CHECK((cut_accents.size() - 3) % 2 == 0);  // whole characters only
+  CHECK(fit_text(fonts.title, long_name, 1) == "...");
+  ImGui::DestroyContext(context);
 }

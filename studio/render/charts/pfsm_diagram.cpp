@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "studio/render/palette.hpp"
+#include "studio/render/text_fit.hpp"
 
 namespace sms::render {
 
@@ -118,7 +119,7 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
   ImDrawList& draw = canvas.draw;
   const Fonts& f = canvas.fonts;
   draw.AddRectFilled(ImVec2(0, 0), ImVec2(canvas.width, canvas.height), palette::kBackground);
-  draw.AddText(f.title, f.title->FontSize, ImVec2(12, 8), palette::kText, title.c_str());
+  draw.AddText(f.title, f.title->FontSize, ImVec2(12, 8), palette::kText, fit_text(f.title, title, canvas.width - 24).c_str());
   const std::size_t n = pfsm.states.size();
   if (n == 0) return;
   const float top = f.title->FontSize + 20;

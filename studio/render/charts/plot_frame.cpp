@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "studio/render/palette.hpp"
+#include "studio/render/text_fit.hpp"
 
 namespace sms::render {
 
@@ -61,7 +62,7 @@ PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& 
   float widest = 0;
   for (double t : y_ticks) widest = std::max(widest, text_size(f.body, tick_text(t)).x);
   PlotFrame frame{ImVec2(24 + widest, f.title->FontSize + f.body->FontSize + 30), ImVec2(canvas.width - 24, canvas.height - 2 * f.body->FontSize - 26), x, y};
-  draw.AddText(f.title, f.title->FontSize, ImVec2(frame.min.x, 8), palette::kText, title.c_str());
+  draw.AddText(f.title, f.title->FontSize, ImVec2(frame.min.x, 8), palette::kText, fit_text(f.title, title, canvas.width - frame.min.x - 12).c_str());
   draw.AddText(f.body, f.body->FontSize, ImVec2(frame.min.x - widest - 12, frame.min.y - f.body->FontSize - 10), palette::kTextMuted, y.label.c_str());
 
   for (double t : y_ticks) {

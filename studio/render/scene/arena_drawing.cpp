@@ -8,6 +8,7 @@
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/epuck.hpp"
 #include "studio/render/palette.hpp"
+#include "studio/render/text_fit.hpp"
 
 namespace sms::render {
 
@@ -256,7 +257,8 @@ void draw_arena_picture(Canvas& canvas, const Arena& arena, const ArenaPicture& 
   draw_trajectories(draw, picture.trajectories, view);
   draw_robots(draw, canvas.fonts, picture.robots, view, picture.robot_ids, palette::kRobot);
   if (!picture.caption.empty())
-    draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText, picture.caption.c_str());
+    draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText,
+                 fit_text(canvas.fonts.title, picture.caption, canvas.width - 20).c_str());
   draw_scale_bar(draw, canvas.fonts, view, ImVec2(12, canvas.height - 12), canvas.width * 0.25f);
 }
 
