@@ -224,7 +224,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
   add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output,
-                  "The directory to write scores.csv, t_curves.csv and experiment.json to (after every design)")
+                  "The directory to write scores.csv, summary.csv, t_curves.csv and experiment.json to (after every design)")
       ->required();
   cmd->add_flag("--resume", o->resume,
                 "Go on with the experiment already in the output directory: its designs are kept, the rest are run "
