@@ -7,6 +7,7 @@
 
 #include "core/formats/number_text.hpp"
 #include "core/stats/box_stats.hpp"
+#include "studio/cli/progress_display.hpp"
 
 namespace sms::cli {
 
@@ -28,15 +29,12 @@ void ExperimentReport::on_runs(int used, int planned) {
 
 // "[#####.........] 31% 37,210/120,300 runs, 1,204 s, about 2,690 s left"
 void ExperimentReport::draw(const char* end) {
-  constexpr int kWidth = 30;
   const double share = planned_ > 0 ? static_cast<double>(used_) / planned_ : 0;
-  const int filled = static_cast<int>(share * kWidth);
   const double elapsed = seconds();
   std::string left;
   if (used_ > 0 && planned_ > used_) left = ", about " + format_rounded(elapsed / used_ * (planned_ - used_), 0) + " s left";
-  std::fprintf(out_, "%s[%s%s] %3d%% %d/%d runs, %.0f s%s%s", terminal_ ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), static_cast<int>(share * 100), used_, planned_,
-               elapsed, left.c_str(), end);
+  std::fprintf(out_, "%s%s %3d%% %d/%d runs, %.0f s%s%s", terminal_ ? "\r" : "", progress_bar(share).c_str(), static_cast<int>(share * 100),
+               used_, planned_, elapsed, left.c_str(), end);
   std::fflush(out_);
   drawn_ = terminal_;
 }

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "core/formats/number_text.hpp"
 
 namespace sms::cli {
@@ -19,14 +21,16 @@ void ProgressDisplay::on_progress(int used, int budget) {
   draw(used, budget);
 }
 
+std::string progress_bar(double share, int width) {
+  const int filled = std::clamp(static_cast<int>(share * width), 0, width);
+  return "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(width - filled), '.') + "]";
+}
+
 void ProgressDisplay::draw(int used, int budget) {
-  constexpr int kWidth = 30;
   const double share = budget > 0 ? static_cast<double>(used) / budget : 0;
-  const int filled = static_cast<int>(share * kWidth);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(out_, "\r[%s%s] %3d%% %d/%d runs, %.0f s, iteration %d%s\033[K", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), static_cast<int>(share * 100), used, budget, seconds,
-               iteration_, best_.empty() ? "" : (", best " + best_).c_str());
+  std::fprintf(out_, "\r%s %3d%% %d/%d runs, %.0f s, iteration %d%s\033[K", progress_bar(share).c_str(), static_cast<int>(share * 100), used,
+               budget, seconds, iteration_, best_.empty() ? "" : (", best " + best_).c_str());
   std::fflush(out_);
 }
 

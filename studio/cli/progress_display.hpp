@@ -9,6 +9,9 @@
 
 namespace sms::cli {
 
+// "[#########.....................]": `share` (0..1) of `width` characters filled.
+std::string progress_bar(double share, int width = 30);
+
 class ProgressDisplay final : public design::DesignObserver {
  public:
   explicit ProgressDisplay(std::FILE* out);
