@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|design|server|render|cluster|experiment] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
+#   phases  where a run's time goes (sensing, controllers, physics, objective) on hand-written
+#           and uniformly sampled PFSMs, and the least time the physics alone allows a design
+#           (phases --quick: fewer samples)
 #   design  Objective-Cho with a budget of 10,000 on AAC and SCA against random search and the
 #           hand-written controllers (design --quick: 2,000 runs; --budget B, --designs K)
 #   server  `studio serve` under wrk on loopback: requests per second and p99 latency of
@@ -20,8 +23,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | design | server | render | cluster | experiment) ;;
-  *) echo "usage: scripts/bench.sh [sim|design|server|render|cluster|experiment] [ARGS...]" >&2; exit 2 ;;
+  sim | phases | design | server | render | cluster | experiment) ;;
+  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build

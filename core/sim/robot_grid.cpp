@@ -38,13 +38,22 @@ void RobotGrid::rebuild(const std::vector<Vec2>& positions) {
   }
 }
 
+namespace {
+
+// floor(x) where it matters: a negative x (a square reaching out of the grid) is clamped to
+// the first cell by the caller either way, and truncation is much cheaper than std::floor
+// on the baseline x86-64 instruction set.
+int cell_index(double x) { return static_cast<int>(x); }
+
+}  // namespace
+
 void RobotGrid::near(const std::vector<Vec2>& positions, const Vec2& p, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
   if (columns_ == 0) return;
-  const int c0 = std::max(0, static_cast<int>(std::floor((p.x() - radius - origin_.x()) / cell_)));
-  const int c1 = std::min(columns_ - 1, static_cast<int>(std::floor((p.x() + radius - origin_.x()) / cell_)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((p.y() - radius - origin_.y()) / cell_)));
-  const int r1 = std::min(rows_ - 1, static_cast<int>(std::floor((p.y() + radius - origin_.y()) / cell_)));
+  const int c0 = std::max(0, cell_index((p.x() - radius - origin_.x()) / cell_));
+  const int c1 = std::min(columns_ - 1, cell_index((p.x() + radius - origin_.x()) / cell_));
+  const int r0 = std::max(0, cell_index((p.y() - radius - origin_.y()) / cell_));
+  const int r1 = std::min(rows_ - 1, cell_index((p.y() + radius - origin_.y()) / cell_));
   const double r2 = radius * radius;
   for (int row = r0; row <= r1; ++row) {
     for (int column = c0; column <= c1; ++column) {

@@ -16,6 +16,9 @@ class RobotGrid {
   // Indices of the robots whose centre lies within `radius` of p, into `out` (cleared
   // first). The order depends only on the positions, so every use is deterministic.
   void near(const std::vector<Vec2>& positions, const Vec2& p, double radius, std::vector<std::uint32_t>& out) const;
+  // Every robot, in the order near() lists them: near(p, r) is this list filtered to the robots
+  // within r of p. For radii that cover most of the swarm, filtering this is cheaper.
+  const std::vector<std::uint32_t>& in_cell_order() const { return members_; }
 
  private:
   double cell_;

@@ -56,7 +56,11 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
     sensing.sense(swarm, needs, rng, readings);
     for (std::size_t i = 0; i < n; ++i) {
       const control::WheelSpeeds w = robots[i]->step(readings[i], rng);
-      world.set_wheels(i, noisy_wheel(w.left, rng), noisy_wheel(w.right, rng));
+      // Right wheel first: the order GCC gave the two draws when they were one call's
+      // arguments (unspecified in C++), kept so that recorded results stay valid.
+      const double right = noisy_wheel(w.right, rng);
+      const double left = noisy_wheel(w.left, rng);
+      world.set_wheels(i, left, right);
     }
     world.advance(dt, settings.physics_substeps);
     read_poses(world, swarm);

@@ -112,9 +112,8 @@ void SwarmSensing::ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std:
 void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out) {
   const double keep = 1 - m::kRabLossProbability;
   for (std::size_t i = 0; i < swarm.positions.size(); ++i) {
-    // Robots a little beyond the range can still stand in the way of one that is within it.
-    grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
-    for (std::uint32_t j : near_) {
+    // The grid's order, as the pairs' loss draws have always been made in.
+    for (std::uint32_t j : grid_.in_cell_order()) {
       if (j <= i || (swarm.positions[j] - swarm.positions[i]).squaredNorm() > m::kRabRange * m::kRabRange) continue;
       const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
       if ((!to_i && !to_j) || rab_blocked(swarm, i, j)) continue;
@@ -133,7 +132,7 @@ bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size
   // A robot can only be in the way if its centre is within a radius of the line's bounds.
   const Vec2 margin{m::kRadius, m::kRadius};
   const Vec2 low = line.a.cwiseMin(line.b) - margin, high = line.a.cwiseMax(line.b) + margin;
-  for (std::uint32_t k : near_) {
+  for (std::size_t k = 0; k < swarm.positions.size(); ++k) {
     if (k == i || k == j) continue;
     const Vec2& q = swarm.positions[k];
     if (q.x() < low.x() || q.x() > high.x() || q.y() < low.y() || q.y() > high.y()) continue;

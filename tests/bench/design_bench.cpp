@@ -12,6 +12,7 @@
 
 #include "core/arena/presets.hpp"
 #include "tests/bench/baseline_workload.hpp"
+#include "tests/bench/hand_written.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
@@ -66,19 +67,6 @@ std::string random_search(exec::Evaluator& pool, int budget, std::uint64_t seed)
   return candidates[best];
 }
 
-struct HandWritten {
-  const char* label;
-  const char* fsm;
-};
-constexpr HandWritten kHandWritten[] = {
-    {"explore", "--nstates 1 --s0 0 --rwm0 50"},
-    {"explore-stop-on-black", "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1"},
-    {"phototaxis", "--nstates 1 --s0 2"},
-    {"attraction-3", "--nstates 1 --s0 4 --att0 3"},
-    {"repulsion-3", "--nstates 1 --s0 5 --rep0 3"},
-    {"stop-explore-neighbours",
-     "--nstates 2 --s0 1 --n0 1 --n0x0 0 --c0x0 4 --p0x0 3 --w0x0 5 --s1 0 --rwm1 20 --n1 1 --n1x0 0 --c1x0 3 --p1x0 2 --w1x0 10"},
-};
 
 }  // namespace
 
@@ -122,7 +110,7 @@ int main(int argc, char** argv) {
     exec::ThreadPoolEvaluator pool(target, 0);
     double best_hand = -1e300;
     const char* best_label = "";
-    for (const HandWritten& h : kHandWritten) {
+    for (const bench::HandWritten& h : bench::kHandWritten) {
       const double m = held_out_mean(pool, exec::ControllerKind::Pfsm, h.fsm);
       if (m > best_hand) {
         best_hand = m;

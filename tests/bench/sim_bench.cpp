@@ -12,6 +12,7 @@
 
 #include "core/arena/presets.hpp"
 #include "tests/bench/baseline_workload.hpp"
+#include "tests/bench/hand_written.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/formats/fsm_config.hpp"
 #include "core/sim/run.hpp"
@@ -23,19 +24,6 @@ using namespace sms;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-struct Case {
-  const char* label;
-  const char* fsm;
-};
-
-constexpr Case kControllers[] = {
-    {"explore", "--nstates 1 --s0 0 --rwm0 50"},
-    {"explore-stop-on-black", "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1"},
-    {"phototaxis", "--nstates 1 --s0 2"},
-    {"attraction-3", "--nstates 1 --s0 4 --att0 3"},
-    {"stop-explore-neighbours",
-     "--nstates 2 --s0 1 --n0 1 --n0x0 0 --c0x0 4 --p0x0 3 --w0x0 5 --s1 0 --rwm1 20 --n1 1 --n1x0 0 --c1x0 3 --p1x0 2 --w1x0 10"},
-};
 
 control::PfsmFactory factory(const char* fsm) { return control::PfsmFactory(*parse_fsm_config(fsm).pfsm); }
 
@@ -83,12 +71,12 @@ int main(int argc, char** argv) {
   std::printf("baseline workload: %.1f ms (the unit of the ratios below)\n\n", base);
   std::printf("AAC, 20 robots, 120 s (1200 ticks), one core, median of %d runs\n", runs);
   std::printf("%-26s %10s %10s\n", "controller", "ms/run", "ratio");
-  for (const Case& c : kControllers) {
+  for (const bench::HandWritten& c : bench::kHandWritten) {
     const double ms = ms_per_run(arena, factory(c.fsm), 20, runs);
     std::printf("%-26s %10.2f %10.3f\n", c.label, ms, ms / base);
   }
 
-  const auto explore = factory(kControllers[0].fsm);
+  const auto explore = factory(bench::kHandWritten[0].fsm);
   std::printf("\nall %u cores, explore: %.0f runs/s\n", std::max(1u, std::thread::hardware_concurrency()),
               runs_per_second_all_cores(arena, explore, quick ? 5 : 20));
 
