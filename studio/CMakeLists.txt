@@ -69,6 +69,7 @@ add_executable(studio
   cli/fsm_config_argv.cpp
   cli/design_command.cpp
   cli/progress_display.cpp
+  cli/run_rate.cpp
   cli/design_report.cpp
   cli/experiment_command.cpp
   cli/experiment_report.cpp

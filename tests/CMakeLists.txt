@@ -23,6 +23,8 @@ add_executable(unit_tests
   unit/test_features.cpp
   unit/test_cluster_wire.cpp
   unit/test_worker_pool.cpp
+  unit/test_run_rate.cpp
+  ${PROJECT_SOURCE_DIR}/studio/cli/run_rate.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_base doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,7 +13,7 @@ namespace sms::cli {
 
 ExperimentReport::ExperimentReport(std::FILE* out, DesignsDone on_done)
     : out_(out), terminal_(isatty(fileno(out)) != 0), on_done_(std::move(on_done)), start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_), rate_(start_) {}
 
 double ExperimentReport::seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -21,6 +21,7 @@ void ExperimentReport::on_runs(int used, int planned) {
   used_ = used;
   planned_ = planned;
   const auto now = std::chrono::steady_clock::now();
+  rate_.observe(used, now);
   // A terminal is redrawn at most 10 times a second; a log gets a line a minute.
   if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(60000))) return;
   last_draw_ = now;
@@ -31,8 +32,7 @@ void ExperimentReport::on_runs(int used, int planned) {
 void ExperimentReport::draw(const char* end) {
   const double share = planned_ > 0 ? static_cast<double>(used_) / planned_ : 0;
   const double elapsed = seconds();
-  std::string left;
-  if (used_ > 0 && planned_ > used_) left = ", about " + format_rounded(elapsed / used_ * (planned_ - used_), 0) + " s left";
+  const std::string left = time_left_text(rate_, planned_ - used_);
   std::fprintf(out_, "%s%s %3d%% %d/%d runs, %.0f s%s%s", terminal_ ? "\r" : "", progress_bar(share).c_str(), static_cast<int>(share * 100),
                used_, planned_, elapsed, left.c_str(), end);
   std::fflush(out_);

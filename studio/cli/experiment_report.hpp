@@ -1,6 +1,6 @@
 #pragma once
 // How `studio experiment` tells what happens, on stderr: the experiment's runs so far with an
-// estimate of the time left (a bar redrawn in place on a terminal, a line a minute in a log),
+// estimate of the time left from the recent pace (a bar redrawn in place on a terminal, a line a minute in a log),
 // and a line for every design done. A design takes minutes to hours, so the bar counts runs,
 // not designs.
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/design/experiment.hpp"
+#include "studio/cli/run_rate.hpp"
 
 namespace sms::cli {
 
@@ -31,6 +32,7 @@ class ExperimentReport final : public design::ExperimentProgress {
   bool terminal_;
   DesignsDone on_done_;
   std::chrono::steady_clock::time_point start_, last_draw_;
+  RunRate rate_;
   int used_ = 0, planned_ = 0;
   bool drawn_ = false;
 };

@@ -9,13 +9,14 @@
 namespace sms::cli {
 
 ProgressDisplay::ProgressDisplay(std::FILE* out)
-    : out_(out), terminal_(isatty(fileno(out)) != 0), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : out_(out), terminal_(isatty(fileno(out)) != 0), start_(std::chrono::steady_clock::now()), last_draw_(start_), rate_(start_) {}
 
 void ProgressDisplay::on_progress(int used, int budget) {
   used_ = used;
   budget_ = budget;
-  if (!terminal_) return;
   const auto now = std::chrono::steady_clock::now();
+  rate_.observe(used, now);
+  if (!terminal_) return;
   if (now - last_draw_ < std::chrono::milliseconds(100) && used < budget) return;  // at most 10 redraws a second
   last_draw_ = now;
   draw(used, budget);
@@ -29,8 +30,8 @@ std::string progress_bar(double share, int width) {
 void ProgressDisplay::draw(int used, int budget) {
   const double share = budget > 0 ? static_cast<double>(used) / budget : 0;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(out_, "\r%s %3d%% %d/%d runs, %.0f s, iteration %d%s\033[K", progress_bar(share).c_str(), static_cast<int>(share * 100), used,
-               budget, seconds, iteration_, best_.empty() ? "" : (", best " + best_).c_str());
+  std::fprintf(out_, "\r%s %3d%% %d/%d runs, %.0f s%s, iteration %d%s\033[K", progress_bar(share).c_str(), static_cast<int>(share * 100), used,
+               budget, seconds, time_left_text(rate_, budget - used).c_str(), iteration_, best_.empty() ? "" : (", best " + best_).c_str());
   std::fflush(out_);
 }
 
@@ -42,8 +43,8 @@ void ProgressDisplay::on_iteration(const design::DesignIteration& iteration) {
     return;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(out_, "iteration %d: %d/%d runs, %.1f s, best mean score %s\n", iteration.iteration, iteration.budget_used, budget_,
-               seconds, best_.c_str());
+  std::fprintf(out_, "iteration %d: %d/%d runs, %.1f s%s, best mean score %s\n", iteration.iteration, iteration.budget_used, budget_,
+               seconds, time_left_text(rate_, budget_ - iteration.budget_used).c_str(), best_.c_str());
   std::fflush(out_);
 }
 

@@ -1,11 +1,12 @@
 #pragma once
-// Design progress on the terminal: a bar redrawn in place on a terminal, plain lines
-// otherwise (a log file, a pipe).
+// Design progress on the terminal: a bar with the time left redrawn in place on a terminal,
+// plain lines per iteration otherwise (a log file, a pipe).
 #include <chrono>
 #include <cstdio>
 #include <string>
 
 #include "core/design/objective_design.hpp"
+#include "studio/cli/run_rate.hpp"
 
 namespace sms::cli {
 
@@ -26,6 +27,7 @@ class ProgressDisplay final : public design::DesignObserver {
   std::FILE* out_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_draw_;
+  RunRate rate_;
   std::string best_;
   int iteration_ = 0;
   int used_ = 0, budget_ = 0;
