@@ -13,19 +13,18 @@ void RunRate::observe(int done, Clock::time_point now) {
   if (done <= last_done_) return;
   const double seconds = std::chrono::duration<double>(now - last_).count();
   if (seconds <= 0) return;
-  const double pace = (done - last_done_) / seconds;
-  // The weight of an interval grows with its length, so the average forgets at the same speed
-  // whether progress is reported ten times a second or once a minute.
-  const double weight = measured_ ? 1 - std::exp(-seconds / kMemorySeconds) : 1;
-  runs_per_second_ += weight * (pace - runs_per_second_);
-  measured_ = true;
+  // Fading by the time passed, not per call, forgets at the same speed whether progress is
+  // reported ten times a second or once a minute.
+  const double fade = std::exp(-seconds / kMemorySeconds);
+  runs_ = runs_ * fade + (done - last_done_);
+  seconds_ = seconds_ * fade + seconds;
   last_ = now;
   last_done_ = done;
 }
 
 std::optional<double> RunRate::seconds_left(int remaining) const {
-  if (!measured_ || runs_per_second_ <= 0) return std::nullopt;
-  return remaining > 0 ? remaining / runs_per_second_ : 0;
+  if (runs_ <= 0) return std::nullopt;
+  return remaining > 0 ? remaining * seconds_ / runs_ : 0;
 }
 
 std::string time_left_text(const RunRate& rate, int remaining) {

@@ -1,8 +1,9 @@
 #pragma once
-// The time left of a long job from its recent pace: runs per second as an exponential average
-// over about a minute of wall time. A pause (Ctrl-Z, a machine busy with something else) or a
-// change of pace (a method whose runs are slower) fades out of the estimate within minutes,
-// where a rate counted from the start would weigh on it until the end.
+// The time left of a long job from its recent pace: runs done over time taken, both summed
+// with weights that fade over about a minute of wall time. A pause (Ctrl-Z, a machine busy with
+// something else) or a change of pace (a method whose runs are slower) fades out of the
+// estimate within minutes, where a rate counted from the start would weigh on it until the
+// end; and at the start it is the plain average, so an early burst does not dominate.
 #include <chrono>
 #include <optional>
 #include <string>
@@ -23,8 +24,7 @@ class RunRate {
  private:
   Clock::time_point last_;
   int last_done_ = 0;
-  double runs_per_second_ = 0;
-  bool measured_ = false;
+  double runs_ = 0, seconds_ = 0;  // faded sums
 };
 
 // ", about N s left" for `remaining` runs at the rate's pace (1 s at least), or "" without one.

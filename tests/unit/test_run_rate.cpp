@@ -39,10 +39,21 @@ TEST_CASE("run rate: a pause weighs on the estimate only for a few minutes") {
   done += 10;
   rate.observe(done, at(901));
   CHECK(*rate.seconds_left(1000) > 10 * 100);
-  done = report(rate, done, 10, 901, 901 + 5 * RunRate::kMemorySeconds);
+  done = report(rate, done, 10, 901, 901 + 8 * RunRate::kMemorySeconds);
   CHECK(*rate.seconds_left(1000) == doctest::Approx(100).epsilon(0.01));
-  // Counted from the start, the same moment would say 1000 / (done / 1201 s), half again as long.
-  CHECK(1000.0 / (done / 1201.0) > 1.3 * *rate.seconds_left(1000));
+  // Counted from the start, the same moment would say 1000 / (done / 1381 s), 70% longer.
+  CHECK(1000.0 / (done / 1381.0) > 1.5 * *rate.seconds_left(1000));
+}
+
+TEST_CASE("run rate: a quick first report does not set the pace") {
+  RunRate rate(at(0));
+  rate.observe(500, at(0.5));  // a batch of runs all done at once
+  report(rate, 500, 10, 0.5, 30.5);
+  // 800 runs in 30.5 s: at least the plain average's 30.5 s for 800 more, leaning to the
+  // recent 10 runs a second (80 s), far from the first report's 1,000 a second (under 1 s).
+  const double left = *rate.seconds_left(800);
+  CHECK(left >= 30.5);
+  CHECK(left < 80);
 }
 
 TEST_CASE("run rate: follows a change of pace, however often progress is reported") {

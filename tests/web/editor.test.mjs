@@ -242,6 +242,8 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.fill('#design-length', '10');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
+  // The runs it made against those it planned; no time left once it is done.
+  assert.match(await page.textContent('#design-status'), /^job \d+: finished, \d+\/\d+ runs$/);
   assert.equal(await page.locator('#tplot circle').count(), 3);
   assert.match(await page.textContent('#best-design'), /^--nstates/);
   await page.waitForFunction(() => { const img = document.querySelector('#best-fsm'); return !img.hidden && img.complete && img.naturalWidth === 520; });

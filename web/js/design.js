@@ -2,6 +2,7 @@
 // grow over the WebSocket, cancel it, see the best PFSM as text and picture, and play a run
 // of it back in the arena view.
 import { api, withToken } from './api.js';
+import { RunRate, durationText } from './run_rate.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
@@ -14,6 +15,7 @@ export class DesignPanel {
     this.job = null;
     this.points = [];
     this.best = null;
+    this.rate = new RunRate();
     this.el.start.onclick = () => this.start().catch((e) => notify(e.message, 'error'));
     this.el.cancel.onclick = () => this.job && api.cancelJob(this.job.id).catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
@@ -29,6 +31,7 @@ export class DesignPanel {
     this.job = await api.createJob(body);
     this.points = [];
     this.best = null;
+    this.rate = new RunRate();
     this.live.subscribe(`job:${this.job.id}`, (m) => this.onMessage(m));
     this.update();
   }
@@ -46,6 +49,7 @@ export class DesignPanel {
                                               : { ...e.elites?.[0] };
     } else if (m.type === 'job.progress') {
       this.job = { ...this.job, progress: { used: m.used, planned: m.planned } };
+      this.rate.observe(m.used, performance.now() / 1000);
     }
     this.update();
   }
@@ -56,8 +60,8 @@ export class DesignPanel {
     this.el.start.disabled = !this.editor.arenaId || running;
     this.el.cancel.disabled = !running;
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
-    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}` : 'no design yet';
     const p = job?.progress;
+    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}` : 'no design yet';
     this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
     this.drawChart();
     const best = this.best;
@@ -72,6 +76,13 @@ export class DesignPanel {
       }
       this.el.fsm.hidden = false;
     } else this.el.fsm.hidden = true;
+  }
+
+  // ", 3100/10000 runs, about 2 min left" (the time left only while it runs and once known).
+  progressText(progress, running) {
+    if (!progress?.planned) return '';
+    const left = running ? this.rate.secondsLeft(progress.planned - progress.used) : null;
+    return `, ${progress.used}/${progress.planned} runs${left !== null && progress.used < progress.planned ? `, about ${durationText(left)} left` : ''}`;
   }
 
   scoreText(best) {
