@@ -26,14 +26,14 @@ void BehaviourModule::reset() {
 }
 
 WheelSpeeds BehaviourModule::step(const RobotView& view, Rng& rng) {
-  const Vec2 proximity = view.proximity().vector();
+  const auto proximity = [&view] { return view.proximity().vector(); };
   switch (behaviour_) {
     case Behaviour::Exploration: return explore(view, rng);
     case Behaviour::Stop: return {0, 0};
-    case Behaviour::Phototaxis: return wheels_toward(view.light().vector() - 5 * proximity);
-    case Behaviour::AntiPhototaxis: return wheels_toward(-view.light().vector() - 5 * proximity);
-    case Behaviour::Attraction: return wheels_toward(view.attraction(parameter_) - 6 * proximity);
-    case Behaviour::Repulsion: return wheels_toward(-parameter_ * view.attraction(parameter_) - 5 * proximity);
+    case Behaviour::Phototaxis: return wheels_toward(view.light().vector() - 5 * proximity());
+    case Behaviour::AntiPhototaxis: return wheels_toward(-view.light().vector() - 5 * proximity());
+    case Behaviour::Attraction: return wheels_toward(view.attraction(parameter_) - 6 * proximity());
+    case Behaviour::Repulsion: return wheels_toward(-parameter_ * view.attraction(parameter_) - 5 * proximity());
   }
   return {0, 0};
 }

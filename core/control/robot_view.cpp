@@ -20,18 +20,33 @@ Vec2 polar_sum(const std::array<double, 8>& values) {
 
 void RobotView::update(const SensorReadings& readings) {
   raw_ = &readings;
-  const Vec2 p = polar_sum(readings.proximity);
-  proximity_ = {std::min(1.0, p.norm()), std::atan2(p.y(), p.x())};
-  const bool lit = std::any_of(readings.light.begin(), readings.light.end(), [](double v) { return v > 0.2; });
-  // (The direction of the light is the sum over all eight sensors, as the reference computes it.)
-  if (lit) {
-    const Vec2 l = polar_sum(readings.light);
-    light_ = {1, std::atan2(l.y(), l.x())};
-  } else {
-    light_ = {0, 0};
-  }
+  proximity_.reset();
+  light_.reset();
   update_ground(readings.ground);
   update_messages(readings.messages);
+}
+
+PolarReading RobotView::proximity() const {
+  if (!proximity_) {
+    const Vec2 p = polar_sum(raw_->proximity);
+    proximity_ = PolarReading{std::min(1.0, p.norm()), std::atan2(p.y(), p.x())};
+  }
+  return *proximity_;
+}
+
+PolarReading RobotView::light() const {
+  if (!light_) {
+    const auto& light = raw_->light;
+    const bool lit = std::any_of(light.begin(), light.end(), [](double v) { return v > 0.2; });
+    // (The direction of the light is the sum over all eight sensors, as the reference computes it.)
+    if (lit) {
+      const Vec2 l = polar_sum(light);
+      light_ = PolarReading{1, std::atan2(l.y(), l.x())};
+    } else {
+      light_ = PolarReading{0, 0};
+    }
+  }
+  return *light_;
 }
 
 // Each tick's three samples are kept as their black and white counts; the vote is over the

@@ -3,6 +3,7 @@
 // model's "DAO"): proximity and light as vectors, the 5-tick ground vote, the 10-tick message
 // buffer, the neighbour count and the attraction vector.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/control/sensor_readings.hpp"
@@ -24,8 +25,10 @@ class RobotView {
   void update(const SensorReadings& readings);
 
   const SensorReadings& raw() const { return *raw_; }
-  PolarReading proximity() const { return proximity_; }
-  PolarReading light() const { return light_; }
+  // Worked out when first asked for after update(): a behaviour that stops or explores never
+  // needs the light, and one that stops not even the proximity (an atan2 per robot and tick).
+  PolarReading proximity() const;
+  PolarReading light() const;
   // 0 (black), 0.5 (grey or undecided) or 1 (white).
   double ground() const { return ground_; }
   int neighbours() const { return neighbours_; }
@@ -41,7 +44,7 @@ class RobotView {
   void update_messages(const std::vector<RabMessage>& messages);
 
   const SensorReadings* raw_ = nullptr;
-  PolarReading proximity_, light_;
+  mutable std::optional<PolarReading> proximity_, light_;
   struct TickVotes {
     int black = 0, white = 0;
   };
