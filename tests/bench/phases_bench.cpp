@@ -129,7 +129,6 @@ void print_row(const char* label, const PhaseTimes& t, double base) {
   std::printf("\n");
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,7 +161,8 @@ int main(int argc, char** argv) {
   const double physics_s = uniform.ms[kPhysics] / 1000;
   std::printf("\nWith this physics, on %u cores, even if sensing, controllers and the optimiser cost nothing:\n", cores);
   std::printf("  a 10,000-run design (issue 4's goal: 60 s) takes at least %.0f s\n", 10'000 * physics_s / cores);
+  constexpr double kThesisRunLength = 180.0 / 120.0;  // the presets' 180-s runs against these 120-s ones
   std::printf("  the thesis's protocol for one design, 50 x 10,000 runs of 180 s (issue 5's goal: 1,800 s),\n"
-              "  takes at least %.0f s\n", 500'000 * physics_s * 1.5 / cores);
+              "  takes at least %.0f s\n", 500'000 * physics_s * kThesisRunLength / cores);
   return EXIT_SUCCESS;
 }
