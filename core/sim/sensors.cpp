@@ -109,14 +109,21 @@ void SwarmSensing::ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std:
 
 // Each pair within range is looked at once; each direction survives the loss on its own draw,
 // and the line of sight is checked only when a message survives.
+// The candidates of robot i are the robots within range plus a radius (a robot a little beyond
+// the range can still stand in the way of one within it), in the grid's order, in which the
+// pairs' loss draws have always been made. A small swarm is mostly within range of every robot,
+// so the whole swarm in that order is the cheaper list and gives the same pairs and blocks.
 void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out) {
+  constexpr std::size_t kSmallSwarm = 48;
   const double keep = 1 - m::kRabLossProbability;
+  const bool small = swarm.positions.size() <= kSmallSwarm;
   for (std::size_t i = 0; i < swarm.positions.size(); ++i) {
-    // The grid's order, as the pairs' loss draws have always been made in.
-    for (std::uint32_t j : grid_.in_cell_order()) {
+    if (!small) grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
+    const std::vector<std::uint32_t>& candidates = small ? grid_.in_cell_order() : near_;
+    for (std::uint32_t j : candidates) {
       if (j <= i || (swarm.positions[j] - swarm.positions[i]).squaredNorm() > m::kRabRange * m::kRabRange) continue;
       const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
-      if ((!to_i && !to_j) || rab_blocked(swarm, i, j)) continue;
+      if ((!to_i && !to_j) || rab_blocked(swarm, i, j, candidates)) continue;
       const Vec2 offset = swarm.positions[j] - swarm.positions[i];
       const double length = offset.norm();
       const double range_cm = length * 100 - 2 * m::kRadius * 100;
@@ -127,12 +134,13 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
   }
 }
 
-bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const {
+bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j,
+                               const std::vector<std::uint32_t>& candidates) const {
   const Segment line{swarm.positions[i], swarm.positions[j]};
   // A robot can only be in the way if its centre is within a radius of the line's bounds.
   const Vec2 margin{m::kRadius, m::kRadius};
   const Vec2 low = line.a.cwiseMin(line.b) - margin, high = line.a.cwiseMax(line.b) + margin;
-  for (std::size_t k = 0; k < swarm.positions.size(); ++k) {
+  for (std::uint32_t k : candidates) {
     if (k == i || k == j) continue;
     const Vec2& q = swarm.positions[k];
     if (q.x() < low.x() || q.x() > high.x() || q.y() < low.y() || q.y() > high.y()) continue;

@@ -29,7 +29,9 @@ class SwarmSensing {
   void light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) const;
   void ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 3>& out) const;
   void range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out);
-  bool rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const;
+  // Whether robots among `candidates` (all those within range plus a radius of i at least) or
+  // obstacles block the line of sight from i to j.
+  bool rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j, const std::vector<std::uint32_t>& candidates) const;
 
   const CompiledArena& arena_;
   RobotGrid grid_{0.35};

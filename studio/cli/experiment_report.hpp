@@ -1,8 +1,8 @@
 #pragma once
 // How `studio experiment` tells what happens, on stderr: the experiment's runs so far with an
-// estimate of the time left from the recent pace (a bar redrawn in place on a terminal, a line a minute in a log),
-// and a line for every design done. A design takes minutes to hours, so the bar counts runs,
-// not designs.
+// estimate of the time left from the recent pace (a bar redrawn in place on a terminal, a line
+// a minute in a log), and a line for every design done. A design takes minutes to hours, so
+// the bar counts runs, not designs.
 #include <chrono>
 #include <cstdio>
 #include <functional>
