@@ -3,6 +3,7 @@
 #include <box2d/box2d.h>
 
 #include "core/sim/epuck_model.hpp"
+#include "core/sim/flush_subnormals.hpp"
 
 namespace sms::sim {
 
@@ -100,7 +101,13 @@ void PhysicsWorld::apply_wheels(float h) {
   }
 }
 
+// Box2D's step runs with subnormals flushed to zero: a robot held still by its servo drives
+// the motor joint's tiny velocity errors and impulses into subnormal floats, each of which
+// costs the processor a microcode assist of about a hundred cycles (measured: the joint's
+// solver took 24% of a run with stopping robots, 15% with the flush). Values below 1e-38 in
+// decimetre units are far below Box2D's own tolerances, so positions do not change.
 void PhysicsWorld::advance(double dt, int substeps) {
+  const FlushSubnormals flush;
   const float h = static_cast<float>(dt / substeps);
   for (int s = 0; s < substeps; ++s) {
     apply_wheels(h);

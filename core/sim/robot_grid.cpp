@@ -58,10 +58,16 @@ void RobotGrid::near(const std::vector<Vec2>& positions, const Vec2& p, double r
   for (int row = r0; row <= r1; ++row) {
     for (int column = c0; column <= c1; ++column) {
       const auto cell = static_cast<std::size_t>(row * columns_ + column);
+      // Every member is stored and the count moves on for those within reach: whether one is
+      // within reach is a coin toss for the branch predictor.
+      std::size_t count = out.size();
+      out.resize(count + (cell_start_[cell + 1] - cell_start_[cell]));
       for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
         const std::uint32_t i = members_[k];
-        if ((positions[i] - p).squaredNorm() <= r2) out.push_back(i);
+        out[count] = i;
+        count += (positions[i] - p).squaredNorm() <= r2;
       }
+      out.resize(count);
     }
   }
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/sim/epuck_model.hpp"
 
@@ -23,13 +26,28 @@ Vec2 unturn(const Vec2& v, const Vec2& facing) {
 // False only when a proximity ray along `direction` surely misses a robot at `offset`: the robot
 // is behind the ray's start or off its line by more than a radius. The micrometre of margin is
 // far above rounding, so first_hit() alone decides every close case and results do not change.
+// (Both tests are always made, joined by `&`: one branch instead of two unpredictable ones.)
 bool may_hit(const Vec2& direction, const Vec2& offset) {
   constexpr double kMargin = 1e-6;
-  return offset.dot(direction) >= m::kProximityRingRadius - m::kRadius - kMargin &&
-         std::abs(cross(direction, offset)) <= m::kRadius + kMargin;
+  return (offset.dot(direction) >= m::kProximityRingRadius - m::kRadius - kMargin) &
+         (std::abs(cross(direction, offset)) <= m::kRadius + kMargin);
 }
 
-double noisy(double value, Rng& rng) { return std::clamp(value + rng.uniform(-m::kSensorNoise, m::kSensorNoise), 0.0, 1.0); }
+// x clamped to [0, 1] exactly as std::clamp does (signed zeros and NaN included). Most
+// readings are 0, so the noise's sign decides the clamp about every other draw, 19 draws per
+// robot per tick: as a branch it was mispredicted half the time. GCC keeps a branch for any
+// way of writing it in C++ (a select is not a max for it, because of signed zeros), so on
+// x86-64 the two selects are spelled as the SSE2 instructions whose semantics they have.
+double clamp_unit(double x) {
+#if defined(__SSE2__)
+  const __m128d low = _mm_max_sd(_mm_set_sd(0.0), _mm_set_sd(x));  // 0 > x ? 0 : x
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), low));          // 1 < x ? 1 : x
+#else
+  return std::clamp(x, 0.0, 1.0);
+#endif
+}
+
+double noisy(double value, Rng& rng) { return clamp_unit(value + rng.uniform(-m::kSensorNoise, m::kSensorNoise)); }
 
 control::RabMessage message_from(std::size_t sender, double range_cm, const Vec2& local_direction) {
   return {static_cast<std::uint32_t>(sender + 1), range_cm, local_direction};
@@ -69,7 +87,7 @@ void SwarmSensing::proximity(const SwarmPoses& swarm, std::size_t i, Rng& rng, s
       const Segment ray{p + m::kProximityRingRadius * direction, p + m::kProximityReach * direction};
       if (!static_clear) hit = boxes.first_hit(ray);
       for (std::uint32_t j : near_) {
-        if (j == i || !may_hit(direction, swarm.positions[j] - p)) continue;
+        if (!((j != i) & may_hit(direction, swarm.positions[j] - p))) continue;
         if (const auto t = first_hit(ray, Circle{swarm.positions[j], m::kRadius})) hit = std::min(hit, *t);
       }
     }
@@ -92,9 +110,11 @@ void SwarmSensing::light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::
     const double bearing = std::atan2(local.y(), local.x());
     for (std::size_t k = 0; k < 8; ++k) {
       double off = bearing - m::kReportedAngles[k];  // in (-3 pi, pi]
-      while (off <= -kPi) off += 2 * kPi;
+      // Selects rather than branches (the bearing makes them unpredictable); adding +0 to a
+      // non-negative sum or to -0 before std::abs changes nothing.
+      off += off <= -kPi ? 2 * kPi : 0.0;
       off = std::abs(off);
-      if (off <= kPi / 2) out[k] += base * (1 - 2 * off / kPi);
+      out[k] += off <= kPi / 2 ? base * (1 - 2 * off / kPi) : 0.0;
     }
   }
   for (double& v : out) v = noisy(v, rng);
@@ -120,10 +140,10 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
   for (std::size_t i = 0; i < swarm.positions.size(); ++i) {
     if (!small) grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
     const std::vector<std::uint32_t>& candidates = small ? grid_.in_cell_order() : near_;
-    for (std::uint32_t j : candidates) {
-      if (j <= i || (swarm.positions[j] - swarm.positions[i]).squaredNorm() > m::kRabRange * m::kRabRange) continue;
+    partners_of(swarm, i, candidates);
+    for (std::uint32_t j : partners_) {
       const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
-      if ((!to_i && !to_j) || rab_blocked(swarm, i, j, candidates)) continue;
+      if (!(to_i | to_j) || rab_blocked(swarm, i, j, candidates)) continue;
       const Vec2 offset = swarm.positions[j] - swarm.positions[i];
       const double length = offset.norm();
       const double range_cm = length * 100 - 2 * m::kRadius * 100;
@@ -134,17 +154,31 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
   }
 }
 
+// Written without a branch per candidate (whether one is in range is a coin toss for the
+// branch predictor): every candidate is stored, and the count moves on for those that count.
+void SwarmSensing::partners_of(const SwarmPoses& swarm, std::size_t i, const std::vector<std::uint32_t>& candidates) {
+  partners_.resize(candidates.size());
+  const Vec2& p = swarm.positions[i];
+  std::size_t count = 0;
+  for (std::uint32_t j : candidates) {
+    partners_[count] = j;
+    count += (j > i) & !((swarm.positions[j] - p).squaredNorm() > m::kRabRange * m::kRabRange);
+  }
+  partners_.resize(count);
+}
+
 bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j,
                                const std::vector<std::uint32_t>& candidates) const {
   const Segment line{swarm.positions[i], swarm.positions[j]};
   // A robot can only be in the way if its centre is within a radius of the line's bounds.
   const Vec2 margin{m::kRadius, m::kRadius};
   const Vec2 low = line.a.cwiseMin(line.b) - margin, high = line.a.cwiseMax(line.b) + margin;
+  // The cheap tests are joined by `&` into one branch, which is nearly always not taken.
   for (std::uint32_t k : candidates) {
-    if (k == i || k == j) continue;
     const Vec2& q = swarm.positions[k];
-    if (q.x() < low.x() || q.x() > high.x() || q.y() < low.y() || q.y() > high.y()) continue;
-    if (distance(line, q) < m::kRadius) return true;
+    const bool in_bounds = (k != i) & (k != j) & !(q.x() < low.x()) & !(q.x() > high.x()) &
+                           !(q.y() < low.y()) & !(q.y() > high.y());
+    if (in_bounds && distance(line, q) < m::kRadius) return true;
   }
   return arena_.scene().blocks(line);
 }

@@ -29,6 +29,8 @@ class SwarmSensing {
   void light(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 8>& out) const;
   void ground(const SwarmPoses& swarm, std::size_t i, Rng& rng, std::array<double, 3>& out) const;
   void range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vector<control::SensorReadings>& out);
+  // The candidates j > i within range of i, in the candidates' order, into partners_.
+  void partners_of(const SwarmPoses& swarm, std::size_t i, const std::vector<std::uint32_t>& candidates);
   // Whether robots among `candidates` (all those within range plus a radius of i at least) or
   // obstacles block the line of sight from i to j.
   bool rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j, const std::vector<std::uint32_t>& candidates) const;
@@ -36,7 +38,7 @@ class SwarmSensing {
   const CompiledArena& arena_;
   RobotGrid grid_{0.35};
   std::vector<std::uint32_t> near_;
-  std::vector<std::uint32_t> occluders_;
+  std::vector<std::uint32_t> partners_;
 };
 
 // Angle wrapped to (-pi, pi].

@@ -29,9 +29,10 @@ StaticBox make_box(const OrientedRect& r, double height, bool is_wall) {
   return box;
 }
 
+// The four tests are joined by `&`: one branch, instead of four that are hard to predict.
 bool bounds_overlap(const Segment& s, const StaticBox& box) {
-  return std::max(s.a.x(), s.b.x()) >= box.low.x() && std::min(s.a.x(), s.b.x()) <= box.high.x() &&
-         std::max(s.a.y(), s.b.y()) >= box.low.y() && std::min(s.a.y(), s.b.y()) <= box.high.y();
+  return (std::max(s.a.x(), s.b.x()) >= box.low.x()) & (std::min(s.a.x(), s.b.x()) <= box.high.x()) &
+         (std::max(s.a.y(), s.b.y()) >= box.low.y()) & (std::min(s.a.y(), s.b.y()) <= box.high.y());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "core/arena/presets.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/formats/fsm_config.hpp"
+#include "core/sim/flush_subnormals.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/placement.hpp"
 #include "core/sim/run.hpp"
@@ -95,6 +96,31 @@ TEST_CASE("physics: the wheels' speed, a wall stops a robot, a robot pushes anot
   CHECK(push.pose(1).position.x() - 0.1 == Approx(0.5 * (0.12 * 5 - 0.03)).epsilon(0.1));
   CHECK(push.pose(1).position.x() - push.pose(0).position.x() >= 0.07 - 0.001);
 }
+
+#if defined(__SSE__)
+TEST_CASE("physics steps flush subnormal floats and give the caller its floating-point mode back") {
+  volatile float tiny = 1e-39f;  // subnormal: below FLT_MIN, about 1.18e-38
+  volatile float one = 1;
+  // The control bits; the low six are sticky exception flags that any operation may set.
+  const auto control_bits = [] { return _mm_getcsr() & ~0x3Fu; };
+  const unsigned mode = control_bits();
+  CHECK(tiny * one != 0);
+  {
+    const FlushSubnormals flush;
+    CHECK(tiny * one == 0);
+    CHECK(1e-20f * 1e-20f * static_cast<float>(one) == 0);
+  }
+  CHECK(control_bits() == mode);
+  CHECK(tiny * one != 0);
+
+  const Arena arena = plain_arena();
+  const StaticScene scene(arena);
+  PhysicsWorld world(scene, {{{0, 0}, 0}, {{0.1, 0}, 0}});
+  world.set_wheels(0, 0.12, 0.12);
+  world.advance(0.1, 1);
+  CHECK(control_bits() == mode);
+}
+#endif
 
 TEST_CASE("a run is a pure function of its inputs and seed, on any thread") {
   Arena aac = *make_preset("aac");
