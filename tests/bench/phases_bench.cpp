@@ -132,7 +132,11 @@ void print_row(const char* label, const PhaseTimes& t, double base) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+  if (argc > 2 || (argc == 2 && std::string(argv[1]) != "--quick")) {
+    std::fprintf(stderr, "usage: phases_bench [--quick]\n");
+    return 2;
+  }
+  const bool quick = argc == 2;
   const int samples = quick ? 10 : 40;
   const int seeds = quick ? 2 : 3;
   Arena aac = *make_preset("aac");

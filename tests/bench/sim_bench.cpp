@@ -61,7 +61,11 @@ double runs_per_second_all_cores(const sim::CompiledArena& arena, const control:
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+  if (argc > 2 || (argc == 2 && std::string(argv[1]) != "--quick")) {
+    std::fprintf(stderr, "usage: sim_bench [--quick]\n");
+    return 2;
+  }
+  const bool quick = argc == 2;
   const int runs = quick ? 5 : 30;
   Arena aac = *make_preset("aac");
   aac.mission.length_s = 120;
