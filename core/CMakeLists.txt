@@ -54,6 +54,7 @@ add_library(sms_core STATIC
   design/features.cpp
   design/demonstration_cho.cpp
   design/experiment.cpp
+  design/held_out.cpp
 )
 target_include_directories(sms_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_core

@@ -18,6 +18,12 @@ ordered_json iteration_json(const design::DesignIteration& it, exec::ControllerK
   return {{"iteration", it.iteration}, {"budget_used", it.budget_used}, {"elites", elites}};
 }
 
+void add_held_out(ordered_json& out, const DesignContext& context) {
+  if (!context.held_out) return;
+  const design::HeldOutScore& h = *context.held_out;
+  out["held_out"] = {{"runs", h.runs}, {"first_seed", h.first_seed}, {"mean", h.mean}, {"sd", h.sd}};
+}
+
 ordered_json optional_number(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); }
 
 ordered_json event_json(const design::DemoChoEvent& e) {
@@ -45,6 +51,7 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};
   out["best"] = r.best.controller.empty() ? ordered_json(nullptr) : controller_json(r.best, r.kind);
+  add_held_out(out, context);
   ordered_json history = ordered_json::array();
   for (const design::DesignIteration& it : r.history) history.push_back(iteration_json(it, r.kind));
   out["history"] = history;
@@ -67,6 +74,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"seconds", context.seconds}};
   out["best"] = r.best_design.empty() ? ordered_json(nullptr)
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
+  add_held_out(out, context);
   ordered_json curve = ordered_json::array();
   for (const auto& e : r.events) curve.push_back(event_json(e));
   out["t_curve"] = curve;

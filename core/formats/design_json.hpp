@@ -1,9 +1,11 @@
 #pragma once
 // A design's result as JSON (docs/formats.md): what `studio design -o` writes.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 
 namespace sms {
@@ -13,6 +15,7 @@ struct DesignContext {
   std::string objective;  // the objective designed for
   std::uint64_t seed = 0;
   double seconds = 0;  // wall time of the design
+  std::optional<design::HeldOutScore> held_out;  // written as "held_out" when present
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/design/chocolate_grammar.hpp"
+#include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/formats/irace_parameters.hpp"
 #include "core/formats/design_json.hpp"
@@ -27,6 +28,8 @@ struct DesignOptions {
   int budget = 10000;
   int iterations = 50;
   std::uint64_t seed = 0;
+  int evaluate = 0;  // held-out runs of the final controller (0: none)
+  std::uint64_t evaluate_seed = 100000;
   EvaluatorOptions evaluation;
   double length_s = 0;
   bool json_lines = false;
@@ -84,6 +87,25 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// With --evaluate, scores the final controller of a design that ran to its end on the
+// held-out seeds into context.held_out, and returns its summary line. A stop during the
+// scoring sets `stopped` and leaves the (complete) design without it.
+std::string score_held_out(const DesignOptions& o, exec::Evaluator& pool, exec::ControllerKind kind, const std::string& controller,
+                           DesignContext& context, bool& stopped) {
+  if (o.evaluate == 0 || stopped || controller.empty()) return "";
+  try {
+    context.held_out = design::score_held_out(pool, kind, controller, o.evaluate, o.evaluate_seed);
+  } catch (const exec::Cancelled&) {
+    std::cerr << "studio: stopped while scoring on the held-out seeds; the design is complete, without held_out\n";
+    stopped = true;
+    return "";
+  }
+  const design::HeldOutScore& h = *context.held_out;
+  return "held-out score " + format_rounded(h.mean, 2) + " (sd " + format_rounded(h.sd, 2) + ") over " + std::to_string(h.runs) +
+         " runs, seeds " + std::to_string(h.first_seed) + ".." + std::to_string(h.first_seed + static_cast<std::uint64_t>(h.runs) - 1) +
+         "\n";
+}
+
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   design::DemoChoSettings settings;
   settings.iterations = o.iterations;
@@ -97,13 +119,15 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   if (!run_reporting_errors(o, report, exit_code, [&] { result = design::demonstration_cho(arena, pool, settings, &report); }))
     return;
   const double seconds = seconds_since(start);
-  const DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds};
-  const std::string summary = result.best_design.empty()
-                                  ? ""
-                                  : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
-                                        std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
-                                        " runs in " + format_rounded(seconds, 1) + " s\n";
-  conclude(o, report, write_demo_cho_json(result, settings, context), result.stopped, summary, exit_code);
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt};
+  std::string summary = result.best_design.empty()
+                            ? ""
+                            : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
+                                  std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
+                                  " runs in " + format_rounded(seconds, 1) + " s\n";
+  bool stopped = result.stopped;
+  summary += score_held_out(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
+  conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
 }
 
 void objective_design(const DesignOptions& o, const Arena& arena, const missions::ObjectiveInfo& info, exec::Evaluator& pool,
@@ -118,7 +142,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
       }))
     return;
   const double seconds = seconds_since(start);
-  const DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds};
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt};
   std::string summary;
   if (result.best.controller.empty())
     std::cerr << "studio: stopped before any controller was assessed; the result holds no design\n";
@@ -127,7 +151,9 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
               format_rounded(result.best.mean_score, 2) + " over " + std::to_string(result.best.runs) + " runs; " +
               std::to_string(result.budget_used) + " of " + std::to_string(result.budget) + " runs in " +
               format_rounded(seconds, 1) + " s\n";
-  conclude(o, report, write_design_json(result, context), result.stopped, summary, exit_code);
+  bool stopped = result.stopped;
+  summary += score_held_out(o, pool, result.kind, result.best.controller, context, stopped);
+  conclude(o, report, write_design_json(result, context), stopped, summary, exit_code);
 }
 
 void design(const DesignOptions& o, int& exit_code) {
@@ -148,10 +174,10 @@ void design(const DesignOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  if (!demo && !info) {
+  if (!info && (!demo || o.evaluate > 0)) {
     std::cerr << "studio: " << o.arena << ": "
               << (arena->mission.objective.empty() ? "the arena names no objective" : "unknown objective '" + arena->mission.objective + "'")
-              << " (choose one with --objective)\n";
+              << (demo ? "; --evaluate scores the design on it" : "") << " (choose one with --objective)\n";
     exit_code = kExitBadInput;
     return;
   }
@@ -188,6 +214,13 @@ void add_design(CLI::App& app, int& exit_code) {
                 "Write progress, each iteration's event and finally the result to stdout, one JSON object per line");
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
+  cmd->add_option("--evaluate", o->evaluate,
+                  "Score the final controller on N runs the design never saw (irace's own estimate is optimistic)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--evaluate-seed", o->evaluate_seed,
+                  "The first of --evaluate's seeds; they are consecutive, as studio simulate --seed S --runs N takes them")
+      ->capture_default_str();
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

@@ -340,12 +340,12 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     d.seed = s.seed;
     if (info) d.objective_direction = info->direction;
     const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
-    return {write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds()}), r.stopped};
+    return {write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds(), std::nullopt}), r.stopped};
   }
   const design::DesignSettings d{s.budget, s.seed, info->direction};
   const design::DesignResult r =
       s.method == "chocolate" ? design::design_chocolate(pool, d, &observer) : design::design_evostick(pool, d, &observer);
-  return {write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds()}), r.stopped};
+  return {write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds(), std::nullopt}), r.stopped};
 }
 
 // `LAUNCH... studio design - --json-lines ...`: the arena goes in on stdin (mpirun hands it

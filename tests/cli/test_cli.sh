@@ -118,6 +118,25 @@ best=$(sed -n 's/^fsm-config: //p' "$work/out")
 expect_code 0 "the designed controller simulates" -- "$studio" simulate "$aac" --length 5 --fsm-config "$best"
 expect_code 0 "design evostick" -- "$studio" design "$aac" --method evostick --budget 60 --length 5 -o "$work/evo.json"
 expect_text "$work/evo.json" '"weights"' "evostick result has weights"
+# --evaluate: the held-out score is the one studio simulate gives on the same seeds
+expect_code 0 "design --evaluate" -- "$studio" design "$aac" --budget 120 --length 5 --seed 3 --evaluate 4 --evaluate-seed 500 -o "$work/held.json"
+expect_text "$work/out" "over 4 runs, seeds 500..503" "the held-out score names its seeds"
+held=$(sed -n 's/^held-out score \([^ ]*\) (sd \([^)]*\)).*/Mean \1 SD \2/p' "$work/out")
+best=$(sed -n 's/^fsm-config: //p' "$work/out")
+"$studio" simulate "$aac" --length 5 --fsm-config "$best" --runs 4 --seed 500 >"$work/sim" 2>&1
+[ -n "$held" ] && [ "$(tail -1 "$work/sim")" = "$held" ] && pass || fail "held-out '$held' is not simulate's '$(tail -1 "$work/sim")'"
+expect_text "$work/held.json" '"first_seed": 500' "the result records the held-out seeds"
+python3 - "$work/held.json" "$(tail -1 "$work/sim")" <<'PY' && pass || fail "the result's held-out mean is simulate's"
+import json, sys
+held = json.load(open(sys.argv[1]))["held_out"]
+assert held["runs"] == 4, held
+assert f"{held['mean']:.2f}".rstrip("0").rstrip(".") == sys.argv[2].split()[1], (held, sys.argv[2])
+PY
+python3 -c "import json, sys; sys.exit('held_out' in json.load(open(sys.argv[1])))" "$work/design.json" && pass || fail "no held_out without --evaluate"
+python3 -c "import json; a = json.load(open('$aac')); a['mission']['objective'] = ''; json.dump(a, open('$work/no-objective.json', 'w'))"
+expect_code 1 "demo-cho --evaluate without an objective" -- "$studio" design "$work/no-objective.json" --method demo-cho --iterations 1 --budget 60 --length 5 --evaluate 2 -o "$work/z.json"
+expect_text "$work/err" "--evaluate scores the design on it" "--evaluate without an objective says why"
+[ ! -e "$work/z.json" ] && pass || fail "a refused --evaluate writes no file"
 expect_code 2 "design unknown method" -- "$studio" design "$aac" --method annealing -o "$work/x.json"
 expect_code 1 "design with an unknown objective" -- "$studio" design "$aac" --objective Nope --budget 100 -o "$work/x.json"
 [ ! -e "$work/x.json" ] && pass || fail "a refused design writes no file"
