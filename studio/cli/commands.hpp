@@ -13,6 +13,7 @@ namespace sms::cli {
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;
+inline constexpr int kExitUsage = 2;  // what CLI11 returns for a wrong command line
 inline constexpr int kExitIo = 3;
 inline constexpr int kExitFailure = 4;
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "core/design/chocolate_grammar.hpp"
@@ -160,6 +161,11 @@ void design(const DesignOptions& o, int& exit_code) {
   if (o.output.empty() && !o.json_lines) {
     std::cerr << "studio: design needs -o FILE, or --json-lines to have the result on stdout\n";
     exit_code = kExitBadInput;
+    return;
+  }
+  if (o.evaluate > 0 && o.evaluate_seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(o.evaluate - 1)) {
+    std::cerr << "studio: --evaluate-seed " << o.evaluate_seed << " leaves no room for " << o.evaluate << " consecutive seeds\n";
+    exit_code = kExitUsage;
     return;
   }
   auto arena = load_or_report(o.arena, exit_code);

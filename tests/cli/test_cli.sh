@@ -133,6 +133,8 @@ assert held["runs"] == 4, held
 assert f"{held['mean']:.2f}".rstrip("0").rstrip(".") == sys.argv[2].split()[1], (held, sys.argv[2])
 PY
 python3 -c "import json, sys; sys.exit('held_out' in json.load(open(sys.argv[1])))" "$work/design.json" && pass || fail "no held_out without --evaluate"
+expect_code 2 "--evaluate seeds past the last one" -- "$studio" design "$aac" --evaluate 10 --evaluate-seed 18446744073709551610 -o "$work/z.json"
+expect_text "$work/err" "leaves no room for 10 consecutive seeds" "--evaluate-seed too large says why"
 python3 -c "import json; a = json.load(open('$aac')); a['mission']['objective'] = ''; json.dump(a, open('$work/no-objective.json', 'w'))"
 expect_code 1 "demo-cho --evaluate without an objective" -- "$studio" design "$work/no-objective.json" --method demo-cho --iterations 1 --budget 60 --length 5 --evaluate 2 -o "$work/z.json"
 expect_text "$work/err" "--evaluate scores the design on it" "--evaluate without an objective says why"
