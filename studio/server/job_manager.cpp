@@ -4,6 +4,7 @@
 
 #include "core/arena/validation.hpp"
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/arena_json.hpp"
@@ -26,12 +27,18 @@ struct JobSettings {
   std::uint64_t seed = 0;
   std::string features = "final";
   double length_s = 0;  // 0: the arena's
+  int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
+  std::uint64_t evaluate_seed = 100000;
 
   Json to_json() const {
     Json out{{"budget", budget}, {"seed", seed}, {"length_s", length_s}};
     if (method == "demo-cho") {
       out["iterations"] = iterations;
       out["features"] = features;
+    }
+    if (evaluate > 0) {
+      out["evaluate"] = evaluate;
+      out["evaluate_seed"] = evaluate_seed;
     }
     return out;
   }
@@ -66,6 +73,9 @@ JobSettings parse_settings(const std::string& method, const Json& body) {
       throw ApiError(422, "invalid_job", "length_s must be a number of seconds in 0 .. 3600 (0: the arena's)", "/length_s");
     s.length_s = it->get<double>();
   }
+  s.evaluate = static_cast<int>(integer_field(body, "evaluate", 0, 0, 100'000));
+  s.evaluate_seed = static_cast<std::uint64_t>(
+      integer_field(body, "evaluate_seed", static_cast<std::int64_t>(s.evaluate_seed), 0, std::numeric_limits<std::int64_t>::max() - 100'000));
   return s;
 }
 
@@ -91,6 +101,10 @@ Arena job_arena(const std::string& arena_json, const JobSettings& s) {
                    arena.mission.objective.empty() ? "the arena names no objective: " + s.method + " designs for one"
                                                    : "unknown objective '" + arena.mission.objective + "'",
                    "/mission/objective");
+  }
+  if (s.evaluate > 0 && !missions::find_objective(arena.mission.objective)) {
+    throw ApiError(422, "invalid_job", "evaluate scores the design on the arena's objective, and the arena has none it knows",
+                   "/evaluate");
   }
   return arena;
 }
@@ -202,7 +216,8 @@ Json JobManager::create(const Json& body) {
   if (arena_it == body.end() || !arena_it->is_number_integer())
     throw ApiError(422, "invalid_job", "arena_id must name a stored arena", "/arena_id");
   for (const auto& [key, value] : body.items()) {
-    static const std::vector<std::string> known = {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s"};
+    static const std::vector<std::string> known = {"method",   "arena_id", "budget",   "iterations",
+                                                   "seed",     "features", "length_s", "evaluate", "evaluate_seed"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -328,6 +343,20 @@ struct DesignEnd {
 
 namespace {
 
+// The context of a design's result, with the held-out score when the job asks for one and the
+// design ran to its end. A stop during the scoring leaves the result without it.
+DesignContext finish_context(const Arena& arena, const JobSettings& s, double seconds, exec::Evaluator& pool, exec::ControllerKind kind,
+                             const std::string& controller, bool& stopped) {
+  DesignContext context{arena.mission.name, arena.mission.objective, s.seed, seconds, std::nullopt};
+  if (s.evaluate == 0 || stopped || controller.empty()) return context;
+  try {
+    context.held_out = design::score_held_out(pool, kind, controller, s.evaluate, s.evaluate_seed);
+  } catch (const exec::Cancelled&) {
+    stopped = true;
+  }
+  return context;
+}
+
 DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   const auto start = Clock::now();
@@ -340,12 +369,16 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     d.seed = s.seed;
     if (info) d.objective_direction = info->direction;
     const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
-    return {write_demo_cho_json(r, d, {arena.mission.name, arena.mission.objective, s.seed, seconds(), std::nullopt}), r.stopped};
+    bool stopped = r.stopped;
+    const DesignContext context = finish_context(arena, s, seconds(), pool, exec::ControllerKind::Pfsm, r.best_design, stopped);
+    return {write_demo_cho_json(r, d, context), stopped};
   }
   const design::DesignSettings d{s.budget, s.seed, info->direction};
   const design::DesignResult r =
       s.method == "chocolate" ? design::design_chocolate(pool, d, &observer) : design::design_evostick(pool, d, &observer);
-  return {write_design_json(r, {arena.mission.name, arena.mission.objective, s.seed, seconds(), std::nullopt}), r.stopped};
+  bool stopped = r.stopped;
+  const DesignContext context = finish_context(arena, s, seconds(), pool, r.kind, r.best.controller, stopped);
+  return {write_design_json(r, context), stopped};
 }
 
 // `LAUNCH... studio design - --json-lines ...`: the arena goes in on stdin (mpirun hands it
@@ -358,6 +391,11 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
     argv.push_back(word);
   if (s.method == "demo-cho") {
     for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features})
+      argv.push_back(word);
+  }
+  if (s.evaluate > 0) {
+    for (const std::string& word : {std::string("--evaluate"), std::to_string(s.evaluate), std::string("--evaluate-seed"),
+                                    std::to_string(s.evaluate_seed)})
       argv.push_back(word);
   }
   if (options.threads_per_job > 0) {

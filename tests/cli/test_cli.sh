@@ -185,14 +185,18 @@ expect_text "$work/err" "another arena or run length" "resume refuses another ar
 # Ctrl-C after the first design, then --resume: the same files as an uninterrupted run.
 exp=(experiment aac --designs 2 --iterations 2 --budget 300 --length 20 --seed 5 --threads 1)
 expect_code 0 "experiment run through" -- "$studio" "${exp[@]}" -o "$work/through"
-"$studio" "${exp[@]}" -o "$work/broken" >"$work/out" 2>"$work/err" &
+# A log of its own, created empty first: $work/err still holds the run above's "1/6:" line, and
+# the background command truncates it only once it starts, so the wait could end at once and
+# the interrupt arrive while the shell still ignores SIGINT for the job (not yet our handler).
+: >"$work/broken.err"
+"$studio" "${exp[@]}" -o "$work/broken" >"$work/out" 2>"$work/broken.err" &
 pid=$!
-for _ in $(seq 600); do grep -q "^1/6:" "$work/err" && break; sleep 0.1; done
+for _ in $(seq 600); do grep -q "^1/6:" "$work/broken.err" && break; sleep 0.1; done
 kill -INT "$pid"
 wait "$pid"
 code=$?
-[ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends an experiment with 130, not $code"; cat "$work/err"; }
-expect_text "$work/err" "the same command with --resume runs the rest" "a stopped experiment says how to go on"
+[ "$code" -eq 130 ] && pass || { fail "Ctrl-C ends an experiment with 130, not $code"; cat "$work/broken.err"; }
+expect_text "$work/broken.err" "the same command with --resume runs the rest" "a stopped experiment says how to go on"
 expect_text "$work/broken/experiment.json" '"stopped": true' "a stopped experiment keeps its designs"
 expect_code 0 "resume the stopped experiment" -- "$studio" "${exp[@]}" --resume -o "$work/broken"
 for f in scores.csv t_curves.csv experiment.json; do

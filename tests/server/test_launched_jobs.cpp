@@ -63,9 +63,9 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
   ServerProcess launched(launched_data.path(), {"--job-launch", "env"});
   Api a(here.http_port()), b(launched.http_port());
   const int arena_a = short_aac(a), arena_b = short_aac(b);
-  for (const json& settings : {json{{"method", "chocolate"}, {"budget", 300}, {"seed", 7}},
+  for (const json& settings : {json{{"method", "chocolate"}, {"budget", 300}, {"seed", 7}, {"evaluate", 3}},
                                json{{"method", "evostick"}, {"budget", 200}, {"seed", 2}},
-                               json{{"method", "demo-cho"}, {"budget", 100}, {"iterations", 2}, {"seed", 3}}}) {
+                               json{{"method", "demo-cho"}, {"budget", 100}, {"iterations", 2}, {"seed", 3}, {"evaluate", 2}, {"evaluate_seed", 40}}}) {
     CAPTURE(settings.dump());
     json body_a = settings, body_b = settings;
     body_a["arena_id"] = arena_a;
@@ -77,7 +77,17 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
     CHECK(events_of(end_b) == events_of(end_a));
     CHECK(end_b["best"] == end_a["best"]);
     CHECK(end_b["progress"]["used"].get<int>() > 0);
-    CHECK(result_without_time(b, job_b) == result_without_time(a, job_a));
+    const json result = result_without_time(a, job_a);
+    CHECK(result_without_time(b, job_b) == result);
+    // A held-out score when asked for: its runs and seeds, and the result has none otherwise.
+    if (settings.contains("evaluate")) {
+      REQUIRE(result.contains("held_out"));
+      CHECK(result["held_out"]["runs"] == settings["evaluate"]);
+      CHECK(result["held_out"]["first_seed"] == settings.value("evaluate_seed", 100000));
+      CHECK(result["held_out"]["sd"].get<double>() >= 0);
+    } else {
+      CHECK_FALSE(result.contains("held_out"));
+    }
   }
 }
 

@@ -194,6 +194,19 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
   expect(api.post("/api/v1/jobs", json{{"method", "magic"}, {"arena_id", 1}}), 422, "invalid_job");
   expect(api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"budget", 1}}), 422, "invalid_job");
   expect(api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"budgett", 100}}), 422, "invalid_job");
+  const Reply negative = api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"evaluate", -1}});
+  expect(negative, 422, "invalid_job");
+  CHECK(negative.error()["path"] == "/evaluate");
+  expect(api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"evaluate", "3"}}), 422, "invalid_job");
+  // A held-out score needs an objective, which Demonstration-Cho itself does not.
+  const Reply unscored = api.post("/api/v1/arenas", json{{"preset", "aac"}});
+  const std::string unscored_path = "/api/v1/arenas/" + std::to_string(unscored.body["id"].get<int>());
+  REQUIRE(api.patch(unscored_path, json{{"mission", {{"objective", ""}}}}, Api::at(1)).status == 200);
+  const json demo{{"method", "demo-cho"}, {"arena_id", unscored.body["id"]}, {"budget", 100}, {"iterations", 1}, {"evaluate", 2}};
+  const Reply no_objective = api.post("/api/v1/jobs", demo);
+  expect(no_objective, 422, "invalid_job");
+  CHECK(no_objective.error()["path"] == "/evaluate");
+  CHECK(api.get("/api/v1/jobs").body["jobs"].empty());  // no refused job was queued
   expect(api.get("/api/v1/jobs/5"), 404, "not_found");
   expect(api.get("/api/v1/jobs/99999999999999999999999"), 404, "not_found");
 

@@ -240,10 +240,17 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.fill('#design-budget', '60');
   await page.fill('#design-iterations', '2');
   await page.fill('#design-length', '10');
+  await page.fill('#design-evaluate', '3');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
   // The runs it made against those it planned; no time left once it is done.
   assert.match(await page.textContent('#design-status'), /^job \d+: finished, \d+\/\d+ runs$/);
+  // The held-out score the job was asked for, as the stored result has it.
+  await page.waitForFunction(() => /held-out score/.test(document.querySelector('#best-score').textContent));
+  const jobId = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
+  const stored = (await server.rest('GET', `/jobs/${jobId}/result`)).body;
+  assert.equal(stored.held_out.runs, 3);
+  assert.match(await page.textContent('#best-score'), new RegExp(`^held-out score ${stored.held_out.mean.toFixed(1)} \\(sd ${stored.held_out.sd.toFixed(1)}\\) over 3 runs, t `));
   assert.equal(await page.locator('#tplot circle').count(), 3);
   assert.match(await page.textContent('#best-design'), /^--nstates/);
   await page.waitForFunction(() => { const img = document.querySelector('#best-fsm'); return !img.hidden && img.complete && img.naturalWidth === 520; });

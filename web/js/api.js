@@ -48,6 +48,7 @@ export const api = {
   simulate: (body) => request('POST', '/simulate', { body }),
   createJob: (body) => request('POST', '/jobs', { body }),
   job: (id) => request('GET', `/jobs/${id}`),
+  jobResult: (id) => request('GET', `/jobs/${id}/result`),
   cancelJob: (id) => request('POST', `/jobs/${id}/cancel`, { body: {} }),
   saveBuild: (id, name) => request('POST', `/arenas/${id}/builds`, { body: { name } }),
 };

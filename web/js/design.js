@@ -27,10 +27,12 @@ export class DesignPanel {
     const body = { method, arena_id: this.editor.arenaId, budget: Number(this.el.budget.value), seed: Number(this.el.seed.value) };
     if (method === 'demo-cho') body.iterations = Number(this.el.iterations.value);
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
+    if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
     if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
     this.job = await api.createJob(body);
     this.points = [];
     this.best = null;
+    this.heldOut = null;
     this.rate = new RunRate();
     this.live.subscribe(`job:${this.job.id}`, (m) => this.onMessage(m));
     this.update();
@@ -40,6 +42,7 @@ export class DesignPanel {
     if (m.type === 'job.status') {
       this.job = { ...this.job, ...m.job };
       if (m.job.best) this.best = m.job.best;
+      if (m.job.status === 'finished' && m.job.settings?.evaluate > 0) this.fetchHeldOut(m.job.id);
     } else if (m.type === 'job.event') {
       if (this.points.some((p) => p.seq === m.seq)) return;
       const e = m.event;
@@ -85,8 +88,18 @@ export class DesignPanel {
     return `, ${progress.used}/${progress.planned} runs${left !== null && progress.used < progress.planned ? `, about ${durationText(left)} left` : ''}`;
   }
 
+  // The result's held-out score (the job asked for one): the figure to trust over the estimate.
+  async fetchHeldOut(jobId) {
+    const result = await api.jobResult(jobId);
+    if (this.job?.id !== jobId || !result.held_out) return;
+    this.heldOut = result.held_out;
+    this.update();
+  }
+
   scoreText(best) {
     const parts = [];
+    const h = this.heldOut;
+    if (h) parts.push(`held-out score ${Number(h.mean).toFixed(1)} (sd ${Number(h.sd).toFixed(1)}) over ${h.runs} runs`);
     if (best.t !== undefined) parts.push(`t ${Number(best.t).toFixed(4)}`);
     if (best.true_score !== undefined && best.true_score !== null) parts.push(`score on the objective ${Number(best.true_score).toFixed(1)}`);
     if (best.mean_score !== undefined) parts.push(`estimated score ${Number(best.mean_score).toFixed(1)} over ${best.runs} runs`);
