@@ -17,4 +17,15 @@ HeldOutScore score_held_out(exec::Evaluator& evaluator, exec::ControllerKind kin
   return {runs, first_seed, s.mean, s.sd};
 }
 
+std::optional<HeldOutScore> score_finished_design(exec::Evaluator& evaluator, exec::ControllerKind kind, const std::string& controller,
+                                                  int runs, std::uint64_t first_seed, bool& stopped) {
+  if (runs == 0 || stopped || controller.empty()) return std::nullopt;
+  try {
+    return score_held_out(evaluator, kind, controller, runs, first_seed);
+  } catch (const exec::Cancelled&) {
+    stopped = true;
+    return std::nullopt;
+  }
+}
+
 }  // namespace sms::design

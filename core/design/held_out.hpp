@@ -3,6 +3,7 @@
 // mean over the instances that kept the winner alive, so it is optimistic (30-50% on AAC for
 // designs that win often but fail sometimes, docs/benchmarks.md); this is the figure to trust.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/exec/evaluator.hpp"
@@ -20,5 +21,11 @@ struct HeldOutScore {
 // can be checked run by run. Throws exec::Cancelled if the evaluator is stopped.
 HeldOutScore score_held_out(exec::Evaluator& evaluator, exec::ControllerKind kind, const std::string& controller, int runs,
                             std::uint64_t first_seed);
+
+// What `studio design --evaluate` and a job's `evaluate` add to a design's result: the score of
+// its final controller, or nothing when none was asked for (runs 0), when the design was
+// stopped or has no controller, or when a stop comes during the scoring (then `stopped` is set).
+std::optional<HeldOutScore> score_finished_design(exec::Evaluator& evaluator, exec::ControllerKind kind, const std::string& controller,
+                                                  int runs, std::uint64_t first_seed, bool& stopped);
 
 }  // namespace sms::design

@@ -91,16 +91,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // With --evaluate, scores the final controller of a design that ran to its end on the
 // held-out seeds into context.held_out, and returns its summary line. A stop during the
 // scoring sets `stopped` and leaves the (complete) design without it.
-std::string score_held_out(const DesignOptions& o, exec::Evaluator& pool, exec::ControllerKind kind, const std::string& controller,
-                           DesignContext& context, bool& stopped) {
-  if (o.evaluate == 0 || stopped || controller.empty()) return "";
-  try {
-    context.held_out = design::score_held_out(pool, kind, controller, o.evaluate, o.evaluate_seed);
-  } catch (const exec::Cancelled&) {
+std::string add_held_out_score(const DesignOptions& o, exec::Evaluator& pool, exec::ControllerKind kind, const std::string& controller,
+                               DesignContext& context, bool& stopped) {
+  const bool design_stopped = stopped;
+  context.held_out = design::score_finished_design(pool, kind, controller, o.evaluate, o.evaluate_seed, stopped);
+  if (stopped && !design_stopped)
     std::cerr << "studio: stopped while scoring on the held-out seeds; the design is complete, without held_out\n";
-    stopped = true;
-    return "";
-  }
+  if (!context.held_out) return "";
   const design::HeldOutScore& h = *context.held_out;
   return "held-out score " + format_rounded(h.mean, 2) + " (sd " + format_rounded(h.sd, 2) + ") over " + std::to_string(h.runs) +
          " runs, seeds " + std::to_string(h.first_seed) + ".." + std::to_string(h.first_seed + static_cast<std::uint64_t>(h.runs) - 1) +
@@ -127,7 +124,7 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
                                   std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
                                   " runs in " + format_rounded(seconds, 1) + " s\n";
   bool stopped = result.stopped;
-  summary += score_held_out(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
+  summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
 }
 
@@ -153,7 +150,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
               std::to_string(result.budget_used) + " of " + std::to_string(result.budget) + " runs in " +
               format_rounded(seconds, 1) + " s\n";
   bool stopped = result.stopped;
-  summary += score_held_out(o, pool, result.kind, result.best.controller, context, stopped);
+  summary += add_held_out_score(o, pool, result.kind, result.best.controller, context, stopped);
   conclude(o, report, write_design_json(result, context), stopped, summary, exit_code);
 }
 

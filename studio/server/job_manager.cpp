@@ -347,14 +347,8 @@ namespace {
 // design ran to its end. A stop during the scoring leaves the result without it.
 DesignContext finish_context(const Arena& arena, const JobSettings& s, double seconds, exec::Evaluator& pool, exec::ControllerKind kind,
                              const std::string& controller, bool& stopped) {
-  DesignContext context{arena.mission.name, arena.mission.objective, s.seed, seconds, std::nullopt};
-  if (s.evaluate == 0 || stopped || controller.empty()) return context;
-  try {
-    context.held_out = design::score_held_out(pool, kind, controller, s.evaluate, s.evaluate_seed);
-  } catch (const exec::Cancelled&) {
-    stopped = true;
-  }
-  return context;
+  return {arena.mission.name, arena.mission.objective, s.seed, seconds,
+          design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped)};
 }
 
 DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer) {
