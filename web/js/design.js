@@ -42,7 +42,7 @@ export class DesignPanel {
     if (m.type === 'job.status') {
       this.job = { ...this.job, ...m.job };
       if (m.job.best) this.best = m.job.best;
-      if (m.job.status === 'finished' && m.job.settings?.evaluate > 0) this.fetchHeldOut(m.job.id);
+      if (m.job.status === 'finished' && m.job.settings?.evaluate > 0) this.fetchHeldOut(m.job.id).catch((e) => this.notify(e.message, 'error'));
     } else if (m.type === 'job.event') {
       if (this.points.some((p) => p.seq === m.seq)) return;
       const e = m.event;
