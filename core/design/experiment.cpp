@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -11,12 +12,9 @@ namespace sms::design {
 
 namespace {
 
+// A final design's score: its mean over the design's own held-out seeds.
 double evaluate(exec::Evaluator& evaluator, exec::ControllerKind kind, const std::string& controller, int runs, std::uint64_t seed) {
-  std::vector<exec::Experiment> batch;
-  for (int r = 0; r < runs; ++r) batch.push_back({kind, controller, 0x6000000000000000ULL + seed * 1000 + static_cast<std::uint64_t>(r)});
-  double sum = 0;
-  for (const auto& o : evaluator.evaluate(batch)) sum += o.score;
-  return sum / runs;
+  return score_held_out(evaluator, kind, controller, runs, 0x6000000000000000ULL + seed * 1000).mean;
 }
 
 struct Task {
