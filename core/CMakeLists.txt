@@ -44,6 +44,7 @@ add_library(sms_core STATIC
   exec/controller_text.cpp
   exec/simulation_target.cpp
   exec/thread_pool_evaluator.cpp
+  design/race_elimination.cpp
   design/race_statistics.cpp
   design/parameter_space.cpp
   design/chocolate_grammar.cpp

@@ -16,6 +16,7 @@ add_executable(unit_tests
   unit/test_objectives.cpp
   unit/test_calibration_table.cpp
   unit/test_race_statistics.cpp
+  unit/test_race_elimination.cpp
   unit/test_irace.cpp
   unit/test_design.cpp
   unit/test_experiment.cpp

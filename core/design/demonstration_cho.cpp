@@ -100,6 +100,7 @@ class Loop {
     IraceSettings irace;
     irace.budget = s_.budget_per_iteration;
     irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
+    irace.test = s_.race_test;
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
     if (r.stopped) throw exec::Cancelled();
     if (r.best.configuration.empty())

@@ -10,6 +10,7 @@
 
 #include "core/arena/arena.hpp"
 #include "core/design/features.hpp"
+#include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -21,6 +22,7 @@ struct DemoChoSettings {
   int feature_runs = 10;           // runs averaged into a design's expected features
   int evaluation_runs = 10;        // held-out runs of the best design on the explicit objective
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
+  RaceTest race_test = RaceTest::Friedman;  // irace's test type in every iteration
   std::uint64_t seed = 0;
   // Set when the mission has an explicit objective: the best design is scored on it.
   std::optional<missions::Direction> objective_direction;

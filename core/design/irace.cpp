@@ -4,11 +4,30 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/design/race_statistics.hpp"
+#include "core/design/race_elimination.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/random/rng.hpp"
 
 namespace sms::design {
+
+namespace {
+
+constexpr std::pair<RaceTest, std::string_view> kRaceTestNames[] = {
+    {RaceTest::Friedman, "F-test"}, {RaceTest::TTest, "t-test"}, {RaceTest::TTestBonferroni, "t-test-bonferroni"}, {RaceTest::TTestHolm, "t-test-holm"}};
+
+}  // namespace
+
+std::string_view race_test_name(RaceTest test) {
+  for (const auto& [t, name] : kRaceTestNames)
+    if (t == test) return name;
+  return "F-test";
+}
+
+std::optional<RaceTest> race_test_named(std::string_view name) {
+  for (const auto& [t, n] : kRaceTestNames)
+    if (n == name) return t;
+  return std::nullopt;
+}
 
 int irace_iterations(std::size_t parameters) {
   return static_cast<int>(std::floor(2 + std::log2(static_cast<double>(std::max<std::size_t>(parameters, 1)))));
@@ -317,40 +336,22 @@ class Irace {
 
   std::vector<std::size_t> eliminate(const std::vector<std::size_t>& alive, const std::vector<std::size_t>& instances,
                                      bool elites_protected) const {
-    const auto costs = cost_matrix(alive, instances);
-    std::vector<bool> keep(alive.size(), true);
-    if (alive.size() == 2) {
-      std::vector<double> a, b;
-      for (const auto& row : costs) {
-        a.push_back(row[0]);
-        b.push_back(row[1]);
-      }
-      if (wilcoxon_signed_rank(a, b).p_value < 1 - s_.confidence) {
-        const double sa = std::accumulate(a.begin(), a.end(), 0.0), sb = std::accumulate(b.begin(), b.end(), 0.0);
-        keep[sa <= sb ? 1 : 0] = false;
-      }
-    } else {
-      const FriedmanResult f = friedman_test(costs);
-      if (f.p_value < 1 - s_.confidence) {
-        keep.assign(alive.size(), false);
-        for (int j : conover_survivors(costs, f, s_.confidence)) keep[static_cast<std::size_t>(j)] = true;
-      }
-    }
+    const std::vector<bool> keep = race_survivors(cost_matrix(alive, instances), s_.test, s_.confidence);
     std::vector<std::size_t> out;
     for (std::size_t k = 0; k < alive.size(); ++k)
       if (keep[k] || (elites_protected && candidates_[alive[k]].elite)) out.push_back(alive[k]);
     return out;
   }
 
-  // Best first: more instances in the race first, then the rank sums over the instances all of
-  // the equals share, then the mean cost.
+  // Best first: by the test's ranks over the race's instances (all alive candidates have
+  // results on all of them), then by the mean cost.
   std::vector<std::size_t> rank(const std::vector<std::size_t>& alive, const std::vector<std::size_t>& instances) const {
-    const auto costs = cost_matrix(alive, instances);
-    const FriedmanResult f = friedman_test(costs);
+    const std::vector<double> ranks =
+        instances.empty() ? std::vector<double>(alive.size(), 0) : race_ranks(cost_matrix(alive, instances), s_.test);
     std::vector<std::size_t> order(alive.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (f.rank_sums[a] != f.rank_sums[b]) return f.rank_sums[a] < f.rank_sums[b];
+      if (ranks[a] != ranks[b]) return ranks[a] < ranks[b];
       return mean_cost(candidates_[alive[a]]) < mean_cost(candidates_[alive[b]]);
     });
     std::vector<std::size_t> ranked;

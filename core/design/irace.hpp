@@ -5,11 +5,22 @@
 // categorical probabilities, and soft restarts. It minimises a cost.
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/design/parameter_space.hpp"
 
 namespace sms::design {
+
+// irace's testType: F-race (Friedman with Conover, Wilcoxon with two left; AutoMoDe's
+// choice), or paired t-tests of every candidate against the one with the best mean, with R's
+// p-value adjustments. F-race keeps what wins on most instances, the t-tests what is best on
+// average.
+enum class RaceTest { Friedman, TTest, TTestBonferroni, TTestHolm };
+// irace's names: "F-test", "t-test", "t-test-bonferroni", "t-test-holm".
+std::string_view race_test_name(RaceTest test);
+std::optional<RaceTest> race_test_named(std::string_view name);
 
 struct IraceSettings {
   int budget = 10000;  // experiments
@@ -19,6 +30,7 @@ struct IraceSettings {
   double confidence = 0.95;
   bool soft_restart = true;
   int elitist_limit = 2;  // tests in a row without elimination that end a race
+  RaceTest test = RaceTest::Friedman;
   std::uint64_t seed = 0;
 };
 

@@ -41,6 +41,7 @@ class IraceToDesign final : public IraceObserver {
 DesignResult design_chocolate(exec::Evaluator& evaluator, const DesignSettings& settings, DesignObserver* observer) {
   DesignResult result;
   result.method = "chocolate";
+  result.race_test = settings.race_test;
   result.budget = settings.budget;
   const double sign = sign_of(settings.direction);
   const BatchCost cost = [&](const std::vector<CostQuery>& queries) {
@@ -54,6 +55,7 @@ DesignResult design_chocolate(exec::Evaluator& evaluator, const DesignSettings& 
   IraceSettings irace;
   irace.budget = settings.budget;
   irace.seed = settings.seed;
+  irace.test = settings.race_test;
   IraceToDesign bridge(observer, sign, result);
   const IraceResult r = run_irace(chocolate_space(), cost, irace, &bridge);
   if (r.best.configuration.empty() && !r.stopped)

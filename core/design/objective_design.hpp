@@ -2,9 +2,11 @@
 // The two objective-based design methods (design-core.md section 2): Objective-Cho (irace over
 // the Chocolate grammar) and Objective-Evo (EvoStick evolution), on any Evaluator.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -14,6 +16,7 @@ struct DesignSettings {
   int budget = 10000;  // simulation runs
   std::uint64_t seed = 0;
   missions::Direction direction = missions::Direction::Maximise;
+  RaceTest race_test = RaceTest::Friedman;  // chocolate: irace's test type
 };
 
 struct ScoredController {
@@ -30,6 +33,7 @@ struct DesignIteration {
 
 struct DesignResult {
   std::string method;  // "chocolate" or "evostick"
+  std::optional<RaceTest> race_test;  // chocolate: the test irace raced with
   exec::ControllerKind kind = exec::ControllerKind::Pfsm;
   ScoredController best;
   int budget = 0;

@@ -102,10 +102,30 @@ double exact_upper_tail(int n, double v) {
 
 }  // namespace
 
-WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y) {
+namespace {
+
+std::vector<double> nonzero_differences(const std::vector<double>& x, const std::vector<double>& y) {
   std::vector<double> differences;
   for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i)
     if (x[i] != y[i]) differences.push_back(x[i] - y[i]);
+  return differences;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  const std::size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle), values.end());
+  const double upper = values[middle];
+  if (values.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
+  return (lower + upper) / 2;
+}
+
+}  // namespace
+
+WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::vector<double> differences = nonzero_differences(x, y);
+  const bool had_zeros = differences.size() < std::min(x.size(), y.size());
   WilcoxonResult result;
   const std::size_t n = differences.size();
   if (n == 0) return result;
@@ -116,7 +136,7 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& x, const std::vec
     if (differences[i] > 0) result.statistic += ranks[i];
   const auto ties = tie_sizes(magnitudes);
   const double nd = static_cast<double>(n);
-  if (n < 50 && ties.empty()) {
+  if (n < 50 && ties.empty() && !had_zeros) {
     const double mean = nd * (nd + 1) / 4;
     const double v = result.statistic;
     const double p = v > mean ? exact_upper_tail(static_cast<int>(n), v) : 1 - exact_upper_tail(static_cast<int>(n), v + 1);
@@ -132,6 +152,54 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& x, const std::vec
   const double z = corrected / std::sqrt(variance);
   result.p_value = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z))));
   return result;
+}
+
+double pseudo_median_difference(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::vector<double> d = nonzero_differences(x, y);
+  std::vector<double> walsh;
+  walsh.reserve(d.size() * (d.size() + 1) / 2);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t j = i; j < d.size(); ++j) walsh.push_back((d[i] + d[j]) / 2);
+  return median(std::move(walsh));
+}
+
+TTestResult paired_t_test(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = std::min(x.size(), y.size());
+  TTestResult result;
+  if (n < 2) return result;
+  double mean = 0;
+  for (std::size_t i = 0; i < n; ++i) mean += x[i] - y[i];
+  mean /= static_cast<double>(n);
+  double squares = 0;
+  for (std::size_t i = 0; i < n; ++i) squares += (x[i] - y[i] - mean) * (x[i] - y[i] - mean);
+  result.degrees_of_freedom = static_cast<double>(n - 1);
+  const double standard_error = std::sqrt(squares / result.degrees_of_freedom / static_cast<double>(n));
+  if (!(standard_error > 0)) {
+    result.p_value = mean == 0 ? 1 : 0;
+    return result;
+  }
+  result.statistic = mean / standard_error;
+  const boost::math::students_t t(result.degrees_of_freedom);
+  result.p_value = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(t, std::abs(result.statistic))));
+  return result;
+}
+
+std::vector<double> adjust_p_values(const std::vector<double>& p, PValueAdjustment method) {
+  const double n = static_cast<double>(p.size());
+  std::vector<double> adjusted = p;
+  if (method == PValueAdjustment::Bonferroni) {
+    for (double& v : adjusted) v = std::min(1.0, n * v);
+  } else if (method == PValueAdjustment::Holm) {
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+    double running = 0;  // the step-down adjustment never lets a larger p get a smaller value
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      running = std::max(running, (n - static_cast<double>(k)) * p[order[k]]);
+      adjusted[order[k]] = std::min(1.0, running);
+    }
+  }
+  return adjusted;
 }
 
 }  // namespace sms::design

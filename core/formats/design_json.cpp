@@ -50,6 +50,7 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
                    {"budget_used", r.budget_used},
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};
+  if (r.race_test) out["test_type"] = std::string(design::race_test_name(*r.race_test));
   out["best"] = r.best.controller.empty() ? ordered_json(nullptr) : controller_json(r.best, r.kind);
   add_held_out(out, context);
   ordered_json history = ordered_json::array();
@@ -69,6 +70,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"iterations", s.iterations},
                    {"budget_per_iteration", s.budget_per_iteration},
                    {"features", std::string(design::feature_kind_name(s.features))},
+                   {"test_type", std::string(design::race_test_name(s.race_test))},
                    {"runs_used", r.runs_used},
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};

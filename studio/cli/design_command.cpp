@@ -25,7 +25,7 @@ namespace sms::cli {
 namespace {
 
 struct DesignOptions {
-  std::string method = "chocolate", arena, output, objective, features = "final";
+  std::string method = "chocolate", arena, output, objective, features = "final", test_type = "F-test";
   int budget = 10000;
   int iterations = 50;
   std::uint64_t seed = 0;
@@ -110,6 +110,7 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   settings.budget_per_iteration = o.budget;
   settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the name
   settings.seed = o.seed;
+  settings.race_test = *design::race_test_named(o.test_type);  // CLI11 checked the name
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
   DesignReport report(o.json_lines, exec::ControllerKind::Pfsm);
   const auto start = std::chrono::steady_clock::now();
@@ -130,7 +131,7 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
 
 void objective_design(const DesignOptions& o, const Arena& arena, const missions::ObjectiveInfo& info, exec::Evaluator& pool,
                       int& exit_code) {
-  const design::DesignSettings settings{o.budget, o.seed, info.direction};
+  const design::DesignSettings settings{o.budget, o.seed, info.direction, *design::race_test_named(o.test_type)};
   const bool chocolate = o.method == "chocolate";
   DesignReport report(o.json_lines, chocolate ? exec::ControllerKind::Pfsm : exec::ControllerKind::Evostick);
   const auto start = std::chrono::steady_clock::now();
@@ -209,6 +210,11 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--iterations", o->iterations, "demo-cho: iterations N")->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--features", o->features, "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3) or hungarian (6.1)")
       ->check(CLI::IsMember({"final", "patches", "hungarian"}))
+      ->capture_default_str();
+  cmd->add_option("--test-type", o->test_type,
+                  "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
+                  "t-test, t-test-bonferroni or t-test-holm (keep what is best on average)")
+      ->check(CLI::IsMember({"F-test", "t-test", "t-test-bonferroni", "t-test-holm"}))
       ->capture_default_str();
   cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();

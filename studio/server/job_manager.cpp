@@ -26,6 +26,7 @@ struct JobSettings {
   int iterations = 10;
   std::uint64_t seed = 0;
   std::string features = "final";
+  std::string test_type = "F-test";  // chocolate, demo-cho: irace's race test
   double length_s = 0;  // 0: the arena's
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
@@ -36,6 +37,7 @@ struct JobSettings {
       out["iterations"] = iterations;
       out["features"] = features;
     }
+    if (method != "evostick") out["test_type"] = test_type;
     if (evaluate > 0) {
       out["evaluate"] = evaluate;
       out["evaluate_seed"] = evaluate_seed;
@@ -67,6 +69,12 @@ JobSettings parse_settings(const std::string& method, const Json& body) {
     if (!it->is_string() || !design::feature_kind_named(it->get<std::string>()))
       throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
     s.features = it->get<std::string>();
+  }
+  if (const auto it = body.find("test_type"); it != body.end()) {
+    if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
+      throw ApiError(422, "invalid_job", "test_type must be \"F-test\", \"t-test\", \"t-test-bonferroni\" or \"t-test-holm\"",
+                     "/test_type");
+    s.test_type = it->get<std::string>();
   }
   if (const auto it = body.find("length_s"); it != body.end()) {
     if (!it->is_number() || it->get<double>() < 0 || it->get<double>() > 3600)
@@ -216,8 +224,8 @@ Json JobManager::create(const Json& body) {
   if (arena_it == body.end() || !arena_it->is_number_integer())
     throw ApiError(422, "invalid_job", "arena_id must name a stored arena", "/arena_id");
   for (const auto& [key, value] : body.items()) {
-    static const std::vector<std::string> known = {"method",   "arena_id", "budget",   "iterations",
-                                                   "seed",     "features", "length_s", "evaluate", "evaluate_seed"};
+    static const std::vector<std::string> known = {"method",   "arena_id", "budget",   "iterations",    "seed",
+                                                   "features", "length_s", "evaluate", "evaluate_seed", "test_type"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -361,13 +369,14 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     d.budget_per_iteration = s.budget;
     d.features = *design::feature_kind_named(s.features);  // parse_settings checked it
     d.seed = s.seed;
+    d.race_test = *design::race_test_named(s.test_type);  // parse_settings checked it
     if (info) d.objective_direction = info->direction;
     const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
     bool stopped = r.stopped;
     const DesignContext context = finish_context(arena, s, seconds(), pool, exec::ControllerKind::Pfsm, r.best_design, stopped);
     return {write_demo_cho_json(r, d, context), stopped};
   }
-  const design::DesignSettings d{s.budget, s.seed, info->direction};
+  const design::DesignSettings d{s.budget, s.seed, info->direction, *design::race_test_named(s.test_type)};
   const design::DesignResult r =
       s.method == "chocolate" ? design::design_chocolate(pool, d, &observer) : design::design_evostick(pool, d, &observer);
   bool stopped = r.stopped;
@@ -386,6 +395,10 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
   if (s.method == "demo-cho") {
     for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features})
       argv.push_back(word);
+  }
+  if (s.method != "evostick") {
+    argv.push_back("--test-type");
+    argv.push_back(s.test_type);
   }
   if (s.evaluate > 0) {
     for (const std::string& word : {std::string("--evaluate"), std::to_string(s.evaluate), std::string("--evaluate-seed"),

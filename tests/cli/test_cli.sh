@@ -116,6 +116,10 @@ expect_text "$work/design.json" '"fsm_config"' "design result has the controller
 expect_text "$work/err" "iteration 1:" "plain progress lines when not a terminal"
 best=$(sed -n 's/^fsm-config: //p' "$work/out")
 expect_code 0 "the designed controller simulates" -- "$studio" simulate "$aac" --length 5 --fsm-config "$best"
+expect_text "$work/design.json" '"test_type": "F-test"' "a design races with irace's F-test by default"
+expect_code 0 "design with a t-test race" -- "$studio" design "$aac" --method chocolate --budget 120 --length 5 --seed 2 --test-type t-test-holm -o "$work/design-t.json"
+expect_text "$work/design-t.json" '"test_type": "t-test-holm"' "the result names the race's test"
+expect_code 2 "design with an unknown race test" -- "$studio" design "$aac" --test-type friedman -o "$work/x.json"
 expect_code 0 "design evostick" -- "$studio" design "$aac" --method evostick --budget 60 --length 5 -o "$work/evo.json"
 expect_text "$work/evo.json" '"weights"' "evostick result has weights"
 # --evaluate: the held-out score is the one studio simulate gives on the same seeds

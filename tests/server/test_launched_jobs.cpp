@@ -63,7 +63,7 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
   ServerProcess launched(launched_data.path(), {"--job-launch", "env"});
   Api a(here.http_port()), b(launched.http_port());
   const int arena_a = short_aac(a), arena_b = short_aac(b);
-  for (const json& settings : {json{{"method", "chocolate"}, {"budget", 300}, {"seed", 7}, {"evaluate", 3}},
+  for (const json& settings : {json{{"method", "chocolate"}, {"budget", 300}, {"seed", 7}, {"evaluate", 3}, {"test_type", "t-test"}},
                                json{{"method", "evostick"}, {"budget", 200}, {"seed", 2}},
                                json{{"method", "demo-cho"}, {"budget", 100}, {"iterations", 2}, {"seed", 3}, {"evaluate", 2}, {"evaluate_seed", 40}}}) {
     CAPTURE(settings.dump());
@@ -79,6 +79,11 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
     CHECK(end_b["progress"]["used"].get<int>() > 0);
     const json result = result_without_time(a, job_a);
     CHECK(result_without_time(b, job_b) == result);
+    // The race's test as asked (F-race by default); EvoStick has none.
+    if (settings["method"] == "evostick")
+      CHECK_FALSE(result.contains("test_type"));
+    else
+      CHECK(result["test_type"] == settings.value("test_type", "F-test"));
     // A held-out score when asked for: its runs and seeds, and the result has none otherwise.
     if (settings.contains("evaluate")) {
       REQUIRE(result.contains("held_out"));

@@ -198,6 +198,11 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
   expect(negative, 422, "invalid_job");
   CHECK(negative.error()["path"] == "/evaluate");
   expect(api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"evaluate", "3"}}), 422, "invalid_job");
+  for (const json& test : {json("friedman"), json(1)}) {
+    const Reply bad_test = api.post("/api/v1/jobs", json{{"method", "chocolate"}, {"arena_id", 1}, {"test_type", test}});
+    expect(bad_test, 422, "invalid_job");
+    CHECK(bad_test.error()["path"] == "/test_type");
+  }
   // A held-out score needs an objective, which Demonstration-Cho itself does not.
   const Reply unscored = api.post("/api/v1/arenas", json{{"preset", "aac"}});
   const std::string unscored_path = "/api/v1/arenas/" + std::to_string(unscored.body["id"].get<int>());

@@ -182,3 +182,44 @@ TEST_CASE("a race runs the instances between two statistical tests as one batch"
     CHECK(r.budget_used <= s.budget);
   }
 }
+
+namespace {
+
+// Two kinds of configuration: "risky" ones (k = 0) beat "steady" ones (k = 1) by 1 on four
+// instances in five and lose by 9 on the fifth, so they win most races but are worse on
+// average (-8 against -9). x only tells configurations apart.
+ParameterSpace risky_or_steady_space() {
+  ParameterSpace s;
+  s.parameters.push_back({"k", ParameterType::Categorical, 0, 1, 0, {}, {}});
+  s.parameters.push_back({"x", ParameterType::Real, 0, 10, 2, {}, {}});
+  return s;
+}
+
+double risky_or_steady_cost(const Configuration& c, std::uint64_t seed) {
+  Rng instance(seed);
+  const bool bad_instance = instance.below(5) == 0;
+  const double base = c[0] == 0 ? (bad_instance ? 0 : -10) : -9;
+  return base + 0.001 * (c[1] - 5) * (c[1] - 5) + instance.uniform(0, 0.1);
+}
+
+}  // namespace
+
+TEST_CASE("with a t-test race irace picks the best on average, with F-race what wins most often") {
+  const ParameterSpace space = risky_or_steady_space();
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+    std::vector<double> out;
+    for (const CostQuery& q : batch) out.push_back(risky_or_steady_cost(*q.configuration, q.instance_seed));
+    return out;
+  };
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    IraceSettings s;
+    s.budget = 600;
+    s.seed = seed;
+    CHECK(run_irace(space, cost, s, nullptr).best.configuration[0] == 0);
+    for (RaceTest t : {RaceTest::TTest, RaceTest::TTestBonferroni, RaceTest::TTestHolm}) {
+      s.test = t;
+      CHECK(run_irace(space, cost, s, nullptr).best.configuration[0] == 1);
+    }
+  }
+}

@@ -236,11 +236,15 @@ test('two editors of one arena see each other live; a stale edit is merged, an e
 test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the best PFSM and plays a run back', async () => {
   const { id } = await newArena({ preset: 'aac' });
   const page = await openStudio(browser, server, id);
+  await page.selectOption('#design-method', 'evostick');
+  assert.equal(await page.isDisabled('#design-test'), true);  // EvoStick does not race
   await page.selectOption('#design-method', 'demo-cho');
+  assert.equal(await page.isDisabled('#design-test'), false);
   await page.fill('#design-budget', '60');
   await page.fill('#design-iterations', '2');
   await page.fill('#design-length', '10');
   await page.fill('#design-evaluate', '3');
+  await page.selectOption('#design-test', 't-test');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
   // The runs it made against those it planned; no time left once it is done.
@@ -250,6 +254,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   const jobId = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
   const stored = (await server.rest('GET', `/jobs/${jobId}/result`)).body;
   assert.equal(stored.held_out.runs, 3);
+  assert.equal(stored.test_type, 't-test');
   assert.match(await page.textContent('#best-score'), new RegExp(`^held-out score ${stored.held_out.mean.toFixed(1)} \\(sd ${stored.held_out.sd.toFixed(1)}\\) over 3 runs, t `));
   assert.equal(await page.locator('#tplot circle').count(), 3);
   assert.match(await page.textContent('#best-design'), /^--nstates/);

@@ -26,6 +26,7 @@ export class DesignPanel {
     const method = this.el.method.value;
     const body = { method, arena_id: this.editor.arenaId, budget: Number(this.el.budget.value), seed: Number(this.el.seed.value) };
     if (method === 'demo-cho') body.iterations = Number(this.el.iterations.value);
+    if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
     if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
     if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
@@ -63,6 +64,7 @@ export class DesignPanel {
     this.el.start.disabled = !this.editor.arenaId || running;
     this.el.cancel.disabled = !running;
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
+    this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
     this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}` : 'no design yet';
     this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
