@@ -156,6 +156,37 @@ TEST_CASE("range and bearing: nothing beyond 0.7 m or through a robot, a wall or
   }
 }
 
+TEST_CASE("range and bearing: a robot in the way blocks wherever it comes in the swarm, small or large") {
+  const CompiledArena arena(plain_arena());
+  for (std::size_t robots : {3u, 4u, 60u}) {
+    for (std::size_t shadow = 2; shadow < robots; shadow += robots > 4 ? 7 : 1) {
+      CAPTURE(robots);
+      CAPTURE(shadow);
+      // Robots 0 and 1 are 0.6 m apart; the shadow stands between them or, for the check that
+      // messages do pass, beside the line; the others stand far below it.
+      std::vector<std::pair<Vec2, double>> list{{{0, 0}, 0}, {{0.6, 0}, 0}};
+      for (std::size_t k = 2; k < robots; ++k) list.push_back({{-0.9 + 0.06 * static_cast<double>(k % 30), -0.6 - 0.1 * static_cast<double>(k / 30)}, 0});
+      for (bool in_the_way : {true, false}) {
+        list[shadow].first = in_the_way ? Vec2{0.3, 0.01} : Vec2{0.3, 0.2};
+        const auto swarm = poses(list);
+        SwarmSensing sensing(arena);
+        Rng rng(5);
+        std::vector<control::SensorReadings> out;
+        int between = 0;
+        for (int t = 0; t < 200; ++t) {
+          sensing.sense(swarm, {}, rng, out);
+          for (const auto& m : out[0].messages) between += m.sender == 2;
+          for (const auto& m : out[1].messages) between += m.sender == 1;
+        }
+        if (in_the_way)
+          CHECK(between == 0);
+        else
+          CHECK(between > 20);
+      }
+    }
+  }
+}
+
 TEST_CASE("skipped sensors read zero and draw nothing") {
   Arena a = plain_arena();
   add_light(a, Light{0, {0.5, 0}, 0.4, 1.0});
