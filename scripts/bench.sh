@@ -6,7 +6,8 @@
 #           and uniformly sampled PFSMs, and the least time the physics alone allows a design
 #           (phases --quick: fewer samples)
 #   design  Objective-Cho with a budget of 10,000 on AAC and SCA against random search and the
-#           hand-written controllers (design --quick: 2,000 runs; --budget B, --designs K)
+#           hand-written controllers (design --quick: 2,000 runs; --budget B, --designs K,
+#           --mission aac|sca, --test-type T for irace's race test)
 #   server  `studio serve` under wrk on loopback: requests per second and p99 latency of
 #           reading and editing an arena with 50 connections, against GET /api/v1/info
 #           (server SECONDS: the length of each load, default 10)

@@ -72,6 +72,7 @@ std::string random_search(exec::Evaluator& pool, int budget, std::uint64_t seed)
 
 int main(int argc, char** argv) {
   int budget = 10000, designs = 1;
+  design::RaceTest test = design::RaceTest::Friedman;
   std::vector<std::string> missions{"aac", "sca"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -79,13 +80,17 @@ int main(int argc, char** argv) {
     else if (a == "--budget" && i + 1 < argc) budget = std::atoi(argv[++i]);
     else if (a == "--designs" && i + 1 < argc) designs = std::atoi(argv[++i]);
     else if (a == "--mission" && i + 1 < argc) missions = {argv[++i]};
+    else if (a == "--test-type" && i + 1 < argc && design::race_test_named(argv[i + 1])) test = *design::race_test_named(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: design_bench [--quick] [--budget B] [--designs K] [--mission aac|sca]\n");
+      std::fprintf(stderr,
+                   "usage: design_bench [--quick] [--budget B] [--designs K] [--mission aac|sca] "
+                   "[--test-type F-test|t-test|t-test-bonferroni|t-test-holm]\n");
       return 2;
     }
   }
   const double base = bench::baseline_ms();
-  std::printf("baseline workload: %.1f ms\nbudget %d runs per design, 20 robots, 120 s\n\n", base, budget);
+  std::printf("baseline workload: %.1f ms\nbudget %d runs per design, 20 robots, 120 s, irace's %s race\n\n", base, budget,
+              std::string(design::race_test_name(test)).c_str());
   for (const std::string& key : missions) {
     exec::SimulationTarget target{*make_preset(key), "", {}};
     target.arena.mission.length_s = 120;
@@ -95,7 +100,7 @@ int main(int argc, char** argv) {
     std::vector<double> designed, searched;
     for (int d = 0; d < designs; ++d) {
       exec::ThreadPoolEvaluator pool(target, 0);
-      design::DesignSettings settings{budget, static_cast<std::uint64_t>(d + 1), missions::Direction::Maximise};
+      design::DesignSettings settings{budget, static_cast<std::uint64_t>(d + 1), missions::Direction::Maximise, test};
       const auto start = Clock::now();
       const auto result = design::design_chocolate(pool, settings, nullptr);
       const double wall = seconds_since(start);
