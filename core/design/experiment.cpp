@@ -64,6 +64,7 @@ class Protocol {
       demo.iterations = s_.iterations;
       demo.budget_per_iteration = s_.budget;
       demo.features = s_.features;
+      demo.race_test = s_.race_test;
       demo.seed = seed;
       const DemoChoResult d = demonstration_cho(arena_, evaluator_, demo, &counter_);
       if (d.stopped) throw exec::Cancelled();
@@ -71,7 +72,7 @@ class Protocol {
       for (const auto& e : d.events) outcome.t_curve.push_back(e.t);
       runs = d.runs_used;
     } else {
-      const DesignSettings objective{s_.budget, seed, info_.direction};
+      const DesignSettings objective{s_.budget, seed, info_.direction, s_.race_test};
       const DesignResult r = task.method == "chocolate" ? design_chocolate(evaluator_, objective, &counter_)
                                                         : design_evostick(evaluator_, objective, &counter_);
       if (r.stopped) throw exec::Cancelled();

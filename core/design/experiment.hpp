@@ -9,6 +9,7 @@
 
 #include "core/arena/arena.hpp"
 #include "core/design/features.hpp"
+#include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
 
 namespace sms::design {
@@ -19,6 +20,7 @@ struct ExperimentSettings {
   int budget = 10000;      // runs per design (per iteration for Demonstration-Cho)
   int evaluation_runs = 1;  // runs of each final design on the objective (the thesis: one)
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
+  RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
 };
 

@@ -65,6 +65,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"budget", s.budget},
                              {"evaluation_runs", s.evaluation_runs},
                              {"features", std::string(design::feature_kind_name(s.features))},
+                             {"test_type", std::string(design::race_test_name(s.race_test))},
                              {"seed", s.seed},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
@@ -162,6 +163,15 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
     return std::nullopt;
   }
   s.features = *kind;
+  // Experiments written before 2026-12-15 (session 8) raced with the F-test, the only one then.
+  std::string test_type = "F-test";
+  if (doc.contains("test_type") && !field(doc, "", "test_type", &json::is_string, "a string", test_type, error)) return std::nullopt;
+  const auto test = design::race_test_named(test_type);
+  if (!test) {
+    error = "/test_type: '" + test_type + "' is not one of irace's test types (F-test, t-test, t-test-bonferroni, t-test-holm)";
+    return std::nullopt;
+  }
+  s.race_test = *test;
   const auto designs = doc.find("designs");
   if (designs == doc.end() || !designs->is_array()) {
     error = "/designs: expected an array";

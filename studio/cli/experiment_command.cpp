@@ -28,6 +28,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
+  std::string test_type = "F-test";
   double length_s = 0;
   bool resume = false;
 };
@@ -59,6 +60,8 @@ std::string resume_mismatch(const ExperimentFile& file, const design::Experiment
   if (was.seed != s.seed) return differs("--seed", std::to_string(was.seed), std::to_string(s.seed));
   if (was.features != s.features)
     return differs("features", std::string(design::feature_kind_name(was.features)), std::string(design::feature_kind_name(s.features)));
+  if (was.race_test != s.race_test)
+    return differs("--test-type", std::string(design::race_test_name(was.race_test)), std::string(design::race_test_name(s.race_test)));
   for (const auto& d : file.result.designs)
     if (d.design > s.designs)
       return "it holds design " + std::to_string(d.design) + " of each method, which --designs " + std::to_string(s.designs) +
@@ -221,6 +224,11 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", o->settings.seed, "The experiment's seed")->capture_default_str();
+  cmd->add_option("--test-type", o->test_type,
+                  "irace's race test in Objective-Cho and Demonstration-Cho: F-test (AutoMoDe's), t-test, "
+                  "t-test-bonferroni or t-test-holm")
+      ->check(CLI::IsMember({"F-test", "t-test", "t-test-bonferroni", "t-test-holm"}))
+      ->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
   add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output,
@@ -229,7 +237,10 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->resume,
                 "Go on with the experiment already in the output directory: its designs are kept, the rest are run "
                 "(the same settings are required; the result equals an uninterrupted run's)");
-  cmd->callback([o, &exit_code] { experiment(*o, exit_code); });
+  cmd->callback([o, &exit_code] {
+    o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the name
+    experiment(*o, exit_code);
+  });
 
   auto* table = app.add_subcommand("summary", "An experiment's scores per method: designs, median and its notch, hinges, min, max");
   auto input = std::make_shared<std::string>();

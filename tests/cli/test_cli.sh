@@ -184,6 +184,8 @@ expect_code 0 "resume a finished experiment" -- "$studio" experiment aac --desig
 expect_text "$work/err" "resuming" "resume says what it found"
 expect_code 1 "resume with another budget" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 5 --resume -o "$work/experiment"
 expect_text "$work/err" "it was run with --budget 60, not 80" "resume names the setting that differs"
+expect_code 1 "resume with another race test" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 --test-type t-test --resume -o "$work/experiment"
+expect_text "$work/err" "it was run with --test-type F-test, not t-test" "resume names the race test that differs"
 expect_code 1 "resume with another run length" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 6 --resume -o "$work/experiment"
 expect_text "$work/err" "another arena or run length" "resume refuses another arena"
 # Ctrl-C after the first design, then --resume: the same files as an uninterrupted run.

@@ -86,6 +86,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}});
   design::ExperimentSettings s = tiny();
   s.features = design::FeatureKind::Hungarian;
+  s.race_test = design::RaceTest::TTestHolm;
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
   const std::string text = write_experiment_json(result, s, header);
   std::string error;
@@ -97,6 +98,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.budget == 60);
   CHECK(file->settings.seed == 7);
   CHECK(file->settings.features == design::FeatureKind::Hungarian);
+  CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->result.stopped);
   check_same(result, file->result);
   CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
@@ -122,18 +124,20 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   };
   CHECK(damaged("\"budget\": 60", "\"budget\": \"60\"") == "/budget: expected an integer");
   CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
+  CHECK(damaged("\"test_type\": \"F-test\"", "\"test_type\": \"z-test\"").find("/test_type: 'z-test'") != std::string::npos);
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
   CHECK(damaged("\"score\": 5.0", "\"score\": null") == "/designs/0/score: expected a number");
   CHECK(damaged("\"arena_digest\": \"0123456789abcdef\"", "\"arena_digest\": 12") == "/arena_digest: expected a string");
   // Written before the fingerprint and the feature kind were recorded: still readable.
   std::string old_file = good;
-  for (const std::string field : {"\"arena_digest\": \"0123456789abcdef\",", "\"features\": \"final\","})
+  for (const std::string field : {"\"arena_digest\": \"0123456789abcdef\",", "\"features\": \"final\",", "\"test_type\": \"F-test\","})
     old_file.erase(old_file.find(field), field.size());
   std::string error;
   const auto file = read_experiment_json(old_file, error);
   REQUIRE_MESSAGE(file, error);
   CHECK(file->header.arena_digest.empty());
   CHECK(file->settings.features == design::FeatureKind::PatchesObstaclesNeighbours);
+  CHECK(file->settings.race_test == design::RaceTest::Friedman);
 }
 
 TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them") {
