@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/design/race_statistics.hpp"
+#include "core/stats/summary.hpp"
 
 namespace sms::design {
 
@@ -17,18 +18,9 @@ std::vector<double> column(const RaceCosts& costs, std::size_t j) {
   return values;
 }
 
-double mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0 : sum / static_cast<double>(v.size());
-}
-
 double variance(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double squares = 0;
-  for (double x : v) squares += (x - m) * (x - m);
-  return squares / static_cast<double>(v.size() - 1);
+  const double sd = stats::summarise(v).sd;
+  return sd * sd;
 }
 
 // R's all.equal on two numbers: a relative difference (absolute near zero) within 1.5e-8.
@@ -98,7 +90,7 @@ std::vector<double> race_ranks(const RaceCosts& costs, RaceTest test) {
   if (test == RaceTest::Friedman) return friedman_test(costs).rank_sums;
   const std::size_t k = costs.empty() ? 0 : costs.front().size();
   std::vector<double> means(k);
-  for (std::size_t j = 0; j < k; ++j) means[j] = mean(column(costs, j));
+  for (std::size_t j = 0; j < k; ++j) means[j] = stats::summarise(column(costs, j)).mean;
   return means;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/stats/summary.hpp"
+
 namespace sms::design {
 
 std::vector<double> average_ranks(const std::vector<double>& values) {
@@ -111,16 +113,6 @@ std::vector<double> nonzero_differences(const std::vector<double>& x, const std:
   return differences;
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  const std::size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle), values.end());
-  const double upper = values[middle];
-  if (values.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
-  return (lower + upper) / 2;
-}
-
 }  // namespace
 
 WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y) {
@@ -160,7 +152,7 @@ double pseudo_median_difference(const std::vector<double>& x, const std::vector<
   walsh.reserve(d.size() * (d.size() + 1) / 2);
   for (std::size_t i = 0; i < d.size(); ++i)
     for (std::size_t j = i; j < d.size(); ++j) walsh.push_back((d[i] + d[j]) / 2);
-  return median(std::move(walsh));
+  return stats::summarise(std::move(walsh)).median;
 }
 
 TTestResult paired_t_test(const std::vector<double>& x, const std::vector<double>& y) {
