@@ -323,6 +323,14 @@ void BuilderUi::design_panel() {
     ImGui::InputInt("iterations", &request_.iterations);
     request_.iterations = std::clamp(request_.iterations, 1, 10000);
   }
+  if (request_.method != "evostick") {
+    static const char* const tests[] = {"F-race (Friedman)", "t-test", "t-test, Bonferroni", "t-test, Holm"};
+    static const design::RaceTest kinds[] = {design::RaceTest::Friedman, design::RaceTest::TTest, design::RaceTest::TTestBonferroni,
+                                             design::RaceTest::TTestHolm};
+    int test = 0;
+    for (int k = 0; k < 4; ++k) if (request_.race_test == kinds[k]) test = k;
+    if (ImGui::Combo("race test", &test, tests, 4)) request_.race_test = kinds[test];
+  }
   int seed = static_cast<int>(request_.seed);
   if (ImGui::InputInt("seed", &seed)) request_.seed = static_cast<std::uint64_t>(std::max(0, seed));
   const DesignRunner::Snapshot state = design_.snapshot();

@@ -76,10 +76,11 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
       s.iterations = request.iterations;
       s.budget_per_iteration = request.budget;
       s.seed = request.seed;
+      s.race_test = request.race_test;
       if (info) s.objective_direction = info->direction;
       stopped = design::demonstration_cho(arena, pool, s, &observer).stopped;
     } else {
-      const design::DesignSettings s{request.budget, request.seed, info->direction};
+      const design::DesignSettings s{request.budget, request.seed, info->direction, request.race_test};
       stopped = (request.method == "chocolate" ? design::design_chocolate(pool, s, &observer) : design::design_evostick(pool, s, &observer)).stopped;
     }
     {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
 
 namespace sms::desktop {
@@ -18,6 +19,7 @@ struct DesignRequest {
   std::string method = "demo-cho";  // demo-cho, chocolate or evostick
   int budget = 500;                 // runs (demo-cho: per iteration)
   int iterations = 3;               // demo-cho
+  design::RaceTest race_test = design::RaceTest::Friedman;  // demo-cho, chocolate: irace's test
   std::uint64_t seed = 1;
   double length_s = 0;  // 0: the arena's
 };

@@ -158,6 +158,7 @@ TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while fram
   request.method = "demo-cho";
   request.budget = 60;
   request.iterations = 1;
+  request.race_test = design::RaceTest::TTest;  // the panel's "race test"
   REQUIRE(d.ui.start_design(request));
   for (int k = 0; k < 20000 && d.ui.design_state().running; ++k) d.frame();
   const auto state = d.ui.design_state();
