@@ -201,7 +201,9 @@ void summary(const std::string& input, bool csv, int& exit_code) {
   const auto& s = file->settings;
   std::cout << file->header.arena << " (" << file->header.objective << "): " << file->result.designs.size() << " of " << 3 * s.designs
             << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
-            << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed << (file->result.stopped ? " (stopped)" : "") << "\n"
+            << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed
+            << (s.race_test == design::RaceTest::Friedman ? "" : ", irace's " + std::string(design::race_test_name(s.race_test)) + " race")
+            << (file->result.stopped ? " (stopped)" : "") << "\n"
             << summary_table(file->result);
 }
 
