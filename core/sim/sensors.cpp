@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -138,16 +137,13 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
   constexpr std::size_t kSmallSwarm = 48;
   const double keep = 1 - m::kRabLossProbability;
   const bool small = swarm.positions.size() <= kSmallSwarm;
-  if (small) load_blockers(swarm, grid_.in_cell_order());
   for (std::size_t i = 0; i < swarm.positions.size(); ++i) {
-    if (!small) {
-      grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
-      load_blockers(swarm, near_);
-    }
-    partners_of(swarm, i, small ? grid_.in_cell_order() : near_);
+    if (!small) grid_.near(swarm.positions, swarm.positions[i], m::kRabRange + m::kRadius, near_);
+    const std::vector<std::uint32_t>& candidates = small ? grid_.in_cell_order() : near_;
+    partners_of(swarm, i, candidates);
     for (std::uint32_t j : partners_) {
       const bool to_i = rng.bernoulli(keep), to_j = rng.bernoulli(keep);
-      if (!(to_i | to_j) || rab_blocked(swarm, i, j)) continue;
+      if (!(to_i | to_j) || rab_blocked(swarm, i, j, candidates)) continue;
       const Vec2 offset = swarm.positions[j] - swarm.positions[i];
       const double length = offset.norm();
       const double range_cm = length * 100 - 2 * m::kRadius * 100;
@@ -155,20 +151,6 @@ void SwarmSensing::range_and_bearing(const SwarmPoses& swarm, Rng& rng, std::vec
       if (to_i) out[i].messages.push_back(message_from(j, range_cm, unturn(towards_j, swarm.facings[i])));
       if (to_j) out[j].messages.push_back(message_from(i, range_cm, unturn(-towards_j, swarm.facings[j])));
     }
-  }
-}
-
-// Padded to an even count with NaN positions, which no bounds test accepts.
-void SwarmSensing::load_blockers(const SwarmPoses& swarm, const std::vector<std::uint32_t>& candidates) {
-  const std::size_t padded = (candidates.size() + 1) & ~std::size_t{1};
-  blocker_x_.assign(padded, std::numeric_limits<double>::quiet_NaN());
-  blocker_y_.assign(padded, std::numeric_limits<double>::quiet_NaN());
-  blocker_id_.assign(padded, 0);
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const Vec2& q = swarm.positions[candidates[k]];
-    blocker_x_[k] = q.x();
-    blocker_y_[k] = q.y();
-    blocker_id_[k] = candidates[k];
   }
 }
 
@@ -185,37 +167,19 @@ void SwarmSensing::partners_of(const SwarmPoses& swarm, std::size_t i, const std
   partners_.resize(count);
 }
 
-bool SwarmSensing::blocker_on_line(std::size_t k, const Segment& line, std::size_t i, std::size_t j) const {
-  const std::uint32_t id = blocker_id_[k];
-  return id != i && id != j && distance(line, Vec2{blocker_x_[k], blocker_y_[k]}) < m::kRadius;
-}
-
-bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j) const {
+bool SwarmSensing::rab_blocked(const SwarmPoses& swarm, std::size_t i, std::size_t j,
+                               const std::vector<std::uint32_t>& candidates) const {
   const Segment line{swarm.positions[i], swarm.positions[j]};
   // A robot can only be in the way if its centre is within a radius of the line's bounds.
   const Vec2 margin{m::kRadius, m::kRadius};
   const Vec2 low = line.a.cwiseMin(line.b) - margin, high = line.a.cwiseMax(line.b) + margin;
-  const std::size_t n = blocker_id_.size();
-#if defined(__SSE2__)
-  // Two candidates at a time, the four bounds tests as one mask: the exact distance is then
-  // computed only for the few inside, in any order (the answer is whether one blocks).
-  const __m128d low_x = _mm_set1_pd(low.x()), high_x = _mm_set1_pd(high.x());
-  const __m128d low_y = _mm_set1_pd(low.y()), high_y = _mm_set1_pd(high.y());
-  for (std::size_t k = 0; k < n; k += 2) {
-    const __m128d x = _mm_loadu_pd(&blocker_x_[k]), y = _mm_loadu_pd(&blocker_y_[k]);
-    const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(x, low_x), _mm_cmple_pd(x, high_x)),
-                                      _mm_and_pd(_mm_cmpge_pd(y, low_y), _mm_cmple_pd(y, high_y)));
-    const int bits = _mm_movemask_pd(inside);
-    if (bits == 0) continue;
-    if ((bits & 1) && blocker_on_line(k, line, i, j)) return true;
-    if ((bits & 2) && blocker_on_line(k + 1, line, i, j)) return true;
+  // The cheap tests are joined by `&` into one branch, which is nearly always not taken.
+  for (std::uint32_t k : candidates) {
+    const Vec2& q = swarm.positions[k];
+    const bool in_bounds = (k != i) & (k != j) & !(q.x() < low.x()) & !(q.x() > high.x()) &
+                           !(q.y() < low.y()) & !(q.y() > high.y());
+    if (in_bounds && distance(line, q) < m::kRadius) return true;
   }
-#else
-  for (std::size_t k = 0; k < n; ++k) {
-    const bool inside = (blocker_x_[k] >= low.x()) & (blocker_x_[k] <= high.x()) & (blocker_y_[k] >= low.y()) & (blocker_y_[k] <= high.y());
-    if (inside && blocker_on_line(k, line, i, j)) return true;
-  }
-#endif
   return arena_.scene().blocks(line);
 }
 
