@@ -96,6 +96,22 @@ bool field(const json& doc, const std::string& where, const char* key, bool (jso
   return true;
 }
 
+// A setting stored by name that older files lack: `fallback` when absent, else a string that
+// `named` knows; false with `error` set otherwise.
+template <typename T, typename Lookup>
+bool named_setting(const json& doc, const char* key, const std::string& fallback, Lookup named, const char* what, T& out,
+                   std::string& error) {
+  std::string name = fallback;
+  if (doc.contains(key) && !field(doc, "", key, &json::is_string, "a string", name, error)) return false;
+  const auto value = named(name);
+  if (!value) {
+    error = "/" + std::string(key) + ": '" + name + "' is not " + what;
+    return false;
+  }
+  out = *value;
+  return true;
+}
+
 bool read_design(const json& d, const std::string& where, design::DesignOutcome& out, std::string& error) {
   if (!d.is_object()) {
     error = where + ": expected an object";
@@ -151,27 +167,16 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
       !field(doc, "", "seed", &json::is_number_unsigned, "an unsigned integer", s.seed, error) ||
       !field(doc, "", "stopped", &json::is_boolean, "true or false", file.result.stopped, error))
     return std::nullopt;
-  // Experiments written before 2026-12-15 have neither: their features were the final ones.
+  // Experiments written before 2026-12-15 have no fingerprint.
   if (doc.contains("arena_digest") &&
       !field(doc, "", "arena_digest", &json::is_string, "a string", file.header.arena_digest, error))
     return std::nullopt;
-  std::string features = "final";
-  if (doc.contains("features") && !field(doc, "", "features", &json::is_string, "a string", features, error)) return std::nullopt;
-  const auto kind = design::feature_kind_named(features);
-  if (!kind) {
-    error = "/features: '" + features + "' is not a feature kind of the studio";
+  // Written before 2026-12-15: the features were the final ones; before session 8 the only
+  // race test was the F-test.
+  if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
+      !named_setting(doc, "test_type", "F-test", design::race_test_named,
+                     "one of irace's test types (F-test, t-test, t-test-bonferroni, t-test-holm)", s.race_test, error))
     return std::nullopt;
-  }
-  s.features = *kind;
-  // Experiments written before 2026-12-15 (session 8) raced with the F-test, the only one then.
-  std::string test_type = "F-test";
-  if (doc.contains("test_type") && !field(doc, "", "test_type", &json::is_string, "a string", test_type, error)) return std::nullopt;
-  const auto test = design::race_test_named(test_type);
-  if (!test) {
-    error = "/test_type: '" + test_type + "' is not one of irace's test types (F-test, t-test, t-test-bonferroni, t-test-holm)";
-    return std::nullopt;
-  }
-  s.race_test = *test;
   const auto designs = doc.find("designs");
   if (designs == doc.end() || !designs->is_array()) {
     error = "/designs: expected an array";
