@@ -29,6 +29,19 @@ std::optional<RaceTest> race_test_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> race_test_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kRaceTestNames) names.emplace_back(entry.second);
+  return names;
+}
+
+std::string race_test_choices() {
+  const std::vector<std::string> names = race_test_names();
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  return text;
+}
+
 int irace_iterations(std::size_t parameters) {
   return static_cast<int>(std::floor(2 + std::log2(static_cast<double>(std::max<std::size_t>(parameters, 1)))));
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -21,6 +22,9 @@ enum class RaceTest { Friedman, TTest, TTestBonferroni, TTestHolm };
 // irace's names: "F-test", "t-test", "t-test-bonferroni", "t-test-holm".
 std::string_view race_test_name(RaceTest test);
 std::optional<RaceTest> race_test_named(std::string_view name);
+std::vector<std::string> race_test_names();  // irace's order, the default first
+// The names as a list for messages: "F-test, t-test, t-test-bonferroni or t-test-holm".
+std::string race_test_choices();
 
 struct IraceSettings {
   int budget = 10000;  // experiments

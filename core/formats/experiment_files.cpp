@@ -99,7 +99,7 @@ bool field(const json& doc, const std::string& where, const char* key, bool (jso
 // A setting stored by name that older files lack: `fallback` when absent, else a string that
 // `named` knows; false with `error` set otherwise.
 template <typename T, typename Lookup>
-bool named_setting(const json& doc, const char* key, const std::string& fallback, Lookup named, const char* what, T& out,
+bool named_setting(const json& doc, const char* key, const std::string& fallback, Lookup named, const std::string& what, T& out,
                    std::string& error) {
   std::string name = fallback;
   if (doc.contains(key) && !field(doc, "", key, &json::is_string, "a string", name, error)) return false;
@@ -174,8 +174,7 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   // Written before 2026-12-15: the features were the final ones; before session 8 the only
   // race test was the F-test.
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
-      !named_setting(doc, "test_type", "F-test", design::race_test_named,
-                     "one of irace's test types (F-test, t-test, t-test-bonferroni, t-test-holm)", s.race_test, error))
+      !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
   const auto designs = doc.find("designs");
   if (designs == doc.end() || !designs->is_array()) {

@@ -214,7 +214,7 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--test-type", o->test_type,
                   "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
                   "t-test, t-test-bonferroni or t-test-holm (keep what is best on average)")
-      ->check(CLI::IsMember({"F-test", "t-test", "t-test-bonferroni", "t-test-holm"}))
+      ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
   cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();

@@ -229,7 +229,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--test-type", o->test_type,
                   "irace's race test in Objective-Cho and Demonstration-Cho: F-test (AutoMoDe's), t-test, "
                   "t-test-bonferroni or t-test-holm")
-      ->check(CLI::IsMember({"F-test", "t-test", "t-test-bonferroni", "t-test-holm"}))
+      ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
   add_evaluator_options(*cmd, o->evaluation);

@@ -72,8 +72,7 @@ JobSettings parse_settings(const std::string& method, const Json& body) {
   }
   if (const auto it = body.find("test_type"); it != body.end()) {
     if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
-      throw ApiError(422, "invalid_job", "test_type must be \"F-test\", \"t-test\", \"t-test-bonferroni\" or \"t-test-holm\"",
-                     "/test_type");
+      throw ApiError(422, "invalid_job", "test_type must be one of " + design::race_test_choices(), "/test_type");
     s.test_type = it->get<std::string>();
   }
   if (const auto it = body.find("length_s"); it != body.end()) {

@@ -104,4 +104,6 @@ TEST_CASE("irace's test type names") {
     CHECK(race_test_named(race_test_name(t)) == t);
   CHECK(race_test_name(RaceTest::Friedman) == "F-test");
   CHECK_FALSE(race_test_named("friedman"));
+  CHECK(race_test_names().front() == "F-test");
+  CHECK(race_test_choices() == "F-test, t-test, t-test-bonferroni or t-test-holm");
 }
