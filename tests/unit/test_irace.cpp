@@ -66,6 +66,15 @@ double toy_cost(const Configuration& c, std::uint64_t seed) {
   return (c[0] - 7.3) * (c[0] - 7.3) + (c[1] == 2 ? 0 : 3) + 0.1 * std::abs(n - 4) + noise.normal(0, 0.5);
 }
 
+// A batch cost that applies one configuration's cost to each query.
+BatchCost batch_of(double (*cost)(const Configuration&, std::uint64_t)) {
+  return [cost](const std::vector<CostQuery>& batch) {
+    std::vector<double> out;
+    for (const CostQuery& q : batch) out.push_back(cost(*q.configuration, q.instance_seed));
+    return out;
+  };
+}
+
 }  // namespace
 
 TEST_CASE("irace finds the optimum of a noisy toy problem within its budget, deterministically") {
@@ -93,11 +102,7 @@ TEST_CASE("irace finds the optimum of a noisy toy problem within its budget, det
 
 TEST_CASE("irace beats random search at equal budget on the toy problem") {
   const ParameterSpace space = toy_space();
-  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
-    std::vector<double> out;
-    for (const CostQuery& q : batch) out.push_back(toy_cost(*q.configuration, q.instance_seed));
-    return out;
-  };
+  const BatchCost cost = batch_of(toy_cost);
   int irace_wins = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     IraceSettings s;
@@ -206,11 +211,7 @@ double risky_or_steady_cost(const Configuration& c, std::uint64_t seed) {
 
 TEST_CASE("with a t-test race irace picks the best on average, with F-race what wins most often") {
   const ParameterSpace space = risky_or_steady_space();
-  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
-    std::vector<double> out;
-    for (const CostQuery& q : batch) out.push_back(risky_or_steady_cost(*q.configuration, q.instance_seed));
-    return out;
-  };
+  const BatchCost cost = batch_of(risky_or_steady_cost);
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     CAPTURE(seed);
     IraceSettings s;
