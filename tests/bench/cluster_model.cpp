@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/arena/presets.hpp"
+#include "tests/bench/calibration_settings.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "studio/cluster/wire.hpp"
@@ -77,10 +77,7 @@ int main(int argc, char** argv) {
     }
   }
   const double base = bench::baseline_ms();
-  exec::SimulationTarget target{*make_preset("aac"), "", {}};
-  target.arena.mission.length_s = 120;
-  target.objective = target.arena.mission.objective;
-  target.settings = sim::settings_for(target.arena);
+  const exec::SimulationTarget target = bench::calibration_target("aac");
   RecordingEvaluator recorder(target, 0);
   const auto start = Clock::now();
   const design::DesignResult result = design::design_chocolate(recorder, {budget, 1, missions::Direction::Maximise}, nullptr);

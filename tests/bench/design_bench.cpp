@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/arena/presets.hpp"
+#include "tests/bench/calibration_settings.hpp"
 #include "tests/bench/baseline_workload.hpp"
 #include "tests/bench/hand_written.hpp"
 #include "core/design/chocolate_grammar.hpp"
@@ -92,10 +92,7 @@ int main(int argc, char** argv) {
   std::printf("baseline workload: %.1f ms\nbudget %d runs per design, 20 robots, 120 s, irace's %s race\n\n", base, budget,
               std::string(design::race_test_name(test)).c_str());
   for (const std::string& key : missions) {
-    exec::SimulationTarget target{*make_preset(key), "", {}};
-    target.arena.mission.length_s = 120;
-    target.objective = target.arena.mission.objective;
-    target.settings = sim::settings_for(target.arena);
+    const exec::SimulationTarget target = bench::calibration_target(key);
     std::printf("== %s\n", target.objective.c_str());
     std::vector<double> designed, searched;
     for (int d = 0; d < designs; ++d) {

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/arena/presets.hpp"
+#include "tests/bench/calibration_settings.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/formats/fsm_config.hpp"
@@ -132,16 +132,12 @@ void print_row(const char* label, const PhaseTimes& t, double base) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 2 || (argc == 2 && std::string(argv[1]) != "--quick")) {
-    std::fprintf(stderr, "usage: phases_bench [--quick]\n");
-    return 2;
-  }
-  const bool quick = argc == 2;
+  const std::optional<bool> quick_flag = bench::quick_option(argc, argv, "phases_bench");
+  if (!quick_flag) return 2;
+  const bool quick = *quick_flag;
   const int samples = quick ? 10 : 40;
   const int seeds = quick ? 2 : 3;
-  Arena aac = *make_preset("aac");
-  aac.mission.length_s = 120;
-  const sim::CompiledArena arena(aac);
+  const sim::CompiledArena arena(bench::calibration_arena("aac"));
   const double base = bench::baseline_ms();
   std::printf("baseline workload: %.1f ms (the unit of the ratios below)\n\n", base);
   std::printf("AAC, 20 robots, 120 s, one core; mean per run over %d seeds; shares of the run's time\n", seeds);

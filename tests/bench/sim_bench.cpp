@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/arena/presets.hpp"
+#include "tests/bench/calibration_settings.hpp"
 #include "tests/bench/baseline_workload.hpp"
 #include "tests/bench/hand_written.hpp"
 #include "core/control/pfsm.hpp"
@@ -61,15 +61,11 @@ double runs_per_second_all_cores(const sim::CompiledArena& arena, const control:
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 2 || (argc == 2 && std::string(argv[1]) != "--quick")) {
-    std::fprintf(stderr, "usage: sim_bench [--quick]\n");
-    return 2;
-  }
-  const bool quick = argc == 2;
+  const std::optional<bool> quick_flag = bench::quick_option(argc, argv, "sim_bench");
+  if (!quick_flag) return 2;
+  const bool quick = *quick_flag;
   const int runs = quick ? 5 : 30;
-  Arena aac = *make_preset("aac");
-  aac.mission.length_s = 120;
-  const sim::CompiledArena arena(aac);
+  const sim::CompiledArena arena(bench::calibration_arena("aac"));
 
   const double base = bench::baseline_ms();
   std::printf("baseline workload: %.1f ms (the unit of the ratios below)\n\n", base);
