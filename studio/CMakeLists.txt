@@ -67,11 +67,13 @@ add_executable(studio
   cli/simulate_command.cpp
   cli/calibrate_command.cpp
   cli/fsm_config_argv.cpp
+  cli/demo_cho_checkpoint.cpp
   cli/design_command.cpp
   cli/progress_display.cpp
   cli/run_rate.cpp
   cli/design_report.cpp
   cli/experiment_command.cpp
+  cli/resume_mismatch.cpp
   cli/experiment_report.cpp
   cli/stop_on_signals.cpp
   cli/serve_command.cpp

@@ -20,6 +20,7 @@ add_executable(unit_tests
   unit/test_irace.cpp
   unit/test_design.cpp
   unit/test_experiment.cpp
+  unit/test_design_json.cpp
   unit/test_min_norm_point.cpp
   unit/test_features.cpp
   unit/test_cluster_wire.cpp

@@ -1,5 +1,7 @@
 #include "core/design/demonstration_cho.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -37,27 +39,16 @@ class Loop {
     planned_ = s_.iterations * (s_.budget_per_iteration + s_.feature_runs) + s_.feature_runs;
   }
 
-  DemoChoResult run() {
+  DemoChoResult run(const DemoChoResult* earlier) {
     DemoChoResult result;
     try {
-      std::string design = to_fsm_config(uniform_configuration(chocolate_space(), rng_));
-      for (int i = 0;; ++i) {
-        generated_.push_back(expected_features(design));
-        const MaxMargin margin = max_margin(expert_, generated_);
-        DemoChoEvent event{i, margin.t, margin.w.norm(), design, {}, 0, {}, 0};
-        if (result.best_design.empty() || margin.t < result.best_t) {
-          result.best_design = design;
-          result.best_t = margin.t;
-          if (s_.objective_direction) result.best_true_score = true_score(design);
-        }
-        event.best_design = result.best_design;
-        event.best_t = result.best_t;
-        event.best_true_score = result.best_true_score;
-        event.runs_used = used_;
-        result.events.push_back(event);
-        if (observer_) observer_->on_event(event);
-        if (i == s_.iterations || margin.t == 0) break;  // t = 0: the expert is matched, w undefined
-        design = improve(margin.w, i);
+      const std::string first = to_fsm_config(uniform_configuration(chocolate_space(), rng_));
+      int i = 0;
+      MaxMargin margin = earlier ? restore(*earlier, first, result) : add_design(0, first, result);
+      if (earlier) i = earlier->events.back().iteration;
+      while (i < s_.iterations && margin.t != 0) {  // t = 0: the expert is matched, w undefined
+        const std::string next = improve(margin.w, i);
+        margin = add_design(++i, next, result);
       }
       // irace may end short of its budget, and t = 0 ends the loop early: the plan shrinks to what was used.
       if (observer_) observer_->on_progress(used_, used_);
@@ -68,7 +59,71 @@ class Loop {
     return result;
   }
 
+  void check(const DemoChoResult& earlier) {
+    DemoChoResult scratch;
+    restore(earlier, to_fsm_config(uniform_configuration(chocolate_space(), rng_)), scratch);
+  }
+
  private:
+  // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
+  MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
+    generated_.push_back(expected_features(design));
+    MaxMargin margin = max_margin(expert_, generated_);
+    DemoChoEvent event{i, margin.t, margin.w.norm(), design, {}, 0, {}, 0, {}};
+    if (result.best_design.empty() || margin.t < result.best_t) {
+      result.best_design = design;
+      result.best_t = margin.t;
+      if (s_.objective_direction) result.best_true_score = true_score(design);
+    }
+    event.best_design = result.best_design;
+    event.best_t = result.best_t;
+    event.best_true_score = result.best_true_score;
+    event.runs_used = used_;
+    event.features.assign(generated_.back().begin(), generated_.back().end());
+    result.events.push_back(event);
+    if (observer_) observer_->on_event(event);
+    return margin;
+  }
+
+  // Takes back the designs of an earlier run as if this run had made them: their features, the
+  // random draws that made them, the best so far. Each margin is worked out again, so events that
+  // another arena, seed or feature kind made are refused. Returns the last margin.
+  MaxMargin restore(const DemoChoResult& earlier, const std::string& first, DemoChoResult& result) {
+    const auto refuse = [](const std::string& why) { throw CannotResume("cannot resume the design: " + why); };
+    if (earlier.events.empty()) refuse("it has no iteration to go on from");
+    if (earlier.events.front().design != first)
+      refuse("its first design is not the one seed " + std::to_string(s_.seed) + " draws (it was made with another seed)");
+    if (earlier.events.back().iteration > s_.iterations)
+      refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
+             std::to_string(s_.iterations) + " asked for");
+    MaxMargin margin;
+    for (std::size_t k = 0; k < earlier.events.size(); ++k) {
+      const DemoChoEvent& e = earlier.events[k];
+      const std::string which = "iteration " + std::to_string(k);
+      if (e.iteration != static_cast<int>(k)) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(e.iteration));
+      if (e.features.size() != static_cast<std::size_t>(expert_.size()))
+        refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
+               std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
+      for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
+      generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
+      margin = max_margin(expert_, generated_);
+      if (std::abs(margin.t - e.t) > 1e-9 * std::max(1.0, std::abs(e.t)))
+        refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
+               std::to_string(margin.t) + "): it was made on another arena or with other features");
+      if (result.best_design.empty() || margin.t < result.best_t) {
+        result.best_design = e.design;
+        result.best_t = margin.t;
+        result.best_true_score = e.best_true_score;
+      }
+      if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
+      result.events.push_back(e);
+    }
+    used_ = earlier.runs_used;
+    planned_ = used_ + (s_.iterations - earlier.events.back().iteration) * (s_.budget_per_iteration + s_.feature_runs);
+    if (observer_) observer_->on_progress(used_, planned_);
+    return margin;
+  }
+
   Eigen::VectorXd expected_features(const std::string& design) {
     std::vector<exec::Experiment> batch;
     for (int r = 0; r < s_.feature_runs; ++r) batch.push_back({exec::ControllerKind::Pfsm, design, rng_.next() >> 1});
@@ -131,8 +186,12 @@ class Loop {
 }  // namespace
 
 DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
-                                DemoChoObserver* observer) {
-  return Loop(arena, evaluator, settings, observer).run();
+                                DemoChoObserver* observer, const DemoChoResult* earlier) {
+  return Loop(arena, evaluator, settings, observer).run(earlier);
+}
+
+void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier) {
+  Loop(arena, evaluator, settings, nullptr).check(earlier);
 }
 
 }  // namespace sms::design

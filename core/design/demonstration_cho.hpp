@@ -5,6 +5,7 @@
 // irace on the reward w . phi(final state).
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct DemoChoEvent {
   double best_t = 0;
   std::optional<double> best_true_score;  // the best design's mean score on held-out seeds
   int runs_used = 0;                      // simulations so far, all kinds
+  std::vector<double> features;           // PFSM_i's expected features mu_i: what a resumed design restores
 };
 
 class DemoChoObserver {
@@ -55,9 +57,23 @@ struct DemoChoResult {
   bool stopped = false;
 };
 
+// Why the events given to go on from cannot be continued here.
+struct CannotResume : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 // Throws std::invalid_argument when the arena has no demonstration or a demonstration places
 // another number of robots than the mission uses.
+// With `earlier`, the result of a design that stopped (or ended) on the same arena with the
+// same settings, it goes on after earlier's last iteration, and comes to what an uninterrupted
+// design would have (the irace run that was cut short is run again). `settings.iterations`
+// may be larger than earlier's, to extend a finished design. Events that do not follow from
+// the seed, the arena's demonstrations and their features throw CannotResume.
 DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
-                                DemoChoObserver* observer);
+                                DemoChoObserver* observer, const DemoChoResult* earlier = nullptr);
+
+// Throws CannotResume (or std::invalid_argument, as demonstration_cho) when demonstration_cho
+// could not go on from `earlier`; runs nothing.
+void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier);
 
 }  // namespace sms::design

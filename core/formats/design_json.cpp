@@ -1,6 +1,9 @@
 #include "core/formats/design_json.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+
+#include "core/formats/json_fields.hpp"
 
 namespace sms {
 
@@ -28,7 +31,47 @@ ordered_json optional_number(const std::optional<double>& v) { return v ? ordere
 
 ordered_json event_json(const design::DemoChoEvent& e) {
   return {{"iteration", e.iteration}, {"t", e.t}, {"w_norm", e.w_norm}, {"design", e.design}, {"best_design", e.best_design},
-          {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used}};
+          {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used},
+          {"features", e.features}};
+}
+
+using nlohmann::json;
+using json_fields::field;
+
+bool read_numbers(const json& doc, const std::string& where, const char* key, std::vector<double>& out, std::string& error) {
+  const auto it = doc.find(key);
+  if (it == doc.end()) return true;
+  if (it->is_array() && std::all_of(it->begin(), it->end(), [](const json& v) { return v.is_number(); })) {
+    out = it->get<std::vector<double>>();
+    return true;
+  }
+  error = where + "/" + key + ": expected an array of numbers";
+  return false;
+}
+
+bool read_event(const json& e, const std::string& where, design::DemoChoEvent& out, std::string& error) {
+  if (!e.is_object()) {
+    error = where + ": expected an object";
+    return false;
+  }
+  if (!field(e, where, "iteration", &json::is_number_integer, "an integer", out.iteration, error) ||
+      !field(e, where, "t", &json::is_number, "a number", out.t, error) ||
+      !field(e, where, "w_norm", &json::is_number, "a number", out.w_norm, error) ||
+      !field(e, where, "design", &json::is_string, "a string", out.design, error) ||
+      !field(e, where, "best_design", &json::is_string, "a string", out.best_design, error) ||
+      !field(e, where, "best_t", &json::is_number, "a number", out.best_t, error) ||
+      !field(e, where, "runs_used", &json::is_number_integer, "an integer", out.runs_used, error) ||
+      !read_numbers(e, where, "features", out.features, error))
+    return false;
+  const auto score = e.find("best_true_score");
+  if (score != e.end() && !score->is_null()) {
+    if (!score->is_number()) {
+      error = where + "/best_true_score: expected a number or null";
+      return false;
+    }
+    out.best_true_score = score->get<double>();
+  }
+  return true;
 }
 
 }  // namespace
@@ -71,9 +114,12 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"budget_per_iteration", s.budget_per_iteration},
                    {"features", std::string(design::feature_kind_name(s.features))},
                    {"test_type", std::string(design::race_test_name(s.race_test))},
+                   {"feature_runs", s.feature_runs},
+                   {"evaluation_runs", s.evaluation_runs},
                    {"runs_used", r.runs_used},
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};
+  if (!context.arena_digest.empty()) out["arena_digest"] = context.arena_digest;
   out["best"] = r.best_design.empty() ? ordered_json(nullptr)
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
   add_held_out(out, context);
@@ -81,6 +127,46 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
   for (const auto& e : r.events) curve.push_back(event_json(e));
   out["t_curve"] = curve;
   return out.dump(1) + "\n";
+}
+
+std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string& error) {
+  const auto parsed = json_fields::parse_object(text, error);
+  if (!parsed) return std::nullopt;
+  const json& doc = *parsed;
+  if (doc.value("format", std::string()) != "swarm-mission-studio/design" || doc.value("method", std::string()) != "demo-cho") {
+    error = "not a Demonstration-Cho design of the studio (\"format\" is not \"swarm-mission-studio/design\" with \"method\": \"demo-cho\")";
+    return std::nullopt;
+  }
+  DemoChoFile file;
+  DesignContext& c = file.context;
+  design::DemoChoSettings& s = file.settings;
+  if (!field(doc, "", "arena", &json::is_string, "a string", c.arena, error) ||
+      !field(doc, "", "objective", &json::is_string, "a string", c.objective, error) ||
+      !field(doc, "", "seed", &json::is_number_unsigned, "an unsigned integer", c.seed, error) ||
+      !field(doc, "", "seconds", &json::is_number, "a number", c.seconds, error) ||
+      !field(doc, "", "iterations", &json::is_number_integer, "an integer", s.iterations, error) ||
+      !field(doc, "", "budget_per_iteration", &json::is_number_integer, "an integer", s.budget_per_iteration, error) ||
+      !field(doc, "", "runs_used", &json::is_number_integer, "an integer", file.result.runs_used, error) ||
+      !field(doc, "", "stopped", &json::is_boolean, "true or false", file.result.stopped, error))
+    return std::nullopt;
+  s.seed = c.seed;
+  // Written before session 9: no fingerprint, and the feature and evaluation runs were 10.
+  if ((doc.contains("arena_digest") && !field(doc, "", "arena_digest", &json::is_string, "a string", c.arena_digest, error)) ||
+      (doc.contains("feature_runs") && !field(doc, "", "feature_runs", &json::is_number_integer, "an integer", s.feature_runs, error)) ||
+      (doc.contains("evaluation_runs") &&
+       !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error)) ||
+      !json_fields::named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
+      !json_fields::named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(),
+                                  s.race_test, error))
+    return std::nullopt;
+  if (!json_fields::array_field(doc, "t_curve", read_event, file.result.events, error)) return std::nullopt;
+  if (!file.result.events.empty()) {
+    const design::DemoChoEvent& last = file.result.events.back();
+    file.result.best_design = last.best_design;
+    file.result.best_t = last.best_t;
+    file.result.best_true_score = last.best_true_score;
+  }
+  return file;
 }
 
 }  // namespace sms

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/formats/json_fields.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/stats/box_stats.hpp"
 #include "core/stats/summary.hpp"
@@ -82,35 +83,8 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
 namespace {
 
 using nlohmann::json;
-
-// Reads doc[key] as T when it has json type `is`; else sets error naming the key.
-template <typename T>
-bool field(const json& doc, const std::string& where, const char* key, bool (json::*is)() const noexcept, const char* what, T& out,
-           std::string& error) {
-  const auto it = doc.find(key);
-  if (it == doc.end() || !((*it).*is)()) {
-    error = where + "/" + key + ": expected " + what;
-    return false;
-  }
-  out = it->get<T>();
-  return true;
-}
-
-// A setting stored by name that older files lack: `fallback` when absent, else a string that
-// `named` knows; false with `error` set otherwise.
-template <typename T, typename Lookup>
-bool named_setting(const json& doc, const char* key, const std::string& fallback, Lookup named, const std::string& what, T& out,
-                   std::string& error) {
-  std::string name = fallback;
-  if (doc.contains(key) && !field(doc, "", key, &json::is_string, "a string", name, error)) return false;
-  const auto value = named(name);
-  if (!value) {
-    error = "/" + std::string(key) + ": '" + name + "' is not " + what;
-    return false;
-  }
-  out = *value;
-  return true;
-}
+using json_fields::field;
+using json_fields::named_setting;
 
 bool read_design(const json& d, const std::string& where, design::DesignOutcome& out, std::string& error) {
   if (!d.is_object()) {
@@ -147,11 +121,9 @@ bool read_design(const json& d, const std::string& where, design::DesignOutcome&
 }  // namespace
 
 std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::string& error) {
-  const json doc = json::parse(text, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object()) {
-    error = doc.is_discarded() ? "not valid JSON" : "not a JSON object";
-    return std::nullopt;
-  }
+  const auto parsed = json_fields::parse_object(text, error);
+  if (!parsed) return std::nullopt;
+  const json& doc = *parsed;
   if (doc.value("format", std::string()) != "swarm-mission-studio/experiment") {
     error = "not an experiment of the studio (\"format\" is not \"swarm-mission-studio/experiment\")";
     return std::nullopt;
@@ -176,16 +148,7 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
-  const auto designs = doc.find("designs");
-  if (designs == doc.end() || !designs->is_array()) {
-    error = "/designs: expected an array";
-    return std::nullopt;
-  }
-  for (std::size_t k = 0; k < designs->size(); ++k) {
-    design::DesignOutcome d;
-    if (!read_design((*designs)[k], "/designs/" + std::to_string(k), d, error)) return std::nullopt;
-    file.result.designs.push_back(std::move(d));
-  }
+  if (!json_fields::array_field(doc, "designs", read_design, file.result.designs, error)) return std::nullopt;
   return file;
 }
 

@@ -11,13 +11,17 @@
 #include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/formats/irace_parameters.hpp"
+#include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/formats/text_digest.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
+#include "studio/cli/demo_cho_checkpoint.hpp"
 #include "studio/cli/evaluator_choice.hpp"
 #include "studio/cli/design_report.hpp"
+#include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
 
 namespace sms::cli {
@@ -34,6 +38,7 @@ struct DesignOptions {
   EvaluatorOptions evaluation;
   double length_s = 0;
   bool json_lines = false;
+  std::string resume;  // demo-cho: the result file of the design to go on with
 };
 
 // The evaluator for the command, or nullptr after reporting why there is none.
@@ -72,6 +77,10 @@ bool run_reporting_errors(const DesignOptions& o, DesignReport& report, int& exi
   try {
     design();
     return true;
+  } catch (const design::CannotResume& e) {
+    report.finish(nullptr);
+    std::cerr << "studio: " << o.resume << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
   } catch (const std::invalid_argument& e) {
     report.finish(nullptr);
     std::cerr << "studio: " << o.arena << ": " << e.what() << "\n";
@@ -104,6 +113,57 @@ std::string add_held_out_score(const DesignOptions& o, exec::Evaluator& pool, ex
          "\n";
 }
 
+// Why the Demonstration-Cho design in `file` cannot go on under these settings; empty if it can.
+std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const std::string& arena_digest) {
+  const design::DemoChoSettings& was = file.settings;
+  const auto resumable = [](const design::DemoChoSettings& d, const std::string& digest) {
+    return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.race_test};
+  };
+  if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
+    return why;
+  if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
+    return "it averaged " + std::to_string(was.feature_runs) + " runs into a design's features and scored the best on " +
+           std::to_string(was.evaluation_runs) + ", not " + std::to_string(s.feature_runs) + " and " + std::to_string(s.evaluation_runs);
+  if (!file.result.events.empty() && file.result.events.back().iteration > s.iterations)
+    return "it has run " + std::to_string(file.result.events.back().iteration) + " iterations already (give --iterations " +
+           std::to_string(file.result.events.back().iteration) + " or more)";
+  return "";
+}
+
+// The design --resume names, checked against this command, or nullopt after saying why not.
+std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
+                                                    const design::DemoChoSettings& s, const std::string& arena_digest, int& exit_code) {
+  std::string error;
+  const auto text = read_text_file(o.resume, error);
+  auto file = text ? read_demo_cho_json(*text, error) : std::nullopt;
+  if (!file) {
+    std::cerr << "studio: " << (text ? o.resume + ": " : "") << error << "\n";
+    exit_code = text ? kExitBadInput : kExitIo;
+    return std::nullopt;
+  }
+  if (const std::string why = demo_cho_mismatch(*file, s, arena_digest); !why.empty()) {
+    std::cerr << "studio: cannot resume the design in " << o.resume << ": " << why << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  try {
+    design::check_resumable(arena, pool, s, file->result);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "studio: " << o.resume << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  const auto& events = file->result.events;
+  const int done = events.empty() ? 0 : events.back().iteration;
+  if (!events.empty() && (done == s.iterations || events.back().t == 0))
+    std::cerr << "studio: " << o.resume << " is complete after " << done << " iterations"
+              << (events.back().t == 0 ? " (t = 0: its designs match the demonstrations)" : "; a larger --iterations extends it") << "\n";
+  else
+    std::cerr << "studio: resuming " << o.resume << " after iteration " << done << " of " << s.iterations << " ("
+              << file->result.runs_used << " runs so far)\n";
+  return file;
+}
+
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   design::DemoChoSettings settings;
   settings.iterations = o.iterations;
@@ -112,18 +172,28 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   settings.seed = o.seed;
   settings.race_test = *design::race_test_named(o.test_type);  // CLI11 checked the name
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(write_arena_json(arena))};
+  std::optional<DemoChoFile> earlier;
+  if (!o.resume.empty()) {
+    earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, exit_code);
+    if (!earlier) return;
+    context.seconds = earlier->context.seconds;
+  }
   DesignReport report(o.json_lines, exec::ControllerKind::Pfsm);
+  DemoChoCheckpoint checkpoint(report, o.output, settings, context, earlier ? earlier->result : design::DemoChoResult{});
   const auto start = std::chrono::steady_clock::now();
   design::DemoChoResult result;
-  if (!run_reporting_errors(o, report, exit_code, [&] { result = design::demonstration_cho(arena, pool, settings, &report); }))
+  if (!run_reporting_errors(o, report, exit_code, [&] {
+        result = design::demonstration_cho(arena, pool, settings, &checkpoint, earlier ? &earlier->result : nullptr);
+      }))
     return;
   const double seconds = seconds_since(start);
-  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt};
+  context.seconds += seconds;
   std::string summary = result.best_design.empty()
                             ? ""
                             : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
                                   std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
-                                  " runs in " + format_rounded(seconds, 1) + " s\n";
+                                  " runs in " + format_rounded(context.seconds, 1) + " s\n";
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
@@ -141,7 +211,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
       }))
     return;
   const double seconds = seconds_since(start);
-  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt};
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt, text_digest(write_arena_json(arena))};
   std::string summary;
   if (result.best.controller.empty())
     std::cerr << "studio: stopped before any controller was assessed; the result holds no design\n";
@@ -173,6 +243,11 @@ void design(const DesignOptions& o, int& exit_code) {
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
   const bool demo = o.method == "demo-cho";
+  if (!demo && !o.resume.empty()) {
+    std::cerr << "studio: --resume goes on with a Demonstration-Cho design; a " << o.method << " design starts over\n";
+    exit_code = kExitUsage;
+    return;
+  }
   if (demo && arena->demonstrations.empty()) {
     std::cerr << "studio: " << o.arena << ": the arena has no demonstration; Demonstration-Cho learns from them\n";
     exit_code = kExitBadInput;
@@ -230,6 +305,9 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--evaluate-seed", o->evaluate_seed,
                   "The first of --evaluate's seeds; they are consecutive, as studio simulate --seed S --runs N takes them")
       ->capture_default_str();
+  cmd->add_option("--resume", o->resume,
+                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations extends it), "
+                  "with the same arena, --budget, --seed, --features and --test-type; -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

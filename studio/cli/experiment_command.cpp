@@ -16,6 +16,7 @@
 #include "studio/cli/commands.hpp"
 #include "studio/cli/evaluator_choice.hpp"
 #include "studio/cli/experiment_report.hpp"
+#include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
 
 namespace sms::cli {
@@ -45,23 +46,16 @@ std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
 }
 
 // Why the experiment saved in `file` cannot be continued with these settings; empty if it can.
-std::string resume_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
+std::string experiment_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
   const design::ExperimentSettings& was = file.settings;
-  const auto differs = [](const char* option, const std::string& then, const std::string& now) {
-    return "it was run with " + std::string(option) + " " + then + ", not " + now;
+  const auto resumable = [](const design::ExperimentSettings& e, const std::string& digest) {
+    return ResumableSettings{digest, e.budget, e.seed, e.features, e.race_test};
   };
-  if (file.header.arena_digest.empty()) return "it was written by an older studio, which did not record the arena it ran";
-  if (file.header.arena_digest != header.arena_digest)
-    return "it was run on another arena or run length (the mission or its file changed since)";
-  if (was.iterations != s.iterations) return differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
-  if (was.budget != s.budget) return differs("--budget", std::to_string(was.budget), std::to_string(s.budget));
+  if (const std::string why = resume_mismatch(resumable(was, file.header.arena_digest), resumable(s, header.arena_digest)); !why.empty())
+    return why;
+  if (was.iterations != s.iterations) return setting_differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
   if (was.evaluation_runs != s.evaluation_runs)
-    return differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
-  if (was.seed != s.seed) return differs("--seed", std::to_string(was.seed), std::to_string(s.seed));
-  if (was.features != s.features)
-    return differs("features", std::string(design::feature_kind_name(was.features)), std::string(design::feature_kind_name(s.features)));
-  if (was.race_test != s.race_test)
-    return differs("--test-type", std::string(design::race_test_name(was.race_test)), std::string(design::race_test_name(s.race_test)));
+    return setting_differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
   for (const auto& d : file.result.designs)
     if (d.design > s.designs)
       return "it holds design " + std::to_string(d.design) + " of each method, which --designs " + std::to_string(s.designs) +
@@ -98,7 +92,7 @@ std::optional<std::vector<design::DesignOutcome>> earlier_designs(const Experime
     exit_code = kExitBadInput;
     return std::nullopt;
   }
-  if (const std::string why = resume_mismatch(*file, o.settings, header); !why.empty()) {
+  if (const std::string why = experiment_mismatch(*file, o.settings, header); !why.empty()) {
     std::cerr << "studio: cannot resume the experiment in " << o.output << ": " << why << "\n";
     exit_code = kExitBadInput;
     return std::nullopt;

@@ -9,6 +9,7 @@
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/server/launched_design.hpp"
 
@@ -355,7 +356,8 @@ namespace {
 DesignContext finish_context(const Arena& arena, const JobSettings& s, double seconds, exec::Evaluator& pool, exec::ControllerKind kind,
                              const std::string& controller, bool& stopped) {
   return {arena.mission.name, arena.mission.objective, s.seed, seconds,
-          design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped)};
+          design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped),
+          text_digest(write_arena_json(arena))};
 }
 
 DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer) {

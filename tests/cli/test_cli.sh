@@ -159,6 +159,40 @@ expect_code 0 "design demo-cho" -- "$studio" design "$aac" --method demo-cho --i
 expect_text "$work/demo.json" '"t_curve"' "demo-cho writes its t-curve"
 expect_text "$work/err" "iteration 2: t = " "demo-cho reports every iteration"
 if grep -q $'\r' "$work/err"; then fail "no terminal control characters in a log"; else pass; fi
+# A demo-cho design killed outright (no time to write a partial result) goes on from the file
+# it keeps up to date, to the uninterrupted design; a finished one is extended the same way.
+demo=(design "$aac" --method demo-cho --budget 600 --length 20 --seed 3 --threads 1)
+expect_code 0 "demo-cho run through" -- "$studio" "${demo[@]}" --iterations 3 -o "$work/demo-whole.json"
+: >"$work/demo-killed.err"
+"$studio" "${demo[@]}" --iterations 3 -o "$work/demo-killed.json" >/dev/null 2>"$work/demo-killed.err" &
+pid=$!
+for _ in $(seq 600); do grep -q "iteration 1: t" "$work/demo-killed.err" && break; sleep 0.1; done
+kill -KILL "$pid"
+wait "$pid" 2>/dev/null
+expect_text "$work/demo-killed.json" '"stopped": true' "a running demo-cho design keeps its result so far in -o"
+python3 -c "import json, sys; sys.exit(len(json.load(open(sys.argv[1]))['t_curve']) >= 4)" "$work/demo-killed.json" && pass ||
+  fail "the kill came after the design's end, so resuming it shows nothing"
+expect_code 0 "demo-cho --resume after a kill" -- "$studio" "${demo[@]}" --iterations 3 --resume "$work/demo-killed.json" -o "$work/demo-killed.json"
+expect_text "$work/err" "resuming $work/demo-killed.json after iteration" "resume says where it goes on"
+expect_code 0 "demo-cho of fewer iterations" -- "$studio" "${demo[@]}" --iterations 1 -o "$work/demo-short.json"
+expect_code 0 "demo-cho extended by --resume" -- "$studio" "${demo[@]}" --iterations 3 --resume "$work/demo-short.json" -o "$work/demo-extended.json"
+for f in demo-killed demo-extended; do
+  python3 - "$work/demo-whole.json" "$work/$f.json" <<'PY' && pass || fail "the $f design is not the uninterrupted one"
+import json, sys
+whole, other = (json.load(open(p)) for p in sys.argv[1:])
+strip = lambda d: [{k: v for k, v in e.items() if k != "runs_used"} for e in d["t_curve"]]
+assert len(whole["t_curve"]) == 4 and not other["stopped"], other["stopped"]
+assert strip(whole) == strip(other) and whole["best"] == other["best"], (strip(whole), strip(other))
+PY
+done
+expect_code 1 "demo-cho --resume with another budget" -- "$studio" design "$aac" --method demo-cho --budget 500 --length 20 --seed 3 --iterations 3 --resume "$work/demo-whole.json" -o "$work/z.json"
+expect_text "$work/err" "cannot resume the design in $work/demo-whole.json: it was run with --budget 600, not 500" "resume names the setting that differs"
+expect_code 1 "demo-cho --resume with fewer iterations" -- "$studio" "${demo[@]}" --iterations 2 --resume "$work/demo-whole.json" -o "$work/z.json"
+expect_text "$work/err" "give --iterations 3 or more" "resume says how many iterations it needs"
+expect_code 2 "chocolate --resume" -- "$studio" design "$aac" --budget 100 --resume "$work/demo-whole.json" -o "$work/z.json"
+expect_code 1 "--resume of something else" -- "$studio" "${demo[@]}" --resume "$aac" -o "$work/z.json"
+expect_text "$work/err" "not a Demonstration-Cho design" "--resume says what the file is not"
+[ ! -e "$work/z.json" ] && pass || fail "a refused --resume writes no file"
 expect_code 1 "demo-cho without demonstrations" -- "$studio" design "$src/assets/missions/sca.json" --method demo-cho --budget 100 -o "$work/y.json"
 expect_text "$work/err" "no demonstration" "demo-cho without demonstrations says why"
 [ ! -e "$work/y.json" ] && pass || fail "a refused demo-cho writes no file"

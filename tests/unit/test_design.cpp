@@ -107,6 +107,94 @@ TEST_CASE("Demonstration-Cho: one event per iteration, the best t never rises, t
   CHECK(b.best_t == a.best_t);
 }
 
+namespace {
+
+void check_same_events(const std::vector<design::DemoChoEvent>& a, const std::vector<design::DemoChoEvent>& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CAPTURE(i);
+    CHECK(a[i].iteration == b[i].iteration);
+    CHECK(a[i].design == b[i].design);
+    CHECK(a[i].t == b[i].t);
+    CHECK(a[i].best_design == b[i].best_design);
+    CHECK(a[i].best_t == b[i].best_t);
+    CHECK(a[i].best_true_score == b[i].best_true_score);
+    CHECK(a[i].features == b[i].features);
+  }
+}
+
+design::DemoChoSettings small_demo_cho(int iterations) {
+  design::DemoChoSettings settings;
+  settings.iterations = iterations;
+  settings.budget_per_iteration = 120;
+  settings.feature_runs = 4;
+  settings.evaluation_runs = 4;
+  settings.seed = 7;
+  settings.objective_direction = missions::Direction::Maximise;
+  return settings;
+}
+
+}  // namespace
+
+TEST_CASE("Demonstration-Cho resumed after any iteration, or extended by more iterations, comes to the uninterrupted design") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const design::DemoChoSettings settings = small_demo_cho(2);
+  const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  REQUIRE(whole.events.size() == 3);
+  CHECK(whole.events[1].features.size() == whole.events[0].features.size());
+  CHECK_FALSE(whole.events[0].features.empty());
+  // Cut after iteration 0, with 37 runs of the next irace lost: the rest is run again.
+  design::DemoChoResult cut;
+  cut.events.assign(whole.events.begin(), whole.events.begin() + 1);
+  cut.runs_used = whole.events[0].runs_used + 37;
+  cut.stopped = true;
+  const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut);
+  check_same_events(resumed.events, whole.events);
+  CHECK(resumed.best_design == whole.best_design);
+  CHECK(resumed.best_t == whole.best_t);
+  CHECK(resumed.best_true_score == whole.best_true_score);
+  CHECK(resumed.runs_used == whole.runs_used + 37);
+  CHECK_FALSE(resumed.stopped);
+  // A finished design of one iteration, extended to two.
+  const auto shorter = design::demonstration_cho(target.arena, pool, small_demo_cho(1), nullptr);
+  check_same_events(shorter.events, {whole.events.begin(), whole.events.begin() + 2});
+  const auto extended = design::demonstration_cho(target.arena, pool, settings, nullptr, &shorter);
+  check_same_events(extended.events, whole.events);
+  CHECK(extended.runs_used == whole.runs_used);
+  // Resuming a finished design runs nothing.
+  const auto again = design::demonstration_cho(target.arena, pool, settings, nullptr, &whole);
+  check_same_events(again.events, whole.events);
+  CHECK(again.runs_used == whole.runs_used);
+}
+
+TEST_CASE("Demonstration-Cho refuses to resume events of another seed, arena or length, or without features") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const design::DemoChoSettings settings = small_demo_cho(1);
+  const auto earlier = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  const auto refused = [&](const design::DemoChoSettings& s, const design::DemoChoResult& r, const char* why) {
+    CAPTURE(why);
+    CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, s, nullptr, &r), doctest::Contains(why), design::CannotResume);
+  };
+  design::DemoChoSettings other_seed = settings;
+  other_seed.seed = 8;
+  refused(other_seed, earlier, "not the one seed 8 draws");
+  design::DemoChoResult moved = earlier;
+  moved.events[0].features[0] += 0.25;
+  refused(settings, moved, "iteration 0's t");
+  design::DemoChoResult old = earlier;
+  for (auto& e : old.events) e.features.clear();
+  refused(settings, old, "did not record them");
+  design::DemoChoSettings fewer = settings;
+  fewer.iterations = 0;
+  refused(fewer, earlier, "more than the 0 asked for");
+  refused(settings, design::DemoChoResult{}, "no iteration");
+  design::DemoChoResult renumbered = earlier;
+  renumbered.events[0].iteration = 1;
+  refused(settings, renumbered, "its event 0 is iteration 1");
+}
+
 TEST_CASE("Demonstration-Cho refuses an arena without demonstrations or with a demonstration of another size") {
   auto target = short_aac(5);
   exec::ThreadPoolEvaluator pool(target, 1);

@@ -1,0 +1,69 @@
+#pragma once
+// Reading the studio's own JSON files field by field, with errors that name the field (a JSON
+// pointer) and what it should have held. Only for the formats' sources: it brings nlohmann-json.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sms::json_fields {
+
+using nlohmann::json;
+
+// Reads doc[key] as T when it has json type `is`; else sets error naming the key.
+template <typename T>
+bool field(const json& doc, const std::string& where, const char* key, bool (json::*is)() const noexcept, const char* what, T& out,
+           std::string& error) {
+  const auto it = doc.find(key);
+  if (it == doc.end() || !((*it).*is)()) {
+    error = where + "/" + key + ": expected " + what;
+    return false;
+  }
+  out = it->get<T>();
+  return true;
+}
+
+// A setting stored by name that older files lack: `fallback` when absent, else a string that
+// `named` knows; false with `error` set otherwise.
+template <typename T, typename Lookup>
+bool named_setting(const json& doc, const char* key, const std::string& fallback, Lookup named, const std::string& what, T& out,
+                   std::string& error) {
+  std::string name = fallback;
+  if (doc.contains(key) && !field(doc, "", key, &json::is_string, "a string", name, error)) return false;
+  const auto value = named(name);
+  if (!value) {
+    error = "/" + std::string(key) + ": '" + name + "' is not " + what;
+    return false;
+  }
+  out = *value;
+  return true;
+}
+
+// The text as a JSON object, or nullopt with `error` saying it is none.
+inline std::optional<json> parse_object(std::string_view text, std::string& error) {
+  json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) {
+    error = doc.is_discarded() ? "not valid JSON" : "not a JSON object";
+    return std::nullopt;
+  }
+  return doc;
+}
+
+// doc[key], an array, each item read by `read(item, its pointer, T&, error)`.
+template <typename T, typename Read>
+bool array_field(const json& doc, const char* key, Read read, std::vector<T>& out, std::string& error) {
+  const auto items = doc.find(key);
+  if (items == doc.end() || !items->is_array()) {
+    error = "/" + std::string(key) + ": expected an array";
+    return false;
+  }
+  for (std::size_t k = 0; k < items->size(); ++k) {
+    T item;
+    if (!read((*items)[k], "/" + std::string(key) + "/" + std::to_string(k), item, error)) return false;
+    out.push_back(std::move(item));
+  }
+  return true;
+}
+
+}  // namespace sms::json_fields

@@ -1,0 +1,33 @@
+#include "studio/cli/demo_cho_checkpoint.hpp"
+
+#include <iostream>
+#include <utility>
+
+#include "studio/cli/arena_files.hpp"
+
+namespace sms::cli {
+
+DemoChoCheckpoint::DemoChoCheckpoint(design::DemoChoObserver& next, std::filesystem::path path, const design::DemoChoSettings& settings,
+                                     DesignContext context, design::DemoChoResult earlier)
+    : next_(next), path_(std::move(path)), settings_(settings), context_(std::move(context)), so_far_(std::move(earlier)),
+      earlier_seconds_(context_.seconds) {}
+
+void DemoChoCheckpoint::on_event(const design::DemoChoEvent& event) {
+  next_.on_event(event);
+  so_far_.events.push_back(event);
+  so_far_.best_design = event.best_design;
+  so_far_.best_t = event.best_t;
+  so_far_.best_true_score = event.best_true_score;
+  so_far_.runs_used = event.runs_used;
+  so_far_.stopped = true;
+  if (path_.empty()) return;
+  context_.seconds = earlier_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::string error;
+  // A full disk must not end a design of hours: the final write reports it again, with an exit code.
+  if (!write_text_file_atomically(path_, write_demo_cho_json(so_far_, settings_, context_), error) && !warned_) {
+    std::cerr << "studio: could not save the design so far: " << error << "\n";
+    warned_ = true;
+  }
+}
+
+}  // namespace sms::cli

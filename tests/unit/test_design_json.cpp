@@ -1,0 +1,117 @@
+// A Demonstration-Cho result written and read back, as `studio design --resume` needs it.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/formats/design_json.hpp"
+
+using namespace sms;
+
+namespace {
+
+design::DemoChoEvent event(int i, double t, std::optional<double> score, std::vector<double> features) {
+  design::DemoChoEvent e;
+  e.iteration = i;
+  e.t = t;
+  e.w_norm = 1;
+  e.design = "--nstates 1 --s0 " + std::to_string(i);
+  e.best_design = "--nstates 1 --s0 0";
+  e.best_t = t;
+  e.best_true_score = score;
+  e.runs_used = 10 * (i + 1);
+  e.features = std::move(features);
+  return e;
+}
+
+std::string sample_json() {
+  design::DemoChoSettings s;
+  s.iterations = 7;
+  s.budget_per_iteration = 321;
+  s.feature_runs = 4;
+  s.evaluation_runs = 3;
+  s.features = design::FeatureKind::Patches;
+  s.race_test = design::RaceTest::TTestHolm;
+  s.seed = 9223372036854775813ULL;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.1 + 0.2, std::nullopt, {1.0 / 3, 1e-300, 0.7}), event(1, 2.0 / 7, 12.5, {0.1, 0.2, 5e-324})};
+  r.best_design = r.events.back().best_design;
+  r.best_t = r.events.back().best_t;
+  r.best_true_score = 12.5;
+  r.runs_used = 57;
+  r.stopped = true;
+  const DesignContext context{"AAC", "AAC", s.seed, 12.25, std::nullopt, "0123456789abcdef"};
+  return write_demo_cho_json(r, s, context);
+}
+
+}  // namespace
+
+TEST_CASE("a Demonstration-Cho result reads back as written, its features to the last bit") {
+  std::string error;
+  const auto file = read_demo_cho_json(sample_json(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->context.arena == "AAC");
+  CHECK(file->context.arena_digest == "0123456789abcdef");
+  CHECK(file->context.seconds == 12.25);
+  CHECK(file->settings.seed == 9223372036854775813ULL);
+  CHECK(file->settings.iterations == 7);
+  CHECK(file->settings.budget_per_iteration == 321);
+  CHECK(file->settings.feature_runs == 4);
+  CHECK(file->settings.evaluation_runs == 3);
+  CHECK(file->settings.features == design::FeatureKind::Patches);
+  CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
+  CHECK(file->result.runs_used == 57);
+  CHECK(file->result.stopped);
+  REQUIRE(file->result.events.size() == 2);
+  const auto& first = file->result.events[0];
+  CHECK(first.t == 0.1 + 0.2);
+  CHECK_FALSE(first.best_true_score.has_value());
+  CHECK(first.features == std::vector<double>{1.0 / 3, 1e-300, 0.7});
+  const auto& second = file->result.events[1];
+  CHECK(second.iteration == 1);
+  CHECK(second.t == 2.0 / 7);
+  CHECK(second.best_true_score == 12.5);
+  CHECK(second.runs_used == 20);
+  CHECK(second.design == "--nstates 1 --s0 1");
+  CHECK(second.features == std::vector<double>{0.1, 0.2, 5e-324});
+  CHECK(file->result.best_design == "--nstates 1 --s0 0");
+  CHECK(file->result.best_true_score == 12.5);
+}
+
+TEST_CASE("a Demonstration-Cho result written before the features were recorded reads with the old defaults") {
+  auto doc = nlohmann::json::parse(sample_json());
+  for (const char* key : {"arena_digest", "feature_runs", "evaluation_runs", "features", "test_type"}) doc.erase(key);
+  for (auto& e : doc["t_curve"]) e.erase("features");
+  std::string error;
+  const auto file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->context.arena_digest.empty());
+  CHECK(file->settings.feature_runs == 10);
+  CHECK(file->settings.evaluation_runs == 10);
+  CHECK(file->settings.features == design::FeatureKind::PatchesObstaclesNeighbours);
+  CHECK(file->settings.race_test == design::RaceTest::Friedman);
+  CHECK(file->result.events[1].features.empty());
+}
+
+TEST_CASE("what is not a Demonstration-Cho result is refused with the field that is wrong") {
+  const auto refused = [](const std::string& text) {
+    std::string error;
+    CHECK_FALSE(read_demo_cho_json(text, error));
+    return error;
+  };
+  CHECK(refused("{") == "not valid JSON");
+  CHECK(refused("[1]") == "not a JSON object");
+  CHECK(refused(R"({"format": "swarm-mission-studio/design", "method": "chocolate"})").find("not a Demonstration-Cho design") !=
+        std::string::npos);
+  const auto with = [](const char* pointer, const nlohmann::json& value) {
+    auto doc = nlohmann::json::parse(sample_json());
+    doc[nlohmann::json::json_pointer(pointer)] = value;
+    return doc.dump();
+  };
+  CHECK(refused(with("/budget_per_iteration", "many")) == "/budget_per_iteration: expected an integer");
+  CHECK(refused(with("/t_curve", 3)) == "/t_curve: expected an array");
+  CHECK(refused(with("/t_curve/1/t", "low")) == "/t_curve/1/t: expected a number");
+  CHECK(refused(with("/t_curve/0/features", nlohmann::json::array({1, "x"}))) == "/t_curve/0/features: expected an array of numbers");
+  CHECK(refused(with("/t_curve/1/best_true_score", "high")) == "/t_curve/1/best_true_score: expected a number or null");
+  CHECK(refused(with("/test_type", "z-test")).find("/test_type: 'z-test' is not irace's") == 0);
+  CHECK(refused(with("/feature_runs", 2.5)) == "/feature_runs: expected an integer");
+}
