@@ -129,6 +129,13 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
   return out.dump(1) + "\n";
 }
 
+std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error) {
+  const auto doc = json_fields::parse_object(text, error);
+  design::DemoChoEvent event;
+  if (!doc || !read_event(*doc, "", event, error)) return std::nullopt;
+  return event;
+}
+
 std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string& error) {
   const auto parsed = json_fields::parse_object(text, error);
   if (!parsed) return std::nullopt;

@@ -35,6 +35,9 @@ struct DemoChoFile {
 // Nullopt, with `error` naming the field (a JSON pointer), for anything else.
 std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string& error);
 
+// One t-curve event read back (a server job's stored event), or nullopt with `error`.
+std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error);
+
 // One history entry, or one t-curve event, as compact JSON: what a server job streams.
 std::string write_design_iteration_json(const design::DesignIteration& iteration, exec::ControllerKind kind);
 std::string write_demo_cho_event_json(const design::DemoChoEvent& event);

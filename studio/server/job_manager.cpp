@@ -360,7 +360,8 @@ DesignContext finish_context(const Arena& arena, const JobSettings& s, double se
           text_digest(write_arena_json(arena))};
 }
 
-DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer) {
+DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer,
+                         const design::DemoChoResult* earlier) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   const auto start = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -372,7 +373,12 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     d.seed = s.seed;
     d.race_test = *design::race_test_named(s.test_type);  // parse_settings checked it
     if (info) d.objective_direction = info->direction;
-    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer);
+    if (earlier) {
+      design::check_resumable(arena, pool, d, *earlier);
+      // The new job's history is the whole t-curve: the earlier job's events come first.
+      for (const design::DemoChoEvent& e : earlier->events) observer.on_event(e);
+    }
+    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer, earlier);
     bool stopped = r.stopped;
     const DesignContext context = finish_context(arena, s, seconds(), pool, exec::ControllerKind::Pfsm, r.best_design, stopped);
     return {write_demo_cho_json(r, d, context), stopped};
@@ -473,12 +479,32 @@ DesignEnd JobManager::run_launched(std::int64_t id, const Arena& arena, const Jo
   return {*result, stopped};
 }
 
-DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer) {
+DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer,
+                               const design::DemoChoResult* earlier) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
-  return run_in_process(arena, s, pool, observer);
+  return run_in_process(arena, s, pool, observer, earlier);
+}
+
+// The t-curve the job `old` left, when a restart can go on from it: a Demonstration-Cho job
+// whose every event carries its design's features (those of an older studio do not).
+std::optional<design::DemoChoResult> JobManager::resumable_from(std::optional<std::int64_t> old) const {
+  if (!old) return std::nullopt;
+  const auto record = store_.job(*old);
+  if (!record || record->spec.method != "demo-cho") return std::nullopt;
+  design::DemoChoResult earlier;
+  for (const store::JobEvent& stored : store_.job_events(*old)) {
+    std::string error;
+    auto event = read_demo_cho_event_json(stored.json, error);
+    if (!event || event->features.empty()) return std::nullopt;
+    earlier.events.push_back(std::move(*event));
+  }
+  if (earlier.events.empty()) return std::nullopt;
+  // The runs of the irace run that was cut short count too; progress is stored once a second.
+  earlier.runs_used = std::max<int>(earlier.events.back().runs_used, static_cast<int>(record->progress_used));
+  return earlier;
 }
 
 void JobManager::run_job(std::int64_t id) {
@@ -493,7 +519,11 @@ void JobManager::run_job(std::int64_t id) {
     publish_status(id);
     const exec::ControllerKind kind = s.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
     JobObserver observer(store_, publisher_, id, kind);
-    const DesignEnd end = options_.launch.empty() ? run_here(id, arena, s, observer) : run_launched(id, arena, s, observer);
+    // A launched design may run on another machine, where the earlier events are not at hand:
+    // it starts over.
+    const auto earlier = options_.launch.empty() ? resumable_from(record->spec.restarted_from) : std::nullopt;
+    const DesignEnd end = options_.launch.empty() ? run_here(id, arena, s, observer, earlier ? &*earlier : nullptr)
+                                                  : run_launched(id, arena, s, observer);
     observer.flush();
     if (end.stopped) {
       std::lock_guard lock(mutex_);

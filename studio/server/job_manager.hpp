@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/design/demonstration_cho.hpp"
 #include "core/exec/evaluator.hpp"
 #include "studio/server/api_error.hpp"
 #include "studio/store/studio_store.hpp"
@@ -69,7 +70,9 @@ class JobManager {
   class StopHook;
   void work();
   void run_job(std::int64_t id);
-  DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
+  DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer,
+                     const design::DemoChoResult* earlier);
+  std::optional<design::DemoChoResult> resumable_from(std::optional<std::int64_t> old) const;
   DesignEnd run_launched(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
   Json enqueue(const store::JobRecord& record);
   void publish_status(std::int64_t id);

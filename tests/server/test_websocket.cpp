@@ -1,6 +1,7 @@
 // Live streams over a real WebSocket: design jobs and arena edits.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -197,4 +198,53 @@ TEST_CASE("a client that stops reading is dropped while the server and the other
   }
   CHECK(dropped);
   CHECK(api.get("/api/v1/info").status == 200);
+}
+
+TEST_CASE("a restarted Demonstration-Cho job goes on after its last iteration, to the uninterrupted job's design") {
+  TempDir data;
+  ServerProcess server(data.path());
+  Api api(server.http_port());
+  const int arena = short_aac(api);
+  const json body{{"method", "demo-cho"}, {"arena_id", arena}, {"iterations", 3}, {"budget", 1500}, {"seed", 6}};
+  WsClient watcher(server.ws_port());
+  std::vector<json> messages;
+  const auto run_to_end = [&](int id) {
+    watcher.subscribe("job:" + std::to_string(id));
+    messages = watcher.receive_until(is_final_status, 300000);
+    REQUIRE(messages.back()["job"]["status"] == "finished");
+    return json::parse(api.get("/api/v1/jobs/" + std::to_string(id) + "/result").text);
+  };
+  const json whole = run_to_end(api.post("/api/v1/jobs", body).body["id"].get<int>());
+  REQUIRE(whole["t_curve"].size() == 4);
+
+  const int cut = api.post("/api/v1/jobs", body).body["id"].get<int>();
+  watcher.subscribe("job:" + std::to_string(cut));
+  watcher.receive_until([](const json& m) { return m["type"] == "job.event" && m["event"]["iteration"] == 1; }, 300000);
+  REQUIRE(api.post("/api/v1/jobs/" + std::to_string(cut) + "/cancel", json::object()).status == 202);
+  watcher.receive_until(is_final_status, 300000);
+  const json cut_events = api.get("/api/v1/jobs/" + std::to_string(cut)).body["events"];
+  REQUIRE(cut_events.size() >= 2);
+  REQUIRE(cut_events.size() < 4);  // the cancel came before the end
+
+  const Reply restarted = api.post("/api/v1/jobs/" + std::to_string(cut) + "/restart", json::object());
+  REQUIRE(restarted.status == 202);
+  const int again = restarted.body["id"].get<int>();
+  const json resumed = run_to_end(again);
+  // It ran only what was left: its first progress is where the cancelled job's events ended.
+  const auto progress = std::find_if(messages.begin(), messages.end(), [](const json& m) { return m["type"] == "job.progress"; });
+  REQUIRE(progress != messages.end());
+  CHECK((*progress)["used"].get<int>() >= cut_events.back()["event"]["runs_used"].get<int>());
+  // The same designs and margins as the uninterrupted job; runs_used also counts the runs lost.
+  REQUIRE(resumed["t_curve"].size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CAPTURE(i);
+    for (const char* key : {"design", "t", "best_design", "best_t", "best_true_score", "features"})
+      CHECK(resumed["t_curve"][i][key] == whole["t_curve"][i][key]);
+  }
+  CHECK(resumed["best"] == whole["best"]);
+  CHECK(resumed["runs_used"].get<int>() >= whole["runs_used"].get<int>());
+  // Its history starts with the cancelled job's events.
+  const json history = api.get("/api/v1/jobs/" + std::to_string(again)).body["events"];
+  REQUIRE(history.size() == 4);
+  for (std::size_t i = 0; i < cut_events.size(); ++i) CHECK(history[i]["event"] == cut_events[i]["event"]);
 }
