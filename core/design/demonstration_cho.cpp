@@ -190,6 +190,14 @@ DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, 
   return Loop(arena, evaluator, settings, observer).run(earlier);
 }
 
+void add_event(DemoChoResult& result, const DemoChoEvent& event) {
+  result.events.push_back(event);
+  result.best_design = event.best_design;
+  result.best_t = event.best_t;
+  result.best_true_score = event.best_true_score;
+  result.runs_used = event.runs_used;
+}
+
 void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier) {
   Loop(arena, evaluator, settings, nullptr).check(earlier);
 }

@@ -57,6 +57,10 @@ struct DemoChoResult {
   bool stopped = false;
 };
 
+// Takes `event` into `result` as the design's latest: its t-curve, best design so far and runs
+// (what an observer that keeps a running design's result does with each event).
+void add_event(DemoChoResult& result, const DemoChoEvent& event);
+
 // Why the events given to go on from cannot be continued here.
 struct CannotResume : std::invalid_argument {
   using std::invalid_argument::invalid_argument;

@@ -48,14 +48,36 @@ class RunCounter final : public DesignObserver, public DemoChoObserver {
   int before_ = 0, after_ = 0;
 };
 
+// Keeps the running Demonstration-Cho design in the experiment's result, iteration by
+// iteration, and counts only the runs made in this call (a resumed design's earlier runs
+// would read as a burst of speed).
+class DemoChoTracker final : public DemoChoObserver {
+ public:
+  DemoChoTracker(RunCounter& counter, ExperimentProgress* progress, ExperimentResult& result)
+      : counter_(counter), progress_(progress), result_(result), earlier_runs_(result.in_progress->so_far.runs_used) {}
+  void on_progress(int used, int planned) override { counter_.on_progress(used - earlier_runs_, planned - earlier_runs_); }
+  void on_event(const DemoChoEvent& event) override {
+    add_event(result_.in_progress->so_far, event);
+    if (progress_) progress_->on_iteration(result_);
+  }
+
+ private:
+  RunCounter& counter_;
+  ExperimentProgress* progress_;
+  ExperimentResult& result_;
+  int earlier_runs_;
+};
+
 class Protocol {
  public:
   Protocol(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s, ExperimentProgress* progress,
            const missions::ObjectiveInfo& info)
-      : arena_(arena), evaluator_(evaluator), s_(s), info_(info), counter_(progress) {}
+      : arena_(arena), evaluator_(evaluator), s_(s), progress_(progress), info_(info), counter_(progress) {}
 
-  // Runs the design of `task`; returns its runs (final scoring included) through `runs`.
-  DesignOutcome run(const Task& task, int& runs) {
+  // Runs the design of `task` (a Demonstration-Cho one from `in_progress` when it is that
+  // design), keeping it in result.in_progress while it runs; returns its runs in this call
+  // (final scoring included) through `runs`.
+  DesignOutcome run(const Task& task, ExperimentResult& result, const DesignInProgress* in_progress, int& runs) {
     const std::uint64_t seed = experiment_design_seed(s_.seed, task.design);
     DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}};
     exec::ControllerKind kind = exec::ControllerKind::Pfsm;
@@ -66,11 +88,15 @@ class Protocol {
       demo.features = s_.features;
       demo.race_test = s_.race_test;
       demo.seed = seed;
-      const DemoChoResult d = demonstration_cho(arena_, evaluator_, demo, &counter_);
+      const bool resumed = in_progress && in_progress->design == task.design && in_progress->seed == seed;
+      result.in_progress = resumed ? *in_progress : DesignInProgress{task.design, seed, {}};
+      DemoChoTracker tracker(counter_, progress_, result);
+      const DemoChoResult d = demonstration_cho(arena_, evaluator_, demo, &tracker, resumed ? &in_progress->so_far : nullptr);
       if (d.stopped) throw exec::Cancelled();
+      result.in_progress.reset();
       outcome.controller = d.best_design;
       for (const auto& e : d.events) outcome.t_curve.push_back(e.t);
-      runs = d.runs_used;
+      runs = d.runs_used - (resumed ? in_progress->so_far.runs_used : 0);
     } else {
       const DesignSettings objective{s_.budget, seed, info_.direction, s_.race_test};
       const DesignResult r = task.method == "chocolate" ? design_chocolate(evaluator_, objective, &counter_)
@@ -91,6 +117,7 @@ class Protocol {
   const Arena& arena_;
   exec::Evaluator& evaluator_;
   const ExperimentSettings& s_;
+  ExperimentProgress* progress_;
   const missions::ObjectiveInfo& info_;
   RunCounter counter_;
 };
@@ -117,7 +144,8 @@ std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const 
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
 
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s,
-                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier) {
+                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier,
+                                const DesignInProgress* in_progress) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   if (!info) throw std::invalid_argument("the experiment scores designs on the mission's objective, and the arena names none");
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration for Demonstration-Cho");
@@ -142,7 +170,8 @@ ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, 
       planned_after -= nominal_runs(task.method, s);
       protocol.counter().start_design(runs_before, planned_after + s.evaluation_runs);  // its own scoring comes after
       int runs = 0;
-      result.designs.push_back(protocol.run(task, runs));
+      DesignOutcome done = protocol.run(task, result, in_progress, runs);
+      result.designs.push_back(std::move(done));
       runs_before += runs;
       if (progress) {
         progress->on_runs(runs_before, runs_before + planned_after);

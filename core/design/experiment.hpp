@@ -3,11 +3,13 @@
 // (Demonstration-Cho, Objective-Cho, Objective-Evo) on one mission, each design scored on the
 // mission's explicit objective, with Demonstration-Cho's t-curves.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/design/demonstration_cho.hpp"
 #include "core/design/features.hpp"
 #include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
@@ -33,15 +35,27 @@ struct DesignOutcome {
   std::vector<double> t_curve;  // Demonstration-Cho: t_i per iteration
 };
 
+// The Demonstration-Cho design an experiment is in the middle of, as far as it got: what a
+// resumed experiment goes on from instead of starting that design again.
+struct DesignInProgress {
+  int design = 0;  // k
+  std::uint64_t seed = 0;
+  DemoChoResult so_far;
+};
+
 struct ExperimentResult {
   std::vector<DesignOutcome> designs;  // in the protocol's order: per k, demo-cho, chocolate, evostick
   bool stopped = false;
+  // Set during a Demonstration-Cho design, and when the experiment stopped in one.
+  std::optional<DesignInProgress> in_progress;
 };
 
 struct ExperimentProgress {
   virtual ~ExperimentProgress() = default;
   // After each design: `so_far` holds every design done (taken over ones included), the newest last.
   virtual void on_design(const ExperimentResult& so_far, int total) = 0;
+  // After each iteration of a Demonstration-Cho design, with it in `so_far.in_progress`.
+  virtual void on_iteration(const ExperimentResult& so_far) { (void)so_far; }
   // Simulations of the designs run in this call: used so far and planned (a design still to
   // come counts at its nominal plan, so `planned` settles as designs end).
   virtual void on_runs(int used, int planned) { (void)used, (void)planned; }
@@ -59,8 +73,11 @@ inline constexpr const char* kExperimentMethods[] = {"demo-cho", "chocolate", "e
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design);
 
 // Throws std::invalid_argument when the arena has no objective or no demonstration. Designs of
-// `earlier` whose method, number and seed match a design of the protocol are reused.
+// `earlier` whose method, number and seed match a design of the protocol are reused; the
+// Demonstration-Cho design `in_progress` matches goes on from its iterations (CannotResume
+// when they do not follow from its seed and the demonstrations).
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& settings,
-                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier = {});
+                                ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier = {},
+                                const DesignInProgress* in_progress = nullptr);
 
 }  // namespace sms::design

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/formats/demo_cho_event_json.hpp"
 #include "core/formats/json_fields.hpp"
 
 namespace sms {
@@ -29,12 +30,6 @@ void add_held_out(ordered_json& out, const DesignContext& context) {
 
 ordered_json optional_number(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); }
 
-ordered_json event_json(const design::DemoChoEvent& e) {
-  return {{"iteration", e.iteration}, {"t", e.t}, {"w_norm", e.w_norm}, {"design", e.design}, {"best_design", e.best_design},
-          {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used},
-          {"features", e.features}};
-}
-
 using nlohmann::json;
 using json_fields::field;
 
@@ -49,7 +44,15 @@ bool read_numbers(const json& doc, const std::string& where, const char* key, st
   return false;
 }
 
-bool read_event(const json& e, const std::string& where, design::DemoChoEvent& out, std::string& error) {
+}  // namespace
+
+ordered_json demo_cho_event_to_json(const design::DemoChoEvent& e) {
+  return {{"iteration", e.iteration}, {"t", e.t}, {"w_norm", e.w_norm}, {"design", e.design}, {"best_design", e.best_design},
+          {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used},
+          {"features", e.features}};
+}
+
+bool demo_cho_event_from_json(const json& e, const std::string& where, design::DemoChoEvent& out, std::string& error) {
   if (!e.is_object()) {
     error = where + ": expected an object";
     return false;
@@ -74,13 +77,11 @@ bool read_event(const json& e, const std::string& where, design::DemoChoEvent& o
   return true;
 }
 
-}  // namespace
-
 std::string write_design_iteration_json(const design::DesignIteration& iteration, exec::ControllerKind kind) {
   return iteration_json(iteration, kind).dump();
 }
 
-std::string write_demo_cho_event_json(const design::DemoChoEvent& event) { return event_json(event).dump(); }
+std::string write_demo_cho_event_json(const design::DemoChoEvent& event) { return demo_cho_event_to_json(event).dump(); }
 
 std::string write_design_json(const design::DesignResult& r, const DesignContext& context) {
   ordered_json out{{"format", "swarm-mission-studio/design"},
@@ -124,7 +125,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
   add_held_out(out, context);
   ordered_json curve = ordered_json::array();
-  for (const auto& e : r.events) curve.push_back(event_json(e));
+  for (const auto& e : r.events) curve.push_back(demo_cho_event_to_json(e));
   out["t_curve"] = curve;
   return out.dump(1) + "\n";
 }
@@ -132,7 +133,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
 std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error) {
   const auto doc = json_fields::parse_object(text, error);
   design::DemoChoEvent event;
-  if (!doc || !read_event(*doc, "", event, error)) return std::nullopt;
+  if (!doc || !demo_cho_event_from_json(*doc, "", event, error)) return std::nullopt;
   return event;
 }
 
@@ -166,7 +167,7 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       !json_fields::named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(),
                                   s.race_test, error))
     return std::nullopt;
-  if (!json_fields::array_field(doc, "t_curve", read_event, file.result.events, error)) return std::nullopt;
+  if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;
   if (!file.result.events.empty()) {
     const design::DemoChoEvent& last = file.result.events.back();
     file.result.best_design = last.best_design;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/formats/demo_cho_event_json.hpp"
 #include "core/formats/json_fields.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/stats/box_stats.hpp"
@@ -77,6 +78,12 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
     designs.push_back(item);
   }
   out["designs"] = designs;
+  if (const auto& running = result.in_progress) {
+    nlohmann::ordered_json curve = nlohmann::ordered_json::array();
+    for (const auto& e : running->so_far.events) curve.push_back(demo_cho_event_to_json(e));
+    out["in_progress"] = {{"method", "demo-cho"}, {"design", running->design}, {"seed", running->seed},
+                          {"runs_used", running->so_far.runs_used}, {"t_curve", curve}};
+  }
   return out.dump(1) + "\n";
 }
 
@@ -85,6 +92,25 @@ namespace {
 using nlohmann::json;
 using json_fields::field;
 using json_fields::named_setting;
+
+// The Demonstration-Cho design the experiment was in the middle of.
+bool read_in_progress(const json& doc, std::optional<design::DesignInProgress>& out, std::string& error) {
+  const auto it = doc.find("in_progress");
+  if (it == doc.end() || it->is_null()) return true;
+  design::DesignInProgress running;
+  const std::string where = "/in_progress";
+  if (!it->is_object() || it->value("method", std::string()) != "demo-cho") {
+    error = where + ": expected a Demonstration-Cho design (\"method\": \"demo-cho\")";
+    return false;
+  }
+  if (!field(*it, where, "design", &json::is_number_integer, "an integer", running.design, error) ||
+      !field(*it, where, "seed", &json::is_number_unsigned, "an unsigned integer", running.seed, error) ||
+      !field(*it, where, "runs_used", &json::is_number_integer, "an integer", running.so_far.runs_used, error) ||
+      !json_fields::array_field(*it, "t_curve", demo_cho_event_from_json, running.so_far.events, error, where))
+    return false;
+  out = std::move(running);
+  return true;
+}
 
 bool read_design(const json& d, const std::string& where, design::DesignOutcome& out, std::string& error) {
   if (!d.is_object()) {
@@ -148,7 +174,9 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
-  if (!json_fields::array_field(doc, "designs", read_design, file.result.designs, error)) return std::nullopt;
+  if (!json_fields::array_field(doc, "designs", read_design, file.result.designs, error) ||
+      !read_in_progress(doc, file.result.in_progress, error))
+    return std::nullopt;
   return file;
 }
 

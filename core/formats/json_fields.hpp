@@ -50,17 +50,18 @@ inline std::optional<json> parse_object(std::string_view text, std::string& erro
   return doc;
 }
 
-// doc[key], an array, each item read by `read(item, its pointer, T&, error)`.
+// doc[key], an array, each item read by `read(item, its pointer, T&, error)`; `where` is doc's pointer.
 template <typename T, typename Read>
-bool array_field(const json& doc, const char* key, Read read, std::vector<T>& out, std::string& error) {
+bool array_field(const json& doc, const char* key, Read read, std::vector<T>& out, std::string& error, const std::string& where = "") {
+  const std::string pointer = where + "/" + key;
   const auto items = doc.find(key);
   if (items == doc.end() || !items->is_array()) {
-    error = "/" + std::string(key) + ": expected an array";
+    error = pointer + ": expected an array";
     return false;
   }
   for (std::size_t k = 0; k < items->size(); ++k) {
     T item;
-    if (!read((*items)[k], "/" + std::string(key) + "/" + std::to_string(k), item, error)) return false;
+    if (!read((*items)[k], pointer + "/" + std::to_string(k), item, error)) return false;
     out.push_back(std::move(item));
   }
   return true;

@@ -14,11 +14,7 @@ DemoChoCheckpoint::DemoChoCheckpoint(design::DemoChoObserver& next, std::filesys
 
 void DemoChoCheckpoint::on_event(const design::DemoChoEvent& event) {
   next_.on_event(event);
-  so_far_.events.push_back(event);
-  so_far_.best_design = event.best_design;
-  so_far_.best_t = event.best_t;
-  so_far_.best_true_score = event.best_true_score;
-  so_far_.runs_used = event.runs_used;
+  design::add_event(so_far_, event);
   so_far_.stopped = true;
   if (path_.empty()) return;
   context_.seconds = earlier_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

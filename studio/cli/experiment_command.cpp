@@ -75,14 +75,13 @@ std::optional<ExperimentFile> read_experiment_or_report(const fs::path& path, in
   return file;
 }
 
-// The designs an earlier run left in the output directory, or nullopt after reporting why
-// this run must not go on there. Without --resume an existing experiment is never overwritten.
-std::optional<std::vector<design::DesignOutcome>> earlier_designs(const ExperimentOptions& o, const ExperimentHeader& header,
-                                                                  int& exit_code) {
+// The designs an earlier run left in the output directory (and the Demonstration-Cho design it
+// was in the middle of), or nullopt after reporting why this run must not go on there. Without --resume an existing experiment is never overwritten.
+std::optional<design::ExperimentResult> earlier_designs(const ExperimentOptions& o, const ExperimentHeader& header, int& exit_code) {
   const fs::path saved = fs::path(o.output) / "experiment.json";
   if (!fs::exists(saved)) {
     if (o.resume) std::cerr << "studio: " << o.output << " holds no experiment yet; starting one\n";
-    return std::vector<design::DesignOutcome>{};
+    return design::ExperimentResult{};
   }
   const auto file = read_experiment_or_report(saved, exit_code);
   if (!file) return std::nullopt;
@@ -97,8 +96,15 @@ std::optional<std::vector<design::DesignOutcome>> earlier_designs(const Experime
     exit_code = kExitBadInput;
     return std::nullopt;
   }
-  std::cerr << "studio: resuming " << o.output << ": " << file->result.designs.size() << (file->result.designs.size() == 1 ? " design" : " designs") << " done\n";
-  return file->result.designs;
+  const auto& running = file->result.in_progress;
+  std::cerr << "studio: resuming " << o.output << ": " << file->result.designs.size() << (file->result.designs.size() == 1 ? " design" : " designs")
+            << " done"
+            << (running && !running->so_far.events.empty()
+                    ? ", and Demonstration-Cho design " + std::to_string(running->design) + " after its iteration " +
+                          std::to_string(running->so_far.events.back().iteration)
+                    : "")
+            << "\n";
+  return file->result;
 }
 
 // Writes the four files; false after reporting a failure.
@@ -124,7 +130,7 @@ bool runnable_or_report(const ExperimentOptions& o, const Arena& arena, int& exi
 // Runs the designs still to run, saving all of them after each; the result, or nullopt after
 // reporting a failure (the designs done before it are saved).
 std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, const Arena& arena, const ExperimentHeader& header,
-                                                   const std::vector<design::DesignOutcome>& earlier, int& exit_code) {
+                                                   const design::ExperimentResult& earlier, int& exit_code) {
   try {
     const auto pool = make_evaluator({arena, arena.mission.objective, sim::settings_for(arena)}, o.evaluation);
     StopOnSignals stop(*pool);
@@ -132,12 +138,16 @@ std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, c
     ExperimentReport report(stderr, [&](const design::ExperimentResult& so_far) {
       if (saved && !(saved = save(o.output, so_far, o.settings, header, exit_code))) pool->request_stop();
     });
-    design::ExperimentResult result = design::run_experiment(arena, *pool, o.settings, &report, earlier);
+    const auto* running = earlier.in_progress ? &*earlier.in_progress : nullptr;
+    design::ExperimentResult result = design::run_experiment(arena, *pool, o.settings, &report, earlier.designs, running);
     report.finish();
     if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
     if (!saved) return std::nullopt;
     if (result.stopped && !save(o.output, result, o.settings, header, exit_code)) return std::nullopt;
     return result;
+  } catch (const design::CannotResume& e) {
+    std::cerr << "studio: " << (fs::path(o.output) / "experiment.json").string() << ": the design in progress: " << e.what() << "\n";
+    exit_code = kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "studio: " << o.mission << ": " << e.what() << "\n";
     exit_code = kExitBadInput;
@@ -173,7 +183,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
     exit_code = 130;
     return;
   }
-  if (result->designs.size() == earlier->size() && !save(o.output, *result, o.settings, header, exit_code)) return;
+  if (result->designs.size() == earlier->designs.size() && !save(o.output, *result, o.settings, header, exit_code)) return;
   std::cout << summary_table(*result) << "wrote " << result->designs.size() << " designs to " << o.output
             << " (scores.csv, summary.csv, t_curves.csv, experiment.json)\n";
 }
@@ -231,8 +241,9 @@ void add_experiment(CLI::App& app, int& exit_code) {
                   "The directory to write scores.csv, summary.csv, t_curves.csv and experiment.json to (after every design)")
       ->required();
   cmd->add_flag("--resume", o->resume,
-                "Go on with the experiment already in the output directory: its designs are kept, the rest are run "
-                "(the same settings are required; the result equals an uninterrupted run's)");
+                "Go on with the experiment already in the output directory: its designs are kept, a Demonstration-Cho "
+                "design it was in goes on after its last iteration, the rest are run (the same settings are required; "
+                "the result equals an uninterrupted run's)");
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the name
     experiment(*o, exit_code);

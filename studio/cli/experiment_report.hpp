@@ -15,12 +15,16 @@ namespace sms::cli {
 
 class ExperimentReport final : public design::ExperimentProgress {
  public:
-  // `on_done` runs after each design with every design so far (to save them at once).
+  // `on_done` runs after each design with every design so far, and after each iteration of a
+  // Demonstration-Cho design with it in progress (to save them at once).
   using DesignsDone = std::function<void(const design::ExperimentResult&)>;
   ExperimentReport(std::FILE* out, DesignsDone on_done);
 
   void on_runs(int used, int planned) override;
   void on_design(const design::ExperimentResult& so_far, int total) override;
+  void on_iteration(const design::ExperimentResult& so_far) override {
+    if (on_done_) on_done_(so_far);
+  }
   // Ends the bar's line.
   void finish();
 

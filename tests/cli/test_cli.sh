@@ -246,6 +246,22 @@ expect_code 0 "resume the stopped experiment" -- "$studio" "${exp[@]}" --resume 
 for f in scores.csv t_curves.csv experiment.json; do
   cmp -s "$work/through/$f" "$work/broken/$f" && pass || fail "a resumed experiment's $f differs from an uninterrupted run's"
 done
+# Killed outright in the middle of its first Demonstration-Cho design: experiment.json keeps
+# that design's iterations, and --resume goes on from them to the same files.
+in_progress() {  # in_progress DIR: the iterations experiment.json holds of a design in progress
+  python3 -c "import json, sys; print(len((json.load(open(sys.argv[1])).get('in_progress') or {}).get('t_curve', [])))" "$1/experiment.json" 2>/dev/null || echo 0
+}
+"$studio" "${exp[@]}" -o "$work/killed" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ "$(in_progress "$work/killed")" -ge 2 ] && break; sleep 0.1; done
+kill -KILL "$pid"
+wait "$pid" 2>/dev/null
+[ "$(in_progress "$work/killed")" -ge 2 ] && pass || fail "a killed experiment kept no iterations of the design in progress"
+expect_code 0 "resume the killed experiment" -- "$studio" "${exp[@]}" --resume -o "$work/killed"
+expect_text "$work/err" "and Demonstration-Cho design 1 after its iteration" "resume names the design in progress"
+for f in scores.csv t_curves.csv experiment.json; do
+  cmp -s "$work/through/$f" "$work/killed/$f" && pass || fail "an experiment resumed in a design's middle: its $f differs from an uninterrupted run's"
+done
 printf '{"format": "swarm-mission-studio/experiment", "arena": 3}' >"$work/broken/experiment.json"
 expect_code 1 "resume from a damaged experiment.json" -- "$studio" "${exp[@]}" --resume -o "$work/broken"
 expect_text "$work/err" "experiment.json: /arena: expected a string" "a damaged experiment.json is named, with where"

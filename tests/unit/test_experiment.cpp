@@ -79,6 +79,52 @@ TEST_CASE("an experiment taken up from some of its designs gives the uninterrupt
   check_same(full, rerun);
 }
 
+TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the middle of, running only the rest") {
+  const auto target = short_aac(5);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::ExperimentSettings s = tiny();
+  s.designs = 1;
+  s.iterations = 2;
+  struct Iterations final : design::ExperimentProgress {
+    void on_design(const design::ExperimentResult&, int) override {}
+    void on_iteration(const design::ExperimentResult& so_far) override {
+      REQUIRE(so_far.in_progress);
+      seen.push_back(so_far.in_progress->so_far.events.size());
+    }
+    void on_runs(int used, int) override { runs = used; }
+    std::vector<std::size_t> seen;
+    int runs = 0;
+  };
+  Iterations whole;
+  const auto full = design::run_experiment(target.arena, pool, s, &whole);
+  CHECK(whole.seen == std::vector<std::size_t>{1, 2, 3});  // the design's three events, each saved
+  CHECK_FALSE(full.in_progress);                            // none once it is done
+
+  // The same design as the experiment runs it, cut after its iteration 1.
+  design::DemoChoSettings demo;
+  demo.iterations = s.iterations;
+  demo.budget_per_iteration = s.budget;
+  demo.seed = design::experiment_design_seed(s.seed, 1);
+  const auto alone = design::demonstration_cho(target.arena, pool, demo, nullptr);
+  design::DesignInProgress running{1, demo.seed, {}};
+  running.so_far.events.assign(alone.events.begin(), alone.events.begin() + 2);
+  running.so_far.runs_used = alone.events[1].runs_used;
+  Iterations rest;
+  const auto resumed = design::run_experiment(target.arena, pool, s, &rest, {}, &running);
+  check_same(full, resumed);
+  CHECK(rest.seen == std::vector<std::size_t>{3});
+  CHECK(rest.runs == whole.runs - running.so_far.runs_used);
+
+  // Iterations that do not follow from the design's seed are refused, not run over.
+  design::DesignInProgress foreign = running;
+  foreign.so_far.events[0].features[0] += 0.5;
+  CHECK_THROWS_AS(design::run_experiment(target.arena, pool, s, nullptr, {}, &foreign), design::CannotResume);
+  // One for another design number is not this design's: the experiment starts it anew.
+  design::DesignInProgress other = running;
+  other.design = 2;
+  check_same(full, design::run_experiment(target.arena, pool, s, nullptr, {}, &other));
+}
+
 TEST_CASE("experiment.json reads back to what was written") {
   design::ExperimentResult result;
   result.stopped = true;
@@ -102,6 +148,35 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->result.stopped);
   check_same(result, file->result);
   CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
+  CHECK_FALSE(file->result.in_progress);
+
+  // With a Demonstration-Cho design in progress.
+  design::DesignInProgress running{2, 7002, {}};
+  design::DemoChoEvent event;
+  event.iteration = 0;
+  event.t = 1.0 / 3;
+  event.design = event.best_design = "--nstates 1 --s0 1";
+  event.best_t = event.t;
+  event.runs_used = 10;
+  event.features = {0.1, 1e-200, 2.0 / 3};
+  running.so_far.events.push_back(event);
+  running.so_far.runs_used = 77;
+  result.in_progress = running;
+  const std::string with_running = write_experiment_json(result, s, header);
+  const auto again = read_experiment_json(with_running, error);
+  REQUIRE_MESSAGE(again, error);
+  REQUIRE(again->result.in_progress);
+  CHECK(again->result.in_progress->design == 2);
+  CHECK(again->result.in_progress->seed == 7002);
+  CHECK(again->result.in_progress->so_far.runs_used == 77);
+  REQUIRE(again->result.in_progress->so_far.events.size() == 1);
+  CHECK(again->result.in_progress->so_far.events[0].t == 1.0 / 3);
+  CHECK(again->result.in_progress->so_far.events[0].features == event.features);
+  CHECK(write_experiment_json(again->result, again->settings, again->header) == with_running);
+  std::string damaged = with_running;
+  damaged.replace(damaged.find("\"t\": "), 4, "\"t\": \"x\", \"u\":");
+  CHECK_FALSE(read_experiment_json(damaged, error));
+  CHECK(error == "/in_progress/t_curve/0/t: expected a number");
 }
 
 TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
