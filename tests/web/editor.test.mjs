@@ -233,6 +233,47 @@ test('two editors of one arena see each other live; a stale edit is merged, an e
   await bob.close();
 });
 
+test('a cancelled Demonstration-Cho job resumes from the panel: the t-plot keeps its iterations and the design ends as one run through', async () => {
+  const { id } = await newArena({ preset: 'aac' });
+  const page = await openStudio(browser, server, id);
+  await page.selectOption('#design-method', 'demo-cho');
+  await page.fill('#design-budget', '1500');
+  await page.fill('#design-iterations', '3');
+  await page.fill('#design-length', '8');
+  await page.fill('#design-seed', '6');
+  assert.equal(await page.isDisabled('#design-resume'), true);  // no job yet
+  await page.click('#design-start');
+  await page.waitForFunction(() => document.querySelectorAll('#tplot circle').length >= 2, null, { timeout: 120000 });
+  assert.equal(await page.isDisabled('#design-resume'), true);  // running
+  await page.click('#design-cancel');
+  await page.waitForFunction(() => /cancelled/.test(document.querySelector('#design-status').textContent), null, { timeout: 60000 });
+  const cancelled = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
+  const kept = await page.locator('#tplot circle').count();
+  assert.ok(kept >= 2 && kept < 4, `${kept} iterations before the cancel`);
+  assert.equal(await page.textContent('#design-resume'), 'Resume');
+  await page.click('#design-resume');
+  await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
+  const resumed = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
+  assert.ok(resumed > cancelled);
+  assert.equal(await page.locator('#tplot circle').count(), 4);
+  assert.equal(await page.isDisabled('#design-resume'), true);  // finished
+  const job = (await server.rest('GET', `/jobs/${resumed}`)).body;
+  assert.equal(job.restarted_from, cancelled);
+  const old = (await server.rest('GET', `/jobs/${cancelled}`)).body;
+  assert.deepEqual(job.events.slice(0, old.events.length).map((e) => e.event), old.events.map((e) => e.event));
+  // The same design as a job run through without a stop.
+  const through = (await server.rest('POST', '/jobs', { method: 'demo-cho', arena_id: id, budget: 1500, iterations: 3, length_s: 8, seed: 6 })).body;
+  let end;
+  for (let k = 0; k < 1200 && !['finished', 'failed'].includes((end = (await server.rest('GET', `/jobs/${through.id}`)).body).status); ++k)
+    await new Promise((r) => setTimeout(r, 100));
+  assert.equal(end.status, 'finished');
+  const [a, b] = [(await server.rest('GET', `/jobs/${resumed}/result`)).body, (await server.rest('GET', `/jobs/${through.id}/result`)).body];
+  assert.deepEqual(a.t_curve.map((e) => [e.design, e.t]), b.t_curve.map((e) => [e.design, e.t]));
+  assert.deepEqual(a.best, b.best);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
 test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the best PFSM and plays a run back', async () => {
   const { id } = await newArena({ preset: 'aac' });
   const page = await openStudio(browser, server, id);

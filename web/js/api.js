@@ -50,6 +50,7 @@ export const api = {
   job: (id) => request('GET', `/jobs/${id}`),
   jobResult: (id) => request('GET', `/jobs/${id}/result`),
   cancelJob: (id) => request('POST', `/jobs/${id}/cancel`, { body: {} }),
+  restartJob: (id) => request('POST', `/jobs/${id}/restart`, { body: {} }),
   saveBuild: (id, name) => request('POST', `/arenas/${id}/builds`, { body: { name } }),
 };
 

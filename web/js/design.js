@@ -1,6 +1,6 @@
 // The design panel: start a design job on the open arena, watch its t-plot (or its best score)
-// grow over the WebSocket, cancel it, see the best PFSM as text and picture, and play a run
-// of it back in the arena view.
+// grow over the WebSocket, cancel it and resume it, see the best PFSM as text and picture, and
+// play a run of it back in the arena view.
 import { api, withToken } from './api.js';
 import { RunRate, durationText } from './run_rate.js';
 
@@ -18,6 +18,7 @@ export class DesignPanel {
     this.rate = new RunRate();
     this.el.start.onclick = () => this.start().catch((e) => notify(e.message, 'error'));
     this.el.cancel.onclick = () => this.job && api.cancelJob(this.job.id).catch((e) => notify(e.message, 'error'));
+    this.el.resume.onclick = () => this.resume().catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
     this.update();
   }
@@ -29,8 +30,18 @@ export class DesignPanel {
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
     if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
+    this.follow(await api.createJob(body));
+  }
+
+  // The server queues the job again as a new one; a Demonstration-Cho job's new history starts
+  // with the iterations the old one made, which the subscription replays into the t-plot.
+  async resume() {
+    if (this.job) this.follow(await api.restartJob(this.job.id));
+  }
+
+  follow(job) {
     if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
-    this.job = await api.createJob(body);
+    this.job = job;
     this.points = [];
     this.best = null;
     this.heldOut = null;
@@ -63,6 +74,8 @@ export class DesignPanel {
     const running = job && (job.status === 'queued' || job.status === 'running');
     this.el.start.disabled = !this.editor.arenaId || running;
     this.el.cancel.disabled = !running;
+    this.el.resume.disabled = !job || !['cancelled', 'interrupted', 'failed'].includes(job.status);
+    this.el.resume.textContent = job?.method === 'demo-cho' || (!job && this.el.method.value === 'demo-cho') ? 'Resume' : 'Run again';
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
