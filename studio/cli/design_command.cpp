@@ -189,11 +189,13 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
     return;
   const double seconds = seconds_since(start);
   context.seconds += seconds;
+  // Iteration 0 is the random PFSM_0: N iterations make N + 1 events.
+  const int iterations = result.events.empty() ? 0 : result.events.back().iteration;
   std::string summary = result.best_design.empty()
                             ? ""
                             : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
-                                  std::to_string(result.events.size()) + " iterations, " + std::to_string(result.runs_used) +
-                                  " runs in " + format_rounded(context.seconds, 1) + " s\n";
+                                  std::to_string(iterations) + (iterations == 1 ? " iteration, " : " iterations, ") +
+                                  std::to_string(result.runs_used) + " runs in " + format_rounded(context.seconds, 1) + " s\n";
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);

@@ -158,6 +158,7 @@ expect_text "$work/stopped.json" '"stopped": true' "a stopped design leaves a va
 expect_code 0 "design demo-cho" -- "$studio" design "$aac" --method demo-cho --iterations 2 --budget 100 --length 5 -o "$work/demo.json"
 expect_text "$work/demo.json" '"t_curve"' "demo-cho writes its t-curve"
 expect_text "$work/err" "iteration 2: t = " "demo-cho reports every iteration"
+expect_text "$work/out" " after 2 iterations, " "demo-cho's summary counts its iterations (not PFSM_0)"
 if grep -q $'\r' "$work/err"; then fail "no terminal control characters in a log"; else pass; fi
 # A demo-cho design killed outright (no time to write a partial result) goes on from the file
 # it keeps up to date, to the uninterrupted design; a finished one is extended the same way.
