@@ -188,13 +188,21 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
             << " (scores.csv, summary.csv, t_curves.csv, experiment.json)\n";
 }
 
+// "; Demonstration-Cho design 3 is at its iteration 12 (--resume goes on from there)", or "".
+std::string in_progress_text(const design::ExperimentResult& result) {
+  const auto& running = result.in_progress;
+  if (!running || running->so_far.events.empty()) return "";
+  return "; Demonstration-Cho design " + std::to_string(running->design) + " is at its iteration " +
+         std::to_string(running->so_far.events.back().iteration) + " (--resume goes on from there)";
+}
+
 // `studio summary EXPERIMENT`: the table of an experiment's scores per method.
 void summary(const std::string& input, bool csv, int& exit_code) {
   const fs::path path = fs::is_directory(input) ? fs::path(input) / "experiment.json" : fs::path(input);
   const auto file = read_experiment_or_report(path, exit_code);
   if (!file) return;
   if (file->result.designs.empty()) {
-    std::cerr << "studio: " << path.string() << ": the experiment has no designs yet\n";
+    std::cerr << "studio: " << path.string() << ": the experiment has no designs yet" << in_progress_text(file->result) << "\n";
     exit_code = kExitBadInput;
     return;
   }
@@ -207,7 +215,7 @@ void summary(const std::string& input, bool csv, int& exit_code) {
             << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
             << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed
             << (s.race_test == design::RaceTest::Friedman ? "" : ", irace's " + std::string(design::race_test_name(s.race_test)) + " race")
-            << (file->result.stopped ? " (stopped)" : "") << "\n"
+            << (file->result.stopped ? " (stopped)" : "") << in_progress_text(file->result) << "\n"
             << summary_table(file->result);
 }
 

@@ -258,6 +258,8 @@ for _ in $(seq 600); do [ "$(in_progress "$work/killed")" -ge 2 ] && break; slee
 kill -KILL "$pid"
 wait "$pid" 2>/dev/null
 [ "$(in_progress "$work/killed")" -ge 2 ] && pass || fail "a killed experiment kept no iterations of the design in progress"
+expect_code 1 "summary of an experiment in its first design" -- "$studio" summary "$work/killed"
+expect_text "$work/err" "no designs yet; Demonstration-Cho design 1 is at its iteration" "summary names the design in progress"
 expect_code 0 "resume the killed experiment" -- "$studio" "${exp[@]}" --resume -o "$work/killed"
 expect_text "$work/err" "and Demonstration-Cho design 1 after its iteration" "resume names the design in progress"
 for f in scores.csv t_curves.csv experiment.json; do
