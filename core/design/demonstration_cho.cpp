@@ -89,7 +89,6 @@ class Loop {
   // random draws that made them, the best so far. Each margin is worked out again, so events that
   // another arena, seed or feature kind made are refused. Returns the last margin.
   MaxMargin restore(const DemoChoResult& earlier, const std::string& first, DemoChoResult& result) {
-    const auto refuse = [](const std::string& why) { throw CannotResume("cannot resume the design: " + why); };
     if (earlier.events.empty()) refuse("it has no iteration to go on from");
     if (earlier.events.front().design != first)
       refuse("its first design is not the one seed " + std::to_string(s_.seed) + " draws (it was made with another seed)");
@@ -97,32 +96,37 @@ class Loop {
       refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
              std::to_string(s_.iterations) + " asked for");
     MaxMargin margin;
-    for (std::size_t k = 0; k < earlier.events.size(); ++k) {
-      const DemoChoEvent& e = earlier.events[k];
-      const std::string which = "iteration " + std::to_string(k);
-      if (e.iteration != static_cast<int>(k)) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(e.iteration));
-      if (e.features.size() != static_cast<std::size_t>(expert_.size()))
-        refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
-               std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
-      for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
-      generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
-      margin = max_margin(expert_, generated_);
-      if (std::abs(margin.t - e.t) > 1e-9 * std::max(1.0, std::abs(e.t)))
-        refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
-               std::to_string(margin.t) + "): it was made on another arena or with other features");
-      if (result.best_design.empty() || margin.t < result.best_t) {
-        result.best_design = e.design;
-        result.best_t = margin.t;
-        result.best_true_score = e.best_true_score;
-      }
-      if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
-      result.events.push_back(e);
-    }
+    for (std::size_t k = 0; k < earlier.events.size(); ++k) margin = take_back(k, earlier.events[k], result);
     used_ = earlier.runs_used;
     planned_ = used_ + (s_.iterations - earlier.events.back().iteration) * (s_.budget_per_iteration + s_.feature_runs);
     if (observer_) observer_->on_progress(used_, planned_);
     return margin;
   }
+
+  // Event k of an earlier run, checked against what this run would have made of it.
+  MaxMargin take_back(std::size_t k, const DemoChoEvent& e, DemoChoResult& result) {
+    const std::string which = "iteration " + std::to_string(k);
+    if (e.iteration != static_cast<int>(k)) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(e.iteration));
+    if (e.features.size() != static_cast<std::size_t>(expert_.size()))
+      refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
+             std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
+    for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
+    generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
+    MaxMargin margin = max_margin(expert_, generated_);
+    if (std::abs(margin.t - e.t) > 1e-9 * std::max(1.0, std::abs(e.t)))
+      refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
+             std::to_string(margin.t) + "): it was made on another arena or with other features");
+    if (result.best_design.empty() || margin.t < result.best_t) {
+      result.best_design = e.design;
+      result.best_t = margin.t;
+      result.best_true_score = e.best_true_score;
+    }
+    if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
+    result.events.push_back(e);
+    return margin;
+  }
+
+  [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
 
   Eigen::VectorXd expected_features(const std::string& design) {
     std::vector<exec::Experiment> batch;
