@@ -23,6 +23,7 @@ add_library(sms_core STATIC
   formats/irace_parameters.cpp
   formats/experiment_files.cpp
   formats/chart_data.cpp
+  formats/run_cache_file.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp
@@ -44,6 +45,8 @@ add_library(sms_core STATIC
   exec/controller_text.cpp
   exec/simulation_target.cpp
   exec/thread_pool_evaluator.cpp
+  exec/run_cache.cpp
+  exec/caching_evaluator.cpp
   design/race_elimination.cpp
   design/race_statistics.cpp
   design/parameter_space.cpp

@@ -28,6 +28,7 @@ target_link_libraries(sms_render PUBLIC sms_scene PRIVATE PkgConfig::OSMESA Thre
 add_library(sms_server STATIC
   store/sqlite.cpp
   store/studio_store.cpp
+  store/run_cache_store.cpp
   server/access_policy.cpp
   server/arena_service.cpp
   server/job_manager.cpp

@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_race_statistics.cpp
   unit/test_race_elimination.cpp
   unit/test_irace.cpp
+  unit/test_run_cache.cpp
   unit/test_design.cpp
   unit/test_experiment.cpp
   unit/test_design_json.cpp

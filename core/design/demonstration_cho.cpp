@@ -4,13 +4,47 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/irace.hpp"
 #include "core/design/min_norm_point.hpp"
+#include "core/design/name_table.hpp"
+#include "core/exec/caching_evaluator.hpp"
+#include "core/formats/fsm_config.hpp"
 #include "core/random/rng.hpp"
 
 namespace sms::design {
+
+namespace {
+
+constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{DemoChoProtocol::Incremental, "incremental"},
+                                                                           {DemoChoProtocol::Thesis, "thesis"}};
+constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
+    {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"}};
+constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
+                                                                  {DemoChoEnd::Matched, "matched"},
+                                                                  {DemoChoEnd::Converged, "converged"},
+                                                                  {DemoChoEnd::NoProgress, "no-progress"},
+                                                                  {DemoChoEnd::Stopped, "stopped"}};
+
+}  // namespace
+
+std::string_view demo_cho_protocol_name(DemoChoProtocol protocol) { return name_in(kProtocolNames, protocol); }
+std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name) { return value_named(kProtocolNames, name); }
+std::string_view warm_start_name(WarmStart warm) { return name_in(kWarmStartNames, warm); }
+std::optional<WarmStart> warm_start_named(std::string_view name) { return value_named(kWarmStartNames, name); }
+std::string_view demo_cho_end_name(DemoChoEnd end) { return name_in(kEndNames, end); }
+std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name) { return value_named(kEndNames, name); }
+
+double demonstration_standard_error(const std::vector<Eigen::VectorXd>& demonstrations) {
+  const std::size_t m = demonstrations.size();
+  if (m < 2) return 0;
+  const Eigen::VectorXd mean = mean_features(demonstrations);
+  double squares = 0;
+  for (const Eigen::VectorXd& d : demonstrations) squares += (d - mean).squaredNorm();
+  return std::sqrt(squares / static_cast<double>(m * (m - 1)));
+}
 
 namespace {
 
@@ -20,11 +54,46 @@ std::vector<Vec2> positions_of(const Demonstration& d) {
   return p;
 }
 
+std::vector<Eigen::VectorXd> demonstration_features(const FeatureMap& map, const Arena& arena) {
+  std::vector<Eigen::VectorXd> demos;
+  for (const auto& d : arena.demonstrations) demos.push_back(map.features(positions_of(d)));
+  return demos;
+}
+
+FeatureMap feature_map(const Arena& arena, FeatureKind kind) {
+  return FeatureMap(arena, kind, arena.demonstrations.empty() ? std::vector<Vec2>{} : positions_of(arena.demonstrations[0]));
+}
+
+}  // namespace
+
+double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings) {
+  if (settings.protocol != DemoChoProtocol::Incremental) return 0;
+  if (settings.epsilon) return *settings.epsilon;
+  return demonstration_standard_error(demonstration_features(feature_map(arena, settings.features), arena));
+}
+
+namespace {
+
+// The streams of the incremental protocol's seeds, apart from the design's own generator.
+constexpr std::uint64_t kInstanceStream = 0x1257a9ce5eedULL;
+constexpr std::uint64_t kFeatureStream = 0xfea70e5eedULL;
+// The incremental irace may find experiments that cost nothing; it also ends after this many
+// evaluations per simulation of its budget.
+constexpr int kEvaluationsPerSimulation = 10;
+
+// t fell: by more than the max-margin solver's rounding.
+bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
+
+std::optional<Configuration> configuration_of(const std::string& fsm_config) {
+  const FsmConfigParse parse = parse_fsm_config(fsm_config);
+  if (!parse.pfsm) return std::nullopt;
+  return from_pfsm(*parse.pfsm);
+}
+
 class Loop {
  public:
-  Loop(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, DemoChoObserver* observer)
-      : arena_(arena), evaluator_(evaluator), s_(settings), observer_(observer), rng_(settings.seed),
-        map_(arena, settings.features, arena.demonstrations.empty() ? std::vector<Vec2>{} : positions_of(arena.demonstrations[0])) {
+  Loop(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, DemoChoObserver* observer, exec::RunCache* cache)
+      : arena_(arena), evaluator_(evaluator), s_(settings), observer_(observer), rng_(settings.seed), map_(feature_map(arena, settings.features)) {
     if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: place robots and save one first");
     for (std::size_t k = 0; k < arena.demonstrations.size(); ++k) {
       const auto& d = arena.demonstrations[k];
@@ -33,27 +102,29 @@ class Loop {
                                     std::to_string(d.robots.size()) + " robots but the mission uses " +
                                     std::to_string(arena.mission.robots) + ": every demonstration must place them all");
     }
-    std::vector<Eigen::VectorXd> demos;
-    for (const auto& d : arena.demonstrations) demos.push_back(map_.features(positions_of(d)));
-    expert_ = mean_features(demos);
+    expert_ = mean_features(demonstration_features(map_, arena));
     planned_ = s_.iterations * (s_.budget_per_iteration + s_.feature_runs) + s_.feature_runs;
+    if (incremental()) start_incremental(cache);
   }
 
   DemoChoResult run(const DemoChoResult* earlier) {
     DemoChoResult result;
+    result.epsilon = epsilon_;
     try {
       const std::string first = to_fsm_config(uniform_configuration(chocolate_space(), rng_));
-      int i = 0;
-      MaxMargin margin = earlier ? restore(*earlier, first, result) : add_design(0, first, result);
-      if (earlier) i = earlier->events.back().iteration;
-      while (i < s_.iterations && margin.t != 0) {  // t = 0: the expert is matched, w undefined
-        const std::string next = improve(margin.w, i);
-        margin = add_design(++i, next, result);
+      MaxMargin margin = earlier ? restore(*earlier, first, result) : add_design(0, first, {}, result);
+      int i = result.events.back().iteration;
+      std::optional<DemoChoEnd> end;
+      while (!(end = ending(i, margin))) {
+        const Improvement next = improve(margin.w, i);
+        margin = add_design(++i, next.design, next.elites, result);
       }
-      // irace may end short of its budget, and t = 0 ends the loop early: the plan shrinks to what was used.
+      result.end = *end;
+      // irace may end short of its budget, and the design may end early: the plan shrinks to what was used.
       if (observer_) observer_->on_progress(used_, used_);
     } catch (const exec::Cancelled&) {
       result.stopped = true;
+      result.end = DemoChoEnd::Stopped;
     }
     result.runs_used = used_;
     return result;
@@ -65,11 +136,46 @@ class Loop {
   }
 
  private:
+  struct Improvement {
+    std::string design;
+    std::vector<std::string> elites;
+  };
+
+  bool incremental() const { return s_.protocol == DemoChoProtocol::Incremental; }
+
+  void start_incremental(exec::RunCache* cache) {
+    cache_ = cache ? cache : &own_cache_;
+    if (cache_->scope().robots != 0 &&
+        (cache_->scope().robots != arena_.mission.robots || cache_->scope().length_s != arena_.mission.length_s))
+      throw std::invalid_argument("the run cache holds runs of " + std::to_string(cache_->scope().robots) + " robots for " +
+                                  std::to_string(cache_->scope().length_s) + " s, not of this mission");
+    caching_.emplace(evaluator_, *cache_, s_.serve_cached_runs);
+    epsilon_ = demo_cho_epsilon(arena_, s_);
+    instance_rng_ = Rng(s_.seed ^ kInstanceStream);
+    Rng features(s_.seed ^ kFeatureStream);
+    for (int r = 0; r < s_.feature_runs; ++r) feature_seeds_.push_back(features.next() >> 1);
+  }
+
+  // Why the design ends after iteration i with this margin, or nothing while it goes on.
+  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const {
+    if (margin.t == 0) return DemoChoEnd::Matched;  // the expert is matched, w undefined
+    if (incremental() && margin.t <= epsilon_) return DemoChoEnd::Converged;
+    if (incremental() && s_.patience > 0 && i - last_progress_ >= s_.patience) return DemoChoEnd::NoProgress;
+    if (i >= s_.iterations) return DemoChoEnd::Iterations;
+    return std::nullopt;
+  }
+
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
-  MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
+  MaxMargin add_design(int i, const std::string& design, std::vector<std::string> elites, DemoChoResult& result) {
     generated_.push_back(expected_features(design));
+    generated_designs_.push_back(design);
     MaxMargin margin = max_margin(expert_, generated_);
-    DemoChoEvent event{i, margin.t, margin.w.norm(), design, {}, 0, {}, 0, {}};
+    DemoChoEvent event;
+    event.iteration = i;
+    event.t = margin.t;
+    event.w_norm = margin.w.norm();
+    event.design = design;
+    if (result.best_design.empty() || lower(margin.t, result.best_t)) last_progress_ = i;
     if (result.best_design.empty() || margin.t < result.best_t) {
       result.best_design = design;
       result.best_t = margin.t;
@@ -80,6 +186,14 @@ class Loop {
     event.best_true_score = result.best_true_score;
     event.runs_used = used_;
     event.features.assign(generated_.back().begin(), generated_.back().end());
+    event.simulations = iteration_counts_.simulations;
+    event.cache_hits = iteration_counts_.hits;
+    iteration_counts_ = {};
+    if (incremental()) {
+      event.cache_runs = static_cast<int>(cache_->size());
+      event.elites = std::move(elites);
+      last_elites_ = event.elites;
+    }
     result.events.push_back(event);
     if (observer_) observer_->on_event(event);
     return margin;
@@ -95,8 +209,17 @@ class Loop {
     if (earlier.events.back().iteration > s_.iterations)
       refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
              std::to_string(s_.iterations) + " asked for");
+    if (incremental() && static_cast<int>(cache_->size()) != earlier.events.back().cache_runs)
+      refuse("its run cache holds " + std::to_string(cache_->size()) + " runs where its last iteration recorded " +
+             std::to_string(earlier.events.back().cache_runs) + " (the cache saved beside the result is missing or belongs to another design)");
     MaxMargin margin;
-    for (std::size_t k = 0; k < earlier.events.size(); ++k) margin = take_back(k, earlier.events[k], result);
+    for (std::size_t k = 0; k < earlier.events.size(); ++k) {
+      margin = take_back(k, earlier.events[k], result);
+      if (k + 1 < earlier.events.size())
+        if (const auto end = ending(static_cast<int>(k), margin))
+          refuse("with these settings it would have ended after iteration " + std::to_string(k) + " (" +
+                 std::string(demo_cho_end_name(*end)) + "), and it went on");
+    }
     used_ = earlier.runs_used;
     planned_ = used_ + (s_.iterations - earlier.events.back().iteration) * (s_.budget_per_iteration + s_.feature_runs);
     if (observer_) observer_->on_progress(used_, planned_);
@@ -110,18 +233,23 @@ class Loop {
     if (e.features.size() != static_cast<std::size_t>(expert_.size()))
       refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
              std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
-    for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
+    if (!incremental())
+      for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
     generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
+    generated_designs_.push_back(e.design);
     MaxMargin margin = max_margin(expert_, generated_);
     if (std::abs(margin.t - e.t) > 1e-9 * std::max(1.0, std::abs(e.t)))
       refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
              std::to_string(margin.t) + "): it was made on another arena or with other features");
+    if (result.best_design.empty() || lower(margin.t, result.best_t)) last_progress_ = static_cast<int>(k);
     if (result.best_design.empty() || margin.t < result.best_t) {
       result.best_design = e.design;
       result.best_t = margin.t;
       result.best_true_score = e.best_true_score;
     }
     if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
+    if (incremental() && k > 0 && e.elites.empty()) refuse(which + " does not record the elites the next iteration starts from");
+    last_elites_ = e.elites;
     result.events.push_back(e);
     return margin;
   }
@@ -130,7 +258,8 @@ class Loop {
 
   Eigen::VectorXd expected_features(const std::string& design) {
     std::vector<exec::Experiment> batch;
-    for (int r = 0; r < s_.feature_runs; ++r) batch.push_back({exec::ControllerKind::Pfsm, design, rng_.next() >> 1});
+    for (int r = 0; r < s_.feature_runs; ++r)
+      batch.push_back({exec::ControllerKind::Pfsm, design, incremental() ? feature_seeds_[static_cast<std::size_t>(r)] : rng_.next() >> 1});
     std::vector<Eigen::VectorXd> runs;
     for (const auto& o : evaluate(batch)) runs.push_back(map_.features(o.final_positions));
     return mean_features(runs);
@@ -147,30 +276,135 @@ class Loop {
     return sum / s_.evaluation_runs;
   }
 
+  static std::vector<exec::Experiment> experiments(const std::vector<CostQuery>& queries) {
+    std::vector<exec::Experiment> batch;
+    for (const CostQuery& q : queries) batch.push_back({exec::ControllerKind::Pfsm, to_fsm_config(*q.configuration), q.instance_seed});
+    return batch;
+  }
+
   // irace on the reward w . phi(final state): its cost is the reward negated.
-  std::string improve(const Eigen::VectorXd& w, int iteration) {
+  Improvement improve(const Eigen::VectorXd& w, int iteration) {
     const BatchCost cost = [&](const std::vector<CostQuery>& queries) {
-      std::vector<exec::Experiment> batch;
-      for (const CostQuery& q : queries) batch.push_back({exec::ControllerKind::Pfsm, to_fsm_config(*q.configuration), q.instance_seed});
       std::vector<double> costs;
-      for (const auto& o : evaluate(batch)) costs.push_back(-w.dot(map_.features(o.final_positions)));
+      for (const auto& o : evaluate(experiments(queries))) costs.push_back(-w.dot(map_.features(o.final_positions)));
       return costs;
     };
     IraceSettings irace;
     irace.budget = s_.budget_per_iteration;
     irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
     irace.test = s_.race_test;
+    if (incremental()) {
+      irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
+      irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
+      irace.start = warm_start(w, irace);
+      irace.evaluation_limit = kEvaluationsPerSimulation * s_.budget_per_iteration;
+    }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
     if (r.stopped) throw exec::Cancelled();
     if (r.best.configuration.empty())
       throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) +
                                   " runs per iteration is too small for irace over the Chocolate grammar");
-    return to_fsm_config(r.best.configuration);
+    Improvement out{to_fsm_config(r.best.configuration), {}};
+    last_models_.clear();
+    for (const StartConfiguration& e : r.final_elites) {
+      out.elites.push_back(to_fsm_config(e.configuration));
+      last_models_.push_back(*e.model);
+    }
+    if (incremental()) out.design = best_new_design(out);
+    return out;
   }
 
+  // ---------------------------------------------------------------- the incremental protocol
+
+  // A design made before is a point of the hull already, and cannot lower t: irace's best elite
+  // that is none of them (irace's best when every elite is one).
+  std::string best_new_design(const Improvement& irace) const {
+    for (const std::string& elite : irace.elites)
+      if (std::find(generated_designs_.begin(), generated_designs_.end(), elite) == generated_designs_.end()) return elite;
+    return irace.design;
+  }
+
+  // The k-th instance of every irace of the design.
+  std::uint64_t instance_seed(std::size_t k) {
+    while (instances_.size() <= k) {
+      instances_.push_back(instance_rng_.next() >> 1);
+      instance_set_.insert(instances_.back());
+    }
+    return instances_[k];
+  }
+
+  // What the next irace races first (design-core.md's configurations file), at most half of
+  // irace's first iteration, so that uniform samples keep the rest exploring:
+  // - Elites: the last irace's elites, then the designs PFSM_1.. so far, newest first;
+  // - Archive: the cached controllers that do best under the new w, the designs left out: each
+  //   is a point of the hull w was fitted against, so none of them can lower t (section 4);
+  // - Models: as Archive, the last elites among them bringing their sampling models.
+  std::vector<StartConfiguration> warm_start(const Eigen::VectorXd& w, const IraceSettings& irace) {
+    std::vector<StartConfiguration> start;
+    if (s_.warm_start == WarmStart::None) return start;
+    const int planned = irace_iterations(chocolate_space().size());
+    const std::size_t room = static_cast<std::size_t>(irace_configurations(1, irace.budget / planned, irace, 0, 0) / 2);
+    std::unordered_set<std::string> taken;
+    const auto take = [&](const std::string& text, std::optional<SamplingModel> model) {
+      if (start.size() >= room || !taken.insert(text).second) return;
+      if (auto c = configuration_of(text)) start.push_back({std::move(*c), std::move(model)});
+    };
+    if (s_.warm_start == WarmStart::Elites) {
+      for (const std::string& elite : last_elites_) take(elite, std::nullopt);
+      // PFSM_0 is a random draw, not a design: it is not raced again.
+      for (std::size_t k = generated_designs_.size(); k-- > 1;) take(generated_designs_[k], std::nullopt);
+      return start;
+    }
+    taken.insert(generated_designs_.begin(), generated_designs_.end());
+    const bool models = s_.warm_start == WarmStart::Models && last_models_.size() == last_elites_.size();
+    for (std::uint32_t id : best_cached(w, irace.first_test, room + taken.size())) {
+      const std::string& text = cache_->controllers()[id];
+      const auto elite = std::find(last_elites_.begin(), last_elites_.end(), text);
+      const bool with_model = models && elite != last_elites_.end();
+      take(text, with_model ? std::optional(last_models_[static_cast<std::size_t>(elite - last_elites_.begin())]) : std::nullopt);
+    }
+    return start;
+  }
+
+  // The cached controllers with runs on at least `instances` of irace's instances, best first
+  // by their mean reward under w over those runs; at most `count`.
+  std::vector<std::uint32_t> best_cached(const Eigen::VectorXd& w, int instances, std::size_t count) {
+    instance_seed(static_cast<std::size_t>(s_.budget_per_iteration));  // no race uses more instances than runs
+    std::vector<std::pair<double, std::uint32_t>> scored;
+    for (std::uint32_t id = 0; id < cache_->controllers().size(); ++id) {
+      double sum = 0;
+      int n = 0;
+      for (std::size_t e : cache_->runs_of(id)) {
+        const exec::RunCache::Entry& entry = cache_->entry(e);
+        if (!instance_set_.count(entry.seed)) continue;
+        sum += w.dot(map_.features(entry.outcome.final_positions));
+        ++n;
+      }
+      if (n >= instances) scored.emplace_back(-sum / n, id);
+    }
+    const std::size_t keep = std::min(count, scored.size());
+    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep), scored.end());
+    std::vector<std::uint32_t> best;
+    for (std::size_t k = 0; k < keep; ++k) best.push_back(scored[k].second);
+    return best;
+  }
+
+  // ---------------------------------------------------------------- runs
+
   std::vector<exec::Outcome> evaluate(const std::vector<exec::Experiment>& batch) {
-    auto outcomes = evaluator_.evaluate(batch);
-    used_ += static_cast<int>(batch.size());
+    std::vector<exec::Outcome> outcomes;
+    exec::RunCounts counts;
+    if (caching_) {
+      const exec::RunCounts before = caching_->counts();
+      outcomes = caching_->evaluate(batch);
+      counts = {caching_->counts().simulations - before.simulations, caching_->counts().hits - before.hits};
+    } else {
+      outcomes = evaluator_.evaluate(batch);
+      counts.simulations = static_cast<int>(batch.size());
+    }
+    used_ += counts.simulations;
+    iteration_counts_.simulations += counts.simulations;
+    iteration_counts_.hits += counts.hits;
     if (observer_) observer_->on_progress(used_, planned_);
     return outcomes;
   }
@@ -183,15 +417,31 @@ class Loop {
   FeatureMap map_;
   Eigen::VectorXd expert_;
   std::vector<Eigen::VectorXd> generated_;
+  std::vector<std::string> generated_designs_;
   int used_ = 0;
   int planned_ = 0;
+  int last_progress_ = 0;  // the last iteration whose t was lower than every earlier one
+  exec::RunCounts iteration_counts_;
+  // The incremental protocol's state.
+  double epsilon_ = 0;
+  exec::RunCache own_cache_;
+  exec::RunCache* cache_ = nullptr;
+  std::optional<exec::CachingEvaluator> caching_;
+  std::vector<std::uint64_t> feature_seeds_;
+  Rng instance_rng_{0};
+  std::vector<std::uint64_t> instances_;
+  std::unordered_set<std::uint64_t> instance_set_;
+  std::vector<std::string> last_elites_;
+  std::vector<SamplingModel> last_models_;
 };
 
 }  // namespace
 
 DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
-                                DemoChoObserver* observer, const DemoChoResult* earlier) {
-  return Loop(arena, evaluator, settings, observer).run(earlier);
+                                DemoChoObserver* observer, const DemoChoResult* earlier, exec::RunCache* cache) {
+  if (!earlier && cache && cache->size() > 0)
+    throw std::invalid_argument("a new design starts with an empty run cache (this one holds " + std::to_string(cache->size()) + " runs)");
+  return Loop(arena, evaluator, settings, observer, cache).run(earlier);
 }
 
 void add_event(DemoChoResult& result, const DemoChoEvent& event) {
@@ -202,8 +452,9 @@ void add_event(DemoChoResult& result, const DemoChoEvent& event) {
   result.runs_used = event.runs_used;
 }
 
-void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier) {
-  Loop(arena, evaluator, settings, nullptr).check(earlier);
+void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier,
+                     exec::RunCache* cache) {
+  Loop(arena, evaluator, settings, nullptr, cache).check(earlier);
 }
 
 }  // namespace sms::design

@@ -13,9 +13,45 @@
 #include "core/design/features.hpp"
 #include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
+#include "core/exec/run_cache.hpp"
 #include "core/missions/catalog.hpp"
 
 namespace sms::design {
+
+// How the loop spends its simulations (docs/design.md):
+// - Incremental (the default): one run cache for the whole design, so a controller run on a
+//   seed before is scored under a new reward without simulating; irace's instances are the
+//   same list in every iteration and its budget counts simulations; each irace starts from
+//   what earlier ones found (WarmStart); the design ends once t stops falling.
+// - Thesis: the thesis's loop as it is written (6.3): every iteration an irace from nothing,
+//   with fresh instances and feature runs, for all N iterations.
+enum class DemoChoProtocol { Incremental, Thesis };
+// "incremental", "thesis".
+std::string_view demo_cho_protocol_name(DemoChoProtocol protocol);
+std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name);
+
+// What each incremental iteration's irace races in its first iteration beside uniform samples.
+enum class WarmStart {
+  None,     // nothing: uniform sampling, as the thesis
+  Elites,   // the last irace's elites and every design so far
+  Archive,  // those, and the cached controllers that score best under the new reward
+  Models,   // as Archive, the last elites bringing their sampling models
+};
+// "none", "elites", "archive", "models".
+std::string_view warm_start_name(WarmStart warm);
+std::optional<WarmStart> warm_start_named(std::string_view name);
+
+// Why a design ended.
+enum class DemoChoEnd {
+  Iterations,  // it ran the N iterations asked for
+  Matched,     // t = 0: the demonstrations' features are in the hull of the designs'
+  Converged,   // t <= epsilon (Abbeel and Ng's criterion)
+  NoProgress,  // `patience` iterations in a row brought no lower t
+  Stopped,     // a stop was requested; the design can be resumed
+};
+// "iterations", "matched", "converged", "no-progress", "stopped".
+std::string_view demo_cho_end_name(DemoChoEnd end);
+std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name);
 
 struct DemoChoSettings {
   int iterations = 50;             // N
@@ -27,6 +63,16 @@ struct DemoChoSettings {
   std::uint64_t seed = 0;
   // Set when the mission has an explicit objective: the best design is scored on it.
   std::optional<missions::Direction> objective_direction;
+  DemoChoProtocol protocol = DemoChoProtocol::Incremental;
+  // Incremental only:
+  WarmStart warm_start = WarmStart::Archive;
+  // End when t <= epsilon; unset, epsilon is the demonstrations' own standard error (the
+  // uncertainty of their mean feature vector; 0 with one demonstration).
+  std::optional<double> epsilon;
+  int patience = 3;  // end after this many iterations in a row with no lower t (0: never)
+  // False (--no-cache, for tests): every run is simulated, and the counts are what the cache
+  // would have given, so the design comes out the same.
+  bool serve_cached_runs = true;
 };
 
 struct DemoChoEvent {
@@ -39,6 +85,12 @@ struct DemoChoEvent {
   std::optional<double> best_true_score;  // the best design's mean score on held-out seeds
   int runs_used = 0;                      // simulations so far, all kinds
   std::vector<double> features;           // PFSM_i's expected features mu_i: what a resumed design restores
+  // This iteration's experiments: simulated, and answered from the run cache (incremental).
+  int simulations = 0;
+  int cache_hits = 0;
+  int evaluations() const { return simulations + cache_hits; }
+  int cache_runs = 0;               // incremental: the runs the design's cache holds after the iteration
+  std::vector<std::string> elites;  // incremental: the final elites of the irace that made PFSM_i, best first
 };
 
 class DemoChoObserver {
@@ -55,7 +107,16 @@ struct DemoChoResult {
   std::optional<double> best_true_score;
   int runs_used = 0;
   bool stopped = false;
+  DemoChoEnd end = DemoChoEnd::Iterations;
+  double epsilon = 0;  // the epsilon the design stopped at (incremental; 0 for the thesis's loop)
 };
+
+// The standard error of the demonstrations' mean feature vector: sqrt(sum_k ||phi_k - mu_E||^2
+// / (m (m - 1))) over m demonstrations (0 when m is 1): the incremental protocol's default epsilon.
+double demonstration_standard_error(const std::vector<Eigen::VectorXd>& demonstrations);
+// The epsilon an incremental design on this arena ends at: the setting's, or the standard error
+// of the arena's demonstrations under its features (0 for the thesis's loop, which has none).
+double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings);
 
 // Takes `event` into `result` as the design's latest: its t-curve, best design so far and runs
 // (what an observer that keeps a running design's result does with each event).
@@ -73,11 +134,16 @@ struct CannotResume : std::invalid_argument {
 // design would have (the irace run that was cut short is run again). `settings.iterations`
 // may be larger than earlier's, to extend a finished design. Events that do not follow from
 // the seed, the arena's demonstrations and their features throw CannotResume.
+// The incremental protocol keeps its runs in `cache` (its own, when null; a new design's must
+// be empty); observers may save its new runs after each event. To resume, `cache` must hold
+// exactly the runs of earlier's last event's `cache_runs` (a saved cache cut there).
 DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings,
-                                DemoChoObserver* observer, const DemoChoResult* earlier = nullptr);
+                                DemoChoObserver* observer, const DemoChoResult* earlier = nullptr, exec::RunCache* cache = nullptr);
 
 // Throws CannotResume (or std::invalid_argument, as demonstration_cho) when demonstration_cho
-// could not go on from `earlier`; runs nothing.
-void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier);
+// could not go on from `earlier` (with `cache`, for the incremental protocol); runs nothing and
+// leaves `cache` as it is.
+void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier,
+                     exec::RunCache* cache = nullptr);
 
 }  // namespace sms::design

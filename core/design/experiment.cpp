@@ -7,6 +7,7 @@
 #include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/missions/catalog.hpp"
+#include "core/stats/summary.hpp"
 
 namespace sms::design {
 
@@ -22,10 +23,11 @@ struct Task {
   std::string method;
 };
 
-// Runs a design is expected to take, its final scoring included.
+// Runs a design is expected to take, its final scoring included (an incremental design may
+// end sooner).
 int nominal_runs(const std::string& method, const ExperimentSettings& s) {
   const DemoChoSettings demo;
-  if (method == "demo-cho") return s.iterations * (s.budget + demo.feature_runs) + demo.feature_runs + s.evaluation_runs;
+  if (is_demo_cho_method(method)) return s.iterations * (s.budget + demo.feature_runs) + demo.feature_runs + s.evaluation_runs;
   return s.budget + s.evaluation_runs;
 }
 
@@ -53,18 +55,19 @@ class RunCounter final : public DesignObserver, public DemoChoObserver {
 // would read as a burst of speed).
 class DemoChoTracker final : public DemoChoObserver {
  public:
-  DemoChoTracker(RunCounter& counter, ExperimentProgress* progress, ExperimentResult& result)
-      : counter_(counter), progress_(progress), result_(result), earlier_runs_(result.in_progress->so_far.runs_used) {}
+  DemoChoTracker(RunCounter& counter, ExperimentProgress* progress, ExperimentResult& result, const exec::RunCache* runs)
+      : counter_(counter), progress_(progress), result_(result), runs_(runs), earlier_runs_(result.in_progress->so_far.runs_used) {}
   void on_progress(int used, int planned) override { counter_.on_progress(used - earlier_runs_, planned - earlier_runs_); }
   void on_event(const DemoChoEvent& event) override {
     add_event(result_.in_progress->so_far, event);
-    if (progress_) progress_->on_iteration(result_);
+    if (progress_) progress_->on_iteration(result_, runs_);
   }
 
  private:
   RunCounter& counter_;
   ExperimentProgress* progress_;
   ExperimentResult& result_;
+  const exec::RunCache* runs_;
   int earlier_runs_;
 };
 
@@ -77,25 +80,30 @@ class Protocol {
   // Runs the design of `task` (a Demonstration-Cho one from `in_progress` when it is that
   // design), keeping it in result.in_progress while it runs; returns its runs in this call
   // (final scoring included) through `runs`.
-  DesignOutcome run(const Task& task, ExperimentResult& result, const DesignInProgress* in_progress, int& runs) {
+  DesignOutcome run(const Task& task, ExperimentResult& result, const DesignInProgress* in_progress, exec::RunCache* in_progress_runs,
+                    int& runs) {
     const std::uint64_t seed = experiment_design_seed(s_.seed, task.design);
-    DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}};
+    DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}, {}, 0};
     exec::ControllerKind kind = exec::ControllerKind::Pfsm;
-    if (task.method == "demo-cho") {
-      DemoChoSettings demo;
-      demo.iterations = s_.iterations;
-      demo.budget_per_iteration = s_.budget;
-      demo.features = s_.features;
-      demo.race_test = s_.race_test;
-      demo.seed = seed;
-      const bool resumed = in_progress && in_progress->design == task.design && in_progress->seed == seed;
-      result.in_progress = resumed ? *in_progress : DesignInProgress{task.design, seed, {}};
-      DemoChoTracker tracker(counter_, progress_, result);
-      const DemoChoResult d = demonstration_cho(arena_, evaluator_, demo, &tracker, resumed ? &in_progress->so_far : nullptr);
+    if (is_demo_cho_method(task.method)) {
+      const DemoChoSettings demo = demo_cho_settings(task.method, seed);
+      const bool resumed = in_progress && in_progress->method == task.method && in_progress->design == task.design && in_progress->seed == seed;
+      result.in_progress = resumed ? *in_progress : DesignInProgress{task.design, seed, {}, task.method};
+      // A design started here keeps its runs in a cache of its own, of the scope the caller's has.
+      exec::RunCache own(in_progress_runs ? in_progress_runs->scope() : exec::RunScope{});
+      exec::RunCache* cache = resumed && in_progress_runs ? in_progress_runs : &own;
+      const bool incremental = demo.protocol == DemoChoProtocol::Incremental;
+      DemoChoTracker tracker(counter_, progress_, result, incremental ? cache : nullptr);
+      const DemoChoResult d =
+          demonstration_cho(arena_, evaluator_, demo, &tracker, resumed ? &in_progress->so_far : nullptr, incremental ? cache : nullptr);
       if (d.stopped) throw exec::Cancelled();
       result.in_progress.reset();
       outcome.controller = d.best_design;
-      for (const auto& e : d.events) outcome.t_curve.push_back(e.t);
+      for (const auto& e : d.events) {
+        outcome.t_curve.push_back(e.t);
+        outcome.simulations.push_back(e.runs_used);
+      }
+      outcome.runs = d.runs_used;
       runs = d.runs_used - (resumed ? in_progress->so_far.runs_used : 0);
     } else {
       const DesignSettings objective{s_.budget, seed, info_.direction, s_.race_test};
@@ -105,6 +113,7 @@ class Protocol {
       outcome.controller = r.best.controller;
       kind = r.kind;
       runs = r.budget_used;
+      outcome.runs = r.budget_used;
     }
     outcome.score = evaluate(evaluator_, kind, outcome.controller, s_.evaluation_runs, seed);
     runs += s_.evaluation_runs;
@@ -114,6 +123,20 @@ class Protocol {
   RunCounter& counter() { return counter_; }
 
  private:
+  DemoChoSettings demo_cho_settings(const std::string& method, std::uint64_t seed) const {
+    DemoChoSettings demo;
+    demo.iterations = s_.iterations;
+    demo.budget_per_iteration = s_.budget;
+    demo.features = s_.features;
+    demo.race_test = s_.race_test;
+    demo.seed = seed;
+    demo.protocol = method == "demo-cho-thesis" ? DemoChoProtocol::Thesis : DemoChoProtocol::Incremental;
+    demo.warm_start = s_.warm_start;
+    demo.epsilon = s_.epsilon;
+    demo.patience = s_.patience;
+    return demo;
+  }
+
   const Arena& arena_;
   exec::Evaluator& evaluator_;
   const ExperimentSettings& s_;
@@ -141,11 +164,20 @@ std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const 
   return out;
 }
 
+double median_runs(const ExperimentResult& result, const std::string& method) {
+  std::vector<double> runs;
+  for (const DesignOutcome& d : result.designs)
+    if (d.method == method) runs.push_back(d.runs);
+  return runs.empty() ? 0 : stats::summarise(runs).median;
+}
+
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
+
+bool is_demo_cho_method(const std::string& method) { return method == "demo-cho" || method == "demo-cho-thesis"; }
 
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s,
                                 ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier,
-                                const DesignInProgress* in_progress) {
+                                const DesignInProgress* in_progress, exec::RunCache* in_progress_runs) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   if (!info) throw std::invalid_argument("the experiment scores designs on the mission's objective, and the arena names none");
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration for Demonstration-Cho");
@@ -170,7 +202,7 @@ ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, 
       planned_after -= nominal_runs(task.method, s);
       protocol.counter().start_design(runs_before, planned_after + s.evaluation_runs);  // its own scoring comes after
       int runs = 0;
-      DesignOutcome done = protocol.run(task, result, in_progress, runs);
+      DesignOutcome done = protocol.run(task, result, in_progress, in_progress_runs, runs);
       result.designs.push_back(std::move(done));
       runs_before += runs;
       if (progress) {

@@ -24,15 +24,21 @@ struct ExperimentSettings {
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
+  // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
+  WarmStart warm_start = WarmStart::Archive;
+  std::optional<double> epsilon;
+  int patience = 3;
 };
 
 struct DesignOutcome {
-  std::string method;  // "demo-cho", "chocolate" or "evostick"
+  std::string method;  // one of kExperimentMethods
   int design = 0;      // 1..K
   std::uint64_t seed = 0;
   std::string controller;
   double score = 0;           // mean over the evaluation runs on the explicit objective
   std::vector<double> t_curve;  // Demonstration-Cho: t_i per iteration
+  std::vector<int> simulations;  // Demonstration-Cho: the simulations run by the end of each iteration
+  int runs = 0;                  // the simulations the design used (its final scoring not counted)
 };
 
 // The Demonstration-Cho design an experiment is in the middle of, as far as it got: what a
@@ -41,6 +47,7 @@ struct DesignInProgress {
   int design = 0;  // k
   std::uint64_t seed = 0;
   DemoChoResult so_far;
+  std::string method = "demo-cho";  // demo-cho (incremental) or demo-cho-thesis
 };
 
 struct ExperimentResult {
@@ -54,8 +61,9 @@ struct ExperimentProgress {
   virtual ~ExperimentProgress() = default;
   // After each design: `so_far` holds every design done (taken over ones included), the newest last.
   virtual void on_design(const ExperimentResult& so_far, int total) = 0;
-  // After each iteration of a Demonstration-Cho design, with it in `so_far.in_progress`.
-  virtual void on_iteration(const ExperimentResult& so_far) { (void)so_far; }
+  // After each iteration of a Demonstration-Cho design, with it in `so_far.in_progress`, and for
+  // the incremental protocol the runs it has made (what a resumed experiment needs again).
+  virtual void on_iteration(const ExperimentResult& so_far, const exec::RunCache* runs) { (void)so_far, (void)runs; }
   // Simulations of the designs run in this call: used so far and planned (a design still to
   // come counts at its nominal plan, so `planned` settles as designs end).
   virtual void on_runs(int used, int planned) { (void)used, (void)planned; }
@@ -63,9 +71,14 @@ struct ExperimentProgress {
 
 // The designs' scores grouped by method, in the protocol's order of the methods (those with designs).
 std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result);
+// The median of the simulations the method's designs used (0 when it has none).
+double median_runs(const ExperimentResult& result, const std::string& method);
 
-// The methods in the order the protocol runs them for each k.
-inline constexpr const char* kExperimentMethods[] = {"demo-cho", "chocolate", "evostick"};
+// The methods in the order the protocol runs them for each k: Demonstration-Cho with the
+// incremental protocol, with the thesis's, Objective-Cho and Objective-Evo.
+inline constexpr const char* kExperimentMethods[] = {"demo-cho", "demo-cho-thesis", "chocolate", "evostick"};
+inline constexpr int kExperimentMethodCount = 4;
+bool is_demo_cho_method(const std::string& method);
 
 // A design's seed in an experiment of seed `seed`: every design depends only on it, so designs
 // done before (`earlier`, e.g. read back from an interrupted experiment's files) can be taken
@@ -75,9 +88,11 @@ std::uint64_t experiment_design_seed(std::uint64_t seed, int design);
 // Throws std::invalid_argument when the arena has no objective or no demonstration. Designs of
 // `earlier` whose method, number and seed match a design of the protocol are reused; the
 // Demonstration-Cho design `in_progress` matches goes on from its iterations (CannotResume
-// when they do not follow from its seed and the demonstrations).
+// when they do not follow from its seed and the demonstrations), an incremental one from
+// `in_progress_runs`, the runs its last iteration recorded. Incremental designs started here
+// keep their runs in caches of `in_progress_runs`'s scope (which observers may save).
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& settings,
                                 ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier = {},
-                                const DesignInProgress* in_progress = nullptr);
+                                const DesignInProgress* in_progress = nullptr, exec::RunCache* in_progress_runs = nullptr);
 
 }  // namespace sms::design

@@ -55,12 +55,8 @@ int irace_configurations(int iteration, int iteration_budget, const IraceSetting
 
 namespace {
 
-// Each configuration carries its own sampling model: a probability vector per categorical
-// parameter and a standard deviation per numeric one; new configurations inherit their parent's.
-struct Model {
-  std::vector<std::vector<double>> probabilities;
-  std::vector<double> sigma;
-};
+// Each configuration carries its own sampling model; new configurations inherit their parent's.
+using Model = SamplingModel;
 
 struct Candidate {
   Configuration configuration;
@@ -91,7 +87,9 @@ class Irace {
       settle_interrupted_race();
     }
     result.budget_used = used_;
+    result.evaluations = evaluations_;
     if (!elites_.empty()) result.best = elite_report(elites_.front());
+    for (std::size_t e : elites_) result.final_elites.push_back({candidates_[e].configuration, candidates_[e].model});
     return result;
   }
 
@@ -105,10 +103,12 @@ class Irace {
     const int n = irace_configurations(iteration, iteration_budget, s_, static_cast<int>(elites_.size()), old_instances);
     const int fresh = n - static_cast<int>(elites_.size());
     if (fresh < 1 || iteration_budget < s_.first_test) return false;
+    if (s_.evaluation_limit > 0 && evaluations_ >= s_.evaluation_limit) return false;
     std::vector<std::size_t> race = elites_;
     configurations_before_ = static_cast<int>(candidates_.size()) - static_cast<int>(elites_.size());
     if (iteration == 1) {
-      for (int k = 0; k < fresh; ++k) race.push_back(add_candidate(sample_uniform(), initial_model()));
+      int k = add_start_configurations(fresh, race);
+      for (; k < fresh; ++k) race.push_back(add_candidate(sample_uniform(), initial_model()));
     } else {
       update_models(iteration, fresh);
       for (int k = 0; k < fresh; ++k) race.push_back(sample_from_elites(fresh));
@@ -130,6 +130,30 @@ class Irace {
   }
 
   Configuration sample_uniform() { return uniform_configuration(space_, rng_); }
+
+  bool fits(const Model& m) const {
+    if (m.probabilities.size() != space_.size() || m.sigma.size() != space_.size()) return false;
+    for (std::size_t i = 0; i < space_.size(); ++i) {
+      const Parameter& p = space_.parameters[i];
+      const std::size_t categories = p.type == ParameterType::Categorical ? static_cast<std::size_t>(p.upper + 1) : 0;
+      if (m.probabilities[i].size() != categories) return false;
+    }
+    return true;
+  }
+
+  // The settings' start configurations, up to `room` distinct ones; returns how many joined.
+  int add_start_configurations(int room, std::vector<std::size_t>& race) {
+    int added = 0;
+    for (const StartConfiguration& start : s_.start) {
+      if (added >= room) break;
+      Configuration c = start.configuration;
+      normalise(space_, c);
+      if (!is_new(c)) continue;
+      race.push_back(add_candidate(std::move(c), start.model && fits(*start.model) ? *start.model : initial_model()));
+      ++added;
+    }
+    return added;
+  }
 
   double truncated_normal(double mean, double sigma, double low, double high) {
     if (sigma <= 0 || high <= low) return std::clamp(mean, low, high);
@@ -251,7 +275,7 @@ class Irace {
   // ---------------------------------------------------------------- racing
 
   std::size_t new_instance() {
-    seeds_.push_back(rng_.next() >> 1);
+    seeds_.push_back(s_.instance_seed ? s_.instance_seed(seeds_.size()) : rng_.next() >> 1);
     for (Candidate& c : candidates_) c.costs.push_back(kNotRun);
     return seeds_.size() - 1;
   }
@@ -283,7 +307,9 @@ class Irace {
       std::vector<std::size_t> to_run;
       for (std::size_t c : alive)
         if (!is_active(candidates_[c].costs[instance])) to_run.push_back(c);
-      if (used_ - start_used + static_cast<int>(pending.size() + to_run.size()) > iteration_budget) {
+      const bool over_evaluations =
+          s_.evaluation_limit > 0 && evaluations_ + static_cast<int>(pending.size() + to_run.size()) > s_.evaluation_limit;
+      if (over_evaluations || used_ - start_used + price_of(pending, to_run, instance) > iteration_budget) {
         order.resize(static_cast<std::size_t>(step));  // this instance was not run
         run_batch(pending);
         break;
@@ -326,14 +352,30 @@ class Irace {
     elites_ = rank(race_alive_, complete);
   }
 
+  // What the runs pending and those of `instance` would cost of the budget together.
+  int price_of(const std::vector<std::pair<std::size_t, std::size_t>>& pending, const std::vector<std::size_t>& to_run,
+               std::size_t instance) const {
+    if (!s_.price) return static_cast<int>(pending.size() + to_run.size());
+    std::vector<CostQuery> batch = queries(pending);
+    for (std::size_t c : to_run) batch.push_back({&candidates_[c].configuration, seeds_[instance]});
+    return s_.price(batch);
+  }
+
+  std::vector<CostQuery> queries(const std::vector<std::pair<std::size_t, std::size_t>>& runs) const {
+    std::vector<CostQuery> batch;
+    for (const auto& [c, instance] : runs) batch.push_back({&candidates_[c].configuration, seeds_[instance]});
+    return batch;
+  }
+
   // Runs (candidate, instance) pairs as one batch and records their costs.
   void run_batch(const std::vector<std::pair<std::size_t, std::size_t>>& runs) {
     if (runs.empty()) return;
-    std::vector<CostQuery> batch;
-    for (const auto& [c, instance] : runs) batch.push_back({&candidates_[c].configuration, seeds_[instance]});
+    const std::vector<CostQuery> batch = queries(runs);
+    const int price = s_.price ? s_.price(batch) : static_cast<int>(batch.size());
     const std::vector<double> costs = cost_(batch);
     for (std::size_t k = 0; k < runs.size(); ++k) candidates_[runs[k].first].costs[runs[k].second] = costs[k];
-    used_ += static_cast<int>(runs.size());
+    used_ += price;
+    evaluations_ += static_cast<int>(batch.size());
     if (observer_) observer_->on_experiments(used_, s_.budget);
   }
 
@@ -408,6 +450,7 @@ class Irace {
   std::vector<std::uint64_t> seeds_;
   std::vector<std::size_t> elites_;
   int used_ = 0;
+  int evaluations_ = 0;
   std::vector<std::size_t> race_alive_, race_order_;  // the race under way
   int race_instances_ = 0;
   int configurations_before_ = 0;

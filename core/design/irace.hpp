@@ -26,8 +26,28 @@ std::vector<std::string> race_test_names();  // irace's order, the default first
 // The names as a list for messages: "F-test, t-test, t-test-bonferroni or t-test-holm".
 std::string race_test_choices();
 
+// One experiment: a configuration on an instance seed.
+struct CostQuery {
+  const Configuration* configuration = nullptr;
+  std::uint64_t instance_seed = 0;
+};
+
+// How irace samples around a configuration: a probability vector per categorical parameter
+// and a standard deviation per numeric one (empty vectors where a parameter is of the other kind).
+struct SamplingModel {
+  std::vector<std::vector<double>> probabilities;
+  std::vector<double> sigma;
+};
+
+// A configuration to race from the first iteration on (irace's configurations file), with
+// the sampling model it brings from an earlier run (none: irace's initial model).
+struct StartConfiguration {
+  Configuration configuration;
+  std::optional<SamplingModel> model;
+};
+
 struct IraceSettings {
-  int budget = 10000;  // experiments
+  int budget = 10000;  // simulations (experiments, unless `price` says some cost none)
   int first_test = 5;  // T_first
   int each_test = 1;   // T_each
   int mu = 5;
@@ -36,6 +56,16 @@ struct IraceSettings {
   int elitist_limit = 2;  // tests in a row without elimination that end a race
   RaceTest test = RaceTest::Friedman;
   std::uint64_t seed = 0;
+  // What a batch of experiments costs of the budget; unset, one each. A cost function that
+  // answers repeated experiments from a cache prices them at 0, so the budget counts simulations.
+  std::function<int(const std::vector<CostQuery>&)> price;
+  // The seed of the k-th instance the run draws; unset, irace's own generator draws them as
+  // they are needed. A fixed list makes the instances of several irace runs the same.
+  std::function<std::uint64_t(std::size_t)> instance_seed;
+  // Raced in the first iteration before the uniform samples (at most N_1 of them are used).
+  std::vector<StartConfiguration> start;
+  // With `price`, experiments may cost nothing: irace also ends after this many (0: no limit).
+  int evaluation_limit = 0;
 };
 
 // floor(2 + log2 N_param): the planned number of iterations, and the survivors that end a race.
@@ -58,11 +88,6 @@ struct IterationReport {
   std::vector<EliteReport> elites;
 };
 
-// One experiment: a configuration on an instance seed.
-struct CostQuery {
-  const Configuration* configuration = nullptr;
-  std::uint64_t instance_seed = 0;
-};
 // Costs of a batch, in its order. May throw (exec::Cancelled to stop a design).
 using BatchCost = std::function<std::vector<double>(const std::vector<CostQuery>&)>;
 
@@ -75,7 +100,9 @@ class IraceObserver {
 
 struct IraceResult {
   EliteReport best;
-  int budget_used = 0;
+  int budget_used = 0;  // as `price` counts
+  int evaluations = 0;  // experiments, priced or not
+  std::vector<StartConfiguration> final_elites;  // best first, with their sampling models
   std::vector<IterationReport> history;
   bool stopped = false;  // the cost function threw exec::Cancelled; best is the last known
 };

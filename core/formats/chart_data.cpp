@@ -40,35 +40,55 @@ std::string title_of(const json& doc) {
   return objective.empty() || objective == arena ? arena : arena + " (" + objective + ")";
 }
 
+// Version 1 of experiment.json had one Demonstration-Cho, the thesis's loop, named demo-cho.
+bool version_1(const json& doc) { return !doc.contains("version") || doc["version"] == 1; }
+
 }  // namespace
 
-SeriesRead read_t_curves(std::string_view text) {
+SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
   SeriesRead out;
   const auto doc = parse(text, out.error);
   if (!doc) return out;
   out.title = title_of(*doc);
+  const bool simulations = axis == TPlotAxis::Simulations;
   const std::string format = format_of(*doc);
   if (format == "swarm-mission-studio/design") {
     if (doc->value("method", std::string()) != "demo-cho" || !(*doc)["t_curve"].is_array()) {
       out.error = "this design result has no t-curve (only Demonstration-Cho designs have one)";
       return out;
     }
-    NamedSeries curve{"design", {}};
+    NamedSeries curve{"design", {}, {}, {}};
     for (const json& event : (*doc)["t_curve"]) {
       if (!event.is_object() || !event.contains("t") || !event["t"].is_number()) {
         out.error = "/t_curve: every event needs a number \"t\"";
         return out;
       }
       curve.values.push_back(event["t"].get<double>());
+      if (!simulations) continue;
+      if (!event.contains("runs_used") || !event["runs_used"].is_number()) {
+        out.error = "/t_curve: every event needs a number \"runs_used\" to be drawn over simulations";
+        return out;
+      }
+      curve.x.push_back(event["runs_used"].get<double>());
     }
     out.series.push_back(std::move(curve));
   } else if (format == "swarm-mission-studio/experiment") {
     const json& designs = (*doc)["designs"];
     for (std::size_t k = 0; designs.is_array() && k < designs.size(); ++k) {
-      if (!designs[k].contains("t_curve")) continue;
-      NamedSeries curve{"design " + std::to_string(designs[k].value("design", static_cast<int>(k) + 1)), {}};
-      if (!numbers(designs[k]["t_curve"], curve.values)) {
-        out.error = "/designs/" + std::to_string(k) + "/t_curve: must be an array of numbers";
+      const json& d = designs[k];
+      if (!d.is_object() || !d.contains("t_curve")) continue;
+      std::string method = d.contains("method") && d["method"].is_string() ? d["method"].get<std::string>() : "demo-cho";
+      if (version_1(*doc) && method == "demo-cho") method = "demo-cho-thesis";
+      const int number = d.contains("design") && d["design"].is_number_integer() ? d["design"].get<int>() : static_cast<int>(k) + 1;
+      NamedSeries curve{method + " " + std::to_string(number), {}, {}, method};
+      const std::string where = "/designs/" + std::to_string(k);
+      if (!numbers(d["t_curve"], curve.values)) {
+        out.error = where + "/t_curve: must be an array of numbers";
+        out.series.clear();
+        return out;
+      }
+      if (simulations && (!d.contains("simulations") || !numbers(d["simulations"], curve.x) || curve.x.size() != curve.values.size())) {
+        out.error = where + ": no simulations per iteration (an experiment written before they were recorded); draw it over iterations";
         out.series.clear();
         return out;
       }
@@ -102,9 +122,10 @@ SeriesRead read_method_scores(std::string_view text) {
       out.series.clear();
       return out;
     }
-    const std::string method = d["method"].get<std::string>();
+    std::string method = d["method"].get<std::string>();
+    if (version_1(*doc) && method == "demo-cho") method = "demo-cho-thesis";
     auto it = std::find_if(out.series.begin(), out.series.end(), [&](const NamedSeries& s) { return s.label == method; });
-    if (it == out.series.end()) it = out.series.insert(out.series.end(), NamedSeries{method, {}});
+    if (it == out.series.end()) it = out.series.insert(out.series.end(), NamedSeries{method, {}, {}, {}});
     it->values.push_back(d["score"].get<double>());
   }
   return out;

@@ -14,7 +14,13 @@ namespace sms {
 struct NamedSeries {
   std::string label;
   std::vector<double> values;
+  std::vector<double> x;  // where each value is on the x axis; empty: 0, 1, 2, ...
+  std::string group;      // series of one group share a colour and a legend entry (an experiment's method)
 };
+
+// What a t-plot puts on its x axis: the iteration, or the simulations run by its end (so that
+// designs of two protocols compare on what they cost).
+enum class TPlotAxis { Iterations, Simulations };
 
 struct SeriesRead {
   std::vector<NamedSeries> series;
@@ -23,8 +29,8 @@ struct SeriesRead {
 };
 
 // A design result of method demo-cho (one curve) or an experiment (one curve per
-// Demonstration-Cho design).
-SeriesRead read_t_curves(std::string_view json);
+// Demonstration-Cho design, grouped by method).
+SeriesRead read_t_curves(std::string_view json, TPlotAxis axis = TPlotAxis::Iterations);
 // An experiment's designs' scores, one series per method, in the order the methods appear.
 SeriesRead read_method_scores(std::string_view json);
 

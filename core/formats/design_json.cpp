@@ -47,9 +47,21 @@ bool read_numbers(const json& doc, const std::string& where, const char* key, st
 }  // namespace
 
 ordered_json demo_cho_event_to_json(const design::DemoChoEvent& e) {
-  return {{"iteration", e.iteration}, {"t", e.t}, {"w_norm", e.w_norm}, {"design", e.design}, {"best_design", e.best_design},
-          {"best_t", e.best_t}, {"best_true_score", optional_number(e.best_true_score)}, {"runs_used", e.runs_used},
-          {"features", e.features}};
+  ordered_json out{{"iteration", e.iteration},
+                   {"t", e.t},
+                   {"w_norm", e.w_norm},
+                   {"design", e.design},
+                   {"best_design", e.best_design},
+                   {"best_t", e.best_t},
+                   {"best_true_score", optional_number(e.best_true_score)},
+                   {"runs_used", e.runs_used},
+                   {"simulations", e.simulations},
+                   {"cache_hits", e.cache_hits},
+                   {"evaluations", e.evaluations()},
+                   {"features", e.features}};
+  if (e.cache_runs > 0) out["cache_runs"] = e.cache_runs;
+  if (!e.elites.empty()) out["elites"] = e.elites;
+  return out;
 }
 
 bool demo_cho_event_from_json(const json& e, const std::string& where, design::DemoChoEvent& out, std::string& error) {
@@ -66,6 +78,20 @@ bool demo_cho_event_from_json(const json& e, const std::string& where, design::D
       !field(e, where, "runs_used", &json::is_number_integer, "an integer", out.runs_used, error) ||
       !read_numbers(e, where, "features", out.features, error))
     return false;
+  // Written since the incremental protocol (session 10); older events read as the thesis's.
+  const auto optional_count = [&](const char* key, int& value) {
+    return !e.contains(key) || field(e, where, key, &json::is_number_unsigned, "a count", value, error);
+  };
+  if (!optional_count("simulations", out.simulations) || !optional_count("cache_hits", out.cache_hits) ||
+      !optional_count("cache_runs", out.cache_runs))
+    return false;
+  if (const auto elites = e.find("elites"); elites != e.end()) {
+    if (!elites->is_array() || !std::all_of(elites->begin(), elites->end(), [](const json& v) { return v.is_string(); })) {
+      error = where + "/elites: expected an array of fsm-config strings";
+      return false;
+    }
+    out.elites = elites->get<std::vector<std::string>>();
+  }
   const auto score = e.find("best_true_score");
   if (score != e.end() && !score->is_null()) {
     if (!score->is_number()) {
@@ -117,9 +143,21 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"test_type", std::string(design::race_test_name(s.race_test))},
                    {"feature_runs", s.feature_runs},
                    {"evaluation_runs", s.evaluation_runs},
-                   {"runs_used", r.runs_used},
-                   {"stopped", r.stopped},
-                   {"seconds", context.seconds}};
+                   {"protocol", std::string(design::demo_cho_protocol_name(s.protocol))}};
+  if (s.protocol == design::DemoChoProtocol::Incremental) {
+    out["warm_start"] = std::string(design::warm_start_name(s.warm_start));
+    out["epsilon"] = r.epsilon;
+    out["epsilon_default"] = !s.epsilon.has_value();
+    out["patience"] = s.patience;
+  }
+  int evaluations = 0, hits = 0;
+  for (const auto& e : r.events) evaluations += e.evaluations(), hits += e.cache_hits;
+  out["runs_used"] = r.runs_used;
+  out["evaluations"] = evaluations;
+  out["cache_hits"] = hits;
+  out["stopped"] = r.stopped;
+  out["end"] = std::string(design::demo_cho_end_name(r.end));
+  out["seconds"] = context.seconds;
   if (!context.arena_digest.empty()) out["arena_digest"] = context.arena_digest;
   out["best"] = r.best_design.empty() ? ordered_json(nullptr)
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
@@ -165,8 +203,23 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
        !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error)) ||
       !json_fields::named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
       !json_fields::named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(),
-                                  s.race_test, error))
+                                  s.race_test, error) ||
+      // Files written before the incremental protocol ran the thesis's loop.
+      !json_fields::named_setting(doc, "protocol", "thesis", design::demo_cho_protocol_named, "a Demonstration-Cho protocol (incremental or thesis)",
+                                  s.protocol, error) ||
+      !json_fields::named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (none, elites, archive or models)",
+                                  s.warm_start, error) ||
+      !json_fields::named_setting(doc, "end", file.result.stopped ? "stopped" : "iterations", design::demo_cho_end_named,
+                                  "a way a design ends", file.result.end, error))
     return std::nullopt;
+  if (s.protocol == design::DemoChoProtocol::Incremental) {
+    bool epsilon_default = true;
+    if (!field(doc, "", "epsilon", &json::is_number, "a number", file.result.epsilon, error) ||
+        !field(doc, "", "epsilon_default", &json::is_boolean, "true or false", epsilon_default, error) ||
+        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
+      return std::nullopt;
+    if (!epsilon_default) s.epsilon = file.result.epsilon;
+  }
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;
   if (!file.result.events.empty()) {
     const design::DemoChoEvent& last = file.result.events.back();

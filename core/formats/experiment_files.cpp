@@ -31,12 +31,13 @@ std::string write_experiment_scores_csv(const design::ExperimentResult& result) 
 }
 
 std::string write_experiment_summary_csv(const design::ExperimentResult& result) {
-  std::string out = "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean\n";
+  std::string out = "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean,median_runs\n";
   for (const auto& [method, scores] : design::scores_by_method(result)) {
     const stats::BoxStats box = stats::box_stats(scores);
     const stats::Summary summary = stats::summarise(scores);
     out += method + "," + std::to_string(scores.size());
-    for (double v : {box.median, box.notch_low, box.notch_high, box.lower_hinge, box.upper_hinge, summary.min, summary.max, summary.mean})
+    for (double v : {box.median, box.notch_low, box.notch_high, box.lower_hinge, box.upper_hinge, summary.min, summary.max, summary.mean,
+                     design::median_runs(result, method)})
       out += "," + format_number(v);
     out += "\n";
   }
@@ -44,12 +45,14 @@ std::string write_experiment_summary_csv(const design::ExperimentResult& result)
 }
 
 std::string write_experiment_t_curves_csv(const design::ExperimentResult& result) {
-  std::string out = "design,iteration,t,best_t\n";
+  std::string out = "method,design,iteration,t,best_t,simulations\n";
   for (const auto& d : result.designs) {
     double best = 0;
     for (std::size_t i = 0; i < d.t_curve.size(); ++i) {
       best = i == 0 ? d.t_curve[i] : std::min(best, d.t_curve[i]);
-      out += std::to_string(d.design) + "," + std::to_string(i) + "," + format_number(d.t_curve[i]) + "," + format_number(best) + "\n";
+      const std::string simulations = i < d.simulations.size() ? std::to_string(d.simulations[i]) : "";
+      out += d.method + "," + std::to_string(d.design) + "," + std::to_string(i) + "," + format_number(d.t_curve[i]) + "," +
+             format_number(best) + "," + simulations + "\n";
     }
   }
   return out;
@@ -58,7 +61,7 @@ std::string write_experiment_t_curves_csv(const design::ExperimentResult& result
 std::string write_experiment_json(const design::ExperimentResult& result, const design::ExperimentSettings& s,
                                   const ExperimentHeader& header) {
   nlohmann::ordered_json out{{"format", "swarm-mission-studio/experiment"},
-                             {"version", 1},
+                             {"version", 2},
                              {"arena", header.arena},
                              {"objective", header.objective},
                              {"arena_digest", header.arena_digest},
@@ -69,19 +72,23 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"features", std::string(design::feature_kind_name(s.features))},
                              {"test_type", std::string(design::race_test_name(s.race_test))},
                              {"seed", s.seed},
+                             {"warm_start", std::string(design::warm_start_name(s.warm_start))},
+                             {"epsilon", s.epsilon ? nlohmann::ordered_json(*s.epsilon) : nlohmann::ordered_json("demonstrations")},
+                             {"patience", s.patience},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
   for (const auto& d : result.designs) {
     nlohmann::ordered_json item{{"method", d.method}, {"design", d.design}, {"seed", d.seed}, {"score", d.score},
-                                {"controller", d.controller}};
+                                {"controller", d.controller}, {"runs", d.runs}};
     if (!d.t_curve.empty()) item["t_curve"] = d.t_curve;
+    if (!d.simulations.empty()) item["simulations"] = d.simulations;
     designs.push_back(item);
   }
   out["designs"] = designs;
   if (const auto& running = result.in_progress) {
     nlohmann::ordered_json curve = nlohmann::ordered_json::array();
     for (const auto& e : running->so_far.events) curve.push_back(demo_cho_event_to_json(e));
-    out["in_progress"] = {{"method", "demo-cho"}, {"design", running->design}, {"seed", running->seed},
+    out["in_progress"] = {{"method", running->method}, {"design", running->design}, {"seed", running->seed},
                           {"runs_used", running->so_far.runs_used}, {"t_curve", curve}};
   }
   return out.dump(1) + "\n";
@@ -93,14 +100,18 @@ using nlohmann::json;
 using json_fields::field;
 using json_fields::named_setting;
 
+// Version 1 had one Demonstration-Cho, the thesis's loop, named "demo-cho".
+std::string method_of(std::string method, int version) { return version < 2 && method == "demo-cho" ? "demo-cho-thesis" : method; }
+
 // The Demonstration-Cho design the experiment was in the middle of.
-bool read_in_progress(const json& doc, std::optional<design::DesignInProgress>& out, std::string& error) {
+bool read_in_progress(const json& doc, int version, std::optional<design::DesignInProgress>& out, std::string& error) {
   const auto it = doc.find("in_progress");
   if (it == doc.end() || it->is_null()) return true;
   design::DesignInProgress running;
   const std::string where = "/in_progress";
-  if (!it->is_object() || it->value("method", std::string()) != "demo-cho") {
-    error = where + ": expected a Demonstration-Cho design (\"method\": \"demo-cho\")";
+  if (!it->is_object() || !it->contains("method") || !(*it)["method"].is_string() ||
+      !design::is_demo_cho_method(running.method = method_of((*it)["method"].get<std::string>(), version))) {
+    error = where + ": expected a Demonstration-Cho design (\"method\": \"demo-cho\" or \"demo-cho-thesis\")";
     return false;
   }
   if (!field(*it, where, "design", &json::is_number_integer, "an integer", running.design, error) ||
@@ -112,7 +123,7 @@ bool read_in_progress(const json& doc, std::optional<design::DesignInProgress>& 
   return true;
 }
 
-bool read_design(const json& d, const std::string& where, design::DesignOutcome& out, std::string& error) {
+bool read_design(const json& d, const std::string& where, int version, design::DesignOutcome& out, std::string& error) {
   if (!d.is_object()) {
     error = where + ": expected an object";
     return false;
@@ -123,10 +134,19 @@ bool read_design(const json& d, const std::string& where, design::DesignOutcome&
       !field(d, where, "score", &json::is_number, "a number", out.score, error) ||
       !field(d, where, "controller", &json::is_string, "a string", out.controller, error))
     return false;
+  out.method = method_of(out.method, version);
   if (std::find(std::begin(design::kExperimentMethods), std::end(design::kExperimentMethods), out.method) ==
       std::end(design::kExperimentMethods)) {
-    error = where + "/method: '" + out.method + "' is not demo-cho, chocolate or evostick";
+    error = where + "/method: '" + out.method + "' is not demo-cho, demo-cho-thesis, chocolate or evostick";
     return false;
+  }
+  if (d.contains("runs") && !field(d, where, "runs", &json::is_number_unsigned, "a count", out.runs, error)) return false;
+  if (const auto sims = d.find("simulations"); sims != d.end()) {
+    if (!sims->is_array() || !std::all_of(sims->begin(), sims->end(), [](const json& v) { return v.is_number_unsigned(); })) {
+      error = where + "/simulations: expected an array of counts";
+      return false;
+    }
+    out.simulations = sims->get<std::vector<int>>();
   }
   if (const auto curve = d.find("t_curve"); curve != d.end()) {
     if (!curve->is_array()) {
@@ -174,8 +194,28 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
-  if (!json_fields::array_field(doc, "designs", read_design, file.result.designs, error) ||
-      !read_in_progress(doc, file.result.in_progress, error))
+  // Version 1 (before session 10): no incremental Demonstration-Cho, so none of its settings.
+  int version = 1;
+  if (doc.contains("version") && !field(doc, "", "version", &json::is_number_unsigned, "a version number", version, error))
+    return std::nullopt;
+  if (version >= 2) {
+    if (!named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (none, elites, archive or models)",
+                       s.warm_start, error) ||
+        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
+      return std::nullopt;
+    const auto epsilon = doc.find("epsilon");
+    if (epsilon != doc.end() && epsilon->is_number()) {
+      s.epsilon = epsilon->get<double>();
+    } else if (epsilon == doc.end() || *epsilon != "demonstrations") {
+      error = "/epsilon: expected a number, or \"demonstrations\" for their standard error";
+      return std::nullopt;
+    }
+  }
+  const auto read = [version](const json& d, const std::string& where, design::DesignOutcome& out, std::string& e) {
+    return read_design(d, where, version, out, e);
+  };
+  if (!json_fields::array_field(doc, "designs", read, file.result.designs, error) ||
+      !read_in_progress(doc, version, file.result.in_progress, error))
     return std::nullopt;
   return file;
 }

@@ -11,11 +11,11 @@ namespace sms {
 
 // method,design,seed,score,controller
 std::string write_experiment_scores_csv(const design::ExperimentResult& result);
-// method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean: per method,
-// the numbers of its notched box plot (R's boxplot.stats: two medians differ at about 95%
-// confidence when their notches do not overlap).
+// method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean,median_runs:
+// per method, the numbers of its notched box plot (R's boxplot.stats: two medians differ at
+// about 95% confidence when their notches do not overlap), and the median simulations a design used.
 std::string write_experiment_summary_csv(const design::ExperimentResult& result);
-// design,iteration,t,best_t
+// method,design,iteration,t,best_t,simulations (the simulations run by the end of the iteration)
 std::string write_experiment_t_curves_csv(const design::ExperimentResult& result);
 
 // What experiment.json says about the experiment beside its designs.

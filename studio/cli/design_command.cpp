@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -23,6 +24,7 @@
 #include "studio/cli/design_report.hpp"
 #include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
+#include "studio/store/run_cache_store.hpp"
 
 namespace sms::cli {
 
@@ -39,7 +41,18 @@ struct DesignOptions {
   double length_s = 0;
   bool json_lines = false;
   std::string resume;  // demo-cho: the result file of the design to go on with
+  // demo-cho's protocol, and the incremental protocol's settings.
+  std::string protocol = "incremental", warm_start = "archive";
+  std::optional<double> epsilon;
+  int patience = 3;
+  bool no_cache = false;
+  std::string cache;  // the run cache file (default: beside -o)
 };
+
+// Where the incremental design keeps its run cache: --cache, or beside the result file.
+std::filesystem::path cache_path(const DesignOptions& o, const std::string& result) {
+  return o.cache.empty() ? store::run_cache_path_for(result) : std::filesystem::path(o.cache);
+}
 
 // The evaluator for the command, or nullptr after reporting why there is none.
 std::unique_ptr<exec::Evaluator> evaluator_or_report(const DesignOptions& o, const exec::SimulationTarget& target, int& exit_code) {
@@ -113,6 +126,18 @@ std::string add_held_out_score(const DesignOptions& o, exec::Evaluator& pool, ex
          "\n";
 }
 
+// How a design ended, for people: "ran its 10 iterations", "converged (t <= 0.12)".
+std::string end_text(const design::DemoChoResult& r) {
+  switch (r.end) {
+    case design::DemoChoEnd::Iterations: return "ran the iterations asked for";
+    case design::DemoChoEnd::Matched: return "matched the demonstrations (t = 0)";
+    case design::DemoChoEnd::Converged: return "converged (t <= epsilon = " + format_rounded(r.epsilon, 4) + ")";
+    case design::DemoChoEnd::NoProgress: return "ended: t fell no further for --patience iterations";
+    case design::DemoChoEnd::Stopped: return "was stopped";
+  }
+  return "";
+}
+
 // Why the Demonstration-Cho design in `file` cannot go on under these settings; empty if it can.
 std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const std::string& arena_digest) {
   const design::DemoChoSettings& was = file.settings;
@@ -121,6 +146,12 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
   };
   if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
     return why;
+  if (was.protocol != s.protocol)
+    return setting_differs("--protocol", std::string(design::demo_cho_protocol_name(was.protocol)),
+                           std::string(design::demo_cho_protocol_name(s.protocol)));
+  if (s.protocol == design::DemoChoProtocol::Incremental && was.warm_start != s.warm_start)
+    return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)),
+                           std::string(design::warm_start_name(s.warm_start)));
   if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
     return "it averaged " + std::to_string(was.feature_runs) + " runs into a design's features and scored the best on " +
            std::to_string(was.evaluation_runs) + ", not " + std::to_string(s.feature_runs) + " and " + std::to_string(s.evaluation_runs);
@@ -130,9 +161,27 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
   return "";
 }
 
+// The runs the incremental design in `file` had made: its cache cut where its last iteration
+// recorded, or nullopt after saying why there is none.
+std::optional<exec::RunCache> earlier_cache_or_report(const DesignOptions& o, const DemoChoFile& file, const exec::RunScope& scope,
+                                                      int& exit_code) {
+  const std::filesystem::path path = cache_path(o, o.resume);
+  const std::size_t runs = file.result.events.empty() ? 0 : static_cast<std::size_t>(file.result.events.back().cache_runs);
+  std::string error;
+  auto cache = store::read_run_cache_file(path, runs, scope, error);
+  if (!cache) {
+    std::cerr << "studio: cannot resume the design in " << o.resume << ": " << error
+              << " (the incremental protocol needs the runs it had made; --cache names the file if it moved)\n";
+    exit_code = kExitBadInput;
+  }
+  return cache;
+}
+
 // The design --resume names, checked against this command, or nullopt after saying why not.
+// For the incremental protocol, `cache` receives its runs.
 std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
-                                                    const design::DemoChoSettings& s, const std::string& arena_digest, int& exit_code) {
+                                                    const design::DemoChoSettings& s, const std::string& arena_digest,
+                                                    exec::RunCache& cache, int& exit_code) {
   std::string error;
   const auto text = read_text_file(o.resume, error);
   auto file = text ? read_demo_cho_json(*text, error) : std::nullopt;
@@ -146,8 +195,13 @@ std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, cons
     exit_code = kExitBadInput;
     return std::nullopt;
   }
+  if (s.protocol == design::DemoChoProtocol::Incremental) {
+    auto runs = earlier_cache_or_report(o, *file, cache.scope(), exit_code);
+    if (!runs) return std::nullopt;
+    cache = std::move(*runs);
+  }
   try {
-    design::check_resumable(arena, pool, s, file->result);
+    design::check_resumable(arena, pool, s, file->result, &cache);
   } catch (const std::invalid_argument& e) {
     std::cerr << "studio: " << o.resume << ": " << e.what() << "\n";
     exit_code = kExitBadInput;
@@ -155,36 +209,74 @@ std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, cons
   }
   const auto& events = file->result.events;
   const int done = events.empty() ? 0 : events.back().iteration;
-  if (!events.empty() && (done == s.iterations || events.back().t == 0))
+  const bool ended_early = file->result.end == design::DemoChoEnd::Converged || file->result.end == design::DemoChoEnd::NoProgress;
+  if (!events.empty() && (done == s.iterations || events.back().t == 0 || ended_early))
     std::cerr << "studio: " << o.resume << " is complete after " << done << " iterations"
-              << (events.back().t == 0 ? " (t = 0: its designs match the demonstrations)" : "; a larger --iterations extends it") << "\n";
+              << (events.back().t == 0 ? " (t = 0: its designs match the demonstrations)"
+                  : ended_early        ? " (it " + end_text(file->result) + "; a larger --patience or a smaller --epsilon goes on)"
+                                       : "; a larger --iterations extends it")
+              << "\n";
   else
     std::cerr << "studio: resuming " << o.resume << " after iteration " << done << " of " << s.iterations << " ("
               << file->result.runs_used << " runs so far)\n";
   return file;
 }
 
-void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
+design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& arena) {
   design::DemoChoSettings settings;
   settings.iterations = o.iterations;
   settings.budget_per_iteration = o.budget;
-  settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the name
+  settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the names
   settings.seed = o.seed;
-  settings.race_test = *design::race_test_named(o.test_type);  // CLI11 checked the name
+  settings.race_test = *design::race_test_named(o.test_type);
+  settings.protocol = *design::demo_cho_protocol_named(o.protocol);
+  settings.warm_start = *design::warm_start_named(o.warm_start);
+  settings.epsilon = o.epsilon;
+  settings.patience = o.patience;
+  settings.serve_cached_runs = !o.no_cache;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
+  return settings;
+}
+
+// The file the incremental design saves its runs to, started with the runs it goes on from;
+// nullopt when there is none (the thesis's loop, or no file to save beside) or after saying
+// why it cannot be written.
+std::optional<store::RunCacheFile> cache_file_or_report(const DesignOptions& o, const design::DemoChoSettings& s,
+                                                        const exec::RunCache& cache, bool& failed, int& exit_code) {
+  failed = false;
+  if (s.protocol != design::DemoChoProtocol::Incremental || (o.output.empty() && o.cache.empty())) return std::nullopt;
+  store::RunCacheFile file(cache_path(o, o.output));
+  std::string error;
+  if (!file.start(cache, error)) {
+    std::cerr << "studio: " << error << "\n";
+    exit_code = kExitIo;
+    failed = true;
+    return std::nullopt;
+  }
+  return file;
+}
+
+void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
+  const design::DemoChoSettings settings = demo_cho_settings(o, arena);
   DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(write_arena_json(arena))};
+  exec::RunCache cache({context.arena_digest, arena.mission.length_s, arena.mission.robots});
   std::optional<DemoChoFile> earlier;
   if (!o.resume.empty()) {
-    earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, exit_code);
+    earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, cache, exit_code);
     if (!earlier) return;
     context.seconds = earlier->context.seconds;
   }
+  bool failed = false;
+  auto cache_file = cache_file_or_report(o, settings, cache, failed, exit_code);
+  if (failed) return;
   DesignReport report(o.json_lines, exec::ControllerKind::Pfsm);
-  DemoChoCheckpoint checkpoint(report, o.output, settings, context, earlier ? earlier->result : design::DemoChoResult{});
+  design::DemoChoResult so_far = earlier ? earlier->result : design::DemoChoResult{};
+  so_far.epsilon = design::demo_cho_epsilon(arena, settings);
+  DemoChoCheckpoint checkpoint(report, o.output, settings, context, so_far, &cache, cache_file ? &*cache_file : nullptr);
   const auto start = std::chrono::steady_clock::now();
   design::DemoChoResult result;
   if (!run_reporting_errors(o, report, exit_code, [&] {
-        result = design::demonstration_cho(arena, pool, settings, &checkpoint, earlier ? &earlier->result : nullptr);
+        result = design::demonstration_cho(arena, pool, settings, &checkpoint, earlier ? &earlier->result : nullptr, &cache);
       }))
     return;
   const double seconds = seconds_since(start);
@@ -195,7 +287,8 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
                             ? ""
                             : "fsm-config: " + result.best_design + "\nbest t " + format_rounded(result.best_t, 4) + " after " +
                                   std::to_string(iterations) + (iterations == 1 ? " iteration, " : " iterations, ") +
-                                  std::to_string(result.runs_used) + " runs in " + format_rounded(context.seconds, 1) + " s\n";
+                                  std::to_string(result.runs_used) + " runs in " + format_rounded(context.seconds, 1) + " s" +
+                                  (result.stopped ? "" : "; it " + end_text(result)) + "\n";
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
@@ -293,7 +386,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "t-test, t-test-bonferroni or t-test-holm (keep what is best on average)")
       ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
-  cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration)")->check(CLI::Range(10, 10000000))->capture_default_str();
+  cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration; incremental: runs the cache answers cost none)")->check(CLI::Range(10, 10000000))->capture_default_str();
   cmd->add_option("--seed", o->seed, "The design's seed")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "The result file (JSON) to write (required unless --json-lines)");
   cmd->add_flag("--json-lines", o->json_lines,
@@ -307,9 +400,35 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--evaluate-seed", o->evaluate_seed,
                   "The first of --evaluate's seeds; they are consecutive, as studio simulate --seed S --runs N takes them")
       ->capture_default_str();
+  cmd->add_option("--protocol", o->protocol,
+                  "demo-cho: incremental (one run cache for the whole design, the same instances in every iteration, irace "
+                  "started from what earlier iterations found, an end once t stops falling) or thesis (the thesis's loop: "
+                  "every iteration from nothing)")
+      ->check(CLI::IsMember({"incremental", "thesis"}))
+      ->capture_default_str();
+  cmd->add_option("--warm-start", o->warm_start,
+                  "demo-cho incremental: what each irace races first: none, elites (the last elites and the designs), archive "
+                  "(those and the cached controllers best under the new reward) or models (as archive, elites with their "
+                  "sampling models)")
+      ->check(CLI::IsMember({"none", "elites", "archive", "models"}))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", o->epsilon,
+                  "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error, the "
+                  "uncertainty of their mean features)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_flag("--no-cache", o->no_cache,
+                "demo-cho incremental, for tests: simulate every run the cache would answer (and check it is the same); "
+                "the design is the same, only slower");
+  cmd->add_option("--cache", o->cache,
+                  "demo-cho incremental: the run cache file, saved after every iteration and read by --resume "
+                  "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
                   "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations extends it), "
-                  "with the same arena, --budget, --seed, --features and --test-type; -o may name the same file");
+                  "with the same arena, --budget, --seed, --features, --test-type and --protocol (incremental: --warm-start too, and "
+                  "its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

@@ -52,10 +52,13 @@ void DesignReport::on_event(const design::DemoChoEvent& e) {
     line("event", "event", write_demo_cho_event_json(e));
     return;
   }
-  std::fprintf(stderr, "%siteration %d: t = %s, best t = %s%s, %d runs%s\n", bar_.terminal() ? "\r" : "", e.iteration,
+  const std::string cached = e.cache_hits > 0 ? " (" + std::to_string(e.cache_hits) + " of this iteration's " +
+                                                     std::to_string(e.evaluations()) + " evaluations from the run cache)"
+                                               : "";
+  std::fprintf(stderr, "%siteration %d: t = %s, best t = %s%s, %d runs%s%s\n", bar_.terminal() ? "\r" : "", e.iteration,
                format_rounded(e.t, 4).c_str(), format_rounded(e.best_t, 4).c_str(),
                e.best_true_score ? (", best design's score " + format_rounded(*e.best_true_score, 2)).c_str() : "", e.runs_used,
-               bar_.terminal() ? "\033[K" : "");
+               cached.c_str(), bar_.terminal() ? "\033[K" : "");
   std::fflush(stderr);
 }
 

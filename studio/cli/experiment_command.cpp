@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "core/design/experiment.hpp"
 #include "core/formats/experiment_files.hpp"
 #include "core/formats/arena_json.hpp"
+#include "core/formats/number_text.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/cli/arena_files.hpp"
@@ -18,6 +20,7 @@
 #include "studio/cli/experiment_report.hpp"
 #include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
+#include "studio/store/run_cache_store.hpp"
 
 namespace sms::cli {
 
@@ -29,10 +32,15 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test";
+  std::string test_type = "F-test", warm_start = "archive";
   double length_s = 0;
   bool resume = false;
 };
+
+// The runs of the incremental Demonstration-Cho design the experiment is in the middle of.
+fs::path in_progress_runs(const ExperimentOptions& o) { return fs::path(o.output) / "in-progress.runs"; }
+
+std::string epsilon_text(const std::optional<double>& epsilon) { return epsilon ? format_number(*epsilon) : "(the demonstrations')"; }
 
 // A preset key (aac, homing, ...) or an arena file.
 std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
@@ -56,6 +64,10 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.iterations != s.iterations) return setting_differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
   if (was.evaluation_runs != s.evaluation_runs)
     return setting_differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
+  if (was.warm_start != s.warm_start)
+    return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)), std::string(design::warm_start_name(s.warm_start)));
+  if (was.patience != s.patience) return setting_differs("--patience", std::to_string(was.patience), std::to_string(s.patience));
+  if (was.epsilon != s.epsilon) return setting_differs("--epsilon", epsilon_text(was.epsilon), epsilon_text(s.epsilon));
   for (const auto& d : file.result.designs)
     if (d.design > s.designs)
       return "it holds design " + std::to_string(d.design) + " of each method, which --designs " + std::to_string(s.designs) +
@@ -107,6 +119,21 @@ std::optional<design::ExperimentResult> earlier_designs(const ExperimentOptions&
   return file->result;
 }
 
+// The runs the incremental design in progress had made, cut where its last iteration recorded;
+// nullopt after saying why they cannot be read (none needed: an empty cache).
+std::optional<exec::RunCache> in_progress_cache(const ExperimentOptions& o, const design::ExperimentResult& earlier, const exec::RunScope& scope,
+                                                int& exit_code) {
+  const auto& running = earlier.in_progress;
+  if (!running || running->method != "demo-cho" || running->so_far.events.empty()) return exec::RunCache(scope);
+  std::string error;
+  auto cache = store::read_run_cache_file(in_progress_runs(o), static_cast<std::size_t>(running->so_far.events.back().cache_runs), scope, error);
+  if (!cache)
+    std::cerr << "studio: cannot resume Demonstration-Cho design " << running->design << " of " << o.output << ": " << error
+              << " (the incremental protocol needs the runs it had made)\n";
+  if (!cache) exit_code = kExitBadInput;
+  return cache;
+}
+
 // Writes the four files; false after reporting a failure.
 bool save(const fs::path& dir, const design::ExperimentResult& result, const design::ExperimentSettings& settings,
           const ExperimentHeader& header, int& exit_code) {
@@ -127,19 +154,77 @@ bool runnable_or_report(const ExperimentOptions& o, const Arena& arena, int& exi
   return false;
 }
 
+// Saves the experiment after every design and every Demonstration-Cho iteration: the running
+// incremental design's runs first, then the files that count them; each design's wall time
+// goes to timings.csv.
+class Saving final : public ExperimentSaver {
+ public:
+  Saving(const ExperimentOptions& o, const ExperimentHeader& header, exec::Evaluator& pool, int& exit_code)
+      : o_(o), header_(header), pool_(pool), exit_code_(exit_code), runs_(in_progress_runs(o)) {}
+
+  void design_done(const design::ExperimentResult& so_far, double seconds) override {
+    const design::DesignOutcome& d = so_far.designs.back();
+    append_timing(d.method + "," + std::to_string(d.design) + "," + format_rounded(seconds, 1) + "\n");
+    save(so_far);
+    std::error_code ignored;
+    fs::remove(runs_.path(), ignored);  // no design is in progress: its runs are not needed again
+    running_design_ = 0;
+  }
+  void iteration_done(const design::ExperimentResult& so_far, const exec::RunCache* runs) override {
+    if (runs && ok_) {
+      std::string error;
+      const int design = so_far.in_progress->design;
+      if (!(design == running_design_ ? runs_.append(*runs, error) : runs_.start(*runs, error))) {
+        std::cerr << "studio: " << error << "\n";
+        exit_code_ = kExitIo;
+        stop();
+        return;
+      }
+      running_design_ = design;
+    }
+    save(so_far);
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  void save(const design::ExperimentResult& so_far) {
+    if (ok_ && !cli::save(o_.output, so_far, o_.settings, header_, exit_code_)) stop();
+  }
+  void stop() {
+    ok_ = false;
+    pool_.request_stop();
+  }
+  void append_timing(const std::string& line) {
+    const fs::path path = fs::path(o_.output) / "timings.csv";
+    const bool fresh = !fs::exists(path);
+    std::ofstream out(path, std::ios::app);
+    if (fresh) out << "method,design,seconds\n";
+    out << line;
+  }
+
+  const ExperimentOptions& o_;
+  const ExperimentHeader& header_;
+  exec::Evaluator& pool_;
+  int& exit_code_;
+  store::RunCacheFile runs_;
+  int running_design_ = 0;
+  bool ok_ = true;
+};
+
 // Runs the designs still to run, saving all of them after each; the result, or nullopt after
 // reporting a failure (the designs done before it are saved).
 std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, const Arena& arena, const ExperimentHeader& header,
                                                    const design::ExperimentResult& earlier, int& exit_code) {
   try {
+    auto cache = in_progress_cache(o, earlier, {header.arena_digest, arena.mission.length_s, arena.mission.robots}, exit_code);
+    if (!cache) return std::nullopt;
     const auto pool = make_evaluator({arena, arena.mission.objective, sim::settings_for(arena)}, o.evaluation);
     StopOnSignals stop(*pool);
-    bool saved = true;
-    ExperimentReport report(stderr, [&](const design::ExperimentResult& so_far) {
-      if (saved && !(saved = save(o.output, so_far, o.settings, header, exit_code))) pool->request_stop();
-    });
+    Saving saving(o, header, *pool, exit_code);
+    ExperimentReport report(stderr, &saving);
     const auto* running = earlier.in_progress ? &*earlier.in_progress : nullptr;
-    design::ExperimentResult result = design::run_experiment(arena, *pool, o.settings, &report, earlier.designs, running);
+    design::ExperimentResult result = design::run_experiment(arena, *pool, o.settings, &report, earlier.designs, running, &*cache);
+    const bool saved = saving.ok();
     report.finish();
     if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
     if (!saved) return std::nullopt;
@@ -176,7 +261,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
   }
   const auto result = run_saving(o, *arena, header, *earlier, exit_code);
   if (!result) return;
-  const int total = 3 * o.settings.designs;
+  const int total = design::kExperimentMethodCount * o.settings.designs;
   if (result->stopped) {
     std::cerr << "studio: stopped after " << result->designs.size() << " of " << total << " designs; they are in " << o.output
               << ", and the same command with --resume runs the rest\n";
@@ -185,7 +270,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
   }
   if (result->designs.size() == earlier->designs.size() && !save(o.output, *result, o.settings, header, exit_code)) return;
   std::cout << summary_table(*result) << "wrote " << result->designs.size() << " designs to " << o.output
-            << " (scores.csv, summary.csv, t_curves.csv, experiment.json)\n";
+            << " (scores.csv, summary.csv, t_curves.csv, experiment.json; wall times in timings.csv)\n";
 }
 
 // "; Demonstration-Cho design 3 is at its iteration 12 (--resume goes on from there)", or "".
@@ -211,7 +296,8 @@ void summary(const std::string& input, bool csv, int& exit_code) {
     return;
   }
   const auto& s = file->settings;
-  std::cout << file->header.arena << " (" << file->header.objective << "): " << file->result.designs.size() << " of " << 3 * s.designs
+  std::cout << file->header.arena << " (" << file->header.objective << "): " << file->result.designs.size() << " of "
+            << design::kExperimentMethodCount * s.designs
             << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
             << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed
             << (s.race_test == design::RaceTest::Friedman ? "" : ", irace's " + std::string(design::race_test_name(s.race_test)) + " race")
@@ -223,8 +309,8 @@ void summary(const std::string& input, bool csv, int& exit_code) {
 
 void add_experiment(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("experiment",
-                                 "Run the thesis's protocol: K designs per method (demo-cho, chocolate, evostick), "
-                                 "each scored on the mission's objective");
+                                 "Run the thesis's protocol: K designs per method (demo-cho with the incremental protocol, "
+                                 "demo-cho-thesis with the thesis's loop, chocolate, evostick), each scored on the mission's objective");
   auto o = std::make_shared<ExperimentOptions>();
   cmd->add_option("MISSION", o->mission, "A preset (aac, homing, sac, cfa, ...) or an arena file")->required();
   cmd->add_option("--designs", o->settings.designs, "Designs per method (the thesis: 10)")->check(CLI::Range(1, 1000))->capture_default_str();
@@ -244,6 +330,14 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
+  cmd->add_option("--warm-start", o->warm_start, "demo-cho: what each irace races first (as studio design --warm-start)")
+      ->check(CLI::IsMember({"none", "elites", "archive", "models"}))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output,
                   "The directory to write scores.csv, summary.csv, t_curves.csv and experiment.json to (after every design)")
@@ -253,7 +347,8 @@ void add_experiment(CLI::App& app, int& exit_code) {
                 "design it was in goes on after its last iteration, the rest are run (the same settings are required; "
                 "the result equals an uninterrupted run's)");
   cmd->callback([o, &exit_code] {
-    o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the name
+    o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
+    o->settings.warm_start = *design::warm_start_named(o->warm_start);
     experiment(*o, exit_code);
   });
 

@@ -11,9 +11,9 @@
 
 namespace sms::cli {
 
-ExperimentReport::ExperimentReport(std::FILE* out, DesignsDone on_done)
-    : out_(out), terminal_(isatty(fileno(out)) != 0), on_done_(std::move(on_done)), start_(std::chrono::steady_clock::now()),
-      last_draw_(start_), rate_(start_) {}
+ExperimentReport::ExperimentReport(std::FILE* out, ExperimentSaver* saver)
+    : out_(out), terminal_(isatty(fileno(out)) != 0), saver_(saver), start_(std::chrono::steady_clock::now()), last_draw_(start_),
+      last_design_(start_), rate_(start_) {}
 
 double ExperimentReport::seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -40,7 +40,9 @@ void ExperimentReport::draw(const char* end) {
 }
 
 void ExperimentReport::on_design(const design::ExperimentResult& so_far, int total) {
-  if (on_done_) on_done_(so_far);
+  const auto now = std::chrono::steady_clock::now();
+  if (saver_) saver_->design_done(so_far, std::chrono::duration<double>(now - last_design_).count());
+  last_design_ = now;
   const design::DesignOutcome& o = so_far.designs.back();
   std::fprintf(out_, "%s%d/%d: %s design %d scores %s (%.0f s)\n", drawn_ ? "\r\033[K" : "", static_cast<int>(so_far.designs.size()),
                total, o.method.c_str(), o.design, format_rounded(o.score, 2).c_str(), seconds());
@@ -56,15 +58,16 @@ void ExperimentReport::finish() {
 std::string summary_table(const design::ExperimentResult& result) {
   const auto number = [](double v) { return format_rounded(v, 1); };
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %7s %10s  %-23s  %-23s %10s %10s\n", "method", "designs", "median", "notch", "hinges", "min",
-                "max");
+  std::snprintf(line, sizeof line, "%-16s %7s %10s  %-23s  %-23s %10s %10s %12s\n", "method", "designs", "median", "notch", "hinges",
+                "min", "max", "median runs");
   std::string out = line;
   for (const auto& [method, scores] : design::scores_by_method(result)) {
     const stats::BoxStats b = stats::box_stats(scores);
     const auto [min, max] = std::minmax_element(scores.begin(), scores.end());
-    std::snprintf(line, sizeof line, "%-10s %7zu %10s  %-23s  %-23s %10s %10s\n", method.c_str(), scores.size(), number(b.median).c_str(),
-                  (number(b.notch_low) + " .. " + number(b.notch_high)).c_str(),
-                  (number(b.lower_hinge) + " .. " + number(b.upper_hinge)).c_str(), number(*min).c_str(), number(*max).c_str());
+    std::snprintf(line, sizeof line, "%-16s %7zu %10s  %-23s  %-23s %10s %10s %12s\n", method.c_str(), scores.size(),
+                  number(b.median).c_str(), (number(b.notch_low) + " .. " + number(b.notch_high)).c_str(),
+                  (number(b.lower_hinge) + " .. " + number(b.upper_hinge)).c_str(), number(*min).c_str(), number(*max).c_str(),
+                  format_rounded(design::median_runs(result, method), 0).c_str());
     out += line;
   }
   return out;

@@ -5,7 +5,6 @@
 // the bar counts runs, not designs.
 #include <chrono>
 #include <cstdio>
-#include <functional>
 #include <string>
 
 #include "core/design/experiment.hpp"
@@ -13,17 +12,25 @@
 
 namespace sms::cli {
 
+// What the experiment keeps as it goes (the CLI saves its files).
+class ExperimentSaver {
+ public:
+  virtual ~ExperimentSaver() = default;
+  // After each design with every design so far; `seconds`: the newest one's wall time here.
+  virtual void design_done(const design::ExperimentResult& so_far, double seconds) = 0;
+  // After each iteration of a Demonstration-Cho design, with it in progress and, for the
+  // incremental protocol, the runs it has made.
+  virtual void iteration_done(const design::ExperimentResult& so_far, const exec::RunCache* runs) = 0;
+};
+
 class ExperimentReport final : public design::ExperimentProgress {
  public:
-  // `on_done` runs after each design with every design so far, and after each iteration of a
-  // Demonstration-Cho design with it in progress (to save them at once).
-  using DesignsDone = std::function<void(const design::ExperimentResult&)>;
-  ExperimentReport(std::FILE* out, DesignsDone on_done);
+  ExperimentReport(std::FILE* out, ExperimentSaver* saver);
 
   void on_runs(int used, int planned) override;
   void on_design(const design::ExperimentResult& so_far, int total) override;
-  void on_iteration(const design::ExperimentResult& so_far) override {
-    if (on_done_) on_done_(so_far);
+  void on_iteration(const design::ExperimentResult& so_far, const exec::RunCache* runs) override {
+    if (saver_) saver_->iteration_done(so_far, runs);
   }
   // Ends the bar's line.
   void finish();
@@ -34,15 +41,16 @@ class ExperimentReport final : public design::ExperimentProgress {
 
   std::FILE* out_;
   bool terminal_;
-  DesignsDone on_done_;
-  std::chrono::steady_clock::time_point start_, last_draw_;
+  ExperimentSaver* saver_;
+  std::chrono::steady_clock::time_point start_, last_draw_, last_design_;
   RunRate rate_;
   int used_ = 0, planned_ = 0;
   bool drawn_ = false;
 };
 
 // The scores per method as a table for people: designs, median with its notch (the median's
-// ~95% interval: two methods differ when these do not overlap), hinges, min and max.
+// ~95% interval: two methods differ when these do not overlap), hinges, min, max, and the
+// median of the simulations a design used.
 std::string summary_table(const design::ExperimentResult& result);
 
 }  // namespace sms::cli

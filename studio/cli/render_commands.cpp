@@ -95,13 +95,16 @@ void render_arena(const ArenaRenderOptions& o, int& exit_code) {
 
 struct ChartOptions {
   std::string input, output, fsm_config, title;
+  std::string x_axis = "iterations";  // render-tplot: iterations or simulations
   Size size;
 };
 
 void render_chart(const ChartOptions& o, bool box, int& exit_code) {
   const auto text = read_result(o.input, exit_code);
   if (!text) return;
-  const SeriesRead read = box ? read_method_scores(*text) : read_t_curves(*text);
+  const bool by_simulations = o.x_axis == "simulations";
+  const SeriesRead read =
+      box ? read_method_scores(*text) : read_t_curves(*text, by_simulations ? TPlotAxis::Simulations : TPlotAxis::Iterations);
   if (!read.error.empty()) {
     std::cerr << "studio: " << o.input << ": " << read.error << "\n";
     exit_code = kExitBadInput;
@@ -110,7 +113,9 @@ void render_chart(const ChartOptions& o, bool box, int& exit_code) {
   try {
     const std::string title = o.title.empty() ? (box ? "Design scores" : "Demonstration-Cho t-plot") + std::string(read.title.empty() ? "" : ": " + read.title)
                                               : o.title;
-    render_to(o.output, o.size, box ? render::box_picture(read.series, title, "score on the objective") : render::curve_picture(read.series, title, "t (margin)"),
+    render_to(o.output, o.size,
+              box ? render::box_picture(read.series, title, "score on the objective")
+                  : render::curve_picture(read.series, title, "t (margin)", by_simulations ? "simulations" : "iteration"),
               exit_code);
   } catch (const render::RenderError& e) {
     std::cerr << "studio: " << o.input << ": " << e.what() << "\n";
@@ -184,6 +189,11 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   tplot->add_option("RESULT", t->input, "A design result (studio design -o), an experiment.json or its directory")->required();
   tplot->add_option("-o,--output", t->output, "The PNG file to write")->required();
   tplot->add_option("--title", t->title, "The chart's title");
+  tplot->add_option("--x", t->x_axis,
+                    "What the x axis counts: iterations, or simulations (the runs each iteration had cost by its end: "
+                    "protocols compare on one axis)")
+      ->check(CLI::IsMember({"iterations", "simulations"}))
+      ->capture_default_str();
   add_size(tplot, t->size);
   tplot->callback([t, &exit_code] { render_chart(*t, false, exit_code); });
 

@@ -8,6 +8,7 @@
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/validation.hpp"
 #include "core/formats/fsm_config.hpp"
+#include "studio/render/charts/curve_chart.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -322,6 +323,10 @@ void BuilderUi::design_panel() {
   if (request_.method == "demo-cho") {
     ImGui::InputInt("iterations", &request_.iterations);
     request_.iterations = std::clamp(request_.iterations, 1, 10000);
+    static const char* const protocols[] = {"incremental", "thesis"};
+    int protocol = request_.protocol == design::DemoChoProtocol::Thesis ? 1 : 0;
+    if (ImGui::Combo("protocol", &protocol, protocols, 2))
+      request_.protocol = protocol == 1 ? design::DemoChoProtocol::Thesis : design::DemoChoProtocol::Incremental;
   }
   if (request_.method != "evostick") {
     static const char* const tests[] = {"F-race (Friedman)", "t-test", "t-test, Bonferroni", "t-test, Holm"};
@@ -343,25 +348,43 @@ void BuilderUi::design_panel() {
   const float done = state.status == "finished" ? 1.0f : state.planned ? static_cast<float>(state.used) / static_cast<float>(state.planned) : 0.0f;
   ImGui::ProgressBar(done, ImVec2(-1, 0),
                      state.status.empty() ? "no design yet" : state.status.c_str());
-  if (!state.curve.empty()) {
-    // From zero, so that a flat curve still shows as a line.
-    const float top = *std::max_element(state.curve.begin(), state.curve.end());
-    ImGui::PlotLines("##curve", state.curve.data(), static_cast<int>(state.curve.size()), 0,
-                     request_.method == "demo-cho" ? "t per iteration" : "best estimated score", std::min(0.0f, top), top > 0 ? top * 1.1f : 1.0f,
-                     ImVec2(ImGui::GetContentRegionAvail().x, 90));
-  }
+  if (!state.curve.empty()) design_curve(state);
   if (state.best.empty()) return;
   ImGui::TextWrapped("best: %s", state.best.c_str());
   const auto parsed = parse_fsm_config(state.best);
   if (!parsed.pfsm || !fonts_) return;
-  // The PFSM diagram of the picture renderer, drawn into this window: the diagram draws from
-  // (0, 0), so its vertices are moved to the reserved place afterwards.
+  // The PFSM diagram of the picture renderer, drawn into this window.
+  const float width = ImGui::GetContentRegionAvail().x;
+  draw_here(ImGui::GetCursorScreenPos(), width, width * 0.75f,
+            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *parsed.pfsm, "best design"); });
+}
+
+// The t-plot (or the best score) with the picture renderer's chart, over iterations or simulations.
+void BuilderUi::design_curve(const DesignRunner::Snapshot& state) {
+  static const char* const axes[] = {"iterations", "simulations"};
+  ImGui::Combo("t-plot over", &curve_axis_, axes, 2);
+  if (state.evaluations > 0 && state.cache_hits > 0)
+    ImGui::Text("%d of %d evaluations from the run cache", state.cache_hits, state.evaluations);
+  const bool by_simulations = curve_axis_ == 1;
+  render::Curve curve{request_.method == "demo-cho" ? "t" : "best estimated score", {state.curve.begin(), state.curve.end()},
+                      by_simulations ? state.simulations : std::vector<double>{}, ""};
+  render::CurveChart chart;
+  chart.title = request_.method == "demo-cho" ? "t-plot" : "best estimated score";
+  chart.y_label = request_.method == "demo-cho" ? "t" : "score";
+  chart.x_label = by_simulations ? "simulations" : "iteration";
+  chart.curves.push_back(std::move(curve));
+  if (!fonts_) return;
   const ImVec2 at = ImGui::GetCursorScreenPos();
-  const float width = ImGui::GetContentRegionAvail().x, height = width * 0.75f;
+  const float width = ImGui::GetContentRegionAvail().x, height = width * 0.6f;
+  draw_here(at, width, height, [&](render::Canvas& canvas) { render::draw_curve_chart(canvas, chart); });
+}
+
+// Draws with the picture renderer (which draws from (0, 0)) at `at` in this window, and keeps the place.
+void BuilderUi::draw_here(ImVec2 at, float width, float height, const std::function<void(render::Canvas&)>& draw_picture) {
   ImDrawList& draw = *ImGui::GetWindowDrawList();
   const int first = draw.VtxBuffer.Size;
   render::Canvas canvas{draw, *fonts_, width, height};
-  render::draw_pfsm_diagram(canvas, *parsed.pfsm, "best design");
+  draw_picture(canvas);
   for (int k = first; k < draw.VtxBuffer.Size; ++k) draw.VtxBuffer[k].pos = ImVec2(draw.VtxBuffer[k].pos.x + at.x, draw.VtxBuffer[k].pos.y + at.y);
   ImGui::Dummy(ImVec2(width, height));
 }

@@ -70,6 +70,8 @@ class BuilderUi {
   void arena_settings();
   void keyboard();
   void design_panel();
+  void design_curve(const DesignRunner::Snapshot& state);
+  void draw_here(ImVec2 at, float width, float height, const std::function<void(render::Canvas&)>& draw_picture);
   void change(const std::function<void(Arena&)>& edit, const std::string& what);
   Vec2 world(ImVec2 screen) const;
 
@@ -87,6 +89,7 @@ class BuilderUi {
   std::optional<Arena> drag_start_;
   DesignRunner design_;
   DesignRequest request_;
+  int curve_axis_ = 0;  // the design curve over 0: iterations, 1: simulations
   const render::Fonts* fonts_ = nullptr;
 };
 

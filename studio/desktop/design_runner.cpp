@@ -29,11 +29,15 @@ class Observer final : public design::DesignObserver, public design::DemoChoObse
     if (it.elites.empty()) return;
     std::lock_guard lock(shared_.mutex);
     shared_.state.curve.push_back(static_cast<float>(it.elites.front().mean_score));
+    shared_.state.simulations.push_back(it.budget_used);
     shared_.state.best = it.elites.front().controller;
   }
   void on_event(const design::DemoChoEvent& e) override {
     std::lock_guard lock(shared_.mutex);
     shared_.state.curve.push_back(static_cast<float>(e.t));
+    shared_.state.simulations.push_back(e.runs_used);
+    shared_.state.cache_hits += e.cache_hits;
+    shared_.state.evaluations += e.evaluations();
     shared_.state.best = e.best_design;
   }
 
@@ -77,6 +81,7 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
       s.budget_per_iteration = request.budget;
       s.seed = request.seed;
       s.race_test = request.race_test;
+      s.protocol = request.protocol;
       if (info) s.objective_direction = info->direction;
       stopped = design::demonstration_cho(arena, pool, s, &observer).stopped;
     } else {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/design/demonstration_cho.hpp"
 #include "core/design/irace.hpp"
 #include "core/exec/evaluator.hpp"
 
@@ -20,6 +21,7 @@ struct DesignRequest {
   int budget = 500;                 // runs (demo-cho: per iteration)
   int iterations = 3;               // demo-cho
   design::RaceTest race_test = design::RaceTest::Friedman;  // demo-cho, chocolate: irace's test
+  design::DemoChoProtocol protocol = design::DemoChoProtocol::Incremental;  // demo-cho
   std::uint64_t seed = 1;
   double length_s = 0;  // 0: the arena's
 };
@@ -36,6 +38,8 @@ class DesignRunner {
     bool running = false;
     std::string status;         // "running", "finished", "cancelled", "failed: ..."
     std::vector<float> curve;   // t per iteration (demo-cho) or the best estimated score
+    std::vector<double> simulations;  // the runs the design had used at each point of the curve
+    int cache_hits = 0, evaluations = 0;  // incremental demo-cho: evaluations so far, and how many the run cache served
     std::string best;           // the best design so far: --fsm-config or weights
     int used = 0, planned = 0;  // simulation runs
   };

@@ -9,6 +9,7 @@ namespace sms::render {
 
 std::string method_title(const std::string& method) {
   if (method == "demo-cho") return "Demonstration-Cho";
+  if (method == "demo-cho-thesis") return "Demonstration-Cho (thesis)";
   if (method == "chocolate") return "Objective-Cho";
   if (method == "evostick") return "Objective-Evo";
   return method;
@@ -42,12 +43,14 @@ DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options) 
   return [arena, picture](Canvas& canvas) { draw_arena_picture(canvas, arena, picture); };
 }
 
-DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label) {
+DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label,
+                           const std::string& x_label) {
   CurveChart chart;
   chart.title = title;
   chart.y_label = y_label;
+  chart.x_label = x_label;
   for (const NamedSeries& s : curves)
-    if (!s.values.empty()) chart.curves.push_back({s.label, s.values});
+    if (!s.values.empty()) chart.curves.push_back({s.label, s.values, s.x, s.group.empty() ? "" : method_title(s.group)});
   if (chart.curves.empty()) throw RenderError("there is no curve to draw: no iteration has been recorded yet");
   return [chart](Canvas& canvas) { draw_curve_chart(canvas, chart); };
 }

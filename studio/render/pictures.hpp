@@ -20,8 +20,10 @@ struct SnapshotOptions {
 
 // Throws RenderError naming the problem (a demonstration that does not exist).
 DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options);
-// One curve per series over iterations 0, 1, ...; throws RenderError when there is none.
-DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label);
+// One curve per series, over iterations 0, 1, ... or over its x values; series of one group
+// (a method) share a colour and a legend entry. Throws RenderError when there is none.
+DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::string& title, const std::string& y_label,
+                           const std::string& x_label = "iteration");
 // One notched box per series; throws RenderError when every series is empty.
 DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::string& title, const std::string& y_label);
 DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title);

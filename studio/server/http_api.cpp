@@ -168,7 +168,10 @@ void install_picture_routes(httplib::Server& s, ApiContext& c) {
                                             integer_param(req, "demo", 0, 0, 1 << 20), ids));
   }));
   s.Get(R"(/api/v1/jobs/(\d+)/tplot\.png)", guarded([&c](const auto& req, auto& res) {
-    send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600})));
+    const std::string x = req.has_param("x") ? req.get_param_value("x") : "iterations";
+    if (x != "iterations" && x != "simulations")
+      throw ApiError(422, "invalid_parameter", "x must be \"iterations\" or \"simulations\"", "/x");
+    send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600}), x == "simulations"));
   }));
   s.Get(R"(/api/v1/jobs/(\d+)/fsm\.png)", guarded([&c](const auto& req, auto& res) {
     send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600})));

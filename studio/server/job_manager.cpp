@@ -1,6 +1,7 @@
 #include "studio/server/job_manager.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "core/arena/validation.hpp"
 #include "core/design/demonstration_cho.hpp"
@@ -9,9 +10,11 @@
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/formats/number_text.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/server/launched_design.hpp"
+#include "studio/store/run_cache_store.hpp"
 
 namespace sms::server {
 
@@ -31,12 +34,22 @@ struct JobSettings {
   double length_s = 0;  // 0: the arena's
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
+  // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
+  std::string protocol = "incremental", warm_start = "archive";
+  int patience = 3;
+  std::optional<double> epsilon;
 
   Json to_json() const {
     Json out{{"budget", budget}, {"seed", seed}, {"length_s", length_s}};
     if (method == "demo-cho") {
       out["iterations"] = iterations;
       out["features"] = features;
+      out["protocol"] = protocol;
+      if (protocol == "incremental") {
+        out["warm_start"] = warm_start;
+        out["patience"] = patience;
+        if (epsilon) out["epsilon"] = *epsilon;
+      }
     }
     if (method != "evostick") out["test_type"] = test_type;
     if (evaluate > 0) {
@@ -60,9 +73,29 @@ std::int64_t integer_field(const Json& body, const char* name, std::int64_t fall
   return v;
 }
 
-JobSettings parse_settings(const std::string& method, const Json& body) {
+// A string setting that must be one of `names`.
+std::string named_field(const Json& body, const char* name, const std::string& fallback, const std::vector<std::string>& names) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  if (it->is_string() && std::find(names.begin(), names.end(), it->get<std::string>()) != names.end()) return it->get<std::string>();
+  std::string choices;
+  for (std::size_t k = 0; k < names.size(); ++k) choices += (k ? k + 1 == names.size() ? " or \"" : ", \"" : "\"") + names[k] + "\"";
+  throw ApiError(422, "invalid_job", std::string(name) + " must be " + choices, std::string("/") + name);
+}
+
+// A job's settings from its request, or from the store (`stored`: a Demonstration-Cho job
+// stored without a protocol was made before there was another than the thesis's).
+JobSettings parse_settings(const std::string& method, const Json& body, bool stored = false) {
   JobSettings s;
   s.method = method;
+  s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", {"incremental", "thesis"});
+  s.warm_start = named_field(body, "warm_start", s.warm_start, {"none", "elites", "archive", "models"});
+  s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
+  if (const auto it = body.find("epsilon"); it != body.end()) {
+    if (!it->is_number() || it->get<double>() < 0 || !std::isfinite(it->get<double>()))
+      throw ApiError(422, "invalid_job", "epsilon must be a number >= 0 (absent: the demonstrations' standard error)", "/epsilon");
+    s.epsilon = it->get<double>();
+  }
   s.budget = static_cast<int>(integer_field(body, "budget", s.budget, 10, 10'000'000));
   s.iterations = static_cast<int>(integer_field(body, "iterations", s.iterations, 1, 10'000));
   s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
@@ -147,7 +180,17 @@ class JobObserver final : public design::DesignObserver, public design::DemoChoO
     }
   }
   void on_iteration(const design::DesignIteration& iteration) override { record(write_design_iteration_json(iteration, kind_)); }
-  void on_event(const design::DemoChoEvent& event) override { record(write_demo_cho_event_json(event)); }
+  void on_event(const design::DemoChoEvent& event) override {
+    // The runs an event counts are saved before it, so a restart finds them (or starts over).
+    std::string error;
+    if (runs_ && runs_file_ && !runs_file_->append(*runs_, error)) runs_file_ = nullptr;
+    record(write_demo_cho_event_json(event));
+  }
+  // An incremental design's run cache, to save after every event (when `file` is given).
+  void keep_runs(const exec::RunCache* runs, store::RunCacheFile* file) {
+    runs_ = runs;
+    runs_file_ = file;
+  }
   void flush() { store_.set_job_progress(id_, used_, planned_); }
   // An event as JSON text: stored, then published.
   void record(const std::string& text) {
@@ -163,6 +206,8 @@ class JobObserver final : public design::DesignObserver, public design::DemoChoO
   exec::ControllerKind kind_;
   int used_ = 0, planned_ = 0;
   Clock::time_point last_publish_{}, last_store_{};
+  const exec::RunCache* runs_ = nullptr;
+  store::RunCacheFile* runs_file_ = nullptr;
 };
 
 
@@ -224,8 +269,9 @@ Json JobManager::create(const Json& body) {
   if (arena_it == body.end() || !arena_it->is_number_integer())
     throw ApiError(422, "invalid_job", "arena_id must name a stored arena", "/arena_id");
   for (const auto& [key, value] : body.items()) {
-    static const std::vector<std::string> known = {"method",   "arena_id", "budget",   "iterations",    "seed",
-                                                   "features", "length_s", "evaluate", "evaluate_seed", "test_type"};
+    static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
+                                                   "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
+                                                   "patience", "epsilon"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -360,25 +406,44 @@ DesignContext finish_context(const Arena& arena, const JobSettings& s, double se
           text_digest(write_arena_json(arena))};
 }
 
+design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings& s) {
+  design::DemoChoSettings d;
+  d.iterations = s.iterations;
+  d.budget_per_iteration = s.budget;
+  d.features = *design::feature_kind_named(s.features);  // parse_settings checked the names
+  d.seed = s.seed;
+  d.race_test = *design::race_test_named(s.test_type);
+  d.protocol = *design::demo_cho_protocol_named(s.protocol);
+  d.warm_start = *design::warm_start_named(s.warm_start);
+  d.patience = s.patience;
+  d.epsilon = s.epsilon;
+  if (const auto* info = missions::find_objective(arena.mission.objective)) d.objective_direction = info->direction;
+  return d;
+}
+
+exec::RunScope run_scope(const Arena& arena) { return {text_digest(write_arena_json(arena)), arena.mission.length_s, arena.mission.robots}; }
+
+// `earlier`: the events of the job this one goes on from, and the runs it had made; `runs_file`,
+// where this job saves its runs (empty: nowhere).
 DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer,
-                         const design::DemoChoResult* earlier) {
+                         const design::DemoChoResult* earlier, exec::RunCache* earlier_runs, const std::filesystem::path& runs_file) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   const auto start = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   if (s.method == "demo-cho") {
-    design::DemoChoSettings d;
-    d.iterations = s.iterations;
-    d.budget_per_iteration = s.budget;
-    d.features = *design::feature_kind_named(s.features);  // parse_settings checked it
-    d.seed = s.seed;
-    d.race_test = *design::race_test_named(s.test_type);  // parse_settings checked it
-    if (info) d.objective_direction = info->direction;
+    const design::DemoChoSettings d = demo_cho_settings(arena, s);
+    exec::RunCache runs = earlier_runs ? std::move(*earlier_runs) : exec::RunCache(run_scope(arena));
     if (earlier) {
-      design::check_resumable(arena, pool, d, *earlier);
+      design::check_resumable(arena, pool, d, *earlier, &runs);
       // The new job's history is the whole t-curve: the earlier job's events come first.
       for (const design::DemoChoEvent& e : earlier->events) observer.on_event(e);
     }
-    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer, earlier);
+    std::optional<store::RunCacheFile> file;
+    std::string ignored;
+    if (d.protocol == design::DemoChoProtocol::Incremental && !runs_file.empty() && file.emplace(runs_file).start(runs, ignored))
+      observer.keep_runs(&runs, &*file);
+    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer, earlier, &runs);
+    observer.keep_runs(nullptr, nullptr);
     bool stopped = r.stopped;
     const DesignContext context = finish_context(arena, s, seconds(), pool, exec::ControllerKind::Pfsm, r.best_design, stopped);
     return {write_demo_cho_json(r, d, context), stopped};
@@ -400,8 +465,17 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
                                   std::string("--seed"), std::to_string(s.seed)})
     argv.push_back(word);
   if (s.method == "demo-cho") {
-    for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features})
+    for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features,
+                                    std::string("--protocol"), s.protocol})
       argv.push_back(word);
+    if (s.protocol == "incremental") {
+      for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience)})
+        argv.push_back(word);
+      if (s.epsilon) {
+        argv.push_back("--epsilon");
+        argv.push_back(format_number(*s.epsilon));
+      }
+    }
   }
   if (s.method != "evostick") {
     argv.push_back("--test-type");
@@ -479,31 +553,47 @@ DesignEnd JobManager::run_launched(std::int64_t id, const Arena& arena, const Jo
   return {*result, stopped};
 }
 
-DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer,
-                               const design::DemoChoResult* earlier) {
+DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer, Earlier* earlier) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
-  return run_in_process(arena, s, pool, observer, earlier);
+  return run_in_process(arena, s, pool, observer, earlier ? &earlier->result : nullptr, earlier && earlier->runs ? &*earlier->runs : nullptr,
+                        run_cache_path(id));
+}
+
+std::filesystem::path JobManager::run_cache_path(std::int64_t id) const {
+  if (options_.run_cache_dir.empty()) return {};
+  std::error_code ignored;
+  std::filesystem::create_directories(options_.run_cache_dir, ignored);
+  return options_.run_cache_dir / ("job-" + std::to_string(id) + ".runs");
 }
 
 // The t-curve the job `old` left, when a restart can go on from it: a Demonstration-Cho job
-// whose every event carries its design's features (those of an older studio do not).
-std::optional<design::DemoChoResult> JobManager::resumable_from(std::optional<std::int64_t> old) const {
+// whose every event carries its design's features (those of an older studio do not), and for
+// the incremental protocol whose run cache is still there.
+std::optional<JobManager::Earlier> JobManager::resumable_from(std::optional<std::int64_t> old, const JobSettings& settings,
+                                                              const Arena& arena) const {
   if (!old) return std::nullopt;
   const auto record = store_.job(*old);
   if (!record || record->spec.method != "demo-cho") return std::nullopt;
-  design::DemoChoResult earlier;
+  Earlier earlier;
   for (const store::JobEvent& stored : store_.job_events(*old)) {
     std::string error;
     auto event = read_demo_cho_event_json(stored.json, error);
     if (!event || event->features.empty()) return std::nullopt;
-    earlier.events.push_back(std::move(*event));
+    earlier.result.events.push_back(std::move(*event));
   }
-  if (earlier.events.empty()) return std::nullopt;
+  if (earlier.result.events.empty()) return std::nullopt;
   // The runs of the irace run that was cut short count too; progress is stored once a second.
-  earlier.runs_used = std::max<int>(earlier.events.back().runs_used, static_cast<int>(record->progress_used));
+  earlier.result.runs_used = std::max<int>(earlier.result.events.back().runs_used, static_cast<int>(record->progress_used));
+  if (settings.protocol == "incremental") {
+    const std::filesystem::path path = run_cache_path(*old);
+    std::string error;
+    if (path.empty()) return std::nullopt;
+    earlier.runs = store::read_run_cache_file(path, static_cast<std::size_t>(earlier.result.events.back().cache_runs), run_scope(arena), error);
+    if (!earlier.runs) return std::nullopt;
+  }
   return earlier;
 }
 
@@ -511,7 +601,7 @@ void JobManager::run_job(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) return;
   const Json settings_json = Json::parse(record->spec.settings_json);
-  JobSettings s = parse_settings(record->spec.method, settings_json);
+  JobSettings s = parse_settings(record->spec.method, settings_json, true);
   std::string final_status = "finished", error;
   try {
     const Arena arena = job_arena(record->spec.arena_json, s);
@@ -521,7 +611,7 @@ void JobManager::run_job(std::int64_t id) {
     JobObserver observer(store_, publisher_, id, kind);
     // A launched design may run on another machine, where the earlier events are not at hand:
     // it starts over.
-    const auto earlier = options_.launch.empty() ? resumable_from(record->spec.restarted_from) : std::nullopt;
+    auto earlier = options_.launch.empty() ? resumable_from(record->spec.restarted_from, s, arena) : std::nullopt;
     const DesignEnd end = options_.launch.empty() ? run_here(id, arena, s, observer, earlier ? &*earlier : nullptr)
                                                   : run_launched(id, arena, s, observer);
     observer.flush();
@@ -539,6 +629,11 @@ void JobManager::run_job(std::int64_t id) {
     error = std::string("the design failed: ") + e.what();
   }
   store_.set_job_status(id, final_status, error);
+  // A finished job is never restarted: its runs are not needed again.
+  if (final_status == "finished" && !options_.run_cache_dir.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(run_cache_path(id), ignored);
+  }
   publish_status(id);
 }
 

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -16,6 +17,7 @@
 #include "core/arena/arena.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/exec/evaluator.hpp"
+#include "core/exec/run_cache.hpp"
 #include "studio/server/api_error.hpp"
 #include "studio/store/studio_store.hpp"
 
@@ -33,6 +35,9 @@ struct JobOptions {
   // (e.g. mpirun -n 8 --hostfile hosts) instead of on a thread pool in the server.
   std::vector<std::string> launch;
   std::string studio_binary;
+  // Where incremental Demonstration-Cho jobs keep their run caches (job-ID.runs), so that a
+  // restarted job finds the runs of the one it goes on from; empty: kept in memory only.
+  std::filesystem::path run_cache_dir;
 };
 
 class JobManager {
@@ -68,11 +73,16 @@ class JobManager {
     bool cancel_requested = false;
   };
   class StopHook;
+  struct Earlier {
+    design::DemoChoResult result;
+    std::optional<exec::RunCache> runs;  // the incremental protocol's, cut where its last event says
+  };
+
   void work();
   void run_job(std::int64_t id);
-  DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer,
-                     const design::DemoChoResult* earlier);
-  std::optional<design::DemoChoResult> resumable_from(std::optional<std::int64_t> old) const;
+  DesignEnd run_here(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer, Earlier* earlier);
+  std::optional<Earlier> resumable_from(std::optional<std::int64_t> old, const JobSettings& settings, const Arena& arena) const;
+  std::filesystem::path run_cache_path(std::int64_t id) const;
   DesignEnd run_launched(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
   Json enqueue(const store::JobRecord& record);
   void publish_status(std::int64_t id);

@@ -29,23 +29,25 @@ std::string PictureService::arena_snapshot(std::int64_t id, std::int64_t revisio
   }
 }
 
-std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size) {
+std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations) {
   const Json job = jobs_.get(id);
   const Json& events = job["events"];
   if (events.empty())
     throw ApiError(409, "no_events", "job " + std::to_string(id) + " has no finished iteration yet: its t-plot starts with the first");
   const bool demo_cho = job["method"] == "demo-cho";
-  NamedSeries curve{demo_cho ? "t" : "best estimated score", {}};
+  NamedSeries curve{demo_cho ? "t" : "best estimated score", {}, {}, {}};
   for (const Json& e : events) {
     const Json& event = e["event"];
-    if (demo_cho) curve.values.push_back(event["t"].get<double>());
-    else if (!event["elites"].empty()) curve.values.push_back(event["elites"][0]["mean_score"].get<double>());
+    if (!demo_cho && event["elites"].empty()) continue;
+    curve.values.push_back(demo_cho ? event["t"].get<double>() : event["elites"][0]["mean_score"].get<double>());
+    // A Demonstration-Cho event counts every run so far; an objective design's, its budget used.
+    if (by_simulations) curve.x.push_back(event.value(demo_cho ? "runs_used" : "budget_used", 0));
   }
   const std::vector<NamedSeries> curves{curve};
   const std::string title = render::method_title(job["method"].get<std::string>()) + ", job " + std::to_string(id) +
                             (demo_cho ? ": t-plot" : ": best score per iteration");
   try {
-    return png(size, render::curve_picture(curves, title, demo_cho ? "t (margin)" : "estimated score"));
+    return png(size, render::curve_picture(curves, title, demo_cho ? "t (margin)" : "estimated score", by_simulations ? "simulations" : "iteration"));
   } catch (const render::RenderError& e) {
     throw ApiError(409, "no_events", e.what());
   }

@@ -20,7 +20,8 @@ class PictureService {
 
   // demo: 1-based demonstration (0: the hand-placed robots); revision 0: the current one.
   std::string arena_snapshot(std::int64_t id, std::int64_t revision, const PictureSize& size, int demo, bool ids);
-  std::string job_tplot(std::int64_t id, const PictureSize& size);
+  // by_simulations: x is the runs the design had used by each point, not the iteration.
+  std::string job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations = false);
   std::string job_fsm(std::int64_t id, const PictureSize& size);
 
  private:

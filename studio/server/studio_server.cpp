@@ -57,6 +57,13 @@ Json conditions_json() {
 
 }  // namespace
 
+// The jobs keep their run caches beside the store.
+JobOptions job_options(const ServerOptions& o) {
+  JobOptions jobs = o.jobs;
+  if (jobs.run_cache_dir.empty()) jobs.run_cache_dir = o.data_dir / "run-caches";
+  return jobs;
+}
+
 struct StudioServer::Parts {
   explicit Parts(const ServerOptions& o)
       : store(o.data_dir),
@@ -64,7 +71,7 @@ struct StudioServer::Parts {
         hub([this](const std::string& topic) { return history(topic); },
             [this](const UpgradeRequest& r) { return authorise(r); }, o.ws_queue),
         arenas(store, [this](const ArenaChange& change) { publish_arena(change); }),
-        jobs(store, o.jobs, [this](const std::string& topic, const Json& message, std::int64_t seq) { hub.publish(topic, message.dump(), seq); }),
+        jobs(store, job_options(o), [this](const std::string& topic, const Json& message, std::int64_t seq) { hub.publish(topic, message.dump(), seq); }),
         pictures(arenas, jobs, renders) {}
 
   std::optional<WsHub::History> history(const std::string& topic) {

@@ -186,6 +186,31 @@ assert len(whole["t_curve"]) == 4 and not other["stopped"], other["stopped"]
 assert strip(whole) == strip(other) and whole["best"] == other["best"], (strip(whole), strip(other))
 PY
 done
+# The incremental protocol resumes from its run cache beside the result; without it, it cannot.
+[ -s "$work/demo-killed.runs" ] && pass || fail "an incremental design keeps its run cache beside its result"
+cp "$work/demo-short.json" "$work/demo-lost.json"
+expect_code 1 "demo-cho --resume without its run cache" -- "$studio" "${demo[@]}" --iterations 3 --resume "$work/demo-lost.json" -o "$work/z.json"
+expect_text "$work/err" "demo-lost.runs" "a resume without its run cache names the file it needs"
+expect_code 0 "demo-cho --resume with --cache naming the file" -- "$studio" "${demo[@]}" --iterations 3 --resume "$work/demo-lost.json" --cache "$work/demo-short.runs" -o "$work/demo-found.json"
+# With the cache off every run is simulated: the same design, only slower.
+expect_code 0 "demo-cho --no-cache" -- "$studio" "${demo[@]}" --iterations 3 --no-cache -o "$work/demo-uncached.json"
+python3 - "$work/demo-whole.json" "$work/demo-uncached.json" "$work/demo-found.json" <<'PY' && pass || fail "--no-cache or a resume from --cache changed the design"
+import json, sys
+whole, *others = (json.load(open(p)) for p in sys.argv[1:])
+for other in others:
+    assert whole["t_curve"] == other["t_curve"] or all(
+        {k: v for k, v in a.items() if k != "runs_used"} == {k: v for k, v in b.items() if k != "runs_used"}
+        for a, b in zip(whole["t_curve"], other["t_curve"])), "t_curve"
+    assert whole["best"] == other["best"] and whole["cache_hits"] == other["cache_hits"]
+assert whole["protocol"] == "incremental" and whole["cache_hits"] > 0, whole["cache_hits"]
+PY
+# The thesis's loop, and its resume, are still there.
+expect_code 0 "demo-cho --protocol thesis" -- "$studio" "${demo[@]}" --iterations 2 --protocol thesis -o "$work/demo-thesis.json"
+expect_text "$work/demo-thesis.json" '"protocol": "thesis"' "the thesis protocol is recorded"
+[ ! -e "$work/demo-thesis.runs" ] && pass || fail "the thesis's loop keeps no run cache"
+expect_code 1 "resume a thesis design as an incremental one" -- "$studio" "${demo[@]}" --iterations 3 --resume "$work/demo-thesis.json" -o "$work/z.json"
+expect_text "$work/err" "it was run with --protocol thesis, not incremental" "resume names the protocol that differs"
+expect_code 0 "resume a thesis design" -- "$studio" "${demo[@]}" --iterations 3 --protocol thesis --resume "$work/demo-thesis.json" -o "$work/demo-thesis.json"
 expect_code 1 "demo-cho --resume with another budget" -- "$studio" design "$aac" --method demo-cho --budget 500 --length 20 --seed 3 --iterations 3 --resume "$work/demo-whole.json" -o "$work/z.json"
 expect_text "$work/err" "cannot resume the design in $work/demo-whole.json: it was run with --budget 600, not 500" "resume names the setting that differs"
 expect_code 1 "demo-cho --resume with fewer iterations" -- "$studio" "${demo[@]}" --iterations 2 --resume "$work/demo-whole.json" -o "$work/z.json"
@@ -200,14 +225,16 @@ expect_text "$work/err" "no demonstration" "demo-cho without demonstrations says
 expect_code 0 "experiment" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 -o "$work/experiment"
 [ "$(grep -c '^demo-cho,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two demo-cho designs in scores.csv"
 [ "$(grep -c '^evostick,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two evostick designs in scores.csv"
-expect_text "$work/experiment/t_curves.csv" "design,iteration,t,best_t" "t-curves header"
+expect_text "$work/experiment/t_curves.csv" "method,design,iteration,t,best_t,simulations" "t-curves header"
+[ "$(grep -c '^demo-cho-thesis,' "$work/experiment/scores.csv")" -eq 2 ] && pass || fail "two demo-cho-thesis designs in scores.csv"
+expect_text "$work/experiment/timings.csv" "method,design,seconds" "an experiment keeps each design's wall time"
 expect_text "$work/experiment/experiment.json" '"swarm-mission-studio/experiment"' "experiment JSON"
 expect_text "$work/experiment/summary.csv" "method,designs,median,notch_low,notch_high" "summary.csv header"
 [ "$(grep -c '^chocolate,2,' "$work/experiment/summary.csv")" -eq 1 ] && pass || fail "summary.csv has a row per method"
 expect_code 0 "summary" -- "$studio" summary "$work/experiment"
-expect_text "$work/out" "6 of 6 designs" "summary says how many designs"
+expect_text "$work/out" "8 of 8 designs" "summary says how many designs"
 expect_text "$work/out" "notch" "summary has the notch column"
-[ "$(grep -cE '^(demo-cho|chocolate|evostick) +2 ' "$work/out")" -eq 3 ] && pass || fail "summary has a line per method"
+[ "$(grep -cE '^(demo-cho|demo-cho-thesis|chocolate|evostick) +2 ' "$work/out")" -eq 4 ] && pass || fail "summary has a line per method"
 expect_code 0 "experiment with a t-test race" -- "$studio" experiment aac --designs 1 --iterations 1 --budget 60 --length 5 --test-type t-test -o "$work/experiment-t"
 expect_text "$work/experiment-t/experiment.json" '"test_type": "t-test"' "experiment.json records the race test"
 expect_code 0 "summary of a t-test experiment" -- "$studio" summary "$work/experiment-t"
@@ -218,7 +245,7 @@ expect_code 3 "summary of a missing experiment" -- "$studio" summary "$work/nowh
 expect_code 1 "summary of something else" -- "$studio" summary "$work/demo.json"
 expect_text "$work/err" "not an experiment" "summary says what the file is not"
 expect_code 1 "an experiment never overwrites another" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 -o "$work/experiment"
-expect_text "$work/err" "already holds an experiment (6 designs); --resume" "an existing experiment is named, with --resume"
+expect_text "$work/err" "already holds an experiment (8 designs); --resume" "an existing experiment is named, with --resume"
 expect_code 0 "resume a finished experiment" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 60 --length 5 --resume -o "$work/experiment"
 expect_text "$work/err" "resuming" "resume says what it found"
 expect_code 1 "resume with another budget" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 5 --resume -o "$work/experiment"
@@ -230,13 +257,13 @@ expect_text "$work/err" "another arena or run length" "resume refuses another ar
 # Ctrl-C after the first design, then --resume: the same files as an uninterrupted run.
 exp=(experiment aac --designs 2 --iterations 2 --budget 300 --length 20 --seed 5 --threads 1)
 expect_code 0 "experiment run through" -- "$studio" "${exp[@]}" -o "$work/through"
-# A log of its own, created empty first: $work/err still holds the run above's "1/6:" line, and
+# A log of its own, created empty first: $work/err still holds the run above's "1/8:" line, and
 # the background command truncates it only once it starts, so the wait could end at once and
 # the interrupt arrive while the shell still ignores SIGINT for the job (not yet our handler).
 : >"$work/broken.err"
 "$studio" "${exp[@]}" -o "$work/broken" >"$work/out" 2>"$work/broken.err" &
 pid=$!
-for _ in $(seq 600); do grep -q "^1/6:" "$work/broken.err" && break; sleep 0.1; done
+for _ in $(seq 600); do grep -q "^1/8:" "$work/broken.err" && break; sleep 0.1; done
 kill -INT "$pid"
 wait "$pid"
 code=$?
@@ -298,6 +325,12 @@ expect_code 1 "render a bad trace" -- "$studio" render "$aac" --trace "$aac" -o 
 expect_text "$work/err" "not a trace" "render --trace says what is wrong"
 expect_code 0 "render-tplot" -- "$studio" render-tplot "$work/experiment" -o "$work/tplot.png"
 is_png "$work/tplot.png" && pass || fail "render-tplot writes a PNG"
+expect_code 0 "render-tplot over simulations" -- "$studio" render-tplot "$work/experiment" --x simulations -o "$work/tplot-sims.png"
+is_png "$work/tplot-sims.png" && pass || fail "render-tplot --x simulations writes a PNG"
+expect_code 0 "render-tplot of a design over simulations" -- "$studio" render-tplot "$work/demo-whole.json" --x simulations -o "$work/tplot-design.png"
+expect_code 1 "render-tplot over simulations of an experiment that did not record them" -- "$studio" render-tplot "$src/docs/results/reduced-experiment/aac" --x simulations -o "$work/z.png"
+expect_text "$work/err" "draw it over iterations" "render-tplot says what an old experiment cannot give"
+expect_code 2 "render-tplot --x of something else" -- "$studio" render-tplot "$work/experiment" --x seconds -o "$work/z.png"
 expect_code 0 "render-boxplot" -- "$studio" render-boxplot "$work/experiment" -o "$work/box.png"
 is_png "$work/box.png" && pass || fail "render-boxplot writes a PNG"
 expect_code 1 "render-boxplot of a design result" -- "$studio" render-boxplot "$aac" -o "$work/none.png"

@@ -133,8 +133,8 @@ TEST_CASE("bad input is a clear error, not a crash") {
   options.demo = 6;
   CHECK_THROWS_WITH_AS(arena_snapshot(aac, options), doctest::Contains("no demonstration 6"), RenderError);
   CHECK_THROWS_AS(curve_picture({}, "t", "t"), RenderError);
-  CHECK_THROWS_AS(curve_picture({{"design 1", {}}}, "t", "t"), RenderError);
-  CHECK_THROWS_AS(box_picture({{"demo-cho", {}}}, "scores", "score"), RenderError);
+  CHECK_THROWS_AS(curve_picture({{"design 1", {}, {}, {}}}, "t", "t"), RenderError);
+  CHECK_THROWS_AS(box_picture({{"demo-cho", {}, {}, {}}}, "scores", "score"), RenderError);
   CHECK_THROWS_AS(pfsm_picture({}, "empty"), RenderError);
 
   CHECK(read_t_curves("{").error == "not valid JSON");

@@ -2,12 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/experiment.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/fsm_config.hpp"
+#include "core/formats/run_cache_file.hpp"
 #include "test_support.hpp"
 
 using namespace sms;
@@ -123,8 +125,9 @@ void check_same_events(const std::vector<design::DemoChoEvent>& a, const std::ve
   }
 }
 
-design::DemoChoSettings small_demo_cho(int iterations) {
+design::DemoChoSettings small_demo_cho(int iterations, design::DemoChoProtocol protocol = design::DemoChoProtocol::Thesis) {
   design::DemoChoSettings settings;
+  settings.protocol = protocol;
   settings.iterations = iterations;
   settings.budget_per_iteration = 120;
   settings.feature_runs = 4;
@@ -136,7 +139,7 @@ design::DemoChoSettings small_demo_cho(int iterations) {
 
 }  // namespace
 
-TEST_CASE("Demonstration-Cho resumed after any iteration, or extended by more iterations, comes to the uninterrupted design") {
+TEST_CASE("Demonstration-Cho, thesis protocol, resumed after any iteration, or extended by more iterations, comes to the uninterrupted design") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
   const design::DemoChoSettings settings = small_demo_cho(2);
@@ -168,7 +171,7 @@ TEST_CASE("Demonstration-Cho resumed after any iteration, or extended by more it
   CHECK(again.runs_used == whole.runs_used);
 }
 
-TEST_CASE("Demonstration-Cho refuses to resume events of another seed, arena or length, or without features") {
+TEST_CASE("Demonstration-Cho, thesis protocol, refuses to resume events of another seed, arena or length, or without features") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
   const design::DemoChoSettings settings = small_demo_cho(1);
@@ -216,22 +219,204 @@ TEST_CASE("the experiment: K designs per method, each scored, with the Demonstra
   settings.budget = 60;
   settings.seed = 4;
   const auto a = design::run_experiment(target.arena, pool, settings, nullptr);
-  REQUIRE(a.designs.size() == 6);
+  REQUIRE(a.designs.size() == 8);
   int demo = 0;
   for (const auto& d : a.designs) {
     CHECK_FALSE(d.controller.empty());
     CHECK(d.score >= 0);
-    if (d.method == "demo-cho") {
+    if (design::is_demo_cho_method(d.method)) {
       ++demo;
       CHECK(d.t_curve.size() == 2);
     } else {
       CHECK(d.t_curve.empty());
     }
   }
-  CHECK(demo == 2);
+  CHECK(demo == 4);
   const auto b = design::run_experiment(target.arena, pool, settings, nullptr);
   for (std::size_t i = 0; i < a.designs.size(); ++i) CHECK(a.designs[i].controller == b.designs[i].controller);
   Arena no_objective = target.arena;
   no_objective.mission.objective.clear();
   CHECK_THROWS_AS(design::run_experiment(no_objective, pool, settings, nullptr), std::invalid_argument);
+}
+
+namespace {
+
+using design::DemoChoProtocol;
+
+// The cache as it was saved after `events` of a design: written to its file format and read
+// back cut where the last of them recorded.
+exec::RunCache cache_after(const exec::RunCache& cache, const design::DemoChoEvent& last) {
+  RunCacheCursor cursor;
+  const std::string file = encode_run_cache_header(cache.scope()) + encode_run_cache_runs(cache, cursor);
+  RunCacheRead read = decode_run_cache(file, static_cast<std::size_t>(last.cache_runs), cache.scope());
+  REQUIRE(read.cache);
+  return std::move(*read.cache);
+}
+
+design::DemoChoSettings incremental(int iterations) {
+  design::DemoChoSettings s = small_demo_cho(iterations, DemoChoProtocol::Incremental);
+  s.patience = 0;  // run every iteration: the tests compare designs iteration by iteration
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("incremental Demonstration-Cho: the run cache serves later iterations, within each irace's budget in simulations") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const design::DemoChoSettings settings = incremental(3);
+  exec::RunCache cache;
+  const auto r = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
+  REQUIRE(r.events.size() == 4);
+  CHECK(r.end == design::DemoChoEnd::Iterations);
+  int hits = 0, simulations = 0;
+  for (const auto& e : r.events) {
+    CAPTURE(e.iteration);
+    hits += e.cache_hits;
+    simulations += e.simulations;
+    if (e.iteration > 0) CHECK(e.cache_runs > r.events[static_cast<std::size_t>(e.iteration) - 1].cache_runs);
+    // irace's simulations stay within its budget; the feature and scoring runs come on top.
+    CHECK(e.simulations <= settings.budget_per_iteration + settings.feature_runs + settings.evaluation_runs);
+    if (e.iteration > 0) CHECK_FALSE(e.elites.empty());
+  }
+  CHECK(hits > 0);
+  CHECK(simulations == r.runs_used);
+  CHECK(r.runs_used == static_cast<int>(cache.size()));
+  CHECK(r.events.back().cache_runs == static_cast<int>(cache.size()));
+  // Every design's expected features come from the same seeds: a design made again is free.
+  CHECK(r.events[0].simulations == settings.feature_runs + settings.evaluation_runs);
+}
+
+TEST_CASE("incremental Demonstration-Cho gives the same design with the cache off, on 1 or 2 threads") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator one(target, 1), two(target, 2);
+  design::DemoChoSettings settings = incremental(2);
+  const auto served = design::demonstration_cho(target.arena, two, settings, nullptr);
+  settings.serve_cached_runs = false;
+  const auto simulated = design::demonstration_cho(target.arena, one, settings, nullptr);
+  check_same_events(simulated.events, served.events);
+  for (std::size_t i = 0; i < served.events.size(); ++i) {
+    CHECK(simulated.events[i].simulations == served.events[i].simulations);
+    CHECK(simulated.events[i].cache_hits == served.events[i].cache_hits);
+    CHECK(simulated.events[i].elites == served.events[i].elites);
+  }
+  CHECK(simulated.runs_used == served.runs_used);
+  CHECK(simulated.best_design == served.best_design);
+}
+
+TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const design::DemoChoSettings settings = incremental(3);
+  exec::RunCache whole_cache;
+  const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
+  REQUIRE(whole.events.size() == 4);
+  for (std::size_t cut_after : {0u, 1u, 2u}) {
+    CAPTURE(cut_after);
+    design::DemoChoResult cut;
+    for (std::size_t k = 0; k <= cut_after; ++k) design::add_event(cut, whole.events[k]);
+    cut.runs_used += 23;  // runs of the irace that was cut short, lost with it
+    cut.stopped = true;
+    exec::RunCache cache = cache_after(whole_cache, whole.events[cut_after]);
+    design::check_resumable(target.arena, pool, settings, cut, &cache);
+    const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache);
+    check_same_events(resumed.events, whole.events);
+    CHECK(resumed.runs_used == whole.runs_used + 23);
+    CHECK(cache.size() == whole_cache.size());
+    CHECK(resumed.events.back().elites == whole.events.back().elites);
+  }
+  // Without its runs, or with more than it recorded, it would not come to the same design.
+  design::DemoChoResult cut;
+  design::add_event(cut, whole.events[0]);
+  design::add_event(cut, whole.events[1]);
+  exec::RunCache empty;
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &empty), doctest::Contains("run cache holds 0 runs"),
+                       design::CannotResume);
+  exec::RunCache more = cache_after(whole_cache, whole.events[2]);
+  CHECK_THROWS_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &more), design::CannotResume);
+  // A new design cannot start from runs it did not make.
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &more), doctest::Contains("empty run cache"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reaches epsilon; a resume with a stop passed is refused") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(6);
+  settings.epsilon = 100;  // every t is below it: the design ends at PFSM_0
+  const auto converged = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  CHECK(converged.events.size() == 1);
+  CHECK(converged.end == design::DemoChoEnd::Converged);
+  CHECK(converged.epsilon == 100);
+  settings.epsilon.reset();
+  CHECK(design::demo_cho_epsilon(target.arena, settings) > 0);  // the five demonstrations' standard error
+  settings.patience = 1;
+  exec::RunCache cache;
+  const auto patient = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
+  // It ends at the first iteration whose t is not lower than the best before it, or at the cap.
+  const auto& events = patient.events;
+  REQUIRE(events.size() >= 2);
+  for (std::size_t i = 1; i + 1 < events.size(); ++i) CHECK(events[i].t < events[i - 1].t);
+  if (patient.end == design::DemoChoEnd::NoProgress) {
+    CHECK_FALSE(events.back().t < events[events.size() - 2].t - 1e-9);
+  } else {
+    CHECK(patient.end == design::DemoChoEnd::Iterations);
+    CHECK(events.size() == 7);
+  }
+  CHECK(patient.epsilon == design::demo_cho_epsilon(target.arena, settings));
+  // Resuming a design under settings that would have ended it sooner is refused; with the same
+  // ones a finished design runs nothing.
+  if (events.size() >= 3) {
+    design::DemoChoSettings sooner = settings;
+    sooner.epsilon = (events[0].t + events[1].t) / 2;
+    exec::RunCache saved = cache_after(cache, events.back());
+    CHECK_THROWS_WITH_AS(design::check_resumable(target.arena, pool, sooner, patient, &saved), doctest::Contains("would have ended after iteration 1"),
+                         design::CannotResume);
+  }
+  exec::RunCache saved = cache_after(cache, events.back());
+  const auto again = design::demonstration_cho(target.arena, pool, settings, nullptr, &patient, &saved);
+  check_same_events(again.events, events);
+  CHECK(again.runs_used == patient.runs_used);
+  CHECK(again.end == patient.end);
+}
+
+TEST_CASE("the incremental protocol's warm starts race what earlier iterations found") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  std::map<design::WarmStart, design::DemoChoResult> results;
+  for (design::WarmStart warm : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models}) {
+    design::DemoChoSettings settings = incremental(2);
+    settings.budget_per_iteration = 400;  // room in irace's first iteration for warm starts
+    settings.warm_start = warm;
+    results[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  }
+  // Iteration 1 has nothing to start from: the same for all; iteration 2 is not.
+  for (const auto& [warm, r] : results) {
+    CAPTURE(design::warm_start_name(warm));
+    REQUIRE(r.events.size() == 3);
+    CHECK(r.events[1].design == results[design::WarmStart::None].events[1].design);
+  }
+  // Started from what the cache holds, iteration 2 finds those runs in it.
+  for (const auto warm : {design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models})
+    CHECK(results[warm].events[2].cache_hits > results[design::WarmStart::None].events[2].cache_hits);
+  // A design already in the hull cannot lower t: the incremental protocol never makes one again.
+  for (const auto& [warm, r] : results)
+    for (std::size_t i = 2; i < r.events.size(); ++i)
+      for (std::size_t j = 1; j < i; ++j) CHECK(r.events[i].design != r.events[j].design);
+}
+
+TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
+  for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
+    CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
+  for (const auto w : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models})
+    CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
+  for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
+                       design::DemoChoEnd::Stopped})
+    CHECK(design::demo_cho_end_named(design::demo_cho_end_name(e)) == e);
+  CHECK_FALSE(design::demo_cho_protocol_named("warm"));
+  CHECK(design::demonstration_standard_error({Eigen::VectorXd::Ones(3)}) == 0);
+  Eigen::VectorXd a(2), b(2);
+  a << 0, 0;
+  b << 3, 4;
+  CHECK(design::demonstration_standard_error({a, b}) == doctest::Approx(2.5));  // sqrt((6.25 + 6.25) / 2)
 }

@@ -48,6 +48,8 @@ void check_same(const design::ExperimentResult& a, const design::ExperimentResul
     CHECK(a.designs[i].controller == b.designs[i].controller);
     CHECK(a.designs[i].score == b.designs[i].score);
     CHECK(a.designs[i].t_curve == b.designs[i].t_curve);
+    CHECK(a.designs[i].simulations == b.designs[i].simulations);
+    CHECK(a.designs[i].runs == b.designs[i].runs);
   }
 }
 
@@ -58,16 +60,24 @@ TEST_CASE("an experiment taken up from some of its designs gives the uninterrupt
   exec::ThreadPoolEvaluator pool(target, 2);
   Recorder whole;
   const auto full = design::run_experiment(target.arena, pool, tiny(), &whole);
-  REQUIRE(full.designs.size() == 6);
-  CHECK(whole.done == std::vector<int>{1, 2, 3, 4, 5, 6});
+  REQUIRE(full.designs.size() == 8);
+  CHECK(whole.done == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8});
   CHECK(whole.last_used == whole.last_planned);
+  for (const auto& d : full.designs) {
+    CAPTURE(d.method);
+    CHECK(d.runs > 0);
+    CHECK(d.simulations.size() == d.t_curve.size());
+    if (!d.simulations.empty()) CHECK(d.simulations.back() == d.runs);
+  }
+  CHECK(full.designs[0].method == "demo-cho");
+  CHECK(full.designs[1].method == "demo-cho-thesis");
 
   // The first k-block and the second demo-cho design were done before, out of order.
-  const std::vector<design::DesignOutcome> earlier{full.designs[3], full.designs[0], full.designs[1], full.designs[2]};
+  const std::vector<design::DesignOutcome> earlier{full.designs[4], full.designs[0], full.designs[1], full.designs[2], full.designs[3]};
   Recorder rest;
   const auto resumed = design::run_experiment(target.arena, pool, tiny(), &rest, earlier);
   check_same(full, resumed);
-  CHECK(rest.done == std::vector<int>{5, 6});  // only the designs run now are reported
+  CHECK(rest.done == std::vector<int>{6, 7, 8});  // only the designs run now are reported
   CHECK(rest.last_used == rest.last_planned);
   CHECK(rest.last_used < whole.last_used);
 
@@ -87,9 +97,13 @@ TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the
   s.iterations = 2;
   struct Iterations final : design::ExperimentProgress {
     void on_design(const design::ExperimentResult&, int) override {}
-    void on_iteration(const design::ExperimentResult& so_far) override {
+    void on_iteration(const design::ExperimentResult& so_far, const exec::RunCache* cache) override {
       REQUIRE(so_far.in_progress);
       seen.push_back(so_far.in_progress->so_far.events.size());
+      // The incremental design's runs come with it, grown to what its last event counts.
+      const bool incremental = so_far.in_progress->method == "demo-cho";
+      CHECK((cache != nullptr) == incremental);
+      if (cache) CHECK(static_cast<int>(cache->size()) == so_far.in_progress->so_far.events.back().cache_runs);
     }
     void on_runs(int used, int) override { runs = used; }
     std::vector<std::size_t> seen;
@@ -97,42 +111,59 @@ TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the
   };
   Iterations whole;
   const auto full = design::run_experiment(target.arena, pool, s, &whole);
-  CHECK(whole.seen == std::vector<std::size_t>{1, 2, 3});  // the design's three events, each saved
-  CHECK_FALSE(full.in_progress);                            // none once it is done
+  // The three events of each Demonstration-Cho design, each saved.
+  CHECK(whole.seen == std::vector<std::size_t>{1, 2, 3, 1, 2, 3});
+  CHECK_FALSE(full.in_progress);  // none once it is done
 
-  // The same design as the experiment runs it, cut after its iteration 1.
-  design::DemoChoSettings demo;
-  demo.iterations = s.iterations;
-  demo.budget_per_iteration = s.budget;
-  demo.seed = design::experiment_design_seed(s.seed, 1);
-  const auto alone = design::demonstration_cho(target.arena, pool, demo, nullptr);
-  design::DesignInProgress running{1, demo.seed, {}};
-  running.so_far.events.assign(alone.events.begin(), alone.events.begin() + 2);
-  running.so_far.runs_used = alone.events[1].runs_used;
-  Iterations rest;
-  const auto resumed = design::run_experiment(target.arena, pool, s, &rest, {}, &running);
-  check_same(full, resumed);
-  CHECK(rest.seen == std::vector<std::size_t>{3});
-  CHECK(rest.runs == whole.runs - running.so_far.runs_used);
+  for (const std::string method : {"demo-cho", "demo-cho-thesis"}) {
+    CAPTURE(method);
+    // The same design as the experiment runs it, cut after its iteration 1.
+    design::DemoChoSettings demo;
+    demo.iterations = s.iterations;
+    demo.budget_per_iteration = s.budget;
+    demo.seed = design::experiment_design_seed(s.seed, 1);
+    demo.protocol = method == "demo-cho" ? design::DemoChoProtocol::Incremental : design::DemoChoProtocol::Thesis;
+    exec::RunCache all_runs;
+    const auto alone = design::demonstration_cho(target.arena, pool, demo, nullptr, nullptr, &all_runs);
+    design::DesignInProgress running{1, demo.seed, {}, method};
+    running.so_far.events.assign(alone.events.begin(), alone.events.begin() + 2);
+    running.so_far.runs_used = alone.events[1].runs_used;
+    // The runs the incremental design had made by then: the first ones of all its runs.
+    exec::RunCache runs;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(alone.events[1].cache_runs); ++k) {
+      const auto& e = all_runs.entry(k);
+      runs.add(all_runs.controllers()[e.controller], e.seed, e.outcome);
+    }
+    Iterations rest;
+    const auto resumed = design::run_experiment(target.arena, pool, s, &rest, {}, &running, &runs);
+    check_same(full, resumed);
+    CHECK(rest.seen == (method == "demo-cho" ? std::vector<std::size_t>{3, 1, 2, 3} : std::vector<std::size_t>{1, 2, 3, 3}));
+    CHECK(rest.runs == whole.runs - running.so_far.runs_used);
 
-  // Iterations that do not follow from the design's seed are refused, not run over.
-  design::DesignInProgress foreign = running;
-  foreign.so_far.events[0].features[0] += 0.5;
-  CHECK_THROWS_AS(design::run_experiment(target.arena, pool, s, nullptr, {}, &foreign), design::CannotResume);
-  // One for another design number is not this design's: the experiment starts it anew.
-  design::DesignInProgress other = running;
-  other.design = 2;
-  check_same(full, design::run_experiment(target.arena, pool, s, nullptr, {}, &other));
+    // Iterations that do not follow from the design's seed are refused, not run over.
+    design::DesignInProgress foreign = running;
+    foreign.so_far.events[0].features[0] += 0.5;
+    exec::RunCache copy = runs;
+    CHECK_THROWS_AS(design::run_experiment(target.arena, pool, s, nullptr, {}, &foreign, &copy), design::CannotResume);
+    // One for another design number is not this design's: the experiment starts it anew.
+    design::DesignInProgress other = running;
+    other.design = 2;
+    check_same(full, design::run_experiment(target.arena, pool, s, nullptr, {}, &other));
+  }
 }
 
 TEST_CASE("experiment.json reads back to what was written") {
   design::ExperimentResult result;
   result.stopped = true;
-  result.designs.push_back({"demo-cho", 1, 7001, "--nstates 1 --s0 0 --rwm0 10", 123.456789012345678, {1.5, 0.25, 0.1}});
-  result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}});
+  result.designs.push_back({"demo-cho", 1, 7001, "--nstates 1 --s0 0 --rwm0 10", 123.456789012345678, {1.5, 0.25, 0.1}, {20, 2040, 4070}, 4070});
+  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {20, 2030}, 2030});
+  result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}, {}, 60});
   design::ExperimentSettings s = tiny();
   s.features = design::FeatureKind::Hungarian;
   s.race_test = design::RaceTest::TTestHolm;
+  s.warm_start = design::WarmStart::Elites;
+  s.patience = 5;
+  s.epsilon = 0.125;
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
   const std::string text = write_experiment_json(result, s, header);
   std::string error;
@@ -145,13 +176,16 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.seed == 7);
   CHECK(file->settings.features == design::FeatureKind::Hungarian);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
+  CHECK(file->settings.warm_start == design::WarmStart::Elites);
+  CHECK(file->settings.patience == 5);
+  CHECK(file->settings.epsilon == 0.125);
   CHECK(file->result.stopped);
   check_same(result, file->result);
   CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
   CHECK_FALSE(file->result.in_progress);
 
   // With a Demonstration-Cho design in progress.
-  design::DesignInProgress running{2, 7002, {}};
+  design::DesignInProgress running{2, 7002, {}, "demo-cho-thesis"};
   design::DemoChoEvent event;
   event.iteration = 0;
   event.t = 1.0 / 3;
@@ -168,6 +202,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   REQUIRE(again->result.in_progress);
   CHECK(again->result.in_progress->design == 2);
   CHECK(again->result.in_progress->seed == 7002);
+  CHECK(again->result.in_progress->method == "demo-cho-thesis");
   CHECK(again->result.in_progress->so_far.runs_used == 77);
   REQUIRE(again->result.in_progress->so_far.events.size() == 1);
   CHECK(again->result.in_progress->so_far.events[0].t == 1.0 / 3);
@@ -189,7 +224,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(error_of("[]").find("not a JSON object") != std::string::npos);
   CHECK(error_of(R"({"format": "swarm-mission-studio/design"})").find("not an experiment") != std::string::npos);
   design::ExperimentResult one;
-  one.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}});
+  one.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 60});
   const std::string good = write_experiment_json(one, tiny(), {"AAC", "AAC", "0123456789abcdef"});
   const auto damaged = [&](const std::string& from, const std::string& to) {
     std::string text = good;
@@ -215,19 +250,49 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(file->settings.race_test == design::RaceTest::Friedman);
 }
 
+TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the thesis's loop, which they ran") {
+  design::ExperimentResult result;
+  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {}, 0});
+  result.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 0});
+  design::DesignInProgress running{2, 7002, {}, "demo-cho-thesis"};
+  result.in_progress = running;
+  std::string text = write_experiment_json(result, tiny(), {"AAC", "AAC", "0123456789abcdef"});
+  // What session 9 wrote: version 1, "demo-cho", none of the incremental protocol's settings.
+  const auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  };
+  replace_all("\"version\": 2", "\"version\": 1");
+  replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
+  for (const std::string field : {" \"warm_start\": \"archive\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
+    text.erase(text.find(field), field.size());
+  std::string error;
+  const auto file = read_experiment_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->result.designs[0].method == "demo-cho-thesis");
+  CHECK(file->result.designs[1].method == "chocolate");
+  REQUIRE(file->result.in_progress);
+  CHECK(file->result.in_progress->method == "demo-cho-thesis");
+  // The reduced-scale experiment of session 7, kept in docs/results, reads the same way.
+  const auto kept = read_experiment_json(test::read_file(test::source_dir() / "docs/results/reduced-experiment/aac/experiment.json"), error);
+  REQUIRE_MESSAGE(kept, error);
+  int thesis = 0;
+  for (const auto& d : kept->result.designs) thesis += d.method == "demo-cho-thesis" ? 1 : 0;
+  CHECK(thesis == 5);
+}
+
 TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them") {
   design::ExperimentResult result;
   const double scores[] = {1, 2, 3, 4, 100};
   for (int k = 0; k < 5; ++k) {
-    result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}});
-    result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}});
+    result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}, {}, 100 + k});
+    result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}, {7}, 7});
   }
   // R: boxplot.stats(c(1, 2, 3, 4, 100)): hinges 2 and 4, conf 3 -+ 1.58 * 2 / sqrt(5).
   const std::string csv = write_experiment_summary_csv(result);
   CHECK(csv ==
-        "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean\n"
+        "method,designs,median,notch_low,notch_high,lower_hinge,upper_hinge,min,max,mean,median_runs\n"
         "demo-cho,5,30," + format_number(30 - 1.58 * 20 / std::sqrt(5.0)) + "," + format_number(30 + 1.58 * 20 / std::sqrt(5.0)) +
-            ",20,40,10,50,30\n"
+            ",20,40,10,50,30,7\n"
         "chocolate,5,3," + format_number(3 - 1.58 * 2 / std::sqrt(5.0)) + "," + format_number(3 + 1.58 * 2 / std::sqrt(5.0)) +
-            ",2,4,1,100,22\n");
+            ",2,4,1,100,22,102\n");
 }

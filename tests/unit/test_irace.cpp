@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/design/chocolate_grammar.hpp"
@@ -223,4 +224,122 @@ TEST_CASE("with a t-test race irace picks the best on average, with F-race what 
       CHECK(run_irace(space, cost, s, nullptr).best.configuration[0] == 1);
     }
   }
+}
+
+namespace {
+
+// Costs that remember what they were asked: a cache keyed by configuration and instance, and
+// its price (what it has not seen yet), as Demonstration-Cho's incremental protocol has them.
+struct RememberingCost {
+  std::map<std::pair<std::string, std::uint64_t>, double> seen;
+  int computed = 0;
+  static std::string key(const Configuration& c) {
+    std::string k;
+    for (double v : c) k += std::to_string(v) + ",";
+    return k;
+  }
+  BatchCost cost() {
+    return [this](const std::vector<CostQuery>& batch) {
+      std::vector<double> out;
+      for (const CostQuery& q : batch) {
+        const auto [it, added] = seen.try_emplace({key(*q.configuration), q.instance_seed}, 0.0);
+        if (added) {
+          it->second = toy_cost(*q.configuration, q.instance_seed);
+          ++computed;
+        }
+        out.push_back(it->second);
+      }
+      return out;
+    };
+  }
+  std::function<int(const std::vector<CostQuery>&)> price() {
+    return [this](const std::vector<CostQuery>& batch) {
+      std::set<std::pair<std::string, std::uint64_t>> fresh;
+      for (const CostQuery& q : batch)
+        if (!seen.count({key(*q.configuration), q.instance_seed})) fresh.insert({key(*q.configuration), q.instance_seed});
+      return static_cast<int>(fresh.size());
+    };
+  }
+};
+
+}  // namespace
+
+TEST_CASE("with a price, irace's budget counts what costs, and experiments that cost nothing are extra") {
+  const ParameterSpace space = toy_space();
+  RememberingCost memory;
+  const std::vector<std::uint64_t> instances{11, 22, 33, 44, 55, 66, 77, 88, 99, 111, 222, 333, 444, 555, 666, 777, 888, 999};
+  IraceSettings s;
+  s.budget = 400;
+  s.seed = 4;
+  s.price = memory.price();
+  s.instance_seed = [&](std::size_t k) { return k < instances.size() ? instances[k] : 5000 + k; };
+  const IraceResult first = run_irace(space, memory.cost(), s, nullptr);
+  CHECK(first.budget_used <= s.budget);
+  CHECK(first.budget_used == memory.computed);
+  CHECK(first.evaluations == first.budget_used);  // nothing was known before
+  // A second run over the same instances, started from the first's elites: their old
+  // experiments cost nothing, so it makes more of them than its budget.
+  for (const StartConfiguration& e : first.final_elites) s.start.push_back({e.configuration, std::nullopt});
+  s.seed = 5;
+  const int before = memory.computed;
+  const IraceResult second = run_irace(space, memory.cost(), s, nullptr);
+  CHECK(second.budget_used == memory.computed - before);
+  CHECK(second.budget_used <= s.budget);
+  CHECK(second.evaluations > second.budget_used);
+  for (const auto& [key, cost] : memory.seen) {
+    const std::uint64_t seed = key.second;
+    CHECK((std::find(instances.begin(), instances.end(), seed) != instances.end() || seed >= 5000));
+  }
+}
+
+TEST_CASE("start configurations race in the first iteration, with the models they bring") {
+  const ParameterSpace space = toy_space();
+  std::vector<Configuration> first_batch;
+  bool first = true;
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+    std::vector<double> out;
+    for (const CostQuery& q : batch) {
+      if (first) first_batch.push_back(*q.configuration);
+      out.push_back(toy_cost(*q.configuration, q.instance_seed));
+    }
+    first = false;
+    return out;
+  };
+  IraceSettings s;
+  s.budget = 600;
+  s.seed = 8;
+  const Configuration optimum{7.3, 2, 4};
+  SamplingModel narrow;
+  for (const Parameter& p : space.parameters) {
+    const bool categorical = p.type == ParameterType::Categorical;
+    narrow.probabilities.emplace_back(categorical ? 4 : 0, categorical ? 0.25 : 0);
+    narrow.sigma.push_back(categorical ? 0 : 0.01);
+  }
+  s.start = {{optimum, narrow}, {optimum, std::nullopt}, {Configuration{1, 0, kInactive}, std::nullopt}};
+  const IraceResult r = run_irace(space, cost, s, nullptr);
+  // The duplicate is raced once; both distinct ones are in the first batch.
+  const auto count = [&](const Configuration& c) {
+    return std::count_if(first_batch.begin(), first_batch.end(), [&](const Configuration& b) { return same_configuration(b, c); });
+  };
+  CHECK(count(optimum) == s.first_test);
+  CHECK(count(Configuration{1, 0, kInactive}) == s.first_test);
+  CHECK(r.best.configuration[1] == 2);
+  CHECK(r.best.configuration[0] == Approx(7.3).epsilon(0.05));
+  REQUIRE_FALSE(r.final_elites.empty());
+  CHECK(same_configuration(r.final_elites.front().configuration, r.best.configuration));
+  CHECK(r.final_elites.front().model.has_value());
+}
+
+TEST_CASE("an irace whose experiments all cost nothing ends at its evaluation limit") {
+  const ParameterSpace space = toy_space();
+  IraceSettings s;
+  s.budget = 300;
+  s.seed = 2;
+  s.price = [](const std::vector<CostQuery>&) { return 0; };
+  s.evaluation_limit = 2000;
+  const IraceResult r = run_irace(space, batch_of(toy_cost), s, nullptr);
+  CHECK(r.budget_used == 0);
+  CHECK(r.evaluations <= 2000);
+  CHECK(r.evaluations > 1500);
+  CHECK_FALSE(r.best.configuration.empty());
 }

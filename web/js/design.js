@@ -20,13 +20,17 @@ export class DesignPanel {
     this.el.cancel.onclick = () => this.job && api.cancelJob(this.job.id).catch((e) => notify(e.message, 'error'));
     this.el.resume.onclick = () => this.resume().catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
+    this.el.axis.onchange = () => this.update();
     this.update();
   }
 
   async start() {
     const method = this.el.method.value;
     const body = { method, arena_id: this.editor.arenaId, budget: Number(this.el.budget.value), seed: Number(this.el.seed.value) };
-    if (method === 'demo-cho') body.iterations = Number(this.el.iterations.value);
+    if (method === 'demo-cho') {
+      body.iterations = Number(this.el.iterations.value);
+      body.protocol = this.el.protocol.value;
+    }
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
     if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
@@ -59,7 +63,9 @@ export class DesignPanel {
       if (this.points.some((p) => p.seq === m.seq)) return;
       const e = m.event;
       const value = e.t ?? e.elites?.[0]?.mean_score;
-      this.points.push({ seq: m.seq, iteration: e.iteration, value });
+      // Where the point is on a simulations axis: every run so far (Demonstration-Cho), the budget used (the others).
+      this.points.push({ seq: m.seq, iteration: e.iteration, simulations: e.runs_used ?? e.budget_used, value, hits: e.cache_hits ?? 0,
+                         evaluations: e.evaluations ?? 0 });
       this.best = e.best_design !== undefined ? { fsm_config: e.best_design, t: e.best_t, true_score: e.best_true_score }
                                               : { ...e.elites?.[0] };
     } else if (m.type === 'job.progress') {
@@ -77,9 +83,10 @@ export class DesignPanel {
     this.el.resume.disabled = !job || !['cancelled', 'interrupted', 'failed'].includes(job.status);
     this.el.resume.textContent = job?.method === 'demo-cho' || (!job && this.el.method.value === 'demo-cho') ? 'Resume' : 'Run again';
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
+    this.el.protocol.disabled = this.el.method.value !== 'demo-cho';
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
-    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}` : 'no design yet';
+    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}${this.cacheText()}` : 'no design yet';
     this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
     this.drawChart();
     const best = this.best;
@@ -101,6 +108,12 @@ export class DesignPanel {
     if (!progress?.planned) return '';
     const left = running ? this.rate.secondsLeft(progress.planned - progress.used) : null;
     return `, ${progress.used}/${progress.planned} runs${left !== null && progress.used < progress.planned ? `, about ${durationText(left)} left` : ''}`;
+  }
+
+  // "; 12% of the evaluations from the run cache" (an incremental Demonstration-Cho design).
+  cacheText() {
+    const hits = this.points.reduce((n, p) => n + p.hits, 0), evaluations = this.points.reduce((n, p) => n + p.evaluations, 0);
+    return hits > 0 && evaluations > 0 ? `; ${Math.round((100 * hits) / evaluations)}% of the evaluations from the run cache` : '';
   }
 
   // The result's held-out score (the job asked for one): the figure to trust over the estimate.
@@ -134,17 +147,18 @@ export class DesignPanel {
     };
     const demo = this.job?.method === 'demo-cho' || this.el.method.value === 'demo-cho';
     add('text', { x: 4, y: 10, class: 'axis-label' }, demo ? 't' : 'best estimated score');
-    add('text', { x: w - 4, y: h - 4, 'text-anchor': 'end', class: 'axis-label' }, 'iteration');
+    const axis = this.el.axis.value;  // 'iteration' or 'simulations'
+    add('text', { x: w - 4, y: h - 4, 'text-anchor': 'end', class: 'axis-label' }, axis);
     add('rect', { x: m.l, y: m.t, width: w - m.l - m.r, height: h - m.t - m.b, class: 'frame' });
-    const pts = this.points.filter((p) => Number.isFinite(p.value));
+    const pts = this.points.filter((p) => Number.isFinite(p.value)).map((p) => ({ ...p, x: axis === 'simulations' ? p.simulations ?? 0 : p.iteration }));
     if (!pts.length) return;
-    const maxX = Math.max(1, ...pts.map((p) => p.iteration)), maxY = Math.max(...pts.map((p) => p.value)) * 1.05 || 1;
+    const maxX = Math.max(1, ...pts.map((p) => p.x)), maxY = Math.max(...pts.map((p) => p.value)) * 1.05 || 1;
     const minY = Math.min(0, ...pts.map((p) => p.value));
     const sx = (x) => m.l + (x / maxX) * (w - m.l - m.r), sy = (y) => h - m.b - ((y - minY) / (maxY - minY)) * (h - m.t - m.b);
     for (const v of [minY, (minY + maxY) / 2, maxY]) add('text', { x: m.l - 4, y: sy(v) + 4, 'text-anchor': 'end', class: 'tick' }, v.toPrecision(3));
     add('text', { x: sx(maxX), y: h - m.b + 14, 'text-anchor': 'middle', class: 'tick' }, String(maxX));
-    add('polyline', { points: pts.map((p) => `${sx(p.iteration)},${sy(p.value)}`).join(' '), class: 'curve' });
-    for (const p of pts) add('circle', { cx: sx(p.iteration), cy: sy(p.value), r: 2.5, class: 'dot' });
+    add('polyline', { points: pts.map((p) => `${sx(p.x)},${sy(p.value)}`).join(' '), class: 'curve' });
+    for (const p of pts) add('circle', { cx: sx(p.x), cy: sy(p.value), r: 2.5, class: 'dot' });
   }
 
   async simulateBest() {

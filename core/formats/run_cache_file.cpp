@@ -1,0 +1,170 @@
+#include "core/formats/run_cache_file.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+namespace sms {
+
+namespace {
+
+constexpr std::string_view kMagic = "SMSRUNS1";
+constexpr char kController = 'C';
+constexpr char kRun = 'R';
+// A final-position count beyond this is a damaged record, not a swarm.
+constexpr std::uint32_t kMostRobots = 1'000'000;
+
+static_assert(std::endian::native == std::endian::little, "the run cache file is written little-endian, as the machine stores numbers");
+
+template <typename T>
+void put(std::string& out, T value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+void put_text(std::string& out, std::string_view text) {
+  put(out, static_cast<std::uint32_t>(text.size()));
+  out.append(text);
+}
+
+// FNV-1a over a record's bytes: a damaged run is refused, never taken for a real one.
+std::uint32_t checksum(std::string_view bytes) {
+  std::uint32_t h = 2166136261u;
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+  return h;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
+  template <typename T>
+  bool get(T& value) {
+    if (bytes_.size() - at_ < sizeof(T)) return false;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return true;
+  }
+  bool text(std::string& out) {
+    std::uint32_t size = 0;
+    if (!get(size) || bytes_.size() - at_ < size) return false;
+    out.assign(bytes_.substr(at_, size));
+    at_ += size;
+    return true;
+  }
+  std::size_t at() const { return at_; }
+  bool done() const { return at_ == bytes_.size(); }
+  std::string_view since(std::size_t from) const { return bytes_.substr(from, at_ - from); }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+bool read_header(Reader& in, exec::RunScope& scope) {
+  std::string magic(kMagic.size(), '\0');
+  for (char& c : magic)
+    if (!in.get(c)) return false;
+  return magic == kMagic && in.text(scope.arena_digest) && in.get(scope.length_s) && in.get(scope.robots);
+}
+
+std::string describe(const exec::RunScope& s) {
+  return "arena " + (s.arena_digest.empty() ? std::string("(no digest)") : s.arena_digest) + ", " + std::to_string(s.robots) +
+         " robots, " + std::to_string(s.length_s) + " s";
+}
+
+}  // namespace
+
+std::string encode_run_cache_header(const exec::RunScope& scope) {
+  std::string out(kMagic);
+  put_text(out, scope.arena_digest);
+  put(out, scope.length_s);
+  put(out, scope.robots);
+  return out;
+}
+
+std::string encode_run_cache_runs(const exec::RunCache& cache, RunCacheCursor& cursor) {
+  std::string out;
+  for (; cursor.runs < cache.size(); ++cursor.runs) {
+    const exec::RunCache::Entry& e = cache.entry(cursor.runs);
+    // Controllers are numbered as runs first use them, so a run brings at most the next one.
+    if (e.controller >= cursor.controllers) {
+      const std::size_t start = out.size();
+      out.push_back(kController);
+      put_text(out, cache.controllers()[e.controller]);
+      put(out, checksum(std::string_view(out).substr(start)));
+      cursor.controllers = e.controller + 1u;
+    }
+    const std::size_t start = out.size();
+    out.push_back(kRun);
+    put(out, e.controller);
+    put(out, e.seed);
+    put(out, e.outcome.score);
+    put(out, static_cast<std::uint32_t>(e.outcome.final_positions.size()));
+    for (const Vec2& p : e.outcome.final_positions) {
+      put(out, p.x());
+      put(out, p.y());
+    }
+    put(out, checksum(std::string_view(out).substr(start)));
+  }
+  return out;
+}
+
+RunCacheRead decode_run_cache(std::string_view bytes, std::size_t runs, const exec::RunScope& expected) {
+  RunCacheRead out;
+  Reader in(bytes);
+  exec::RunScope scope;
+  if (!read_header(in, scope)) {
+    out.error = "not a run cache of the studio (it does not start with a " + std::string(kMagic) + " header)";
+    return out;
+  }
+  if (!(scope == expected)) {
+    out.error = "its runs were made in another setting (" + describe(scope) + ", not " + describe(expected) + ")";
+    return out;
+  }
+  exec::RunCache cache(scope);
+  std::vector<std::string> controllers;
+  const auto damaged = [&](std::size_t at, const std::string& what) {
+    out.error = "byte " + std::to_string(at) + ": " + what + " (after " + std::to_string(cache.size()) + " of the " +
+                std::to_string(runs) + " runs the design recorded)";
+    return out;
+  };
+  while (cache.size() < runs) {
+    const std::size_t start = in.at();
+    char type = 0;
+    if (!in.get(type)) return damaged(start, "the file ends");
+    std::uint32_t sum = 0;
+    if (type == kController) {
+      std::string text;
+      if (!in.text(text)) return damaged(start, "a controller record is cut short");
+      const std::uint32_t expected_sum = checksum(in.since(start));
+      if (!in.get(sum) || sum != expected_sum) return damaged(start, "a controller record is damaged");
+      controllers.push_back(std::move(text));
+      continue;
+    }
+    if (type != kRun) return damaged(start, "an unknown record");
+    std::uint32_t controller = 0, robots = 0;
+    exec::Outcome outcome;
+    std::uint64_t seed = 0;
+    if (!in.get(controller) || !in.get(seed) || !in.get(outcome.score) || !in.get(robots) || robots > kMostRobots)
+      return damaged(start, "a run record is cut short");
+    for (std::uint32_t k = 0; k < robots; ++k) {
+      double x = 0, y = 0;
+      if (!in.get(x) || !in.get(y)) return damaged(start, "a run record is cut short");
+      outcome.final_positions.emplace_back(x, y);
+    }
+    const std::uint32_t expected_sum = checksum(in.since(start));
+    if (!in.get(sum) || sum != expected_sum) return damaged(start, "a run record is damaged");
+    if (controller >= controllers.size()) return damaged(start, "a run names a controller the file has not given");
+    const std::size_t before = cache.size();
+    cache.add(controllers[controller], seed, std::move(outcome));
+    if (cache.size() == before) return damaged(start, "a run is there twice");
+  }
+  out.bytes = in.at();
+  out.cache = std::move(cache);
+  return out;
+}
+
+}  // namespace sms
