@@ -21,7 +21,8 @@ namespace {
 constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{DemoChoProtocol::Incremental, "incremental"},
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
-    {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"}};
+    {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
+    {WarmStart::Continue, "continue"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -32,6 +33,9 @@ constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::It
 
 std::string_view demo_cho_protocol_name(DemoChoProtocol protocol) { return name_in(kProtocolNames, protocol); }
 std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name) { return value_named(kProtocolNames, name); }
+std::vector<std::string> demo_cho_protocol_names() { return names_in(kProtocolNames); }
+std::vector<std::string> warm_start_names() { return names_in(kWarmStartNames); }
+std::string warm_start_choices() { return choice_list(warm_start_names()); }
 std::string_view warm_start_name(WarmStart warm) { return name_in(kWarmStartNames, warm); }
 std::optional<WarmStart> warm_start_named(std::string_view name) { return value_named(kWarmStartNames, name); }
 std::string_view demo_cho_end_name(DemoChoEnd end) { return name_in(kEndNames, end); }
@@ -107,39 +111,48 @@ class Loop {
     if (incremental()) start_incremental(cache);
   }
 
-  DemoChoResult run(const DemoChoResult* earlier) {
+  // `check_only`: stop as soon as `earlier` is taken back (the incremental protocol replays it).
+  DemoChoResult run(const DemoChoResult* earlier, bool check_only = false) {
     DemoChoResult result;
     result.epsilon = epsilon_;
     try {
       const std::string first = to_fsm_config(uniform_configuration(chocolate_space(), rng_));
-      MaxMargin margin = earlier ? restore(*earlier, first, result) : add_design(0, first, {}, result);
+      MaxMargin margin;
+      if (earlier && !incremental()) {
+        margin = restore(*earlier, first, result);
+      } else {
+        if (earlier) start_replay(*earlier, first);
+        margin = add_design(0, first, result);
+      }
       int i = result.events.back().iteration;
       std::optional<DemoChoEnd> end;
-      while (!(end = ending(i, margin))) {
-        const Improvement next = improve(margin.w, i);
-        margin = add_design(++i, next.design, next.elites, result);
-      }
-      result.end = *end;
+      while (!(check_only && !replay_) && !(end = ending(i, margin))) margin = add_design(i + 1, improve(margin.w, i), result), ++i;
+      if (replay_)
+        refuse("with these settings it would have ended after iteration " + std::to_string(i) + " (" +
+               std::string(demo_cho_end_name(*end)) + "), and it went on");
+      if (end) result.end = *end;
       // irace may end short of its budget, and the design may end early: the plan shrinks to what was used.
-      if (observer_) observer_->on_progress(used_, used_);
+      if (observer_ && !check_only) observer_->on_progress(used_, used_);
     } catch (const exec::Cancelled&) {
       result.stopped = true;
       result.end = DemoChoEnd::Stopped;
+    } catch (const exec::ReplayDiverged& e) {
+      refuse(std::string("its run cache does not hold the runs it made: ") + e.what());
     }
     result.runs_used = used_;
     return result;
   }
 
   void check(const DemoChoResult& earlier) {
+    if (incremental()) {
+      run(&earlier, true);
+      return;
+    }
     DemoChoResult scratch;
     restore(earlier, to_fsm_config(uniform_configuration(chocolate_space(), rng_)), scratch);
   }
 
  private:
-  struct Improvement {
-    std::string design;
-    std::vector<std::string> elites;
-  };
 
   bool incremental() const { return s_.protocol == DemoChoProtocol::Incremental; }
 
@@ -166,7 +179,7 @@ class Loop {
   }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
-  MaxMargin add_design(int i, const std::string& design, std::vector<std::string> elites, DemoChoResult& result) {
+  MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
     generated_.push_back(expected_features(design));
     generated_designs_.push_back(design);
     MaxMargin margin = max_margin(expert_, generated_);
@@ -189,18 +202,62 @@ class Loop {
     event.simulations = iteration_counts_.simulations;
     event.cache_hits = iteration_counts_.hits;
     iteration_counts_ = {};
-    if (incremental()) {
-      event.cache_runs = static_cast<int>(cache_->size());
-      event.elites = std::move(elites);
-      last_elites_ = event.elites;
+    if (incremental()) event.cache_runs = static_cast<int>(cache_->horizon());
+    if (replay_) {
+      result.events.push_back(replayed(event));
+    } else {
+      result.events.push_back(event);
+      if (observer_) observer_->on_event(event);
     }
-    result.events.push_back(event);
-    if (observer_) observer_->on_event(event);
     return margin;
   }
 
-  // Takes back the designs of an earlier run as if this run had made them: their features, the
-  // random draws that made them, the best so far. Each margin is worked out again, so events that
+  // ---------------------------------------------------------------- resuming
+
+  // The incremental protocol goes on from a saved design by making it again from its start:
+  // every run it made is in its cache, so this simulates nothing, and it rebuilds what the
+  // iterations carry to the next (irace's elites and their models) exactly. Each event must come
+  // out as recorded.
+  void start_replay(const DemoChoResult& earlier, const std::string& first) {
+    if (earlier.events.empty()) refuse("it has no iteration to go on from");
+    if (earlier.events.front().design != first)
+      refuse("its first design is not the one seed " + std::to_string(s_.seed) + " draws (it was made with another seed)");
+    if (earlier.events.back().iteration > s_.iterations)
+      refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
+             std::to_string(s_.iterations) + " asked for");
+    if (static_cast<int>(cache_->size()) != earlier.events.back().cache_runs)
+      refuse("its run cache holds " + std::to_string(cache_->size()) + " runs where its last iteration recorded " +
+             std::to_string(earlier.events.back().cache_runs) + " (the cache saved beside the result is missing or belongs to another design)");
+    replay_ = &earlier;
+    cache_->rewind();
+  }
+
+  // The event the replay made, checked against the one recorded; the recorded one is kept (its
+  // runs_used also counts the runs of irace runs cut short before).
+  DemoChoEvent replayed(const DemoChoEvent& made) {
+    const std::size_t k = static_cast<std::size_t>(made.iteration);
+    const DemoChoEvent& recorded = replay_->events[k];
+    const std::string which = "iteration " + std::to_string(k);
+    if (recorded.iteration != made.iteration) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(recorded.iteration));
+    if (recorded.features.size() != made.features.size())
+      refuse(which + " has " + std::to_string(recorded.features.size()) + " features where this arena's demonstrations have " +
+             std::to_string(made.features.size()) + (recorded.features.empty() ? " (written by a studio that did not record them)" : ""));
+    if (recorded.design != made.design || recorded.features != made.features || recorded.t != made.t ||
+        recorded.best_design != made.best_design)
+      refuse(which + " does not follow from the seed, this arena's demonstrations and the run cache (it was made on another arena, "
+             "with other settings, or the cache is another design's)");
+    if (k + 1 == replay_->events.size()) {
+      if (cache_->replaying()) refuse("its run cache holds runs after its last iteration's (" + std::to_string(cache_->size() - cache_->horizon()) + ")");
+      used_ = replay_->runs_used;
+      planned_ = used_ + (s_.iterations - made.iteration) * (s_.budget_per_iteration + s_.feature_runs);
+      replay_ = nullptr;
+      if (observer_) observer_->on_progress(used_, planned_);
+    }
+    return recorded;
+  }
+
+  // The thesis's loop takes back the designs of an earlier run as if this run had made them:
+  // their features, the random draws that made them, the best so far. Each margin is worked out again, so events that
   // another arena, seed or feature kind made are refused. Returns the last margin.
   MaxMargin restore(const DemoChoResult& earlier, const std::string& first, DemoChoResult& result) {
     if (earlier.events.empty()) refuse("it has no iteration to go on from");
@@ -209,9 +266,6 @@ class Loop {
     if (earlier.events.back().iteration > s_.iterations)
       refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
              std::to_string(s_.iterations) + " asked for");
-    if (incremental() && static_cast<int>(cache_->size()) != earlier.events.back().cache_runs)
-      refuse("its run cache holds " + std::to_string(cache_->size()) + " runs where its last iteration recorded " +
-             std::to_string(earlier.events.back().cache_runs) + " (the cache saved beside the result is missing or belongs to another design)");
     MaxMargin margin;
     for (std::size_t k = 0; k < earlier.events.size(); ++k) {
       margin = take_back(k, earlier.events[k], result);
@@ -233,8 +287,7 @@ class Loop {
     if (e.features.size() != static_cast<std::size_t>(expert_.size()))
       refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
              std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
-    if (!incremental())
-      for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
+    for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
     generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
     generated_designs_.push_back(e.design);
     MaxMargin margin = max_margin(expert_, generated_);
@@ -248,8 +301,6 @@ class Loop {
       result.best_true_score = e.best_true_score;
     }
     if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
-    if (incremental() && k > 0 && e.elites.empty()) refuse(which + " does not record the elites the next iteration starts from");
-    last_elites_ = e.elites;
     result.events.push_back(e);
     return margin;
   }
@@ -283,7 +334,7 @@ class Loop {
   }
 
   // irace on the reward w . phi(final state): its cost is the reward negated.
-  Improvement improve(const Eigen::VectorXd& w, int iteration) {
+  std::string improve(const Eigen::VectorXd& w, int iteration) {
     const BatchCost cost = [&](const std::vector<CostQuery>& queries) {
       std::vector<double> costs;
       for (const auto& o : evaluate(experiments(queries))) costs.push_back(-w.dot(map_.features(o.final_positions)));
@@ -297,6 +348,7 @@ class Loop {
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
       irace.start = warm_start(w, irace);
+      if (s_.warm_start == WarmStart::Continue && !irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * s_.budget_per_iteration;
     }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
@@ -304,24 +356,24 @@ class Loop {
     if (r.best.configuration.empty())
       throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) +
                                   " runs per iteration is too small for irace over the Chocolate grammar");
-    Improvement out{to_fsm_config(r.best.configuration), {}};
+    if (!incremental()) return to_fsm_config(r.best.configuration);
+    last_elites_.clear();
     last_models_.clear();
     for (const StartConfiguration& e : r.final_elites) {
-      out.elites.push_back(to_fsm_config(e.configuration));
+      last_elites_.push_back(to_fsm_config(e.configuration));
       last_models_.push_back(*e.model);
     }
-    if (incremental()) out.design = best_new_design(out);
-    return out;
+    return best_new_design(to_fsm_config(r.best.configuration));
   }
 
   // ---------------------------------------------------------------- the incremental protocol
 
   // A design made before is a point of the hull already, and cannot lower t: irace's best elite
   // that is none of them (irace's best when every elite is one).
-  std::string best_new_design(const Improvement& irace) const {
-    for (const std::string& elite : irace.elites)
+  std::string best_new_design(const std::string& best) const {
+    for (const std::string& elite : last_elites_)
       if (std::find(generated_designs_.begin(), generated_designs_.end(), elite) == generated_designs_.end()) return elite;
-    return irace.design;
+    return best;
   }
 
   // The k-th instance of every irace of the design.
@@ -342,6 +394,11 @@ class Loop {
   std::vector<StartConfiguration> warm_start(const Eigen::VectorXd& w, const IraceSettings& irace) {
     std::vector<StartConfiguration> start;
     if (s_.warm_start == WarmStart::None) return start;
+    if (s_.warm_start == WarmStart::Continue) {
+      for (std::size_t k = 0; k < last_elites_.size(); ++k)
+        if (auto c = configuration_of(last_elites_[k])) start.push_back({std::move(*c), last_models_[k]});
+      return start;
+    }
     const int planned = irace_iterations(chocolate_space().size());
     const std::size_t room = static_cast<std::size_t>(irace_configurations(1, irace.budget / planned, irace, 0, 0) / 2);
     std::unordered_set<std::string> taken;
@@ -356,7 +413,7 @@ class Loop {
       return start;
     }
     taken.insert(generated_designs_.begin(), generated_designs_.end());
-    const bool models = s_.warm_start == WarmStart::Models && last_models_.size() == last_elites_.size();
+    const bool models = s_.warm_start == WarmStart::Models;
     for (std::uint32_t id : best_cached(w, irace.first_test, room + taken.size())) {
       const std::string& text = cache_->controllers()[id];
       const auto elite = std::find(last_elites_.begin(), last_elites_.end(), text);
@@ -375,6 +432,7 @@ class Loop {
       double sum = 0;
       int n = 0;
       for (std::size_t e : cache_->runs_of(id)) {
+        if (e >= cache_->horizon()) break;  // a replay sees only the runs made by then
         const exec::RunCache::Entry& entry = cache_->entry(e);
         if (!instance_set_.count(entry.seed)) continue;
         sum += w.dot(map_.features(entry.outcome.final_positions));
@@ -405,7 +463,7 @@ class Loop {
     used_ += counts.simulations;
     iteration_counts_.simulations += counts.simulations;
     iteration_counts_.hits += counts.hits;
-    if (observer_) observer_->on_progress(used_, planned_);
+    if (observer_ && !replay_) observer_->on_progress(used_, planned_);
     return outcomes;
   }
 
@@ -431,8 +489,9 @@ class Loop {
   Rng instance_rng_{0};
   std::vector<std::uint64_t> instances_;
   std::unordered_set<std::uint64_t> instance_set_;
-  std::vector<std::string> last_elites_;
+  std::vector<std::string> last_elites_;  // the last irace's final elites, best first, and their models
   std::vector<SamplingModel> last_models_;
+  const DemoChoResult* replay_ = nullptr;  // the saved design being made again, until its last event
 };
 
 }  // namespace
@@ -454,7 +513,9 @@ void add_event(DemoChoResult& result, const DemoChoEvent& event) {
 
 void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier,
                      exec::RunCache* cache) {
-  Loop(arena, evaluator, settings, nullptr, cache).check(earlier);
+  DemoChoSettings serving = settings;
+  serving.serve_cached_runs = true;  // the check replays the cache; it simulates nothing
+  Loop(arena, evaluator, serving, nullptr, cache).check(earlier);
 }
 
 }  // namespace sms::design

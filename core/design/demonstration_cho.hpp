@@ -29,6 +29,7 @@ enum class DemoChoProtocol { Incremental, Thesis };
 // "incremental", "thesis".
 std::string_view demo_cho_protocol_name(DemoChoProtocol protocol);
 std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name);
+std::vector<std::string> demo_cho_protocol_names();
 
 // What each incremental iteration's irace races in its first iteration beside uniform samples.
 enum class WarmStart {
@@ -36,10 +37,13 @@ enum class WarmStart {
   Elites,   // the last irace's elites and every design so far
   Archive,  // those, and the cached controllers that score best under the new reward
   Models,   // as Archive, the last elites bringing their sampling models
+  Continue, // no new start: each irace goes on from the last one's elites and their models
 };
-// "none", "elites", "archive", "models".
+// "none", "elites", "archive", "models", "continue".
 std::string_view warm_start_name(WarmStart warm);
 std::optional<WarmStart> warm_start_named(std::string_view name);
+std::vector<std::string> warm_start_names();
+std::string warm_start_choices();  // "none, elites, archive, models or continue"
 
 // Why a design ended.
 enum class DemoChoEnd {
@@ -89,8 +93,7 @@ struct DemoChoEvent {
   int simulations = 0;
   int cache_hits = 0;
   int evaluations() const { return simulations + cache_hits; }
-  int cache_runs = 0;               // incremental: the runs the design's cache holds after the iteration
-  std::vector<std::string> elites;  // incremental: the final elites of the irace that made PFSM_i, best first
+  int cache_runs = 0;  // incremental: the runs the design's cache holds after the iteration
 };
 
 class DemoChoObserver {

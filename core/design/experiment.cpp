@@ -87,7 +87,9 @@ class Protocol {
     exec::ControllerKind kind = exec::ControllerKind::Pfsm;
     if (is_demo_cho_method(task.method)) {
       const DemoChoSettings demo = demo_cho_settings(task.method, seed);
-      const bool resumed = in_progress && in_progress->method == task.method && in_progress->design == task.design && in_progress->seed == seed;
+      // One stopped before its first event has nothing to go on from: it starts anew.
+      const bool resumed = in_progress && in_progress->method == task.method && in_progress->design == task.design &&
+                           in_progress->seed == seed && !in_progress->so_far.events.empty();
       result.in_progress = resumed ? *in_progress : DesignInProgress{task.design, seed, {}, task.method};
       // A design started here keeps its runs in a cache of its own, of the scope the caller's has.
       exec::RunCache own(in_progress_runs ? in_progress_runs->scope() : exec::RunScope{});

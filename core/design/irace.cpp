@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/design/name_table.hpp"
 #include "core/design/race_elimination.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/random/rng.hpp"
@@ -17,30 +18,10 @@ constexpr std::pair<RaceTest, std::string_view> kRaceTestNames[] = {
 
 }  // namespace
 
-std::string_view race_test_name(RaceTest test) {
-  for (const auto& [t, name] : kRaceTestNames)
-    if (t == test) return name;
-  return "F-test";
-}
-
-std::optional<RaceTest> race_test_named(std::string_view name) {
-  for (const auto& [t, n] : kRaceTestNames)
-    if (n == name) return t;
-  return std::nullopt;
-}
-
-std::vector<std::string> race_test_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : kRaceTestNames) names.emplace_back(entry.second);
-  return names;
-}
-
-std::string race_test_choices() {
-  const std::vector<std::string> names = race_test_names();
-  std::string text;
-  for (std::size_t k = 0; k < names.size(); ++k) text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
-  return text;
-}
+std::string_view race_test_name(RaceTest test) { return name_in(kRaceTestNames, test); }
+std::optional<RaceTest> race_test_named(std::string_view name) { return value_named(kRaceTestNames, name); }
+std::vector<std::string> race_test_names() { return names_in(kRaceTestNames); }
+std::string race_test_choices() { return choice_list(race_test_names()); }
 
 int irace_iterations(std::size_t parameters) {
   return static_cast<int>(std::floor(2 + std::log2(static_cast<double>(std::max<std::size_t>(parameters, 1)))));
@@ -77,7 +58,8 @@ class Irace {
   IraceResult run() {
     IraceResult result;
     try {
-      for (int iteration = 1;; ++iteration) {
+      if (s_.first_iteration > 1) adopt_start_as_elites();
+      for (int iteration = std::max(1, s_.first_iteration);; ++iteration) {
         if (!iterate(iteration)) break;
         result.history.push_back(report(iteration));
         if (observer_) observer_->on_iteration(result.history.back());
@@ -106,8 +88,8 @@ class Irace {
     if (s_.evaluation_limit > 0 && evaluations_ >= s_.evaluation_limit) return false;
     std::vector<std::size_t> race = elites_;
     configurations_before_ = static_cast<int>(candidates_.size()) - static_cast<int>(elites_.size());
-    if (iteration == 1) {
-      int k = add_start_configurations(fresh, race);
+    if (iteration == 1 || elites_.empty()) {
+      int k = iteration == 1 ? add_start_configurations(fresh, race) : 0;
       for (; k < fresh; ++k) race.push_back(add_candidate(sample_uniform(), initial_model()));
     } else {
       update_models(iteration, fresh);
@@ -139,6 +121,22 @@ class Irace {
       if (m.probabilities[i].size() != categories) return false;
     }
     return true;
+  }
+
+  // A run that goes on where another ended: the start configurations, best first, are the
+  // elites its first iteration samples around (with no results yet: the race runs them again).
+  // They take at most half of that iteration's configurations, so that it samples new ones.
+  void adopt_start_as_elites() {
+    const int j = s_.first_iteration;
+    const int first_budget = s_.budget / (std::max(planned_iterations_, j) - j + 1);
+    const int room = std::min(minimum_survivors_, std::max(1, irace_configurations(j, first_budget, s_, 0, 0) / 2));
+    for (const StartConfiguration& start : s_.start) {
+      if (static_cast<int>(elites_.size()) >= room) break;
+      Configuration c = start.configuration;
+      normalise(space_, c);
+      if (!is_new(c)) continue;
+      elites_.push_back(add_candidate(std::move(c), start.model && fits(*start.model) ? *start.model : initial_model()));
+    }
   }
 
   // The settings' start configurations, up to `room` distinct ones; returns how many joined.

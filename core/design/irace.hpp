@@ -64,6 +64,9 @@ struct IraceSettings {
   std::function<std::uint64_t(std::size_t)> instance_seed;
   // Raced in the first iteration before the uniform samples (at most N_1 of them are used).
   std::vector<StartConfiguration> start;
+  // Above 1, the run goes on where another ended: it starts at this iteration, its elites the
+  // start configurations (best first, at most N_min), sampling around them with their models.
+  int first_iteration = 1;
   // With `price`, experiments may cost nothing: irace also ends after this many (0: no limit).
   int evaluation_limit = 0;
 };

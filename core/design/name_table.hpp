@@ -3,8 +3,10 @@
 // enum's names, read both ways.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace sms::design {
 
@@ -20,6 +22,20 @@ std::optional<E> value_named(const std::pair<E, std::string_view> (&table)[N], s
   for (const auto& [v, n] : table)
     if (n == name) return v;
   return std::nullopt;
+}
+
+template <typename E, std::size_t N>
+std::vector<std::string> names_in(const std::pair<E, std::string_view> (&table)[N]) {
+  std::vector<std::string> names;
+  for (const auto& entry : table) names.emplace_back(entry.second);
+  return names;
+}
+
+// "a, b or c": the names as a list for messages.
+inline std::string choice_list(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  return text;
 }
 
 }  // namespace sms::design

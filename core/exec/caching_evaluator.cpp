@@ -25,25 +25,50 @@ using ExperimentSet = std::unordered_set<ExperimentKey, ExperimentKeyHash>;
 
 }  // namespace
 
+namespace {
+
+bool made_before(const RunCache& cache, const std::optional<std::size_t>& index) { return index && *index < cache.horizon(); }
+
+}  // namespace
+
 int CachingEvaluator::price(const std::vector<Experiment>& batch) const {
   ExperimentSet fresh;
   for (const Experiment& e : batch)
-    if (!cache_.find(e.controller, e.seed)) fresh.insert({&e});
+    if (!made_before(cache_, cache_.index_of(e.controller, e.seed))) fresh.insert({&e});
   return static_cast<int>(fresh.size());
 }
 
 std::vector<Outcome> CachingEvaluator::evaluate(const std::vector<Experiment>& batch) {
-  // The runs to simulate, each once, in the order they first appear.
+  // The runs to simulate, each once, in the order they first appear; while replaying, the
+  // runs made again (answered from the cache) in that order too.
   std::vector<Experiment> to_run;
+  std::vector<std::size_t> replayed;
   ExperimentSet seen;
   RunCounts counts;
   for (const Experiment& e : batch) {
-    const bool kept = cache_.find(e.controller, e.seed) != nullptr;
+    const auto index = cache_.index_of(e.controller, e.seed);
+    const bool before = made_before(cache_, index);
     const bool first = seen.insert({&e}).second;
-    if (first && (!kept || !serve_hits_)) to_run.push_back(e);
-    if (first && !kept) ++counts.simulations;
-    else ++counts.hits;
+    if (!first || before) {
+      ++counts.hits;
+      if (first && !serve_hits_) to_run.push_back(e);
+      continue;
+    }
+    ++counts.simulations;
+    if (index) {
+      replayed.push_back(*index);
+      if (!serve_hits_) to_run.push_back(e);
+    } else {
+      if (cache_.replaying())
+        throw ReplayDiverged("the replayed design asked for a run its cache does not hold ('" + e.controller + "' on seed " +
+                             std::to_string(e.seed) + ")");
+      to_run.push_back(e);
+    }
   }
+  for (std::size_t index : replayed)
+    if (!cache_.pass(index))
+      throw ReplayDiverged("the replayed design made its runs in another order than its cache holds them (run " + std::to_string(index) +
+                           " came where run " + std::to_string(cache_.horizon()) + " was made)");
   const std::vector<Outcome> ran = to_run.empty() ? std::vector<Outcome>{} : evaluator_.evaluate(to_run);
   for (std::size_t r = 0; r < to_run.size(); ++r) {
     const Outcome* kept = cache_.find(to_run[r].controller, to_run[r].seed);
@@ -56,10 +81,7 @@ std::vector<Outcome> CachingEvaluator::evaluate(const std::vector<Experiment>& b
   }
   std::vector<Outcome> out;
   out.reserve(batch.size());
-  for (std::size_t k = 0; k < batch.size(); ++k) {
-    const Experiment& e = batch[k];
-    out.push_back(*cache_.find(e.controller, e.seed));
-  }
+  for (const Experiment& e : batch) out.push_back(*cache_.find(e.controller, e.seed));
   counts_.simulations += counts.simulations;
   counts_.hits += counts.hits;
   return out;

@@ -1,6 +1,7 @@
 #pragma once
 // Batches of experiments answered through a RunCache: a run the cache holds costs no
 // simulation, the others are simulated (a run asked twice in one batch, once) and kept.
+#include <stdexcept>
 #include <vector>
 
 #include "core/exec/evaluator.hpp"
@@ -14,6 +15,12 @@ struct RunCounts {
   int evaluations() const { return simulations + hits; }
 };
 
+// A replayed design asked for a run its cache does not hold, or in another order: the cache is
+// not that design's (core/exec/run_cache.hpp, replaying).
+struct ReplayDiverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class CachingEvaluator {
  public:
   // With `serve_hits` false (studio's --no-cache, for tests) every run is simulated, and a run
@@ -22,9 +29,11 @@ class CachingEvaluator {
   CachingEvaluator(Evaluator& evaluator, RunCache& cache, bool serve_hits = true)
       : evaluator_(evaluator), cache_(cache), serve_hits_(serve_hits) {}
 
-  // Simulations `batch` would cost now: its distinct runs the cache does not hold.
+  // Simulations `batch` would cost now: its distinct runs not made before (while the cache is
+  // replayed, those above its horizon count as not made: they cost what they cost then).
   int price(const std::vector<Experiment>& batch) const;
-  // Outcomes in the batch's order. Throws what the evaluator throws (Cancelled: nothing is kept).
+  // Outcomes in the batch's order. Throws what the evaluator throws (Cancelled: nothing is
+  // kept), and ReplayDiverged.
   std::vector<Outcome> evaluate(const std::vector<Experiment>& batch);
 
   const RunCounts& counts() const { return counts_; }

@@ -37,8 +37,19 @@ class RunCache {
   const RunScope& scope() const { return scope_; }
   // The run of `controller` on `seed`, or null when it was never made.
   const Outcome* find(std::string_view controller, std::uint64_t seed) const;
+  std::optional<std::size_t> index_of(std::string_view controller, std::uint64_t seed) const;
   // Keeps the run (a run already kept is left as it is); returns its entry's index.
   std::size_t add(std::string_view controller, std::uint64_t seed, Outcome outcome);
+
+  // A design resumed from its cache is replayed from its start: every run it made comes again,
+  // in the order it was first made, and is answered from the cache instead of simulated. The
+  // runs below the horizon are those the replay has come to (all of them, unless replaying).
+  std::size_t horizon() const { return horizon_; }
+  bool replaying() const { return horizon_ < entries_.size(); }
+  void rewind() { horizon_ = 0; }
+  // The replay comes to entry `index`; false when that is not the next one (the design made
+  // its runs in another order: it is not the design the cache belongs to).
+  bool pass(std::size_t index);
 
   // Runs in the order they were added: a cache cut to its first n runs is the cache as it was.
   std::size_t size() const { return entries_.size(); }
@@ -68,6 +79,7 @@ class RunCache {
   std::vector<std::vector<std::size_t>> runs_by_controller_;
   std::vector<Entry> entries_;
   std::unordered_map<RunKey, std::size_t, RunKeyHash> index_;
+  std::size_t horizon_ = 0;
 };
 
 }  // namespace sms::exec

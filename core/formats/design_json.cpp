@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/formats/demo_cho_event_json.hpp"
+#include "core/design/name_table.hpp"
 #include "core/formats/json_fields.hpp"
 
 namespace sms {
@@ -60,7 +61,6 @@ ordered_json demo_cho_event_to_json(const design::DemoChoEvent& e) {
                    {"evaluations", e.evaluations()},
                    {"features", e.features}};
   if (e.cache_runs > 0) out["cache_runs"] = e.cache_runs;
-  if (!e.elites.empty()) out["elites"] = e.elites;
   return out;
 }
 
@@ -85,13 +85,7 @@ bool demo_cho_event_from_json(const json& e, const std::string& where, design::D
   if (!optional_count("simulations", out.simulations) || !optional_count("cache_hits", out.cache_hits) ||
       !optional_count("cache_runs", out.cache_runs))
     return false;
-  if (const auto elites = e.find("elites"); elites != e.end()) {
-    if (!elites->is_array() || !std::all_of(elites->begin(), elites->end(), [](const json& v) { return v.is_string(); })) {
-      error = where + "/elites: expected an array of fsm-config strings";
-      return false;
-    }
-    out.elites = elites->get<std::vector<std::string>>();
-  }
+
   const auto score = e.find("best_true_score");
   if (score != e.end() && !score->is_null()) {
     if (!score->is_number()) {
@@ -205,9 +199,9 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       !json_fields::named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(),
                                   s.race_test, error) ||
       // Files written before the incremental protocol ran the thesis's loop.
-      !json_fields::named_setting(doc, "protocol", "thesis", design::demo_cho_protocol_named, "a Demonstration-Cho protocol (incremental or thesis)",
+      !json_fields::named_setting(doc, "protocol", "thesis", design::demo_cho_protocol_named, "a Demonstration-Cho protocol (" + design::choice_list(design::demo_cho_protocol_names()) + ")",
                                   s.protocol, error) ||
-      !json_fields::named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (none, elites, archive or models)",
+      !json_fields::named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
                                   s.warm_start, error) ||
       !json_fields::named_setting(doc, "end", file.result.stopped ? "stopped" : "iterations", design::demo_cho_end_named,
                                   "a way a design ends", file.result.end, error))

@@ -404,13 +404,13 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho: incremental (one run cache for the whole design, the same instances in every iteration, irace "
                   "started from what earlier iterations found, an end once t stops falling) or thesis (the thesis's loop: "
                   "every iteration from nothing)")
-      ->check(CLI::IsMember({"incremental", "thesis"}))
+      ->check(CLI::IsMember(design::demo_cho_protocol_names()))
       ->capture_default_str();
   cmd->add_option("--warm-start", o->warm_start,
                   "demo-cho incremental: what each irace races first: none, elites (the last elites and the designs), archive "
-                  "(those and the cached controllers best under the new reward) or models (as archive, elites with their "
-                  "sampling models)")
-      ->check(CLI::IsMember({"none", "elites", "archive", "models"}))
+                  "(those and the cached controllers best under the new reward), models (as archive, elites with their "
+                  "sampling models) or continue (each irace goes on from the last one's elites and models)")
+      ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
                   "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error, the "

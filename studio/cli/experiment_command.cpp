@@ -331,7 +331,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
   cmd->add_option("--warm-start", o->warm_start, "demo-cho: what each irace races first (as studio design --warm-start)")
-      ->check(CLI::IsMember({"none", "elites", "archive", "models"}))
+      ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));

@@ -88,8 +88,8 @@ std::string named_field(const Json& body, const char* name, const std::string& f
 JobSettings parse_settings(const std::string& method, const Json& body, bool stored = false) {
   JobSettings s;
   s.method = method;
-  s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", {"incremental", "thesis"});
-  s.warm_start = named_field(body, "warm_start", s.warm_start, {"none", "elites", "archive", "models"});
+  s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
+  s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
   if (const auto it = body.find("epsilon"); it != body.end()) {
     if (!it->is_number() || it->get<double>() < 0 || !std::isfinite(it->get<double>()))

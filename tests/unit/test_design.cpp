@@ -277,7 +277,6 @@ TEST_CASE("incremental Demonstration-Cho: the run cache serves later iterations,
     if (e.iteration > 0) CHECK(e.cache_runs > r.events[static_cast<std::size_t>(e.iteration) - 1].cache_runs);
     // irace's simulations stay within its budget; the feature and scoring runs come on top.
     CHECK(e.simulations <= settings.budget_per_iteration + settings.feature_runs + settings.evaluation_runs);
-    if (e.iteration > 0) CHECK_FALSE(e.elites.empty());
   }
   CHECK(hits > 0);
   CHECK(simulations == r.runs_used);
@@ -298,33 +297,41 @@ TEST_CASE("incremental Demonstration-Cho gives the same design with the cache of
   for (std::size_t i = 0; i < served.events.size(); ++i) {
     CHECK(simulated.events[i].simulations == served.events[i].simulations);
     CHECK(simulated.events[i].cache_hits == served.events[i].cache_hits);
-    CHECK(simulated.events[i].elites == served.events[i].elites);
   }
   CHECK(simulated.runs_used == served.runs_used);
   CHECK(simulated.best_design == served.best_design);
 }
 
-TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design") {
+TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design, whatever its warm start") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
+  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue}) {
+    CAPTURE(design::warm_start_name(warm));
+    design::DemoChoSettings settings = incremental(3);
+    settings.budget_per_iteration = 300;
+    settings.warm_start = warm;
+    exec::RunCache whole_cache;
+    const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
+    REQUIRE(whole.events.size() == 4);
+    for (std::size_t cut_after : {0u, 2u}) {
+      CAPTURE(cut_after);
+      design::DemoChoResult cut;
+      for (std::size_t k = 0; k <= cut_after; ++k) design::add_event(cut, whole.events[k]);
+      cut.runs_used += 23;  // runs of the irace that was cut short, lost with it
+      cut.stopped = true;
+      exec::RunCache cache = cache_after(whole_cache, whole.events[cut_after]);
+      design::check_resumable(target.arena, pool, settings, cut, &cache);
+      const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache);
+      check_same_events(resumed.events, whole.events);
+      CHECK(resumed.runs_used == whole.runs_used + 23);
+      CHECK(cache.size() == whole_cache.size());
+      CHECK(resumed.events.back().simulations == whole.events.back().simulations);
+      CHECK(resumed.events.back().cache_hits == whole.events.back().cache_hits);
+    }
+  }
   const design::DemoChoSettings settings = incremental(3);
   exec::RunCache whole_cache;
   const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
-  REQUIRE(whole.events.size() == 4);
-  for (std::size_t cut_after : {0u, 1u, 2u}) {
-    CAPTURE(cut_after);
-    design::DemoChoResult cut;
-    for (std::size_t k = 0; k <= cut_after; ++k) design::add_event(cut, whole.events[k]);
-    cut.runs_used += 23;  // runs of the irace that was cut short, lost with it
-    cut.stopped = true;
-    exec::RunCache cache = cache_after(whole_cache, whole.events[cut_after]);
-    design::check_resumable(target.arena, pool, settings, cut, &cache);
-    const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache);
-    check_same_events(resumed.events, whole.events);
-    CHECK(resumed.runs_used == whole.runs_used + 23);
-    CHECK(cache.size() == whole_cache.size());
-    CHECK(resumed.events.back().elites == whole.events.back().elites);
-  }
   // Without its runs, or with more than it recorded, it would not come to the same design.
   design::DemoChoResult cut;
   design::add_event(cut, whole.events[0]);
@@ -334,6 +341,16 @@ TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to t
                        design::CannotResume);
   exec::RunCache more = cache_after(whole_cache, whole.events[2]);
   CHECK_THROWS_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &more), design::CannotResume);
+  // Another design's runs, as many as this one's: its replay finds out.
+  design::DemoChoSettings other = settings;
+  other.budget_per_iteration = 150;
+  exec::RunCache other_cache;
+  design::demonstration_cho(target.arena, pool, other, nullptr, nullptr, &other_cache);
+  REQUIRE(other_cache.size() >= static_cast<std::size_t>(whole.events[1].cache_runs));
+  design::DemoChoEvent shorter = whole.events[1];
+  exec::RunCache foreign = cache_after(other_cache, shorter);
+  CHECK_THROWS_WITH_AS(design::check_resumable(target.arena, pool, settings, cut, &foreign), doctest::Contains("cannot resume the design"),
+                       design::CannotResume);
   // A new design cannot start from runs it did not make.
   CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &more), doctest::Contains("empty run cache"),
                        std::invalid_argument);

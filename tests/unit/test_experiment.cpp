@@ -145,10 +145,14 @@ TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the
     foreign.so_far.events[0].features[0] += 0.5;
     exec::RunCache copy = runs;
     CHECK_THROWS_AS(design::run_experiment(target.arena, pool, s, nullptr, {}, &foreign, &copy), design::CannotResume);
-    // One for another design number is not this design's: the experiment starts it anew.
+    // One for another design number is not this design's, and one stopped before its first
+    // event has nothing to go on from: the experiment starts it anew.
     design::DesignInProgress other = running;
     other.design = 2;
     check_same(full, design::run_experiment(target.arena, pool, s, nullptr, {}, &other));
+    design::DesignInProgress unstarted{1, demo.seed, {}, method};
+    exec::RunCache none;
+    check_same(full, design::run_experiment(target.arena, pool, s, nullptr, {}, &unstarted, &none));
   }
 }
 
