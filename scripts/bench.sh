@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   phases  where a run's time goes (sensing, controllers, physics, objective) on hand-written
 #           and uniformly sampled PFSMs, and the least time the physics alone allows a design
@@ -19,13 +19,19 @@
 #           N = 10, B = 2,000; hours): medians and notches per method, box plots, t-plots in
 #           DIR (experiment [DIR] [--designs K --iterations N --budget B --missions "..."];
 #           DIR defaults to experiments/; running it again resumes)
+#   protocols  Demonstration-Cho's incremental protocol against the thesis's on AAC: for each
+#           seed and variant, `studio design --method demo-cho ... --iterations 10 --budget 2000
+#           --evaluate 100`, then per variant the median held-out score, and per design its best
+#           t, iterations, simulations, cache share and wall time (protocols [DIR] [--seeds "1 2
+#           3 4 5"] [--variants "thesis archive"]: thesis or a --warm-start; DIR defaults to
+#           protocols/; running it again resumes; about 10 minutes a design)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | phases | design | server | render | cluster | experiment) ;;
-  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment] [ARGS...]" >&2; exit 2 ;;
+  sim | phases | design | server | render | cluster | experiment | protocols) ;;
+  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
@@ -36,6 +42,11 @@ if [ "$which" = experiment ]; then
   dir=experiments
   if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
   exec bash "$root/tests/bench/experiment_protocol.sh" "$root/build/studio/studio" "$dir" "$@"
+fi
+if [ "$which" = protocols ]; then
+  dir=protocols
+  if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
+  exec bash "$root/tests/bench/demo_cho_protocols.sh" "$root/build/studio/studio" "$dir" "$@"
 fi
 if [ "$which" = cluster ]; then
   bash "$root/tests/bench/cluster_scaling.sh" "$root/build/studio/studio" "$root" "$@"

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Demonstration-Cho's two protocols side by side (issue 20): for every seed and variant, the
+# design `studio design --method demo-cho ARENA --iterations N --budget B --seed S --evaluate R`
+# (variant "thesis": --protocol thesis; any other variant names the incremental protocol's
+# --warm-start), then per variant the median held-out score and per design its best t, its
+# iterations and how it ended, its simulations, the share of evaluations the run cache served
+# and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
+# Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
+#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--threads T]
+set -euo pipefail
+studio=$1
+dir=$2
+shift 2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
+iterations=10 budget=2000 evaluate=100 patience="" threads=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seeds) seeds=$2 ;;
+    --variants) variants=$2 ;;
+    --arena) arena=$2 ;;
+    --iterations) iterations=$2 ;;
+    --budget) budget=$2 ;;
+    --evaluate) evaluate=$2 ;;
+    --patience) patience=$2 ;;
+    --threads) threads=$2 ;;
+    *) echo "demo_cho_protocols.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift 2
+done
+mkdir -p "$dir"
+
+# A top-level number of a result file (written with one space of indent per level).
+top() { sed -n "s/^ \"$2\": \\([-0-9.e+]*\\),\\{0,1\\}$/\\1/p" "$1" | head -1; }
+held_out_mean() { awk '/^ "held_out": \{/ {inside = 1} inside && /"mean":/ {gsub(/[",]/, "", $2); print $2; exit}' "$1"; }
+complete() { [ -f "$1" ] && grep -q '^ "stopped": false' "$1" && grep -q '^ "held_out"' "$1"; }
+
+echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds; $(nproc) cores"
+for seed in $seeds; do
+  for variant in $variants; do
+    out="$dir/$variant-$seed.json"
+    complete "$out" && continue
+    args=(design --method demo-cho "$arena" --iterations "$iterations" --budget "$budget" --seed "$seed" --evaluate "$evaluate" -o "$out")
+    if [ "$variant" = thesis ]; then args+=(--protocol thesis); else args+=(--warm-start "$variant"); fi
+    [ -n "$patience" ] && [ "$variant" != thesis ] && args+=(--patience "$patience")
+    [ -n "$threads" ] && args+=(--threads "$threads")
+    [ -f "$out" ] && args+=(--resume "$out")
+    "$studio" "${args[@]}" >"$dir/$variant-$seed.out" 2>"$dir/$variant-$seed.log" || true
+  done
+done
+
+printf '\n%-10s %5s %12s %8s %5s %-12s %11s %11s %7s %9s\n' variant seed held-out "best t" iter end simulations evaluations cached seconds
+for variant in $variants; do
+  scores=()
+  for seed in $seeds; do
+    f="$dir/$variant-$seed.json"
+    if ! complete "$f"; then printf '%-10s %5s (not complete: see %s)\n' "$variant" "$seed" "$dir/$variant-$seed.log"; continue; fi
+    mean=$(held_out_mean "$f")
+    scores+=("$mean")
+    sims=$(top "$f" runs_used) evals=$(top "$f" evaluations) hits=$(top "$f" cache_hits)
+    iter=$(grep -c '"iteration":' "$f")
+    end=$(sed -n 's/^ "end": "\(.*\)",$/\1/p' "$f")
+    best=$(awk '/^ "best": \{/ {inside = 1} inside && /"t":/ {gsub(/,/, "", $2); print $2; exit}' "$f")
+    printf '%-10s %5s %12.1f %8.4f %5d %-12s %11d %11d %6.1f%% %9.0f\n' "$variant" "$seed" "$mean" "$best" $((iter - 1)) "$end" \
+      "$sims" "$evals" "$(awk -v h="$hits" -v e="$evals" 'BEGIN {print e > 0 ? 100 * h / e : 0}')" "$(top "$f" seconds)"
+  done
+  if [ ${#scores[@]} -gt 0 ]; then
+    median=$(printf '%s\n' "${scores[@]}" | sort -g | awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}')
+    printf '%-10s median held-out score over %d designs: %.1f\n' "$variant" "${#scores[@]}" "$median"
+  fi
+done
