@@ -8,7 +8,6 @@
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/validation.hpp"
 #include "core/formats/fsm_config.hpp"
-#include "studio/render/charts/curve_chart.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -359,24 +358,31 @@ void BuilderUi::design_panel() {
             [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *parsed.pfsm, "best design"); });
 }
 
-// The t-plot (or the best score) with the picture renderer's chart, over iterations or simulations.
+// The t-plot (or the best score) as it grows, over iterations or over simulations: there as a
+// step curve sampled evenly between 0 and the runs used, since t changes only when an
+// iteration ends.
 void BuilderUi::design_curve(const DesignRunner::Snapshot& state) {
   static const char* const axes[] = {"iterations", "simulations"};
   ImGui::Combo("t-plot over", &curve_axis_, axes, 2);
   if (state.evaluations > 0 && state.cache_hits > 0)
     ImGui::Text("%d of %d evaluations from the run cache", state.cache_hits, state.evaluations);
-  const bool by_simulations = curve_axis_ == 1;
-  render::Curve curve{request_.method == "demo-cho" ? "t" : "best estimated score", {state.curve.begin(), state.curve.end()},
-                      by_simulations ? state.simulations : std::vector<double>{}, ""};
-  render::CurveChart chart;
-  chart.title = request_.method == "demo-cho" ? "t-plot" : "best estimated score";
-  chart.y_label = request_.method == "demo-cho" ? "t" : "score";
-  chart.x_label = by_simulations ? "simulations" : "iteration";
-  chart.curves.push_back(std::move(curve));
-  if (!fonts_) return;
-  const ImVec2 at = ImGui::GetCursorScreenPos();
-  const float width = ImGui::GetContentRegionAvail().x, height = width * 0.6f;
-  draw_here(at, width, height, [&](render::Canvas& canvas) { render::draw_curve_chart(canvas, chart); });
+  std::vector<float> values = state.curve;
+  std::string label = request_.method == "demo-cho" ? "t per iteration" : "best estimated score";
+  if (curve_axis_ == 1 && state.simulations.size() == state.curve.size() && state.simulations.back() > 0) {
+    const double last = state.simulations.back();
+    values.assign(200, state.curve.front());
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const double x = last * static_cast<double>(k) / static_cast<double>(values.size() - 1);
+      while (j + 1 < state.simulations.size() && state.simulations[j + 1] <= x) ++j;
+      values[k] = state.curve[j];
+    }
+    label = (request_.method == "demo-cho" ? "t over 0 .. " : "score over 0 .. ") + std::to_string(static_cast<long long>(last)) + " runs";
+  }
+  // From zero, so that a flat curve still shows as a line.
+  const float top = *std::max_element(values.begin(), values.end());
+  ImGui::PlotLines("##curve", values.data(), static_cast<int>(values.size()), 0, label.c_str(), std::min(0.0f, top),
+                   top > 0 ? top * 1.1f : 1.0f, ImVec2(ImGui::GetContentRegionAvail().x, 90));
 }
 
 // Draws with the picture renderer (which draws from (0, 0)) at `at` in this window, and keeps the place.

@@ -27,14 +27,19 @@ same_design() {  # same_design WHAT FILE_A FILE_B
     fail "$1: $(basename "$2") and $(basename "$3") differ"; diff <(timeless "$2") <(timeless "$3") | head -5; fi
 }
 
-for method in chocolate evostick demo-cho; do
-  args=(design --method "$method" "$aac" --budget 240 --iterations 3 --seed 11 --length 20)
+# demo-cho: the incremental protocol (its run cache on rank 0, above the evaluator), and the thesis's.
+for method in chocolate evostick demo-cho demo-cho-thesis; do
+  args=(design --method "${method%-thesis}" "$aac" --budget 240 --iterations 3 --seed 11 --length 20)
+  [ "$method" = demo-cho-thesis ] && args+=(--protocol thesis)
   "$studio" "${args[@]}" -o "$work/$method-pool.json" >/dev/null 2>"$work/err" || { fail "$method on the thread pool"; cat "$work/err"; }
   for ranks in 2 3; do
     mpi "$ranks" "${args[@]}" -o "$work/$method-$ranks.json" >"$work/out" 2>"$work/err" || {
       fail "$method with $ranks ranks: exit $?"; cat "$work/err"; }
     same_design "$method, thread pool vs $ranks ranks" "$work/$method-pool.json" "$work/$method-$ranks.json"
   done
+done
+for ranks in 2 3; do
+  cmp -s "$work/demo-cho-pool.runs" "$work/demo-cho-$ranks.runs" && pass || fail "the run cache differs between the thread pool and $ranks ranks"
 done
 
 # studio experiment unchanged under mpirun

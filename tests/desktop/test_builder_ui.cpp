@@ -168,9 +168,21 @@ TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while fram
   CHECK(state.curve[1] > 0);
   MESSAGE("t: " << state.curve[0] << ", " << state.curve[1]);
   CHECK(state.best.rfind("--nstates", 0) == 0);
+  // Where each point of the curve is on a simulations axis: the runs used by then.
+  REQUIRE(state.simulations.size() == 2);
+  CHECK(state.simulations[0] > 0);
+  CHECK(state.simulations[1] > state.simulations[0]);
+  CHECK(state.evaluations >= static_cast<int>(state.simulations[1]));
   // The panel with its curve and PFSM diagram, kept for a look (a test artifact).
   const render::Image shown = d.frame();
   std::ofstream(std::filesystem::temp_directory_path() / "sms-desktop-design.png", std::ios::binary) << render::encode_png(shown);
+  // The thesis's protocol, from the panel's "protocol": it keeps no run cache, so no hits.
+  request.protocol = design::DemoChoProtocol::Thesis;
+  REQUIRE(d.ui.start_design(request));
+  for (int k = 0; k < 20000 && d.ui.design_state().running; ++k) d.frame();
+  CHECK(d.ui.design_state().status == "finished");
+  CHECK(d.ui.design_state().cache_hits == 0);
+  CHECK(d.ui.design_state().curve.size() == 2);
   // A method that needs an objective, on an arena without one: refused, said why.
   Arena plain;
   plain.shape = standard_dodecagon();

@@ -203,6 +203,19 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
     expect(bad_test, 422, "invalid_job");
     CHECK(bad_test.error()["path"] == "/test_type");
   }
+  // Demonstration-Cho's protocol and the incremental protocol's settings.
+  for (const auto& [field, value] : std::vector<std::pair<std::string, json>>{{"protocol", "warm"},
+                                                                                {"protocol", 2},
+                                                                                {"warm_start", "hot"},
+                                                                                {"patience", -1},
+                                                                                {"patience", "3"},
+                                                                                {"epsilon", -0.5},
+                                                                                {"epsilon", "small"}}) {
+    CAPTURE(field);
+    const Reply bad = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {field, value}});
+    expect(bad, 422, "invalid_job");
+    CHECK(bad.error()["path"] == "/" + field);
+  }
   // A held-out score needs an objective, which Demonstration-Cho itself does not.
   const Reply unscored = api.post("/api/v1/arenas", json{{"preset", "aac"}});
   const std::string unscored_path = "/api/v1/arenas/" + std::to_string(unscored.body["id"].get<int>());
@@ -269,6 +282,16 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   const Reply tplot = api.get(path + "/tplot.png");
   REQUIRE(tplot.status == 200);
   CHECK(sms::render::decode_png(tplot.text, error)->width == 800);
+  const Reply by_simulations = api.get(path + "/tplot.png?x=simulations&width=600&height=400");
+  REQUIRE(by_simulations.status == 200);
+  CHECK(sms::render::decode_png(by_simulations.text, error)->width == 600);
+  CHECK(by_simulations.text != api.get(path + "/tplot.png?width=600&height=400").text);  // another x axis, another picture
+  const Reply bad_axis = api.get(path + "/tplot.png?x=seconds");
+  CHECK(bad_axis.status == 422);
+  CHECK(bad_axis.error()["path"] == "/x");
+  // The default protocol is recorded with the job, and its result says it.
+  CHECK(api.get(path).body["settings"]["protocol"] == "incremental");
+  CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
   const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
   REQUIRE(fsm.status == 200);
   CHECK(sms::render::decode_png(fsm.text, error)->height == 300);

@@ -226,6 +226,9 @@ TEST_CASE("a restarted Demonstration-Cho job goes on after its last iteration, t
   REQUIRE(cut_events.size() >= 2);
   REQUIRE(cut_events.size() < 4);  // the cancel came before the end
 
+  // The incremental job's runs wait in the store's directory for a restart.
+  const std::filesystem::path cut_runs = data.path() / "run-caches" / ("job-" + std::to_string(cut) + ".runs");
+  CHECK(std::filesystem::file_size(cut_runs) > 0);
   const Reply restarted = api.post("/api/v1/jobs/" + std::to_string(cut) + "/restart", json::object());
   REQUIRE(restarted.status == 202);
   const int again = restarted.body["id"].get<int>();
@@ -243,6 +246,9 @@ TEST_CASE("a restarted Demonstration-Cho job goes on after its last iteration, t
   }
   CHECK(resumed["best"] == whole["best"]);
   CHECK(resumed["runs_used"].get<int>() >= whole["runs_used"].get<int>());
+  CHECK(resumed["cache_hits"] == whole["cache_hits"]);
+  // A finished job is never restarted: its runs are not kept.
+  CHECK_FALSE(std::filesystem::exists(data.path() / "run-caches" / ("job-" + std::to_string(again) + ".runs")));
   // Its history starts with the cancelled job's events.
   const json history = api.get("/api/v1/jobs/" + std::to_string(again)).body["events"];
   REQUIRE(history.size() == 4);

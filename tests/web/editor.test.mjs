@@ -257,6 +257,15 @@ test('a cancelled Demonstration-Cho job resumes from the panel: the t-plot keeps
   assert.ok(resumed > cancelled);
   assert.equal(await page.locator('#tplot circle').count(), 4);
   assert.equal(await page.isDisabled('#design-resume'), true);  // finished
+  // Over simulations the t-plot's x axis ends at the runs the last iteration had cost.
+  const last = (await server.rest('GET', `/jobs/${resumed}/result`)).body.t_curve.at(-1);
+  await page.selectOption('#tplot-axis', 'simulations');
+  const ticks = await page.locator('#tplot text.tick').allTextContents();
+  assert.ok(ticks.includes(String(last.runs_used)), `${ticks} has no tick at ${last.runs_used}`);
+  assert.ok((await page.locator('#tplot text.axis-label').allTextContents()).includes('simulations'));
+  assert.match(await page.textContent('#design-status'), /% of the evaluations from the run cache$/);
+  await page.selectOption('#tplot-axis', 'iteration');
+  assert.ok((await page.locator('#tplot text.tick').allTextContents()).includes('3'));
   const job = (await server.rest('GET', `/jobs/${resumed}`)).body;
   assert.equal(job.restarted_from, cancelled);
   const old = (await server.rest('GET', `/jobs/${cancelled}`)).body;
@@ -286,6 +295,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.fill('#design-length', '10');
   await page.fill('#design-evaluate', '3');
   await page.selectOption('#design-test', 't-test');
+  await page.selectOption('#design-protocol', 'thesis');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
   // The runs it made against those it planned; no time left once it is done.
@@ -296,6 +306,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   const stored = (await server.rest('GET', `/jobs/${jobId}/result`)).body;
   assert.equal(stored.held_out.runs, 3);
   assert.equal(stored.test_type, 't-test');
+  assert.equal(stored.protocol, 'thesis');
   assert.match(await page.textContent('#best-score'), new RegExp(`^held-out score ${stored.held_out.mean.toFixed(1)} \\(sd ${stored.held_out.sd.toFixed(1)}\\) over 3 runs, t `));
   assert.equal(await page.locator('#tplot circle').count(), 3);
   assert.match(await page.textContent('#best-design'), /^--nstates/);
