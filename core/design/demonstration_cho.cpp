@@ -107,7 +107,7 @@ class Loop {
                                     std::to_string(arena.mission.robots) + ": every demonstration must place them all");
     }
     expert_ = mean_features(demonstration_features(map_, arena));
-    planned_ = s_.iterations * (s_.budget_per_iteration + s_.feature_runs) + s_.feature_runs;
+    planned_ = s_.iterations * iteration_plan() + s_.feature_runs;
     if (incremental()) start_incremental(cache);
   }
 
@@ -155,6 +155,9 @@ class Loop {
  private:
 
   bool incremental() const { return s_.protocol == DemoChoProtocol::Incremental; }
+  // The simulations an iteration is planned to take: the budget, and for the thesis's loop the
+  // design's feature runs on top (the scoring of a new best design is added when it happens).
+  int iteration_plan() const { return s_.budget_per_iteration + (incremental() ? 0 : s_.feature_runs); }
 
   void start_incremental(exec::RunCache* cache) {
     cache_ = cache ? cache : &own_cache_;
@@ -249,7 +252,7 @@ class Loop {
     if (k + 1 == replay_->events.size()) {
       if (cache_->replaying()) refuse("its run cache holds runs after its last iteration's (" + std::to_string(cache_->size() - cache_->horizon()) + ")");
       used_ = replay_->runs_used;
-      planned_ = used_ + (s_.iterations - made.iteration) * (s_.budget_per_iteration + s_.feature_runs);
+      planned_ = used_ + (s_.iterations - made.iteration) * iteration_plan();
       replay_ = nullptr;
       if (observer_) observer_->on_progress(used_, planned_);
     }
@@ -275,7 +278,7 @@ class Loop {
                  std::string(demo_cho_end_name(*end)) + "), and it went on");
     }
     used_ = earlier.runs_used;
-    planned_ = used_ + (s_.iterations - earlier.events.back().iteration) * (s_.budget_per_iteration + s_.feature_runs);
+    planned_ = used_ + (s_.iterations - earlier.events.back().iteration) * iteration_plan();
     if (observer_) observer_->on_progress(used_, planned_);
     return margin;
   }
@@ -345,17 +348,20 @@ class Loop {
     irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
     irace.test = s_.race_test;
     if (incremental()) {
+      irace.budget = irace_budget();
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
       irace.start = warm_start(w, irace);
       if (s_.warm_start == WarmStart::Continue && !irace.start.empty()) irace.first_iteration = 2;
-      irace.evaluation_limit = kEvaluationsPerSimulation * s_.budget_per_iteration;
+      irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
     }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
     if (r.stopped) throw exec::Cancelled();
     if (r.best.configuration.empty())
-      throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) +
-                                  " runs per iteration is too small for irace over the Chocolate grammar");
+      throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) + " runs per iteration is too small for irace over the Chocolate grammar" +
+                                  (incremental() ? " (the incremental protocol keeps " + std::to_string(s_.budget_per_iteration - irace.budget) +
+                                                       " of them for the design's feature runs and scoring)"
+                                                 : ""));
     if (!incremental()) return to_fsm_config(r.best.configuration);
     last_elites_.clear();
     last_models_.clear();
@@ -367,6 +373,12 @@ class Loop {
   }
 
   // ---------------------------------------------------------------- the incremental protocol
+
+  // An incremental iteration's simulations stay within the budget: irace gets what the new
+  // design's feature runs and, with an objective, the scoring of a new best design leave.
+  int irace_budget() const {
+    return s_.budget_per_iteration - s_.feature_runs - (s_.objective_direction ? s_.evaluation_runs : 0);
+  }
 
   // A design made before is a point of the hull already, and cannot lower t: irace's best elite
   // that is none of them (irace's best when every elite is one).

@@ -156,7 +156,7 @@ TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while fram
   Driver d(aac);
   desktop::DesignRequest request;
   request.method = "demo-cho";
-  request.budget = 60;
+  request.budget = 80;  // the incremental protocol keeps 20 of them for the feature runs and scoring
   request.iterations = 1;
   request.race_test = design::RaceTest::TTest;  // the panel's "race test"
   REQUIRE(d.ui.start_design(request));

@@ -216,7 +216,7 @@ TEST_CASE("the experiment: K designs per method, each scored, with the Demonstra
   design::ExperimentSettings settings;
   settings.designs = 2;
   settings.iterations = 1;
-  settings.budget = 60;
+  settings.budget = 80;
   settings.seed = 4;
   const auto a = design::run_experiment(target.arena, pool, settings, nullptr);
   REQUIRE(a.designs.size() == 8);
@@ -275,8 +275,8 @@ TEST_CASE("incremental Demonstration-Cho: the run cache serves later iterations,
     hits += e.cache_hits;
     simulations += e.simulations;
     if (e.iteration > 0) CHECK(e.cache_runs > r.events[static_cast<std::size_t>(e.iteration) - 1].cache_runs);
-    // irace's simulations stay within its budget; the feature and scoring runs come on top.
-    CHECK(e.simulations <= settings.budget_per_iteration + settings.feature_runs + settings.evaluation_runs);
+    // An iteration's simulations, irace's, the feature runs and the scoring, stay within the budget.
+    if (e.iteration > 0) CHECK(e.simulations <= settings.budget_per_iteration);
   }
   CHECK(hits > 0);
   CHECK(simulations == r.runs_used);
@@ -284,6 +284,15 @@ TEST_CASE("incremental Demonstration-Cho: the run cache serves later iterations,
   CHECK(r.events.back().cache_runs == static_cast<int>(cache.size()));
   // Every design's expected features come from the same seeds: a design made again is free.
   CHECK(r.events[0].simulations == settings.feature_runs + settings.evaluation_runs);
+}
+
+TEST_CASE("an incremental budget that leaves irace nothing after the feature runs and scoring is refused, saying so") {
+  auto target = short_aac(5);
+  exec::ThreadPoolEvaluator pool(target, 1);
+  design::DemoChoSettings settings = incremental(1);
+  settings.budget_per_iteration = 40;  // 8 left for irace: not one configuration
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, settings, nullptr), doctest::Contains("keeps 8 of them for the design's"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("incremental Demonstration-Cho gives the same design with the cache off, on 1 or 2 threads") {

@@ -19,7 +19,7 @@ design::ExperimentSettings tiny() {
   design::ExperimentSettings s;
   s.designs = 2;
   s.iterations = 1;
-  s.budget = 60;
+  s.budget = 80;
   s.seed = 7;
   return s;
 }
@@ -176,7 +176,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->header.arena == "AAC");
   CHECK(file->header.arena_digest == "00ff00ff00ff00ff");
   CHECK(file->settings.designs == 2);
-  CHECK(file->settings.budget == 60);
+  CHECK(file->settings.budget == 80);
   CHECK(file->settings.seed == 7);
   CHECK(file->settings.features == design::FeatureKind::Hungarian);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
@@ -236,7 +236,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
     REQUIRE(at != std::string::npos);
     return error_of(text.replace(at, from.size(), to));
   };
-  CHECK(damaged("\"budget\": 60", "\"budget\": \"60\"") == "/budget: expected an integer");
+  CHECK(damaged("\"budget\": 80", "\"budget\": \"80\"") == "/budget: expected an integer");
   CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
   CHECK(damaged("\"test_type\": \"F-test\"", "\"test_type\": \"z-test\"").find("/test_type: 'z-test'") != std::string::npos);
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
