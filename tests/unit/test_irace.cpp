@@ -343,3 +343,46 @@ TEST_CASE("an irace whose experiments all cost nothing ends at its evaluation li
   CHECK(r.evaluations > 1500);
   CHECK_FALSE(r.best.configuration.empty());
 }
+
+TEST_CASE("an irace that goes on from elites samples around them from its first iteration, with their models") {
+  const ParameterSpace space = toy_space();
+  std::vector<Configuration> raced;  // the first batch's configurations
+  const BatchCost cost = [&](const std::vector<CostQuery>& batch) {
+    std::vector<double> out;
+    const bool first = raced.empty();
+    for (const CostQuery& q : batch) {
+      if (first) raced.push_back(*q.configuration);
+      out.push_back(toy_cost(*q.configuration, q.instance_seed));
+    }
+    return out;
+  };
+  SamplingModel narrow;
+  for (const Parameter& p : space.parameters) {
+    const bool categorical = p.type == ParameterType::Categorical;
+    narrow.probabilities.emplace_back(categorical ? 4 : 0, 0.0);
+    if (categorical) narrow.probabilities.back()[2] = 1;  // the elite's own category, always
+    narrow.sigma.push_back(categorical ? 0 : 0.2);
+  }
+  IraceSettings s;
+  s.budget = 600;
+  s.seed = 4;
+  s.first_iteration = 2;
+  s.start = {{Configuration{6.5, 2, 4}, narrow}};
+  const IraceResult r = run_irace(space, cost, s, nullptr);
+  REQUIRE_FALSE(raced.empty());
+  // No uniform sampling: the first configurations raced are drawn around the elite with its model
+  // (irace caps a category's probability, so some have others), far more than a uniform draw's 25%.
+  const auto near_elite = [](const std::vector<Configuration>& cs) {
+    return static_cast<double>(std::count_if(cs.begin(), cs.end(), [](const Configuration& c) { return c[1] == 2 && std::abs(c[0] - 6.5) < 2; })) /
+           static_cast<double>(cs.size());
+  };
+  CHECK(near_elite(raced) > 0.5);
+  CHECK(r.history.front().iteration == 2);
+  CHECK(r.best.configuration[1] == 2);
+  CHECK(r.best.configuration[0] == Approx(7.3).epsilon(0.1));
+  // From its first iteration, the same start configuration races among uniform samples.
+  raced.clear();
+  s.first_iteration = 1;
+  run_irace(space, cost, s, nullptr);
+  CHECK(near_elite(raced) < 0.25);
+}
