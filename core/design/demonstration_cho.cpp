@@ -217,17 +217,23 @@ class Loop {
 
   // ---------------------------------------------------------------- resuming
 
-  // The incremental protocol goes on from a saved design by making it again from its start:
-  // every run it made is in its cache, so this simulates nothing, and it rebuilds what the
-  // iterations carry to the next (irace's elites and their models) exactly. Each event must come
-  // out as recorded.
-  void start_replay(const DemoChoResult& earlier, const std::string& first) {
+  // What either way of going on needs of a saved design: a first design this seed draws, and
+  // no more iterations than asked for.
+  void check_start(const DemoChoResult& earlier, const std::string& first) const {
     if (earlier.events.empty()) refuse("it has no iteration to go on from");
     if (earlier.events.front().design != first)
       refuse("its first design is not the one seed " + std::to_string(s_.seed) + " draws (it was made with another seed)");
     if (earlier.events.back().iteration > s_.iterations)
       refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
              std::to_string(s_.iterations) + " asked for");
+  }
+
+  // The incremental protocol goes on from a saved design by making it again from its start:
+  // every run it made is in its cache, so this simulates nothing, and it rebuilds what the
+  // iterations carry to the next (irace's elites and their models) exactly. Each event must come
+  // out as recorded.
+  void start_replay(const DemoChoResult& earlier, const std::string& first) {
+    check_start(earlier, first);
     if (static_cast<int>(cache_->size()) != earlier.events.back().cache_runs)
       refuse("its run cache holds " + std::to_string(cache_->size()) + " runs where its last iteration recorded " +
              std::to_string(earlier.events.back().cache_runs) + " (the cache saved beside the result is missing or belongs to another design)");
@@ -263,12 +269,7 @@ class Loop {
   // their features, the random draws that made them, the best so far. Each margin is worked out again, so events that
   // another arena, seed or feature kind made are refused. Returns the last margin.
   MaxMargin restore(const DemoChoResult& earlier, const std::string& first, DemoChoResult& result) {
-    if (earlier.events.empty()) refuse("it has no iteration to go on from");
-    if (earlier.events.front().design != first)
-      refuse("its first design is not the one seed " + std::to_string(s_.seed) + " draws (it was made with another seed)");
-    if (earlier.events.back().iteration > s_.iterations)
-      refuse("it has " + std::to_string(earlier.events.back().iteration) + " iterations, more than the " +
-             std::to_string(s_.iterations) + " asked for");
+    check_start(earlier, first);
     MaxMargin margin;
     for (std::size_t k = 0; k < earlier.events.size(); ++k) {
       margin = take_back(k, earlier.events[k], result);

@@ -62,7 +62,17 @@ for variant in $variants; do
     end=$(sed -n 's/^ "end": "\(.*\)",$/\1/p' "$f")
     best=$(awk '/^ "best": \{/ {inside = 1} inside && /"t":/ {gsub(/,/, "", $2); print $2; exit}' "$f")
     printf '%-10s %5s %12.1f %8.4f %5d %-12s %11d %11d %6.1f%% %9.0f\n' "$variant" "$seed" "$mean" "$best" $((iter - 1)) "$end" \
-      "$sims" "$evals" "$(awk -v h="$hits" -v e="$evals" 'BEGIN {print e > 0 ? 100 * h / e : 0}')" "$(top "$f" seconds)"
+      "$sims" "$evals" "$(awk -v h="$hits" -v e="$evals" 'BEGIN {print (e > 0 ? 100 * h / e : 0)}')" "$(top "$f" seconds)"
+  done
+  for seed in $seeds; do
+    f="$dir/$variant-$seed.json"
+    complete "$f" || continue
+    # Per iteration (events are written with three spaces of indent): the share the cache served, and t.
+    shares=$(paste -d' ' <(sed -n 's/^   "cache_hits": \([0-9]*\),$/\1/p' "$f") <(sed -n 's/^   "evaluations": \([0-9]*\),$/\1/p' "$f") |
+      awk '{printf "%s%.0f%%", (NR > 1 ? " " : ""), ($2 > 0 ? 100 * $1 / $2 : 0)}')
+    curve=$(sed -n 's/^   "t": \([-0-9.e+]*\),$/\1/p' "$f" | awk '{printf "%s%.3f", (NR > 1 ? " " : ""), $1}')
+    runs=$(sed -n 's/^   "runs_used": \([0-9]*\),$/\1/p' "$f" | tr '\n' ' ')
+    printf '%-10s %5s t per iteration: %s\n%16s simulations by then: %s\n%16s cache share per iteration: %s\n' "$variant" "$seed" "$curve" "" "$runs" "" "$shares"
   done
   if [ ${#scores[@]} -gt 0 ]; then
     median=$(printf '%s\n' "${scores[@]}" | sort -g | awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}')
