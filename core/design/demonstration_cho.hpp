@@ -31,7 +31,7 @@ std::string_view demo_cho_protocol_name(DemoChoProtocol protocol);
 std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name);
 std::vector<std::string> demo_cho_protocol_names();
 
-// What each incremental iteration's irace races in its first iteration beside uniform samples.
+// What each incremental iteration's irace starts from (docs/design.md; Continue measured best).
 enum class WarmStart {
   None,     // nothing: uniform sampling, as the thesis
   Elites,   // the last irace's elites and every design so far
@@ -69,7 +69,7 @@ struct DemoChoSettings {
   std::optional<missions::Direction> objective_direction;
   DemoChoProtocol protocol = DemoChoProtocol::Incremental;
   // Incremental only:
-  WarmStart warm_start = WarmStart::Archive;
+  WarmStart warm_start = WarmStart::Continue;  // the best measured (docs/benchmarks.md)
   // End when t <= epsilon; unset, epsilon is the demonstrations' own standard error (the
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;

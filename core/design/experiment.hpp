@@ -25,7 +25,7 @@ struct ExperimentSettings {
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
-  WarmStart warm_start = WarmStart::Archive;
+  WarmStart warm_start = WarmStart::Continue;
   std::optional<double> epsilon;
   int patience = 3;
 };

@@ -201,7 +201,7 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       // Files written before the incremental protocol ran the thesis's loop.
       !json_fields::named_setting(doc, "protocol", "thesis", design::demo_cho_protocol_named, "a Demonstration-Cho protocol (" + design::choice_list(design::demo_cho_protocol_names()) + ")",
                                   s.protocol, error) ||
-      !json_fields::named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
+      !json_fields::named_setting(doc, "warm_start", std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)), design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
                                   s.warm_start, error) ||
       !json_fields::named_setting(doc, "end", file.result.stopped ? "stopped" : "iterations", design::demo_cho_end_named,
                                   "a way a design ends", file.result.end, error))

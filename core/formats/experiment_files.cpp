@@ -199,7 +199,7 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (doc.contains("version") && !field(doc, "", "version", &json::is_number_unsigned, "a version number", version, error))
     return std::nullopt;
   if (version >= 2) {
-    if (!named_setting(doc, "warm_start", "archive", design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
+    if (!named_setting(doc, "warm_start", std::string(design::warm_start_name(design::ExperimentSettings{}.warm_start)), design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
                        s.warm_start, error) ||
         !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
       return std::nullopt;

@@ -42,7 +42,7 @@ struct DesignOptions {
   bool json_lines = false;
   std::string resume;  // demo-cho: the result file of the design to go on with
   // demo-cho's protocol, and the incremental protocol's settings.
-  std::string protocol = "incremental", warm_start = "archive";
+  std::string protocol = "incremental", warm_start = "continue";
   std::optional<double> epsilon;
   int patience = 3;
   bool no_cache = false;
@@ -407,9 +407,10 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::demo_cho_protocol_names()))
       ->capture_default_str();
   cmd->add_option("--warm-start", o->warm_start,
-                  "demo-cho incremental: what each irace races first: none, elites (the last elites and the designs), archive "
-                  "(those and the cached controllers best under the new reward), models (as archive, elites with their "
-                  "sampling models) or continue (each irace goes on from the last one's elites and models)")
+                  "demo-cho incremental: what each irace starts from: continue (it goes on from the last one's elites and "
+                  "their sampling models), elites (races the last elites and the designs among uniform samples), archive "
+                  "(the cached controllers best under the new reward, among uniform samples), models (as archive, the last "
+                  "elites with their models) or none")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,

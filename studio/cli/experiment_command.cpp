@@ -32,7 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "archive";
+  std::string test_type = "F-test", warm_start = "continue";
   double length_s = 0;
   bool resume = false;
 };

@@ -35,7 +35,7 @@ struct JobSettings {
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
-  std::string protocol = "incremental", warm_start = "archive";
+  std::string protocol = "incremental", warm_start = "continue";
   int patience = 3;
   std::optional<double> epsilon;
 

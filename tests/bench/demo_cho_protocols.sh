@@ -7,15 +7,17 @@
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
 # Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
 #        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--threads T]
+#        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
 studio=$1
 dir=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
-iterations=10 budget=2000 evaluate=100 patience="" threads=""
+iterations=10 budget=2000 evaluate=100 patience="" threads="" summary_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
+    --summary) summary_only=1; shift; continue ;;
     --seeds) seeds=$2 ;;
     --variants) variants=$2 ;;
     --arena) arena=$2 ;;
@@ -37,6 +39,7 @@ complete() { [ -f "$1" ] && grep -q '^ "stopped": false' "$1" && grep -q '^ "hel
 
 echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds; $(nproc) cores"
 for seed in $seeds; do
+  [ "$summary_only" = 1 ] && break
   for variant in $variants; do
     out="$dir/$variant-$seed.json"
     complete "$out" && continue

@@ -267,7 +267,7 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   };
   replace_all("\"version\": 2", "\"version\": 1");
   replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
-  for (const std::string field : {" \"warm_start\": \"archive\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
+  for (const std::string field : {" \"warm_start\": \"continue\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
     text.erase(text.find(field), field.size());
   std::string error;
   const auto file = read_experiment_json(text, error);
