@@ -119,7 +119,7 @@ TEST_CASE("the pictures match their golden images (regenerate with scripts/updat
     CHECK(share < 0.005);
     ++compared;
   }
-  CHECK(compared == 7);
+  CHECK(compared == 9);
   std::filesystem::remove_all(dir);
 }
 

@@ -54,6 +54,22 @@ ImVec2 PlotFrame::to_screen(double vx, double vy) const {
   return {min.x + static_cast<float>(fx) * (max.x - min.x), max.y - static_cast<float>(fy) * (max.y - min.y)};
 }
 
+namespace {
+
+// A label that does not fit its slot goes on two lines, broken at the space nearest its middle
+// (the space below the plot holds two lines; an axis under labels has none).
+std::vector<std::string> label_lines(ImFont* font, const std::string& label, float width) {
+  if (text_size(font, label).x <= width) return {label};
+  std::size_t best = std::string::npos;
+  for (std::size_t at = label.find(' '); at != std::string::npos; at = label.find(' ', at + 1))
+    if (best == std::string::npos || std::abs(static_cast<double>(at) - label.size() / 2.0) < std::abs(static_cast<double>(best) - label.size() / 2.0))
+      best = at;
+  if (best == std::string::npos) return {label};
+  return {label.substr(0, best), label.substr(best + 1)};
+}
+
+}  // namespace
+
 PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& x, const Axis& y, const std::vector<std::string>& x_labels) {
   ImDrawList& draw = canvas.draw;
   const Fonts& f = canvas.fonts;
@@ -82,10 +98,15 @@ PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& 
       draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, frame.max.y + 6), palette::kText, label.c_str());
     }
   } else {
+    const float slot = (frame.max.x - frame.min.x) / static_cast<float>(x_labels.size()) - 8;
     for (std::size_t k = 0; k < x_labels.size(); ++k) {
       const ImVec2 p = frame.to_screen(static_cast<double>(k + 1), y.min);
-      const ImVec2 size = text_size(f.body, x_labels[k]);
-      draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, frame.max.y + 6), palette::kText, x_labels[k].c_str());
+      float top = frame.max.y + 6;
+      for (const std::string& line : label_lines(f.body, x_labels[k], slot)) {
+        const ImVec2 size = text_size(f.body, line);
+        draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, top), palette::kText, line.c_str());
+        top += f.body->FontSize;
+      }
     }
   }
   draw.AddRect(frame.min, frame.max, palette::kAxis, 0, 0, 1.5f);
