@@ -57,7 +57,9 @@ SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
       out.error = "this design result has no t-curve (only Demonstration-Cho designs have one)";
       return out;
     }
-    NamedSeries curve{"design", {}, {}, {}};
+    // Files without a protocol ran the thesis's loop.
+    const std::string protocol = doc->contains("protocol") && (*doc)["protocol"].is_string() ? (*doc)["protocol"].get<std::string>() : "thesis";
+    NamedSeries curve{"design", {}, {}, protocol == "thesis" ? "demo-cho-thesis" : "demo-cho"};
     for (const json& event : (*doc)["t_curve"]) {
       if (!event.is_object() || !event.contains("t") || !event["t"].is_number()) {
         out.error = "/t_curve: every event needs a number \"t\"";

@@ -28,8 +28,8 @@ struct SeriesRead {
   std::string error;  // set when the file cannot give what was asked; series is then empty
 };
 
-// A design result of method demo-cho (one curve) or an experiment (one curve per
-// Demonstration-Cho design, grouped by method).
+// A design result of method demo-cho (one curve, its group the protocol's method: demo-cho or
+// demo-cho-thesis) or an experiment (one curve per Demonstration-Cho design, grouped by method).
 SeriesRead read_t_curves(std::string_view json, TPlotAxis axis = TPlotAxis::Iterations);
 // An experiment's designs' scores, one series per method, in the order the methods appear.
 SeriesRead read_method_scores(std::string_view json);

@@ -95,20 +95,30 @@ void render_arena(const ArenaRenderOptions& o, int& exit_code) {
 
 struct ChartOptions {
   std::string input, output, fsm_config, title;
+  std::vector<std::string> more;  // render-tplot: further results drawn on the same axes
   std::string x_axis = "iterations";  // render-tplot: iterations or simulations
   Size size;
 };
 
 void render_chart(const ChartOptions& o, bool box, int& exit_code) {
-  const auto text = read_result(o.input, exit_code);
-  if (!text) return;
   const bool by_simulations = o.x_axis == "simulations";
-  const SeriesRead read =
-      box ? read_method_scores(*text) : read_t_curves(*text, by_simulations ? TPlotAxis::Simulations : TPlotAxis::Iterations);
-  if (!read.error.empty()) {
-    std::cerr << "studio: " << o.input << ": " << read.error << "\n";
-    exit_code = kExitBadInput;
-    return;
+  SeriesRead read;
+  std::vector<std::string> inputs{o.input};
+  inputs.insert(inputs.end(), o.more.begin(), o.more.end());
+  for (const std::string& input : inputs) {
+    const auto text = read_result(input, exit_code);
+    if (!text) return;
+    SeriesRead one = box ? read_method_scores(*text) : read_t_curves(*text, by_simulations ? TPlotAxis::Simulations : TPlotAxis::Iterations);
+    if (!one.error.empty()) {
+      std::cerr << "studio: " << input << ": " << one.error << "\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    // Several results on one chart: each curve named by its file (the legend names the protocols).
+    if (inputs.size() > 1)
+      for (NamedSeries& s : one.series) s.label = fs::path(input).stem().string() + (one.series.size() > 1 ? " " + s.label : "");
+    if (read.title.empty()) read.title = one.title;
+    read.series.insert(read.series.end(), one.series.begin(), one.series.end());
   }
   try {
     const std::string title = o.title.empty() ? (box ? "Design scores" : "Demonstration-Cho t-plot") + std::string(read.title.empty() ? "" : ": " + read.title)
@@ -187,6 +197,7 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   auto* tplot = app.add_subcommand("render-tplot", "Draw the t-plot of a Demonstration-Cho result or of an experiment (one curve per design)");
   auto t = std::make_shared<ChartOptions>();
   tplot->add_option("RESULT", t->input, "A design result (studio design -o), an experiment.json or its directory")->required();
+  tplot->add_option("MORE", t->more, "More results to draw on the same axes (say --x simulations to compare protocols)");
   tplot->add_option("-o,--output", t->output, "The PNG file to write")->required();
   tplot->add_option("--title", t->title, "The chart's title");
   tplot->add_option("--x", t->x_axis,
