@@ -112,7 +112,7 @@ std::optional<design::ExperimentResult> earlier_designs(const ExperimentOptions&
   std::cerr << "studio: resuming " << o.output << ": " << file->result.designs.size() << (file->result.designs.size() == 1 ? " design" : " designs")
             << " done"
             << (running && !running->so_far.events.empty()
-                    ? ", and Demonstration-Cho design " + std::to_string(running->design) + " after its iteration " +
+                    ? ", and Demonstration-Cho design " + std::to_string(running->design) + " (" + running->method + ") after its iteration " +
                           std::to_string(running->so_far.events.back().iteration)
                     : "")
             << "\n";
@@ -277,7 +277,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
 std::string in_progress_text(const design::ExperimentResult& result) {
   const auto& running = result.in_progress;
   if (!running || running->so_far.events.empty()) return "";
-  return "; Demonstration-Cho design " + std::to_string(running->design) + " is at its iteration " +
+  return "; Demonstration-Cho design " + std::to_string(running->design) + " (" + running->method + ") is at its iteration " +
          std::to_string(running->so_far.events.back().iteration) + " (--resume goes on from there)";
 }
 

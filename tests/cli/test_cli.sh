@@ -286,9 +286,9 @@ kill -KILL "$pid"
 wait "$pid" 2>/dev/null
 [ "$(in_progress "$work/killed")" -ge 2 ] && pass || fail "a killed experiment kept no iterations of the design in progress"
 expect_code 1 "summary of an experiment in its first design" -- "$studio" summary "$work/killed"
-expect_text "$work/err" "no designs yet; Demonstration-Cho design 1 is at its iteration" "summary names the design in progress"
+expect_text "$work/err" "no designs yet; Demonstration-Cho design 1 (demo-cho) is at its iteration" "summary names the design in progress"
 expect_code 0 "resume the killed experiment" -- "$studio" "${exp[@]}" --resume -o "$work/killed"
-expect_text "$work/err" "and Demonstration-Cho design 1 after its iteration" "resume names the design in progress"
+expect_text "$work/err" "and Demonstration-Cho design 1 (demo-cho) after its iteration" "resume names the design in progress"
 for f in scores.csv t_curves.csv experiment.json; do
   cmp -s "$work/through/$f" "$work/killed/$f" && pass || fail "an experiment resumed in a design's middle: its $f differs from an uninterrupted run's"
 done
