@@ -126,7 +126,10 @@ class Loop {
       }
       int i = result.events.back().iteration;
       std::optional<DemoChoEnd> end;
-      while (!(check_only && !replay_) && !(end = ending(i, margin))) margin = add_design(i + 1, improve(margin.w, i), result), ++i;
+      while (!(check_only && !replay_) && !(end = ending(i, margin))) {
+        const std::string next = improve(margin.w, i);
+        margin = add_design(++i, next, result);
+      }
       if (replay_)
         refuse("with these settings it would have ended after iteration " + std::to_string(i) + " (" +
                std::string(demo_cho_end_name(*end)) + "), and it went on");
@@ -153,7 +156,6 @@ class Loop {
   }
 
  private:
-
   bool incremental() const { return s_.protocol == DemoChoProtocol::Incremental; }
   // The simulations an iteration is planned to take: the budget, and for the thesis's loop the
   // design's feature runs on top (the scoring of a new best design is added when it happens).
