@@ -43,7 +43,7 @@ for ranks in 2 3; do
 done
 
 # studio experiment unchanged under mpirun
-exp=(experiment aac --designs 1 --iterations 2 --budget 60 --seed 2 --length 10)
+exp=(experiment aac --designs 1 --iterations 2 --budget 80 --seed 2 --length 10)
 "$studio" "${exp[@]}" -o "$work/exp-pool" >/dev/null 2>&1 || fail "experiment on the thread pool"
 mpi 3 "${exp[@]}" -o "$work/exp-3" >/dev/null 2>"$work/err" || { fail "experiment with 3 ranks"; cat "$work/err"; }
 for f in scores.csv t_curves.csv; do

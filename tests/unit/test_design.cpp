@@ -365,7 +365,7 @@ TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to t
                        std::invalid_argument);
 }
 
-TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reaches epsilon; a resume with a stop passed is refused") {
+TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reaches epsilon, and a resume with a stop passed is refused") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
   design::DemoChoSettings settings = incremental(6);
