@@ -166,11 +166,12 @@ std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const 
   return out;
 }
 
-double median_runs(const ExperimentResult& result, const std::string& method) {
+std::optional<double> median_runs(const ExperimentResult& result, const std::string& method) {
   std::vector<double> runs;
   for (const DesignOutcome& d : result.designs)
-    if (d.method == method) runs.push_back(d.runs);
-  return runs.empty() ? 0 : stats::summarise(runs).median;
+    if (d.method == method && d.runs > 0) runs.push_back(d.runs);
+  if (runs.empty()) return std::nullopt;
+  return stats::summarise(runs).median;
 }
 
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }

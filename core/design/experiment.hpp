@@ -71,8 +71,9 @@ struct ExperimentProgress {
 
 // The designs' scores grouped by method, in the protocol's order of the methods (those with designs).
 std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result);
-// The median of the simulations the method's designs used (0 when it has none).
-double median_runs(const ExperimentResult& result, const std::string& method);
+// The median of the simulations the method's designs used, over those that record it (the
+// experiment files of version 1 do not): none when no design of the method does.
+std::optional<double> median_runs(const ExperimentResult& result, const std::string& method);
 
 // The methods in the order the protocol runs them for each k: Demonstration-Cho with the
 // incremental protocol, with the thesis's, Objective-Cho and Objective-Evo.

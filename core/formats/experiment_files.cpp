@@ -36,10 +36,10 @@ std::string write_experiment_summary_csv(const design::ExperimentResult& result)
     const stats::BoxStats box = stats::box_stats(scores);
     const stats::Summary summary = stats::summarise(scores);
     out += method + "," + std::to_string(scores.size());
-    for (double v : {box.median, box.notch_low, box.notch_high, box.lower_hinge, box.upper_hinge, summary.min, summary.max, summary.mean,
-                     design::median_runs(result, method)})
+    for (double v : {box.median, box.notch_low, box.notch_high, box.lower_hinge, box.upper_hinge, summary.min, summary.max, summary.mean})
       out += "," + format_number(v);
-    out += "\n";
+    const std::optional<double> runs = design::median_runs(result, method);
+    out += "," + (runs ? format_number(*runs) : std::string()) + "\n";
   }
   return out;
 }

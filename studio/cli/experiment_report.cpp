@@ -55,6 +55,12 @@ void ExperimentReport::finish() {
   drawn_ = false;
 }
 
+// "-" for a method whose designs do not record their simulations (experiment files of version 1).
+static std::string median_runs_text(const design::ExperimentResult& result, const std::string& method) {
+  const std::optional<double> runs = design::median_runs(result, method);
+  return runs ? format_rounded(*runs, 0) : "-";
+}
+
 std::string summary_table(const design::ExperimentResult& result) {
   const auto number = [](double v) { return format_rounded(v, 1); };
   char line[256];
@@ -67,7 +73,7 @@ std::string summary_table(const design::ExperimentResult& result) {
     std::snprintf(line, sizeof line, "%-16s %7zu %10s  %-23s  %-23s %10s %10s %12s\n", method.c_str(), scores.size(),
                   number(b.median).c_str(), (number(b.notch_low) + " .. " + number(b.notch_high)).c_str(),
                   (number(b.lower_hinge) + " .. " + number(b.upper_hinge)).c_str(), number(*min).c_str(), number(*max).c_str(),
-                  format_rounded(design::median_runs(result, method), 0).c_str());
+                  median_runs_text(result, method).c_str());
     out += line;
   }
   return out;

@@ -284,12 +284,14 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   CHECK(thesis == 5);
 }
 
-TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them") {
+TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them, and no median of runs it does not know") {
   design::ExperimentResult result;
   const double scores[] = {1, 2, 3, 4, 100};
   for (int k = 0; k < 5; ++k) {
     result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}, {}, 100 + k});
     result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}, {7}, 7});
+    // As read from an experiment file of version 1, which kept no simulation counts.
+    result.designs.push_back({"evostick", k + 1, 0, "", 1, {}, {}, 0});
   }
   // R: boxplot.stats(c(1, 2, 3, 4, 100)): hinges 2 and 4, conf 3 -+ 1.58 * 2 / sqrt(5).
   const std::string csv = write_experiment_summary_csv(result);
@@ -298,5 +300,6 @@ TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats g
         "demo-cho,5,30," + format_number(30 - 1.58 * 20 / std::sqrt(5.0)) + "," + format_number(30 + 1.58 * 20 / std::sqrt(5.0)) +
             ",20,40,10,50,30,7\n"
         "chocolate,5,3," + format_number(3 - 1.58 * 2 / std::sqrt(5.0)) + "," + format_number(3 + 1.58 * 2 / std::sqrt(5.0)) +
-            ",2,4,1,100,22,102\n");
+            ",2,4,1,100,22,102\n"
+        "evostick,5,1,1,1,1,1,1,1,1,\n");
 }
