@@ -88,6 +88,17 @@ constexpr int kEvaluationsPerSimulation = 10;
 // t fell: by more than the max-margin solver's rounding.
 bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
 
+// The loop's stopping rule after iteration i with t, the last iteration that lowered t being
+// last_progress.
+std::optional<DemoChoEnd> end_rule(const DemoChoSettings& s, double epsilon, int i, double t, int last_progress) {
+  const bool incremental = s.protocol == DemoChoProtocol::Incremental;
+  if (t == 0) return DemoChoEnd::Matched;  // the expert is matched, w undefined
+  if (incremental && t <= epsilon) return DemoChoEnd::Converged;
+  if (incremental && s.patience > 0 && i - last_progress >= s.patience) return DemoChoEnd::NoProgress;
+  if (i >= s.iterations) return DemoChoEnd::Iterations;
+  return std::nullopt;
+}
+
 std::optional<Configuration> configuration_of(const std::string& fsm_config) {
   const FsmConfigParse parse = parse_fsm_config(fsm_config);
   if (!parse.pfsm) return std::nullopt;
@@ -175,13 +186,7 @@ class Loop {
   }
 
   // Why the design ends after iteration i with this margin, or nothing while it goes on.
-  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const {
-    if (margin.t == 0) return DemoChoEnd::Matched;  // the expert is matched, w undefined
-    if (incremental() && margin.t <= epsilon_) return DemoChoEnd::Converged;
-    if (incremental() && s_.patience > 0 && i - last_progress_ >= s_.patience) return DemoChoEnd::NoProgress;
-    if (i >= s_.iterations) return DemoChoEnd::Iterations;
-    return std::nullopt;
-  }
+  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const { return end_rule(s_, epsilon_, i, margin.t, last_progress_); }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
   MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
@@ -516,6 +521,19 @@ DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, 
   if (!earlier && cache && cache->size() > 0)
     throw std::invalid_argument("a new design starts with an empty run cache (this one holds " + std::to_string(cache->size()) + " runs)");
   return Loop(arena, evaluator, settings, observer, cache).run(earlier);
+}
+
+std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const DemoChoSettings& settings, double epsilon) {
+  if (result.events.empty()) return std::nullopt;
+  // As the loop tracks them: t's best so far, and the last iteration that lowered it.
+  double best = result.events.front().t;
+  int last_progress = result.events.front().iteration;
+  for (const DemoChoEvent& e : result.events) {
+    if (lower(e.t, best)) last_progress = e.iteration;
+    best = std::min(best, e.t);
+  }
+  const DemoChoEvent& last = result.events.back();
+  return end_rule(settings, epsilon, last.iteration, last.t, last_progress);
 }
 
 void add_event(DemoChoResult& result, const DemoChoEvent& event) {

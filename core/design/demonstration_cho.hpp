@@ -121,6 +121,11 @@ double demonstration_standard_error(const std::vector<Eigen::VectorXd>& demonstr
 // of the arena's demonstrations under its features (0 for the thesis's loop, which has none).
 double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings);
 
+// Why a design with these events ends after its last one under `settings` (epsilon as
+// demo_cho_epsilon gives it), or nothing when it would go on: what tells a finished design from
+// one a resume with a larger --iterations or --patience, or a smaller --epsilon, extends.
+std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const DemoChoSettings& settings, double epsilon);
+
 // Takes `event` into `result` as the design's latest: its t-curve, best design so far and runs
 // (what an observer that keeps a running design's result does with each event).
 void add_event(DemoChoResult& result, const DemoChoEvent& event);

@@ -177,6 +177,16 @@ std::optional<exec::RunCache> earlier_cache_or_report(const DesignOptions& o, co
   return cache;
 }
 
+// Why a design that ended so has nothing left to do, and what would extend it.
+std::string complete_reason(design::DemoChoEnd end) {
+  switch (end) {
+    case design::DemoChoEnd::Matched: return " (t = 0: its designs match the demonstrations)";
+    case design::DemoChoEnd::Converged: return " (t is within --epsilon of the demonstrations; a smaller --epsilon goes on)";
+    case design::DemoChoEnd::NoProgress: return " (t fell no further for --patience iterations; a larger --patience goes on)";
+    default: return "; a larger --iterations extends it";
+  }
+}
+
 // The design --resume names, checked against this command, or nullopt after saying why not.
 // For the incremental protocol, `cache` receives its runs.
 std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
@@ -209,13 +219,9 @@ std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, cons
   }
   const auto& events = file->result.events;
   const int done = events.empty() ? 0 : events.back().iteration;
-  const bool ended_early = file->result.end == design::DemoChoEnd::Converged || file->result.end == design::DemoChoEnd::NoProgress;
-  if (!events.empty() && (done == s.iterations || events.back().t == 0 || ended_early))
-    std::cerr << "studio: " << o.resume << " is complete after " << done << " iterations"
-              << (events.back().t == 0 ? " (t = 0: its designs match the demonstrations)"
-                  : ended_early        ? " (it " + end_text(file->result) + "; a larger --patience or a smaller --epsilon goes on)"
-                                       : "; a larger --iterations extends it")
-              << "\n";
+  const auto end = design::demo_cho_end_after(file->result, s, design::demo_cho_epsilon(arena, s));
+  if (end)
+    std::cerr << "studio: " << o.resume << " is complete after " << done << " iterations" << complete_reason(*end) << "\n";
   else
     std::cerr << "studio: resuming " << o.resume << " after iteration " << done << " of " << s.iterations << " ("
               << file->result.runs_used << " runs so far)\n";
@@ -427,7 +433,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho incremental: the run cache file, saved after every iteration and read by --resume "
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
-                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations extends it), "
+                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations or --patience, or a smaller --epsilon, extends it), "
                   "with the same arena, --budget, --seed, --features, --test-type and --protocol (incremental: --warm-start too, and "
                   "its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);

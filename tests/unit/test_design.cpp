@@ -404,6 +404,48 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
   check_same_events(again.events, events);
   CHECK(again.runs_used == patient.runs_used);
   CHECK(again.end == patient.end);
+  CHECK(design::demo_cho_end_after(patient, settings, patient.epsilon) == patient.end);
+  // A design that t stopped falling for goes on with a larger patience, as if it had never stopped.
+  if (patient.end == design::DemoChoEnd::NoProgress) {
+    design::DemoChoSettings longer = settings;
+    longer.patience = 0;
+    CHECK_FALSE(design::demo_cho_end_after(patient, longer, patient.epsilon).has_value());
+    exec::RunCache kept = cache_after(cache, events.back());
+    const auto extended = design::demonstration_cho(target.arena, pool, longer, nullptr, &patient, &kept);
+    REQUIRE(extended.events.size() > events.size());
+    CHECK(extended.events[events.size() - 1].design == events.back().design);
+    CHECK(extended.end != design::DemoChoEnd::NoProgress);
+  }
+}
+
+TEST_CASE("a saved design's end is judged under the settings it would go on with") {
+  design::DemoChoResult r;
+  const auto add = [&r](double t) {
+    design::DemoChoEvent e;
+    e.iteration = static_cast<int>(r.events.size());
+    e.t = t;
+    r.events.push_back(e);
+  };
+  for (const double t : {3.0, 1.0, 1.0, 1.0}) add(t);
+  design::DemoChoSettings s;
+  s.iterations = 10;
+  s.patience = 2;
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);  // iterations 2 and 3 lowered nothing
+  s.patience = 3;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+  s.patience = 0;  // never
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+  CHECK(design::demo_cho_end_after(r, s, 1.0) == design::DemoChoEnd::Converged);
+  s.iterations = 3;
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::Iterations);
+  // The thesis's loop knows neither stop.
+  s.protocol = design::DemoChoProtocol::Thesis;
+  s.iterations = 10;
+  s.patience = 1;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 2.0).has_value());
+  add(0);
+  CHECK(design::demo_cho_end_after(r, s, 0).has_value());
+  CHECK(*design::demo_cho_end_after(r, s, 0) == design::DemoChoEnd::Matched);
 }
 
 TEST_CASE("the incremental protocol's warm starts race what earlier iterations found") {
