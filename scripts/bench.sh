@@ -24,7 +24,7 @@
 #           --evaluate 100`, then per variant the median held-out score, and per design its best
 #           t, iterations, simulations, cache share and wall time (protocols [DIR] [--seeds "1 2
 #           3 4 5"] [--variants "thesis archive"]: thesis or a --warm-start; DIR defaults to
-#           protocols/; running it again resumes; about 10 minutes a design)
+#           protocols/; running it again resumes; 10-25 minutes a design on 2 cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}

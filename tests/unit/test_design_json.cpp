@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/formats/design_json.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
 
@@ -114,4 +115,22 @@ TEST_CASE("what is not a Demonstration-Cho result is refused with the field that
   CHECK(refused(with("/t_curve/1/best_true_score", "high")) == "/t_curve/1/best_true_score: expected a number or null");
   CHECK(refused(with("/test_type", "z-test")).find("/test_type: 'z-test' is not irace's") == 0);
   CHECK(refused(with("/feature_runs", 2.5)) == "/feature_runs: expected an integer");
+}
+
+TEST_CASE("the protocol comparison kept in docs/results reads back, each incremental design within its thesis twin's simulations") {
+  for (int seed = 1; seed <= 5; ++seed) {
+    std::string error;
+    const auto dir = test::source_dir() / "docs/results/protocols";
+    const auto incremental = read_demo_cho_json(test::read_file(dir / ("continue-" + std::to_string(seed) + ".json")), error);
+    REQUIRE_MESSAGE(incremental, error);
+    const auto thesis = read_demo_cho_json(test::read_file(dir / ("thesis-" + std::to_string(seed) + ".json")), error);
+    REQUIRE_MESSAGE(thesis, error);
+    CHECK(incremental->settings.protocol == design::DemoChoProtocol::Incremental);
+    CHECK(thesis->settings.protocol == design::DemoChoProtocol::Thesis);
+    CHECK(incremental->settings.seed == static_cast<std::uint64_t>(seed));
+    CHECK(incremental->result.runs_used <= thesis->result.runs_used);
+    int simulations = 0;
+    for (const auto& e : incremental->result.events) simulations += e.simulations;
+    CHECK(simulations == incremental->result.runs_used);
+  }
 }
