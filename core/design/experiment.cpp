@@ -1,6 +1,7 @@
 #include "core/design/experiment.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "core/design/demonstration_cho.hpp"
@@ -147,6 +148,17 @@ class Protocol {
   RunCounter counter_;
 };
 
+// By design number, then by method in kExperimentMethods' order.
+void put_in_protocol_order(std::vector<DesignOutcome>& designs) {
+  const auto method_rank = [](const std::string& method) {
+    return std::find_if(std::begin(kExperimentMethods), std::end(kExperimentMethods), [&](const char* m) { return method == m; }) -
+           std::begin(kExperimentMethods);
+  };
+  std::stable_sort(designs.begin(), designs.end(), [&](const DesignOutcome& a, const DesignOutcome& b) {
+    return a.design != b.design ? a.design < b.design : method_rank(a.method) < method_rank(b.method);
+  });
+}
+
 const DesignOutcome* find_earlier(const std::vector<DesignOutcome>& earlier, const Task& task, std::uint64_t seed) {
   for (const DesignOutcome& d : earlier)
     if (d.method == task.method && d.design == task.design && d.seed == seed) return &d;
@@ -192,16 +204,18 @@ ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, 
   for (const Task& t : tasks)
     if (!find_earlier(earlier, t, experiment_design_seed(s.seed, t.design))) planned_after += nominal_runs(t.method, s);
 
+  // The earlier designs come first, so that what is saved after each new design (or iteration)
+  // holds all of them, also those the protocol's order has not reached: a resumed experiment cut
+  // short again loses none. The result is put in the protocol's order at the end.
   ExperimentResult result;
+  for (const Task& task : tasks)
+    if (const DesignOutcome* done = find_earlier(earlier, task, experiment_design_seed(s.seed, task.design))) result.designs.push_back(*done);
   Protocol protocol(arena, evaluator, s, progress, *info);
   const int total = static_cast<int>(tasks.size());
   int runs_before = 0;
   try {
     for (const Task& task : tasks) {
-      if (const DesignOutcome* done = find_earlier(earlier, task, experiment_design_seed(s.seed, task.design))) {
-        result.designs.push_back(*done);
-        continue;
-      }
+      if (find_earlier(earlier, task, experiment_design_seed(s.seed, task.design))) continue;
       planned_after -= nominal_runs(task.method, s);
       protocol.counter().start_design(runs_before, planned_after + s.evaluation_runs);  // its own scoring comes after
       int runs = 0;
@@ -216,6 +230,7 @@ ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, 
   } catch (const exec::Cancelled&) {
     result.stopped = true;
   }
+  put_in_protocol_order(result.designs);
   return result;
 }
 

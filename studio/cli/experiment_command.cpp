@@ -268,7 +268,8 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
     exit_code = 130;
     return;
   }
-  if (result->designs.size() == earlier->designs.size() && !save(o.output, *result, o.settings, header, exit_code)) return;
+  // Saved after each design in the order they came; now in the protocol's.
+  if (!save(o.output, *result, o.settings, header, exit_code)) return;
   std::cout << summary_table(*result) << "wrote " << result->designs.size() << " designs to " << o.output
             << " (scores.csv, summary.csv, t_curves.csv, experiment.json; wall times in timings.csv)\n";
 }

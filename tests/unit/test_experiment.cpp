@@ -81,6 +81,14 @@ TEST_CASE("an experiment taken up from some of its designs gives the uninterrupt
   CHECK(rest.last_used == rest.last_planned);
   CHECK(rest.last_used < whole.last_used);
 
+  // What is saved after a design holds every earlier one, also those the protocol reaches later
+  // (here the last, evostick design 2): an experiment cut short again loses none of them.
+  const std::vector<design::DesignOutcome> with_last{full.designs[0], full.designs[1], full.designs[2], full.designs[3], full.designs[7]};
+  Recorder saved;
+  const auto again = design::run_experiment(target.arena, pool, tiny(), &saved, with_last);
+  check_same(full, again);
+  CHECK(saved.done == std::vector<int>{6, 7, 8});
+
   // A design of another seed is not the protocol's: it is run again.
   auto foreign = full.designs[0];
   foreign.seed += 1;
