@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 
 namespace sms::control {
 
@@ -11,7 +11,7 @@ namespace {
 
 Vec2 polar_sum(const std::array<double, 8>& values) {
   Vec2 sum{0, 0};
-  const auto& directions = sim::epuck_model::reported_directions();
+  const auto& directions = epuck_model::reported_directions();
   for (std::size_t k = 0; k < values.size(); ++k) sum += values[k] * directions[k];
   return sum;
 }

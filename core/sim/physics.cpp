@@ -2,7 +2,7 @@
 
 #include <box2d/box2d.h>
 
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 #include "core/sim/flush_subnormals.hpp"
 
 namespace sms::sim {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/sensors.hpp"
 

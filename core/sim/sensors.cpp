@@ -6,7 +6,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 
 namespace sms::sim {
 

@@ -16,7 +16,7 @@
 #include "core/control/pfsm.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/formats/fsm_config.hpp"
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/run.hpp"
 #include "core/sim/sensors.hpp"
@@ -86,8 +86,8 @@ PhaseTimes timed_run(const sim::CompiledArena& arena, const control::ControllerF
     times.ms[kSensing] += watch.lap_ms();
     for (std::size_t i = 0; i < n; ++i) {
       const control::WheelSpeeds w = robots[i]->step(readings[i], rng);
-      const double right = w.right / 100 * (1 + rng.normal(0, sim::epuck_model::kWheelNoise));
-      const double left = w.left / 100 * (1 + rng.normal(0, sim::epuck_model::kWheelNoise));
+      const double right = w.right / 100 * (1 + rng.normal(0, epuck_model::kWheelNoise));
+      const double left = w.left / 100 * (1 + rng.normal(0, epuck_model::kWheelNoise));
       world.set_wheels(i, left, right);
     }
     times.ms[kControl] += watch.lap_ms();

@@ -7,7 +7,7 @@
 #include "core/control/pfsm.hpp"
 #include "core/control/robot_view.hpp"
 #include "core/formats/fsm_config.hpp"
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 
 using namespace sms;
 using namespace sms::control;

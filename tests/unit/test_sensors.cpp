@@ -6,7 +6,7 @@
 #include "core/arena/arena.hpp"
 #include "core/arena/arena_shape.hpp"
 #include "core/sim/compiled_arena.hpp"
-#include "core/sim/epuck_model.hpp"
+#include "core/arena/epuck_model.hpp"
 #include "core/sim/sensors.hpp"
 
 using namespace sms;

@@ -1,12 +1,13 @@
 #pragma once
-// The e-puck of the reference model (robot-and-controllers.md sections 2-3) as constants.
+// The e-puck of the reference model (robot-and-controllers.md sections 2-3) as constants: what
+// the simulator (sim/) and the controllers (control/) share, so it lives below both.
 #include <array>
 #include <numbers>
 
 #include "core/arena/epuck.hpp"
 #include "core/geometry/vec2.hpp"
 
-namespace sms::sim::epuck_model {
+namespace sms::epuck_model {
 
 inline constexpr double kRadius = epuck::kRadius;
 inline constexpr double kMass = 0.4;
@@ -64,4 +65,4 @@ inline double proximity_curve(double d) {
   return v < 0 ? 0 : (v > 1 ? 1 : v);
 }
 
-}  // namespace sms::sim::epuck_model
+}  // namespace sms::epuck_model
