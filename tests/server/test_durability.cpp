@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "tests/server/api_client.hpp"
@@ -43,7 +44,11 @@ TEST_CASE("a server killed with SIGKILL during edits and a job loses no committe
         acknowledged.store(r.body["revision"].get<std::int64_t>());
       }
     });
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // Killed once several writes are acknowledged (a loaded or sanitized build is slow to get there).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (acknowledged.load() <= 8 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     server.kill_hard();
     stop.store(true);
     editor.join();

@@ -115,7 +115,9 @@ TEST_CASE("a launched job streams over WebSocket, is cancelled with its partial 
   CHECK(partial["best"]["weights"].is_string());
 
   // The server stopping mid-job: the launched design ends too, its partial result kept.
-  const int cut = start_job(api, json{{"method", "chocolate"}, {"arena_id", arena}, {"budget", 100000}, {"seed", 5}});
+  // Its first irace iteration (the first event) is about a ninth of the budget: short enough for a
+  // sanitized build, and the rest far from done when the server stops.
+  const int cut = start_job(api, json{{"method", "chocolate"}, {"arena_id", arena}, {"budget", 20000}, {"seed", 5}});
   WsClient cut_watcher(server.ws_port());
   cut_watcher.subscribe("job:" + std::to_string(cut));
   cut_watcher.receive_until([](const json& m) { return m["type"] == "job.event"; }, 120000);
