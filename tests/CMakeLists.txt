@@ -35,6 +35,8 @@ doctest_discover_tests(unit_tests)
 
 add_test(NAME cli.commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+# About 2 minutes idle; 12 under ASan with both cores busy: room for a loaded CI machine.
+set_tests_properties(cli.commands PROPERTIES TIMEOUT 2700)
 
 # The simulator against the reference ARGoS3 + AutoMoDe scores (docs/fidelity.md).
 add_test(NAME sim.calibration

@@ -33,20 +33,17 @@ inline constexpr std::array<double, 8> kReportedAngles{
     kPi / 10.5884, kPi / 3.5999, kPi / 2, kPi / 1.2, kPi / 0.8571, kPi / 0.6667, kPi / 0.5806, kPi / 0.5247};
 
 // The same angles as unit vectors, computed once.
+inline std::array<Vec2, 8> unit_vectors(const std::array<double, 8>& angles) {
+  std::array<Vec2, 8> d;
+  for (std::size_t k = 0; k < 8; ++k) d[k] = unit_vector(angles[k]);
+  return d;
+}
 inline const std::array<Vec2, 8>& proximity_ray_directions() {
-  static const std::array<Vec2, 8> directions = [] {
-    std::array<Vec2, 8> d;
-    for (std::size_t k = 0; k < 8; ++k) d[k] = unit_vector(kProximityRayAngles[k]);
-    return d;
-  }();
+  static const std::array<Vec2, 8> directions = unit_vectors(kProximityRayAngles);
   return directions;
 }
 inline const std::array<Vec2, 8>& reported_directions() {
-  static const std::array<Vec2, 8> directions = [] {
-    std::array<Vec2, 8> d;
-    for (std::size_t k = 0; k < 8; ++k) d[k] = unit_vector(kReportedAngles[k]);
-    return d;
-  }();
+  static const std::array<Vec2, 8> directions = unit_vectors(kReportedAngles);
   return directions;
 }
 
