@@ -248,19 +248,25 @@ class Loop {
     cache_->rewind();
   }
 
+  // What either way of going on needs of a saved event k: its place, and a feature vector of
+  // this arena's size.
+  void check_recorded_event(std::size_t k, const DemoChoEvent& e) const {
+    if (e.iteration != static_cast<int>(k)) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(e.iteration));
+    if (e.features.size() != static_cast<std::size_t>(expert_.size()))
+      refuse("iteration " + std::to_string(k) + " has " + std::to_string(e.features.size()) +
+             " features where this arena's demonstrations have " + std::to_string(expert_.size()) +
+             (e.features.empty() ? " (written by a studio that did not record them)" : ""));
+  }
+
   // The event the replay made, checked against the one recorded; the recorded one is kept (its
   // runs_used also counts the runs of irace runs cut short before).
   DemoChoEvent replayed(const DemoChoEvent& made) {
     const std::size_t k = static_cast<std::size_t>(made.iteration);
     const DemoChoEvent& recorded = replay_->events[k];
-    const std::string which = "iteration " + std::to_string(k);
-    if (recorded.iteration != made.iteration) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(recorded.iteration));
-    if (recorded.features.size() != made.features.size())
-      refuse(which + " has " + std::to_string(recorded.features.size()) + " features where this arena's demonstrations have " +
-             std::to_string(made.features.size()) + (recorded.features.empty() ? " (written by a studio that did not record them)" : ""));
+    check_recorded_event(k, recorded);
     if (recorded.design != made.design || recorded.features != made.features || recorded.t != made.t ||
         recorded.best_design != made.best_design)
-      refuse(which + " does not follow from the seed, this arena's demonstrations and the run cache (it was made on another arena, "
+      refuse("iteration " + std::to_string(k) + " does not follow from the seed, this arena's demonstrations and the run cache (it was made on another arena, "
              "with other settings, or the cache is another design's)");
     if (k + 1 == replay_->events.size()) {
       if (cache_->replaying()) refuse("its run cache holds runs after its last iteration's (" + std::to_string(cache_->size() - cache_->horizon()) + ")");
@@ -294,10 +300,7 @@ class Loop {
   // Event k of an earlier run, checked against what this run would have made of it.
   MaxMargin take_back(std::size_t k, const DemoChoEvent& e, DemoChoResult& result) {
     const std::string which = "iteration " + std::to_string(k);
-    if (e.iteration != static_cast<int>(k)) refuse("its event " + std::to_string(k) + " is iteration " + std::to_string(e.iteration));
-    if (e.features.size() != static_cast<std::size_t>(expert_.size()))
-      refuse(which + " has " + std::to_string(e.features.size()) + " features where this arena's demonstrations have " +
-             std::to_string(expert_.size()) + (e.features.empty() ? " (written by a studio that did not record them)" : ""));
+    check_recorded_event(k, e);
     for (int r = 0; r < s_.feature_runs; ++r) rng_.next();  // the seeds of the design's feature runs
     generated_.push_back(Eigen::Map<const Eigen::VectorXd>(e.features.data(), expert_.size()));
     generated_designs_.push_back(e.design);
