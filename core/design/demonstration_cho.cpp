@@ -22,7 +22,7 @@ constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{Demo
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
-    {WarmStart::Continue, "continue"}};
+    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -362,8 +362,9 @@ class Loop {
       irace.budget = irace_budget();
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
-      irace.start = warm_start(w, irace);
-      if (s_.warm_start == WarmStart::Continue && !irace.start.empty()) irace.first_iteration = 2;
+      const WarmStart warm = warm_start_after(iteration);
+      irace.start = warm_start(warm, w, irace);
+      if (warm == WarmStart::Continue && !irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
     }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
@@ -408,16 +409,23 @@ class Loop {
     return instances_[k];
   }
 
+  // How the irace after iteration i starts: Restart is Continue after an iteration that lowered
+  // t and Elites after one that did not.
+  WarmStart warm_start_after(int i) const {
+    if (s_.warm_start != WarmStart::Restart) return s_.warm_start;
+    return last_progress_ == i ? WarmStart::Continue : WarmStart::Elites;
+  }
+
   // What the next irace races first (design-core.md's configurations file), at most half of
   // irace's first iteration, so that uniform samples keep the rest exploring:
   // - Elites: the last irace's elites, then the designs PFSM_1.. so far, newest first;
   // - Archive: the cached controllers that do best under the new w, the designs left out: each
   //   is a point of the hull w was fitted against, so none of them can lower t (section 4);
   // - Models: as Archive, the last elites among them bringing their sampling models.
-  std::vector<StartConfiguration> warm_start(const Eigen::VectorXd& w, const IraceSettings& irace) {
+  std::vector<StartConfiguration> warm_start(WarmStart warm, const Eigen::VectorXd& w, const IraceSettings& irace) {
     std::vector<StartConfiguration> start;
-    if (s_.warm_start == WarmStart::None) return start;
-    if (s_.warm_start == WarmStart::Continue) {
+    if (warm == WarmStart::None) return start;
+    if (warm == WarmStart::Continue) {
       for (std::size_t k = 0; k < last_elites_.size(); ++k)
         if (auto c = configuration_of(last_elites_[k])) start.push_back({std::move(*c), last_models_[k]});
       return start;
@@ -429,14 +437,14 @@ class Loop {
       if (start.size() >= room || !taken.insert(text).second) return;
       if (auto c = configuration_of(text)) start.push_back({std::move(*c), std::move(model)});
     };
-    if (s_.warm_start == WarmStart::Elites) {
+    if (warm == WarmStart::Elites) {
       for (const std::string& elite : last_elites_) take(elite, std::nullopt);
       // PFSM_0 is a random draw, not a design: it is not raced again.
       for (std::size_t k = generated_designs_.size(); k-- > 1;) take(generated_designs_[k], std::nullopt);
       return start;
     }
     taken.insert(generated_designs_.begin(), generated_designs_.end());
-    const bool models = s_.warm_start == WarmStart::Models;
+    const bool models = warm == WarmStart::Models;
     for (std::uint32_t id : best_cached(w, irace.first_test, room + taken.size())) {
       const std::string& text = cache_->controllers()[id];
       const auto elite = std::find(last_elites_.begin(), last_elites_.end(), text);

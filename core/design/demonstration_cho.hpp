@@ -38,12 +38,14 @@ enum class WarmStart {
   Archive,  // those, and the cached controllers that score best under the new reward
   Models,   // as Archive, the last elites bringing their sampling models
   Continue, // no new start: each irace goes on from the last one's elites and their models
+  Restart,  // Continue while t falls; after an iteration that brought no lower t, Elites (a new
+            // race with fresh uniform samples and models), since the continued race has stalled
 };
-// "none", "elites", "archive", "models", "continue".
+// "none", "elites", "archive", "models", "continue", "restart".
 std::string_view warm_start_name(WarmStart warm);
 std::optional<WarmStart> warm_start_named(std::string_view name);
 std::vector<std::string> warm_start_names();
-std::string warm_start_choices();  // "none, elites, archive, models or continue"
+std::string warm_start_choices();  // "none, elites, archive, models, continue or restart"
 
 // Why a design ended.
 enum class DemoChoEnd {

@@ -416,7 +416,8 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho incremental: what each irace starts from: continue (it goes on from the last one's elites and "
                   "their sampling models), elites (races the last elites and the designs among uniform samples), archive "
                   "(the cached controllers best under the new reward, among uniform samples), models (as archive, the last "
-                  "elites with their models) or none")
+                  "elites with their models), restart (as continue while t falls, as elites after an iteration "
+                  "that brought no lower t) or none")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
