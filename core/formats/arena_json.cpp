@@ -7,6 +7,8 @@
 #include <initializer_list>
 #include <limits>
 
+#include "core/formats/json_parse.hpp"
+
 namespace sms {
 
 using nlohmann::json;
@@ -437,16 +439,13 @@ std::string write_arena_json(const Arena& arena) {
 
 ArenaReadResult read_arena_json(std::string_view text) {
   ArenaReadResult result;
-  json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "[json.exception.parse_error.101] parse error at line 3, column 7: ...".
-    std::string message = e.what();
-    if (const auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
-    result.problems.push_back({"", "not valid JSON: " + message});
+  auto parsed = json_parse::parse(text);
+  if (!parsed.value) {
+    // nlohmann reports a syntax error's line and column; a number too large, its pointer.
+    result.problems.push_back({parsed.pointer, parsed.out_of_range ? parsed.error : "not valid JSON: " + parsed.error});
     return result;
   }
+  json root = std::move(*parsed.value);
   Reader reader;
   if (!reader.expect_object(root, "")) {
     result.problems = std::move(reader.problems);

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/formats/json_parse.hpp"
+
 namespace sms {
 
 namespace {
@@ -11,16 +13,16 @@ namespace {
 using nlohmann::json;
 
 std::optional<json> parse(std::string_view text, std::string& error) {
-  json doc = json::parse(text, nullptr, false);
-  if (doc.is_discarded()) {
-    error = "not valid JSON";
+  auto parsed = json_parse::parse(text);
+  if (!parsed.value) {
+    error = parsed.described();
     return std::nullopt;
   }
-  if (!doc.is_object()) {
+  if (!parsed.value->is_object()) {
     error = "not a JSON object";
     return std::nullopt;
   }
-  return doc;
+  return std::move(parsed.value);
 }
 
 std::string format_of(const json& doc) { return doc.contains("format") && doc["format"].is_string() ? doc["format"].get<std::string>() : ""; }

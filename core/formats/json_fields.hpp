@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/formats/json_parse.hpp"
+
 namespace sms::json_fields {
 
 using nlohmann::json;
@@ -42,12 +44,16 @@ bool named_setting(const json& doc, const char* key, const std::string& fallback
 
 // The text as a JSON object, or nullopt with `error` saying it is none.
 inline std::optional<json> parse_object(std::string_view text, std::string& error) {
-  json doc = json::parse(text, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object()) {
-    error = doc.is_discarded() ? "not valid JSON" : "not a JSON object";
+  auto parsed = json_parse::parse(text);
+  if (!parsed.value) {
+    error = parsed.described();
     return std::nullopt;
   }
-  return doc;
+  if (!parsed.value->is_object()) {
+    error = "not a JSON object";
+    return std::nullopt;
+  }
+  return std::move(parsed.value);
 }
 
 // doc[key], an array, each item read by `read(item, its pointer, T&, error)`; `where` is doc's pointer.

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/formats/json_parse.hpp"
+
 namespace sms::server {
 
 using Json = nlohmann::ordered_json;
@@ -34,11 +36,12 @@ class ApiError : public std::runtime_error {
 
 // Parses a request body as JSON; a syntax error is a 400 that says where.
 inline Json parse_body(const std::string& body, const std::string& what = "the request body") {
-  try {
-    return Json::parse(body);
-  } catch (const Json::parse_error& e) {
-    throw ApiError(400, "malformed_json", what + " is not valid JSON (at byte " + std::to_string(e.byte) + ")");
-  }
+  auto parsed = json_parse::parse<Json>(body);
+  if (parsed.value) return std::move(*parsed.value);
+  // JSON whose number no double holds is well formed, but not a value the studio can take.
+  if (parsed.out_of_range)
+    throw ApiError(422, "number_out_of_range", what + ": " + parsed.described(), parsed.pointer);
+  throw ApiError(400, "malformed_json", what + " is not valid JSON (at byte " + std::to_string(parsed.byte) + ")");
 }
 
 }  // namespace sms::server

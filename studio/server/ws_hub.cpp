@@ -142,7 +142,7 @@ class Session : public std::enable_shared_from_this<Session> {
     Json request;
     try {
       request = Json::parse(text);
-    } catch (const Json::parse_error&) {
+    } catch (const Json::exception&) {  // a syntax error, or a number no double holds (1e400)
       return send(message_of(error_message("malformed_json", "a message must be a JSON object with a \"type\"")));
     }
     const std::string type = request.is_object() && request.contains("type") && request["type"].is_string() ? request["type"].get<std::string>() : "";

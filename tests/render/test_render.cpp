@@ -137,7 +137,7 @@ TEST_CASE("bad input is a clear error, not a crash") {
   CHECK_THROWS_AS(box_picture({{"demo-cho", {}, {}, {}}}, "scores", "score"), RenderError);
   CHECK_THROWS_AS(pfsm_picture({}, "empty"), RenderError);
 
-  CHECK(read_t_curves("{").error == "not valid JSON");
+  CHECK(read_t_curves("{").error.rfind("not valid JSON: ", 0) == 0);
   CHECK(read_t_curves(R"({"format": "swarm-mission-studio/design", "method": "chocolate"})").error.find("no t-curve") != std::string::npos);
   CHECK(read_t_curves(R"({"format": "swarm-mission-studio/experiment", "designs": []})").error.find("no Demonstration-Cho") != std::string::npos);
   CHECK(read_method_scores(R"({"format": "swarm-mission-studio/experiment", "designs": [{"method": "x"}]})").error == "/designs/0: needs a string \"method\" and a number \"score\"");

@@ -35,9 +35,10 @@ class Api {
   Reply put(const std::string& path, const json& body, const httplib::Headers& h = {}) {
     return reply(http_.Put(path.c_str(), with(h), body.dump(), "application/json"));
   }
-  Reply patch(const std::string& path, const json& body, const httplib::Headers& h = {}) {
-    return reply(http_.Patch(path.c_str(), with(h), body.dump(), "application/json"));
+  Reply patch(const std::string& path, const std::string& body, const httplib::Headers& h = {}) {
+    return reply(http_.Patch(path.c_str(), with(h), body, "application/json"));
   }
+  Reply patch(const std::string& path, const json& body, const httplib::Headers& h = {}) { return patch(path, body.dump(), h); }
   Reply del(const std::string& path, const httplib::Headers& h = {}) { return reply(http_.Delete(path.c_str(), with(h))); }
 
   static httplib::Headers at(std::int64_t revision) { return {{"If-Match", "\"" + std::to_string(revision) + "\""}}; }

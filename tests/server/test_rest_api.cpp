@@ -165,6 +165,10 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
     CHECK(r.error()["message"].get<std::string>().size() > 10);
   };
   expect(api.post("/api/v1/arenas", std::string("{not json")), 400, "malformed_json");
+  const Reply huge = api.post("/api/v1/arenas", std::string(R"({"preset": "aac", "mission": {"length_s": 1e400}})"));
+  expect(huge, 422, "number_out_of_range");
+  CHECK(huge.error()["path"] == "/mission/length_s");
+  expect(api.patch(base, std::string(R"({"mission": {"robots": -1e999}})"), Api::at(1)), 422, "number_out_of_range");
   expect(api.get("/api/v1/arenas/999"), 404, "not_found");
   expect(api.get("/api/v1/nowhere"), 404, "not_found");
   expect(api.post("/api/v1/arenas", json{{"preset", "nope"}}), 404, "unknown_preset");

@@ -160,6 +160,8 @@ TEST_CASE("the WebSocket protocol answers bad messages and unknown topics with e
   WsClient ws(server.ws_port());
   ws.send_text("not json at all");
   CHECK(ws.receive()->at("error")["code"] == "malformed_json");
+  ws.send_text(R"({"type": "ping", "n": 1e400})");
+  CHECK(ws.receive()->at("error")["code"] == "malformed_json");
   ws.send(json{{"type", "subscribe"}, {"topic", "job:12345"}});
   CHECK(ws.receive()->at("error")["code"] == "unknown_topic");
   ws.send(json{{"type", "subscribe"}, {"topic", "weather"}});

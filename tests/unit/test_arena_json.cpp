@@ -67,6 +67,13 @@ TEST_CASE("JSON errors name the path of the bad field") {
     CHECK(all(r.problems).find("not valid JSON") != std::string::npos);
     CHECK(all(r.problems).find("line 2") != std::string::npos);
   }
+  SUBCASE("a number no double holds") {
+    const auto r = read_arena_json(R"({"format": "swarm-mission-studio/arena", "version": 1, "mission": {"robots": 20, "length_s": 1e400}})");
+    CHECK_FALSE(r.arena);
+    CHECK(has_problem_at(r.problems, "/mission/length_s"));
+    CHECK(all(r.problems).find("1e400") != std::string::npos);
+    CHECK(has_problem_at(read_arena_json(R"({"patches": [{"center": [0, 0]}, {"center": [0.5, -1e999]}]})").problems, "/patches/1/center/1"));
+  }
   SUBCASE("not an object") { CHECK(has_problem_at(read_arena_json("[1, 2]").problems, "")); }
   SUBCASE("another format") {
     CHECK(has_problem_at(read_arena_json(R"({"format": "geojson", "version": 1})").problems, "/format"));

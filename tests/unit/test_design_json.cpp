@@ -99,7 +99,7 @@ TEST_CASE("what is not a Demonstration-Cho result is refused with the field that
     CHECK_FALSE(read_demo_cho_json(text, error));
     return error;
   };
-  CHECK(refused("{") == "not valid JSON");
+  CHECK(refused("{").rfind("not valid JSON: ", 0) == 0);
   CHECK(refused("[1]") == "not a JSON object");
   CHECK(refused(R"({"format": "swarm-mission-studio/design", "method": "chocolate"})").find("not a Demonstration-Cho design") !=
         std::string::npos);

@@ -14,7 +14,7 @@ using namespace sms;
 
 namespace {
 
-const char* const kReplacements[] = {"-1", "0", "1e308", "-1e308", "1e-320", "\"x\"", "null", "[]", "{}", "true",
+const char* const kReplacements[] = {"-1", "0", "1e308", "-1e308", "1e400", "-2e999", "1e-320", "\"x\"", "null", "[]", "{}", "true",
                                      "99999999999999999999", "-0", "3.5", "\"black\"", "NaN", "\"", "<", ">", "&amp;", ","};
 
 std::string mutate(std::string text, Rng& rng) {
