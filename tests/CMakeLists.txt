@@ -43,7 +43,7 @@ add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)
 
 # The irace R package drives `studio simulate` as its target runner (docs/design.md). Skipped
-# (exit 77) where R irace is not installed; not run in the sanitizer build (1,400 processes).
+# (exit 77) where R irace is not installed; not run in the sanitizer build (400 processes).
 if(NOT SMS_SANITIZE)
   add_test(NAME irace.r_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/irace/run-irace.sh $<TARGET_FILE:studio>)
   set_tests_properties(irace.r_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
