@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   phases  where a run's time goes (sensing, controllers, physics, objective) on hand-written
 #           and uniformly sampled PFSMs, and the least time the physics alone allows a design
@@ -25,13 +25,16 @@
 #           t, iterations, simulations, cache share and wall time (protocols [DIR] [--seeds "1 2
 #           3 4 5"] [--variants "thesis archive"]: thesis or a --warm-start; DIR defaults to
 #           protocols/; running it again resumes; 10-25 minutes a design on 2 cores)
+#   hull    where a Demonstration-Cho design's t stopped: per iteration, how many designs of
+#           other runs on the arena score above its support under its w, and the lowest t one
+#           of them gives (hull ARENA TARGET.json OTHER.json...; nothing is simulated)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | phases | design | server | render | cluster | experiment | protocols) ;;
-  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols] [ARGS...]" >&2; exit 2 ;;
+  sim | phases | design | server | render | cluster | experiment | protocols | hull) ;;
+  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
@@ -47,6 +50,9 @@ if [ "$which" = protocols ]; then
   dir=protocols
   if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
   exec bash "$root/tests/bench/demo_cho_protocols.sh" "$root/build/studio/studio" "$dir" "$@"
+fi
+if [ "$which" = hull ]; then
+  exec "$root/build/tests/bench/hull_probe" "$@"
 fi
 if [ "$which" = cluster ]; then
   bash "$root/tests/bench/cluster_scaling.sh" "$root/build/studio/studio" "$root" "$@"
