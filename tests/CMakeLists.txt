@@ -59,6 +59,7 @@ add_executable(server_tests
   server/test_websocket.cpp
   server/test_durability.cpp
   server/test_security.cpp
+  server/test_rest_fuzz.cpp
   server/test_launched_jobs.cpp
 )
 target_link_libraries(server_tests PRIVATE sms_server doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)

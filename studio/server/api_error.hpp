@@ -34,6 +34,11 @@ class ApiError : public std::runtime_error {
   Json details_;
 };
 
+// JSON as the server sends it. Text a request brought (a path, a query, a header) is not
+// checked for UTF-8 as a body is, and lands in error messages: bytes that are not UTF-8 are
+// sent as U+FFFD instead of making dump() throw.
+inline std::string json_text(const Json& json) { return json.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 // Parses a request body as JSON; a syntax error is a 400 that says where.
 inline Json parse_body(const std::string& body, const std::string& what = "the request body") {
   auto parsed = json_parse::parse<Json>(body);

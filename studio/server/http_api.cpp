@@ -18,7 +18,7 @@ constexpr const char* kJson = "application/json";
 
 void send_json(httplib::Response& res, int status, const Json& body) {
   res.status = status;
-  res.set_content(body.dump() + "\n", kJson);
+  res.set_content(json_text(body) + "\n", kJson);
 }
 
 void send_error(httplib::Response& res, const ApiError& e) { send_json(res, e.status(), e.body()); }
@@ -250,6 +250,9 @@ void install_api(httplib::Server& s, ApiContext& c) {
     if (res.status == 400 && (req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !req.has_header("Content-Length") &&
         !req.has_header("Transfer-Encoding"))
       message = "a " + req.method + " needs a Content-Length, even for an empty body (curl: -d '')";
+    // httplib answers a request it could not parse without reading its body, and would read
+    // that body as the next request on a kept-alive connection: close it instead.
+    if (res.status == 400) res.set_header("Connection", "close");
     send_json(res, res.status, ApiError(res.status, default_code(res.status), message).body());
   });
   s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr) {

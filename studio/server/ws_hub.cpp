@@ -9,6 +9,8 @@
 #include <boost/beast/websocket.hpp>
 #include <nlohmann/json.hpp>
 
+#include "studio/server/api_error.hpp"
+
 #include <deque>
 #include <map>
 #include <mutex>
@@ -26,7 +28,7 @@ using tcp = net::ip::tcp;
 using Json = nlohmann::ordered_json;
 using Message = std::shared_ptr<const std::string>;
 
-Message message_of(const Json& json) { return std::make_shared<const std::string>(json.dump()); }
+Message message_of(const Json& json) { return std::make_shared<const std::string>(json_text(json)); }
 
 Json error_message(const std::string& code, const std::string& text) {
   return {{"type", "error"}, {"error", {{"code", code}, {"message", text}}}};
@@ -122,7 +124,7 @@ class Session : public std::enable_shared_from_this<Session> {
     response_.result(static_cast<http::status>(status));
     response_.version(request_.version());
     response_.set(http::field::content_type, "application/json");
-    response_.body() = Json{{"error", {{"code", code}, {"message", text}}}}.dump();
+    response_.body() = json_text(Json{{"error", {{"code", code}, {"message", text}}}});
     response_.keep_alive(false);
     response_.prepare_payload();
     http::async_write(ws_.next_layer(), response_, [self = shared_from_this()](beast::error_code, std::size_t) { self->close_socket(); });

@@ -40,6 +40,16 @@ class Api {
   }
   Reply patch(const std::string& path, const json& body, const httplib::Headers& h = {}) { return patch(path, body.dump(), h); }
   Reply del(const std::string& path, const httplib::Headers& h = {}) { return reply(http_.Delete(path.c_str(), with(h))); }
+  // Any method, path and body as given (for requests the typed calls cannot make).
+  Reply send(const std::string& method, const std::string& path, const std::string& body, const httplib::Headers& h = {}) {
+    httplib::Request request;
+    request.method = method;
+    request.path = path;
+    request.headers = with(h);
+    request.body = body;
+    if (!request.has_header("Content-Type")) request.set_header("Content-Type", "application/json");
+    return reply(http_.send(request));
+  }
 
   static httplib::Headers at(std::int64_t revision) { return {{"If-Match", "\"" + std::to_string(revision) + "\""}}; }
 
