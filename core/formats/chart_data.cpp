@@ -4,26 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/formats/json_parse.hpp"
+#include "core/formats/json_fields.hpp"
 
 namespace sms {
 
 namespace {
 
 using nlohmann::json;
-
-std::optional<json> parse(std::string_view text, std::string& error) {
-  auto parsed = json_parse::parse(text);
-  if (!parsed.value) {
-    error = parsed.described();
-    return std::nullopt;
-  }
-  if (!parsed.value->is_object()) {
-    error = "not a JSON object";
-    return std::nullopt;
-  }
-  return std::move(parsed.value);
-}
+using json_fields::parse_object;
 
 std::string format_of(const json& doc) { return doc.contains("format") && doc["format"].is_string() ? doc["format"].get<std::string>() : ""; }
 
@@ -49,7 +37,7 @@ bool version_1(const json& doc) { return !doc.contains("version") || doc["versio
 
 SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
   SeriesRead out;
-  const auto doc = parse(text, out.error);
+  const auto doc = parse_object(text, out.error);
   if (!doc) return out;
   out.title = title_of(*doc);
   const bool simulations = axis == TPlotAxis::Simulations;
@@ -107,7 +95,7 @@ SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
 
 SeriesRead read_method_scores(std::string_view text) {
   SeriesRead out;
-  const auto doc = parse(text, out.error);
+  const auto doc = parse_object(text, out.error);
   if (!doc) return out;
   if (format_of(*doc) != "swarm-mission-studio/experiment") {
     out.error = "not an experiment of the studio (studio experiment writes experiment.json)";
@@ -136,7 +124,7 @@ SeriesRead read_method_scores(std::string_view text) {
 }
 
 std::optional<TraceFile> read_trace_json(std::string_view text, std::string& error) {
-  const auto doc = parse(text, error);
+  const auto doc = parse_object(text, error);
   if (!doc) return std::nullopt;
   if (format_of(*doc) != "swarm-mission-studio/trace") {
     error = "not a trace of the studio (studio simulate --trace writes one)";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/server/api_client.hpp"
+#include "tests/support/mutate_text.hpp"
 #include "tests/server/server_process.hpp"
 
 using namespace sms::test;
@@ -34,25 +35,7 @@ struct Mixer {
 const char* const kAwkward[] = {"-1", "0", "1e308", "1e400", "-2e999", "1e-320", "\"x\"", "null", "[]", "{}", "true",
                                 "99999999999999999999", "-0", "3.5", "\"black\"", "\"\\u0000\"", "\"\\ud800\"", "[[[[[[]]]]]]", ",", "\""};
 
-std::string mutate(std::string text, Mixer& rng) {
-  const std::size_t edits = 1 + rng.below(3);
-  for (std::size_t e = 0; e < edits && !text.empty(); ++e) {
-    const std::size_t at = rng.below(text.size());
-    switch (rng.below(5)) {
-      case 0: text[at] = static_cast<char>(rng.below(256)); break;
-      case 1: text.erase(at, 1 + rng.below(std::min<std::size_t>(40, text.size() - at))); break;
-      case 2: text.insert(at, text.substr(rng.below(text.size()), 1 + rng.below(30))); break;
-      case 3: {
-        std::size_t end = at;
-        while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.' || text[end] == '-')) ++end;
-        text.replace(at, end - at, kAwkward[rng.below(std::size(kAwkward))]);
-        break;
-      }
-      default: text.insert(at, 1, "{}[],:\"/=-.0123456789e"[rng.below(22)]); break;
-    }
-  }
-  return text;
-}
+std::string mutate(const std::string& text, Mixer& rng) { return mutate_text(text, rng, kAwkward, "{}[],:\"/=-.0123456789e"); }
 
 std::string source_file(const std::string& path) {
   std::ifstream in(std::string(SMS_SOURCE_DIR) + "/" + path);

@@ -9,6 +9,7 @@
 #include "core/formats/fsm_config.hpp"
 #include "core/random/rng.hpp"
 #include "test_support.hpp"
+#include "tests/support/mutate_text.hpp"
 
 using namespace sms;
 
@@ -17,26 +18,7 @@ namespace {
 const char* const kReplacements[] = {"-1", "0", "1e308", "-1e308", "1e400", "-2e999", "1e-320", "\"x\"", "null", "[]", "{}", "true",
                                      "99999999999999999999", "-0", "3.5", "\"black\"", "NaN", "\"", "<", ">", "&amp;", ","};
 
-std::string mutate(std::string text, Rng& rng) {
-  const int edits = 1 + static_cast<int>(rng.below(3));
-  for (int e = 0; e < edits && !text.empty(); ++e) {
-    const std::size_t at = rng.below(text.size());
-    switch (rng.below(5)) {
-      case 0: text[at] = static_cast<char>(rng.below(256)); break;
-      case 1: text.erase(at, 1 + rng.below(std::min<std::size_t>(40, text.size() - at))); break;
-      case 2: text.insert(at, text.substr(rng.below(text.size()), 1 + rng.below(30))); break;
-      case 3: {
-        // Replace the number (or word) at this place with an awkward value.
-        std::size_t end = at;
-        while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.' || text[end] == '-')) ++end;
-        text.replace(at, end - at, kReplacements[rng.below(std::size(kReplacements))]);
-        break;
-      }
-      default: text.insert(at, 1, "{}[],:\"<>/=-.0123456789e"[rng.below(24)]); break;
-    }
-  }
-  return text;
-}
+std::string mutate(const std::string& text, Rng& rng) { return test::mutate_text(text, rng, kReplacements, "{}[],:\"<>/=-.0123456789e"); }
 
 void check_json_mutant(const std::string& text) {
   const ArenaReadResult r = read_arena_json(text);
