@@ -27,6 +27,7 @@ constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::It
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
                                                                   {DemoChoEnd::NoProgress, "no-progress"},
+                                                                  {DemoChoEnd::Budget, "budget"},
                                                                   {DemoChoEnd::Stopped, "stopped"}};
 
 }  // namespace
@@ -70,6 +71,11 @@ FeatureMap feature_map(const Arena& arena, FeatureKind kind) {
 
 }  // namespace
 
+long demo_cho_design_budget(const DemoChoSettings& settings) {
+  const int first_design = settings.feature_runs + (settings.objective_direction ? settings.evaluation_runs : 0);
+  return static_cast<long>(settings.iterations) * settings.budget_per_iteration + first_design;
+}
+
 double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings) {
   if (settings.protocol != DemoChoProtocol::Incremental) return 0;
   if (settings.epsilon) return *settings.epsilon;
@@ -89,13 +95,16 @@ constexpr int kEvaluationsPerSimulation = 10;
 bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
 
 // The loop's stopping rule after iteration i with t, the last iteration that lowered t being
-// last_progress.
-std::optional<DemoChoEnd> end_rule(const DemoChoSettings& s, double epsilon, int i, double t, int last_progress) {
+// last_progress and `spent` the simulations of the iterations so far.
+std::optional<DemoChoEnd> end_rule(const DemoChoSettings& s, double epsilon, int i, double t, int last_progress, long spent) {
   const bool incremental = s.protocol == DemoChoProtocol::Incremental;
   if (t == 0) return DemoChoEnd::Matched;  // the expert is matched, w undefined
   if (incremental && t <= epsilon) return DemoChoEnd::Converged;
   if (incremental && s.patience > 0 && i - last_progress >= s.patience) return DemoChoEnd::NoProgress;
   if (i >= s.iterations) return DemoChoEnd::Iterations;
+  // With B per iteration this never comes before the N iterations end; what is left is too
+  // little for an iteration once earlier ones took more.
+  if (incremental && demo_cho_design_budget(s) - spent < s.budget_per_iteration) return DemoChoEnd::Budget;
   return std::nullopt;
 }
 
@@ -186,7 +195,7 @@ class Loop {
   }
 
   // Why the design ends after iteration i with this margin, or nothing while it goes on.
-  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const { return end_rule(s_, epsilon_, i, margin.t, last_progress_); }
+  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const { return end_rule(s_, epsilon_, i, margin.t, last_progress_, spent_); }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
   MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
@@ -211,6 +220,7 @@ class Loop {
     event.features.assign(generated_.back().begin(), generated_.back().end());
     event.simulations = iteration_counts_.simulations;
     event.cache_hits = iteration_counts_.hits;
+    spent_ += iteration_counts_.simulations;
     iteration_counts_ = {};
     if (incremental()) event.cache_runs = static_cast<int>(cache_->horizon());
     if (replay_) {
@@ -359,7 +369,7 @@ class Loop {
     irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
     irace.test = s_.race_test;
     if (incremental()) {
-      irace.budget = irace_budget();
+      irace.budget = irace_budget(iteration);
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
       const WarmStart warm = warm_start_after(iteration);
@@ -371,7 +381,7 @@ class Loop {
     if (r.stopped) throw exec::Cancelled();
     if (r.best.configuration.empty())
       throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) + " runs per iteration is too small for irace over the Chocolate grammar" +
-                                  (incremental() ? " (the incremental protocol keeps " + std::to_string(s_.budget_per_iteration - irace.budget) +
+                                  (incremental() ? " (the incremental protocol keeps " + std::to_string(iteration_budget(iteration) - irace.budget) +
                                                        " of them for the design's feature runs and scoring)"
                                                  : ""));
     if (!incremental()) return to_fsm_config(r.best.configuration);
@@ -386,10 +396,17 @@ class Loop {
 
   // ---------------------------------------------------------------- the incremental protocol
 
-  // An incremental iteration's simulations stay within the budget: irace gets what the new
+  // The simulations of the incremental iteration after iteration i: B, grown after stalls
+  // (stall_growth), and never more than the design has left.
+  int iteration_budget(int i) const {
+    const double grown = s_.budget_per_iteration * std::pow(s_.stall_growth, i - last_progress_);
+    return static_cast<int>(std::min(grown, static_cast<double>(demo_cho_design_budget(s_) - spent_)));
+  }
+
+  // An incremental iteration's simulations stay within its budget: irace gets what the new
   // design's feature runs and, with an objective, the scoring of a new best design leave.
-  int irace_budget() const {
-    return s_.budget_per_iteration - s_.feature_runs - (s_.objective_direction ? s_.evaluation_runs : 0);
+  int irace_budget(int i) const {
+    return iteration_budget(i) - s_.feature_runs - (s_.objective_direction ? s_.evaluation_runs : 0);
   }
 
   // A design made before is a point of the hull already, and cannot lower t: irace's best elite
@@ -510,6 +527,7 @@ class Loop {
   int used_ = 0;
   int planned_ = 0;
   int last_progress_ = 0;  // the last iteration whose t was lower than every earlier one
+  long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.
   double epsilon_ = 0;
@@ -539,12 +557,14 @@ std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const 
   // As the loop tracks them: t's best so far, and the last iteration that lowered it.
   double best = result.events.front().t;
   int last_progress = result.events.front().iteration;
+  long spent = 0;
   for (const DemoChoEvent& e : result.events) {
     if (lower(e.t, best)) last_progress = e.iteration;
     best = std::min(best, e.t);
+    spent += e.simulations;
   }
   const DemoChoEvent& last = result.events.back();
-  return end_rule(settings, epsilon, last.iteration, last.t, last_progress);
+  return end_rule(settings, epsilon, last.iteration, last.t, last_progress, spent);
 }
 
 void add_event(DemoChoResult& result, const DemoChoEvent& event) {

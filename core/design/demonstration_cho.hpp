@@ -53,11 +53,15 @@ enum class DemoChoEnd {
   Matched,     // t = 0: the demonstrations' features are in the hull of the designs'
   Converged,   // t <= epsilon (Abbeel and Ng's criterion)
   NoProgress,  // `patience` iterations in a row brought no lower t
+  Budget,      // its N x B simulations are spent (a budget that grows after stalls uses them sooner)
   Stopped,     // a stop was requested; the design can be resumed
 };
-// "iterations", "matched", "converged", "no-progress", "stopped".
+// "iterations", "matched", "converged", "no-progress", "budget", "stopped".
 std::string_view demo_cho_end_name(DemoChoEnd end);
 std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name);
+
+// The largest stall_growth the studio takes (16^3 B would outgrow any sensible design budget).
+inline constexpr double kMaxStallGrowth = 16;
 
 struct DemoChoSettings {
   int iterations = 50;             // N
@@ -76,6 +80,11 @@ struct DemoChoSettings {
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;
   int patience = 3;  // end after this many iterations in a row with no lower t (0: never)
+  // After s iterations in a row that brought no lower t, the next iteration's budget is
+  // B * stall_growth^s (B again once t falls), within the design's N x B simulations (and the
+  // first design's feature runs): a race that stalled searches longer rather than stops (1:
+  // every iteration gets B, as the thesis's loop).
+  double stall_growth = 1;
   // False (--no-cache, for tests): every run is simulated, and the counts are what the cache
   // would have given, so the design comes out the same.
   bool serve_cached_runs = true;
@@ -115,6 +124,11 @@ struct DemoChoResult {
   DemoChoEnd end = DemoChoEnd::Iterations;
   double epsilon = 0;  // the epsilon the design stopped at (incremental; 0 for the thesis's loop)
 };
+
+// The simulations a design may run: N iterations of B, and the runs of its random first design
+// (its feature runs, and with an objective its scoring). The incremental protocol never passes it; the thesis's loop adds the feature runs of
+// every design (and the scoring of its best designs) on top.
+long demo_cho_design_budget(const DemoChoSettings& settings);
 
 // The standard error of the demonstrations' mean feature vector: sqrt(sum_k ||phi_k - mu_E||^2
 // / (m (m - 1))) over m demonstrations (0 when m is 1): the incremental protocol's default epsilon.

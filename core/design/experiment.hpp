@@ -28,6 +28,7 @@ struct ExperimentSettings {
   WarmStart warm_start = WarmStart::Continue;
   std::optional<double> epsilon;
   int patience = 3;
+  double stall_growth = DemoChoSettings{}.stall_growth;
 };
 
 struct DesignOutcome {

@@ -143,6 +143,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
     out["epsilon"] = r.epsilon;
     out["epsilon_default"] = !s.epsilon.has_value();
     out["patience"] = s.patience;
+    out["stall_growth"] = s.stall_growth;
   }
   int evaluations = 0, hits = 0;
   for (const auto& e : r.events) evaluations += e.evaluations(), hits += e.cache_hits;
@@ -212,6 +213,9 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
         !field(doc, "", "epsilon_default", &json::is_boolean, "true or false", epsilon_default, error) ||
         !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
       return std::nullopt;
+    // Written before session 13: every iteration had the budget B.
+    s.stall_growth = 1;
+    if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
     if (!epsilon_default) s.epsilon = file.result.epsilon;
   }
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;

@@ -75,6 +75,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"warm_start", std::string(design::warm_start_name(s.warm_start))},
                              {"epsilon", s.epsilon ? nlohmann::ordered_json(*s.epsilon) : nlohmann::ordered_json("demonstrations")},
                              {"patience", s.patience},
+                             {"stall_growth", s.stall_growth},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
   for (const auto& d : result.designs) {
@@ -203,6 +204,9 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
                        s.warm_start, error) ||
         !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
       return std::nullopt;
+    // Written before session 13: every iteration had the budget B.
+    s.stall_growth = 1;
+    if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
     const auto epsilon = doc.find("epsilon");
     if (epsilon != doc.end() && epsilon->is_number()) {
       s.epsilon = epsilon->get<double>();

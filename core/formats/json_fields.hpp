@@ -26,6 +26,17 @@ bool field(const json& doc, const std::string& where, const char* key, bool (jso
   return true;
 }
 
+// doc[key], a number in [low, high]; else false with `error` naming the key and the range.
+inline bool bounded_number(const json& doc, const char* key, double low, double high, double& out, std::string& error) {
+  const auto it = doc.find(key);
+  if (it == doc.end() || !it->is_number() || !(it->get<double>() >= low && it->get<double>() <= high)) {
+    error = "/" + std::string(key) + ": expected a number from " + json(low).dump() + " to " + json(high).dump();
+    return false;
+  }
+  out = it->get<double>();
+  return true;
+}
+
 // A setting stored by name that older files lack: `fallback` when absent, else a string that
 // `named` knows; false with `error` set otherwise.
 template <typename T, typename Lookup>

@@ -45,6 +45,7 @@ struct DesignOptions {
   std::string protocol = "incremental", warm_start = "continue";
   std::optional<double> epsilon;
   int patience = 3;
+  double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;
   std::string cache;  // the run cache file (default: beside -o)
 };
@@ -133,6 +134,7 @@ std::string end_text(const design::DemoChoResult& r) {
     case design::DemoChoEnd::Matched: return "matched the demonstrations (t = 0)";
     case design::DemoChoEnd::Converged: return "converged (t <= epsilon = " + format_rounded(r.epsilon, 4) + ")";
     case design::DemoChoEnd::NoProgress: return "ended: t fell no further for --patience iterations";
+    case design::DemoChoEnd::Budget: return "spent its --iterations x --budget simulations";
     case design::DemoChoEnd::Stopped: return "was stopped";
   }
   return "";
@@ -152,6 +154,8 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
   if (s.protocol == design::DemoChoProtocol::Incremental && was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)),
                            std::string(design::warm_start_name(s.warm_start)));
+  if (s.protocol == design::DemoChoProtocol::Incremental && was.stall_growth != s.stall_growth)
+    return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
     return "it averaged " + std::to_string(was.feature_runs) + " runs into a design's features and scored the best on " +
            std::to_string(was.evaluation_runs) + ", not " + std::to_string(s.feature_runs) + " and " + std::to_string(s.evaluation_runs);
@@ -183,6 +187,7 @@ std::string complete_reason(design::DemoChoEnd end) {
     case design::DemoChoEnd::Matched: return " (t = 0: its designs match the demonstrations)";
     case design::DemoChoEnd::Converged: return " (t is within --epsilon of the demonstrations; a smaller --epsilon goes on)";
     case design::DemoChoEnd::NoProgress: return " (t fell no further for --patience iterations; a larger --patience goes on)";
+    case design::DemoChoEnd::Budget: return " (its --iterations x --budget simulations are spent; a larger --iterations goes on)";
     default: return "; a larger --iterations extends it";
   }
 }
@@ -239,6 +244,7 @@ design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& a
   settings.warm_start = *design::warm_start_named(o.warm_start);
   settings.epsilon = o.epsilon;
   settings.patience = o.patience;
+  settings.stall_growth = o.stall_growth;
   settings.serve_cached_runs = !o.no_cache;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
   return settings;
@@ -427,6 +433,11 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  cmd->add_option("--stall-growth", o->stall_growth,
+                  "demo-cho incremental: after s iterations in a row with no lower t, the next irace gets B x this^s "
+                  "simulations (B again once t falls), within the design's --iterations x --budget (1: B every time)")
+      ->check(CLI::Range(1.0, design::kMaxStallGrowth))
+      ->capture_default_str();
   cmd->add_flag("--no-cache", o->no_cache,
                 "demo-cho incremental, for tests: simulate every run the cache would answer (and check it is the same); "
                 "the design is the same, only slower");
@@ -435,8 +446,8 @@ void add_design(CLI::App& app, int& exit_code) {
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
                   "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations or --patience, or a smaller --epsilon, extends it), "
-                  "with the same arena, --budget, --seed, --features, --test-type and --protocol (incremental: --warm-start too, and "
-                  "its run cache, see --cache); -o may name the same file");
+                  "with the same arena, --budget, --seed, --features, --test-type and --protocol (incremental: --warm-start and "
+                  "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

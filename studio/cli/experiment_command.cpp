@@ -67,6 +67,8 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)), std::string(design::warm_start_name(s.warm_start)));
   if (was.patience != s.patience) return setting_differs("--patience", std::to_string(was.patience), std::to_string(s.patience));
+  if (was.stall_growth != s.stall_growth)
+    return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.epsilon != s.epsilon) return setting_differs("--epsilon", epsilon_text(was.epsilon), epsilon_text(s.epsilon));
   for (const auto& d : file.result.designs)
     if (d.design > s.designs)
@@ -338,6 +340,10 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--stall-growth", o->settings.stall_growth,
+                  "demo-cho: the budget growth after iterations with no lower t (as studio design --stall-growth)")
+      ->check(CLI::Range(1.0, design::kMaxStallGrowth))
       ->capture_default_str();
   add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output,

@@ -37,6 +37,7 @@ struct JobSettings {
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
   std::string protocol = "incremental", warm_start = "continue";
   int patience = 3;
+  double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
 
   Json to_json() const {
@@ -48,6 +49,7 @@ struct JobSettings {
       if (protocol == "incremental") {
         out["warm_start"] = warm_start;
         out["patience"] = patience;
+        out["stall_growth"] = stall_growth;
         if (epsilon) out["epsilon"] = *epsilon;
       }
     }
@@ -73,6 +75,15 @@ std::int64_t integer_field(const Json& body, const char* name, std::int64_t fall
   return v;
 }
 
+double number_field(const Json& body, const char* name, double fallback, double low, double high) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  if (!it->is_number() || !(it->get<double>() >= low && it->get<double>() <= high))
+    throw ApiError(422, "invalid_job", std::string(name) + " must be a number in " + format_number(low) + " .. " + format_number(high),
+                   std::string("/") + name);
+  return it->get<double>();
+}
+
 // A string setting that must be one of `names`.
 std::string named_field(const Json& body, const char* name, const std::string& fallback, const std::vector<std::string>& names) {
   const auto it = body.find(name);
@@ -91,6 +102,8 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
   s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
+  // Stored jobs made before session 13 gave every iteration the budget B.
+  s.stall_growth = number_field(body, "stall_growth", stored ? 1.0 : s.stall_growth, 1, design::kMaxStallGrowth);
   if (const auto it = body.find("epsilon"); it != body.end()) {
     if (!it->is_number() || it->get<double>() < 0 || !std::isfinite(it->get<double>()))
       throw ApiError(422, "invalid_job", "epsilon must be a number >= 0 (absent: the demonstrations' standard error)", "/epsilon");
@@ -271,7 +284,7 @@ Json JobManager::create(const Json& body) {
   for (const auto& [key, value] : body.items()) {
     static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
                                                    "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
-                                                   "patience", "epsilon"};
+                                                   "patience", "epsilon",  "stall_growth"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -416,6 +429,7 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   d.protocol = *design::demo_cho_protocol_named(s.protocol);
   d.warm_start = *design::warm_start_named(s.warm_start);
   d.patience = s.patience;
+  d.stall_growth = s.stall_growth;
   d.epsilon = s.epsilon;
   if (const auto* info = missions::find_objective(arena.mission.objective)) d.objective_direction = info->direction;
   return d;
@@ -469,7 +483,8 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
                                     std::string("--protocol"), s.protocol})
       argv.push_back(word);
     if (s.protocol == "incremental") {
-      for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience)})
+      for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience),
+                                      std::string("--stall-growth"), format_number(s.stall_growth)})
         argv.push_back(word);
       if (s.epsilon) {
         argv.push_back("--epsilon");

@@ -6,7 +6,8 @@
 # iterations and how it ended, its simulations, the share of evaluations the run cache served
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
 # Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
-#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--threads T]
+#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--stall-growth G]
+#        [--threads T]
 #        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
 studio=$1
@@ -14,7 +15,7 @@ dir=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
-iterations=10 budget=2000 evaluate=100 patience="" threads="" summary_only=0
+iterations=10 budget=2000 evaluate=100 patience="" stall_growth="" threads="" summary_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --summary) summary_only=1; shift; continue ;;
@@ -25,6 +26,7 @@ while [ $# -gt 0 ]; do
     --budget) budget=$2 ;;
     --evaluate) evaluate=$2 ;;
     --patience) patience=$2 ;;
+    --stall-growth) stall_growth=$2 ;;
     --threads) threads=$2 ;;
     *) echo "demo_cho_protocols.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -46,6 +48,7 @@ for seed in $seeds; do
     args=(design --method demo-cho "$arena" --iterations "$iterations" --budget "$budget" --seed "$seed" --evaluate "$evaluate" -o "$out")
     if [ "$variant" = thesis ]; then args+=(--protocol thesis); else args+=(--warm-start "$variant"); fi
     [ -n "$patience" ] && [ "$variant" != thesis ] && args+=(--patience "$patience")
+    [ -n "$stall_growth" ] && [ "$variant" != thesis ] && args+=(--stall-growth "$stall_growth")
     [ -n "$threads" ] && args+=(--threads "$threads")
     [ -f "$out" ] && args+=(--resume "$out")
     "$studio" "${args[@]}" >"$dir/$variant-$seed.out" 2>"$dir/$variant-$seed.log" || true

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/design/demonstration_cho.hpp"
 #include "studio/render/png_codec.hpp"
 #include "tests/server/api_client.hpp"
 #include "tests/server/server_process.hpp"
@@ -213,6 +214,8 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
                                                                                 {"warm_start", "hot"},
                                                                                 {"patience", -1},
                                                                                 {"patience", "3"},
+                                                                                {"stall_growth", 0.5},
+                                                                                {"stall_growth", "2"},
                                                                                 {"epsilon", -0.5},
                                                                                 {"epsilon", "small"}}) {
     CAPTURE(field);
@@ -296,6 +299,8 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   // The default protocol is recorded with the job, and its result says it.
   CHECK(api.get(path).body["settings"]["protocol"] == "incremental");
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
+  CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
+  CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
   REQUIRE(fsm.status == 200);
   CHECK(sms::render::decode_png(fsm.text, error)->height == 300);

@@ -496,6 +496,55 @@ TEST_CASE("the restart warm start goes on like continue until an iteration bring
   CHECK(restarted[stall + 1].design != continued[stall + 1].design);
 }
 
+TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(6);
+  settings.budget_per_iteration = 300;
+  settings.stall_growth = 2;
+  exec::RunCache whole_cache;
+  const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
+  const auto& events = whole.events;
+  long spent = events[0].simulations;
+  int last_progress = 0, grown = 0;
+  for (std::size_t i = 1; i < events.size(); ++i) {
+    CAPTURE(i);
+    const int stalls = static_cast<int>(i) - 1 - last_progress;
+    const long allowed = std::min<long>(300L << stalls, design::demo_cho_design_budget(settings) - spent);
+    CHECK(events[i].simulations <= allowed);
+    if (stalls > 0 && events[i].simulations > 300) ++grown;
+    spent += events[i].simulations;
+    if (events[i].best_t < events[i - 1].best_t) last_progress = static_cast<int>(i);
+  }
+  CHECK(grown > 0);  // at this budget t stalls within six iterations, and the next race is longer
+  CHECK(spent == whole.runs_used);
+  CHECK(spent <= design::demo_cho_design_budget(settings));
+  // The grown iterations spend the design's simulations sooner: it ends by its budget.
+  REQUIRE(whole.end == design::DemoChoEnd::Budget);
+  CHECK(events.size() < 7);
+  CHECK(design::demo_cho_design_budget(settings) - spent < settings.budget_per_iteration);
+  CHECK(design::demo_cho_end_after(whole, settings, whole.epsilon) == design::DemoChoEnd::Budget);
+  // Resumed after an iteration, it grows the budgets as the uninterrupted design did.
+  design::DemoChoResult cut;
+  for (std::size_t k = 0; k <= 2; ++k) design::add_event(cut, events[k]);
+  cut.runs_used += 23;  // runs of the irace that was cut short, lost with it
+  cut.stopped = true;
+  exec::RunCache cache = cache_after(whole_cache, events[2]);
+  const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache);
+  check_same_events(resumed.events, events);
+  CHECK(resumed.end == design::DemoChoEnd::Budget);
+  // More iterations give the design more simulations to go on with.
+  design::DemoChoSettings more = settings;
+  more.iterations = 9;
+  CHECK_FALSE(design::demo_cho_end_after(whole, more, whole.epsilon).has_value());
+  // A growth of 1 is the fixed budget: B every iteration, and the iterations asked for.
+  settings.stall_growth = 1;
+  const auto fixed = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  CHECK(fixed.end == design::DemoChoEnd::Iterations);
+  CHECK(fixed.events.size() == 7);
+  for (std::size_t i = 1; i < fixed.events.size(); ++i) CHECK(fixed.events[i].simulations <= 300);
+}
+
 TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
@@ -503,7 +552,7 @@ TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
                        design::WarmStart::Continue, design::WarmStart::Restart})
     CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
   for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
-                       design::DemoChoEnd::Stopped})
+                       design::DemoChoEnd::Budget, design::DemoChoEnd::Stopped})
     CHECK(design::demo_cho_end_named(design::demo_cho_end_name(e)) == e);
   CHECK_FALSE(design::demo_cho_protocol_named("warm"));
   CHECK(design::demonstration_standard_error({Eigen::VectorXd::Ones(3)}) == 0);

@@ -93,6 +93,32 @@ TEST_CASE("a Demonstration-Cho result written before the features were recorded 
   CHECK(file->result.events[1].features.empty());
 }
 
+TEST_CASE("an incremental result keeps its budget growth; one written before the growth existed read 1") {
+  design::DemoChoSettings s;
+  s.protocol = design::DemoChoProtocol::Incremental;
+  s.stall_growth = 1.5;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  r.end = design::DemoChoEnd::Budget;
+  const std::string text = write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"});
+  std::string error;
+  auto file = read_demo_cho_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.stall_growth == 1.5);
+  CHECK(file->result.end == design::DemoChoEnd::Budget);
+  auto doc = nlohmann::json::parse(text);
+  doc.erase("stall_growth");
+  file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.stall_growth == 1);
+  for (const nlohmann::json& bad : {nlohmann::json(0.5), nlohmann::json(17), nlohmann::json("2")}) {
+    doc["stall_growth"] = bad;
+    CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+    CHECK(error == "/stall_growth: expected a number from 1.0 to 16.0");
+  }
+}
+
 TEST_CASE("what is not a Demonstration-Cho result is refused with the field that is wrong") {
   const auto refused = [](const std::string& text) {
     std::string error;

@@ -175,6 +175,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   s.race_test = design::RaceTest::TTestHolm;
   s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
+  s.stall_growth = 2;
   s.epsilon = 0.125;
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
   const std::string text = write_experiment_json(result, s, header);
@@ -190,6 +191,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);
+  CHECK(file->settings.stall_growth == 2);
   CHECK(file->settings.epsilon == 0.125);
   CHECK(file->result.stopped);
   check_same(result, file->result);
@@ -290,6 +292,11 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   int thesis = 0;
   for (const auto& d : kept->result.designs) thesis += d.method == "demo-cho-thesis" ? 1 : 0;
   CHECK(thesis == 5);
+  // Written before the budget growth existed: every iteration had B.
+  const auto protocols = read_experiment_json(
+      test::read_file(test::source_dir() / "docs/results/reduced-experiment-protocols/aac/experiment.json"), error);
+  REQUIRE_MESSAGE(protocols, error);
+  CHECK(protocols->settings.stall_growth == 1);
 }
 
 TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them, and no median of runs it does not know") {
