@@ -23,9 +23,15 @@ add_library(sms_render STATIC
 )
 target_link_libraries(sms_render PUBLIC sms_scene PRIVATE PkgConfig::OSMESA Threads::Threads)
 
+# The server serves docs/openapi.yaml as it was built with it (GET /api/v1/openapi.yaml).
+file(READ ${PROJECT_SOURCE_DIR}/docs/openapi.yaml SMS_OPENAPI_YAML)
+configure_file(server/openapi_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/openapi.yaml)
+
 # The server: SQLite store, REST (cpp-httplib), WebSocket (Boost.Beast) and design jobs.
 # A library so the integration tests can use the store directly.
 add_library(sms_server STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp
   store/sqlite.cpp
   store/studio_store.cpp
   store/run_cache_store.cpp

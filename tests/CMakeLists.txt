@@ -82,6 +82,13 @@ if(NOT SMS_SANITIZE)
   set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
+# The REST API against its OpenAPI description (tests/api): redocly lints docs/openapi.yaml and
+# a real studio serve's answers are checked against it with ajv. Skipped (77) without node.
+if(NOT SMS_SANITIZE)
+  add_test(NAME api.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api/run.sh $<TARGET_FILE:studio>)
+  set_tests_properties(api.contract PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+
 # The studio under mpirun (docs/cluster.md): the same designs as the thread pool, worker
 # failures. Only where the studio was built with MPI, and not under the sanitizers.
 if(SMS_HAVE_MPI AND NOT SMS_SANITIZE)

@@ -4,9 +4,11 @@
 
 #include <charconv>
 #include <iostream>
+#include <stdexcept>
 
 #include "core/formats/fsm_config.hpp"
 #include "core/arena/presets.hpp"
+#include "studio/server/openapi_text.hpp"
 #include "studio/server/simulate_service.hpp"
 #include "studio/store/sqlite.hpp"
 
@@ -76,13 +78,59 @@ httplib::Server::Handler guarded(std::function<void(const httplib::Request&, htt
   };
 }
 
+// The pattern httplib matches a parameter of an OpenAPI path template with.
+std::string parameter_pattern(const std::string& name) {
+  if (name == "collection") return "([a-z_]+)";
+  if (name == "name") return "([A-Za-z0-9_.-]+)";
+  if (name == "revision" || (name.size() > 3 && name.compare(name.size() - 3, 3, "_id") == 0)) return R"((\d+))";
+  throw std::logic_error("the route parameter {" + name + "} has no pattern");
+}
+
+}  // namespace
+
+std::string route_pattern(const std::string& path) {
+  std::string pattern;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (path[k] == '{') {
+      const std::size_t end = path.find('}', k);
+      if (end == std::string::npos) throw std::logic_error("the route " + path + " has an unclosed {");
+      pattern += parameter_pattern(path.substr(k + 1, end - k - 1));
+      k = end;
+    } else {
+      if (path[k] == '.') pattern += '\\';
+      pattern += path[k];
+    }
+  }
+  return pattern;
+}
+
+void Routes::add(const char* method, const std::string& path, RouteHandler handler) {
+  const std::string pattern = route_pattern(path);
+  const std::string m = method;
+  if (m == "GET") server_.Get(pattern, std::move(handler));
+  else if (m == "POST") server_.Post(pattern, std::move(handler));
+  else if (m == "PUT") server_.Put(pattern, std::move(handler));
+  else if (m == "PATCH") server_.Patch(pattern, std::move(handler));
+  else if (m == "DELETE") server_.Delete(pattern, std::move(handler));
+  else throw std::logic_error(std::string("no route method ") + method);
+  routes_.push_back({m, path});
+}
+
+Json Routes::list() const {
+  Json out = Json::array();
+  for (const auto& [method, path] : routes_) out.push_back({{"method", method}, {"path", path}});
+  return out;
+}
+
+namespace {
+
 void send_arena(httplib::Response& res, int status, const Json& view) {
   res.set_header("ETag", "\"" + std::to_string(view["revision"].get<std::int64_t>()) + "\"");
   send_json(res, status, view);
 }
 
-void install_arena_routes(httplib::Server& s, ApiContext& c) {
-  const std::string arena = R"(/api/v1/arenas/(\d+))";
+void install_arena_routes(Routes& s, ApiContext& c) {
+  const std::string arena = "/api/v1/arenas/{arena_id}";
   s.Get("/api/v1/arenas", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.arenas.list()); }));
   s.Post("/api/v1/arenas", guarded([&c](const auto& req, auto& res) { send_arena(res, 201, c.arenas.create(body_of(req), client_of(req))); }));
   s.Post("/api/v1/import", guarded([&c](const auto& req, auto& res) { send_arena(res, 201, c.arenas.import(req.body, client_of(req))); }));
@@ -97,10 +145,10 @@ void install_arena_routes(httplib::Server& s, ApiContext& c) {
     send_json(res, 200, c.arenas.remove(id_in(req, 1), expected_revision(req), client_of(req)));
   }));
   s.Get(arena + "/revisions", guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.arenas.revisions(id_in(req, 1))); }));
-  s.Get(arena + R"(/revisions/(\d+))", guarded([&c](const auto& req, auto& res) {
+  s.Get(arena + "/revisions/{revision}", guarded([&c](const auto& req, auto& res) {
     send_arena(res, 200, c.arenas.get_at(id_in(req, 1), id_in(req, 2)));
   }));
-  s.Get(arena + R"(/export\.argos)", guarded([&c](const auto& req, auto& res) {
+  s.Get(arena + "/export.argos", guarded([&c](const auto& req, auto& res) {
     const std::string fsm = req.get_param_value("fsm_config");
     if (!fsm.empty())
       if (const auto parsed = parse_fsm_config(fsm); parsed.error)
@@ -108,24 +156,24 @@ void install_arena_routes(httplib::Server& s, ApiContext& c) {
     res.set_header("Content-Disposition", "attachment; filename=\"arena-" + std::to_string(id_in(req, 1)) + ".argos\"");
     res.set_content(c.arenas.export_argos(id_in(req, 1), fsm), "application/xml");
   }));
-  s.Get(arena + R"(/export\.json)", guarded([&c](const auto& req, auto& res) {
+  s.Get(arena + "/export.json", guarded([&c](const auto& req, auto& res) {
     res.set_header("Content-Disposition", "attachment; filename=\"arena-" + std::to_string(id_in(req, 1)) + ".json\"");
     res.set_content(c.arenas.export_json(id_in(req, 1)), kJson);
   }));
 
   s.Post(arena + "/builds", guarded([&c](const auto& req, auto& res) { send_json(res, 201, c.arenas.save_build(id_in(req, 1), body_of(req))); }));
   s.Get("/api/v1/builds", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.arenas.builds()); }));
-  s.Get(R"(/api/v1/builds/([A-Za-z0-9_.-]+)\.argos)", guarded([&c](const auto& req, auto& res) {
+  s.Get("/api/v1/builds/{name}.argos", guarded([&c](const auto& req, auto& res) {
     const std::string name = req.matches[1];
     res.set_header("Content-Disposition", "attachment; filename=\"" + name + ".argos\"");
     res.set_content(c.arenas.build_file(name), "application/xml");
   }));
 
-  const std::string collection = arena + R"(/([a-z_]+))";
+  const std::string collection = arena + "/{collection}";
   s.Post(collection, guarded([&c](const auto& req, auto& res) {
     send_arena(res, 201, c.arenas.add_element(id_in(req, 1), expected_revision(req), req.matches[2], body_of(req), client_of(req)));
   }));
-  const std::string element = collection + R"(/(\d+))";
+  const std::string element = collection + "/{element_id}";
   s.Put(element, guarded([&c](const auto& req, auto& res) {
     send_arena(res, 200, c.arenas.change_element(id_in(req, 1), expected_revision(req), req.matches[2], id_in(req, 3), body_of(req), false,
                                                  client_of(req)));
@@ -161,25 +209,25 @@ void send_png(httplib::Response& res, std::string bytes) {
   res.set_content(std::move(bytes), "image/png");
 }
 
-void install_picture_routes(httplib::Server& s, ApiContext& c) {
-  s.Get(R"(/api/v1/arenas/(\d+)/snapshot\.png)", guarded([&c](const auto& req, auto& res) {
+void install_picture_routes(Routes& s, ApiContext& c) {
+  s.Get("/api/v1/arenas/{arena_id}/snapshot.png", guarded([&c](const auto& req, auto& res) {
     const bool ids = req.has_param("ids") && req.get_param_value("ids") != "0" && req.get_param_value("ids") != "false";
     send_png(res, c.pictures.arena_snapshot(id_in(req, 1), integer_param(req, "revision", 0, 0, 1 << 30), picture_size(req, {800, 800}),
                                             integer_param(req, "demo", 0, 0, 1 << 20), ids));
   }));
-  s.Get(R"(/api/v1/jobs/(\d+)/tplot\.png)", guarded([&c](const auto& req, auto& res) {
+  s.Get("/api/v1/jobs/{job_id}/tplot.png", guarded([&c](const auto& req, auto& res) {
     const std::string x = req.has_param("x") ? req.get_param_value("x") : "iterations";
     if (x != "iterations" && x != "simulations")
       throw ApiError(422, "invalid_parameter", "x must be \"iterations\" or \"simulations\"", "/x");
     send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600}), x == "simulations"));
   }));
-  s.Get(R"(/api/v1/jobs/(\d+)/fsm\.png)", guarded([&c](const auto& req, auto& res) {
+  s.Get("/api/v1/jobs/{job_id}/fsm.png", guarded([&c](const auto& req, auto& res) {
     send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600})));
   }));
 }
 
-void install_job_routes(httplib::Server& s, ApiContext& c) {
-  const std::string job = R"(/api/v1/jobs/(\d+))";
+void install_job_routes(Routes& s, ApiContext& c) {
+  const std::string job = "/api/v1/jobs/{job_id}";
   s.Get("/api/v1/jobs", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.jobs.list()); }));
   s.Post("/api/v1/jobs", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.create(body_of(req))); }));
   s.Get(job, guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.jobs.get(id_in(req, 1))); }));
@@ -188,8 +236,13 @@ void install_job_routes(httplib::Server& s, ApiContext& c) {
   s.Get(job + "/result", guarded([&c](const auto& req, auto& res) { res.set_content(c.jobs.result(id_in(req, 1)), kJson); }));
 }
 
-void install_misc_routes(httplib::Server& s, ApiContext& c) {
-  s.Get("/api/v1/info", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.info()); }));
+void install_misc_routes(Routes& s, ApiContext& c) {
+  s.Get("/api/v1/info", guarded([&c, &s](const auto&, auto& res) {
+    Json info = c.info();
+    info["routes"] = s.list();
+    send_json(res, 200, info);
+  }));
+  s.Get("/api/v1/openapi.yaml", guarded([](const auto&, auto& res) { res.set_content(std::string(openapi_yaml()), "application/yaml"); }));
   s.Get("/api/v1/presets", guarded([](const auto&, auto& res) {
     Json items = Json::array();
     for (const PresetInfo& p : preset_catalog()) items.push_back({{"key", p.key}, {"title", p.title}});
@@ -233,10 +286,11 @@ void install_api(httplib::Server& s, ApiContext& c) {
     }
     return httplib::Server::HandlerResponse::Unhandled;
   });
-  install_misc_routes(s, c);
-  install_arena_routes(s, c);
-  install_job_routes(s, c);
-  install_picture_routes(s, c);
+  c.routes = std::make_shared<Routes>(s);
+  install_misc_routes(*c.routes, c);
+  install_arena_routes(*c.routes, c);
+  install_job_routes(*c.routes, c);
+  install_picture_routes(*c.routes, c);
   // Failures httplib produces itself (no route, body too large, unparsable request) get the
   // same JSON error shape as the API's own.
   s.set_error_handler([&c](const httplib::Request& req, httplib::Response& res) {

@@ -141,7 +141,7 @@ StudioServer::~StudioServer() { stop(); }
 
 void StudioServer::bind() {
   Parts& p = *parts_;
-  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes});
+  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes, nullptr});
   p.api->info = [this] {
     Json missions = Json::array();
     for (const auto& m : missions::objective_catalog())

@@ -1,0 +1,1478 @@
+openapi: 3.1.0
+# The REST API of `studio serve`, for programs that generate their clients from it (Unity,
+# Orchestra, scripts). docs/api.md is the guide; this file is the contract. The server tests
+# check every answer they get against it, and that every route the server has is here
+# (tests/api). A running server gives this file at GET /api/v1/openapi.yaml.
+info:
+  title: Swarm Mission Studio
+  version: 0.1.0
+  summary: Arenas, demonstrations, simulations and design jobs for e-puck swarms.
+  description: |
+    Arenas (the JSON documents of docs/formats.md section 1) with their floor patches, spawn
+    areas, obstacles, lights and demonstrations; off-screen pictures of them; simulations; and
+    design jobs (Demonstration-Cho, AutoMoDe-Chocolate, EvoStick) whose progress also streams
+    on the WebSocket port that GET /api/v1/info gives (docs/api.md, "WebSocket").
+
+    Every change of an arena says which revision it was made against (`If-Match: "7"` or
+    `?revision=7`); a change made against an older revision is refused with 409. Every failure
+    is a JSON `Error` whose status says whose fault it is: 4xx for the request, 5xx only for
+    the server's own faults (the disk is full, the store is locked).
+  license:
+    name: Proprietary (the studio's own)
+    identifier: LicenseRef-Swarm-Mission-Studio
+servers:
+  - url: http://127.0.0.1:8080
+    description: studio serve on its default address
+security:
+  - {}
+  - bearer: []
+  - token: []
+tags:
+  - name: server
+    description: What the server is and offers.
+  - name: arenas
+    description: Arena documents, their revisions, files and builds.
+  - name: elements
+    description: Patches, spawn areas, obstacles, lights and demonstrations of an arena.
+  - name: pictures
+    description: PNG pictures drawn off-screen.
+  - name: simulation
+    description: Runs of a controller.
+  - name: jobs
+    description: Design jobs.
+
+paths:
+  /api/v1/info:
+    get:
+      tags: [server]
+      operationId: getInfo
+      summary: The server, its WebSocket port, missions, grammar, limits and routes
+      responses:
+        '200':
+          description: What the server is and offers.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Info'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+  /api/v1/openapi.yaml:
+    get:
+      tags: [server]
+      operationId: getOpenApi
+      summary: This description of the API
+      responses:
+        '200':
+          description: The OpenAPI 3.1 description the server was built with.
+          content:
+            application/yaml:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+  /api/v1/presets:
+    get:
+      tags: [server]
+      operationId: listPresets
+      summary: The mission presets an arena can be created from
+      responses:
+        '200':
+          description: Every preset, by key.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/PresetList'}
+              example: {presets: [{key: aac, title: AAC -- aggregation with ambient cues (thesis 7.1)}]}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+
+  /api/v1/arenas:
+    get:
+      tags: [arenas]
+      operationId: listArenas
+      summary: Every arena, newest first
+      responses:
+        '200':
+          description: The arenas.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaList'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+    post:
+      tags: [arenas]
+      operationId: createArena
+      summary: Create an arena (empty, from a preset, or from a document)
+      parameters:
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: false
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ArenaCreation'}
+            examples:
+              preset: {value: {preset: aac}}
+              empty: {value: {}}
+              renamed: {value: {preset: sac, name: my shelter}}
+      responses:
+        '201':
+          description: The new arena, at revision 1.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaView'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/import:
+    post:
+      tags: [arenas]
+      operationId: importArena
+      summary: Create an arena from an .argos file or a JSON document
+      parameters:
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        description: An .argos file (its first character is `<`) or an arena document.
+        content:
+          application/xml:
+            schema: {type: string}
+          application/json:
+            schema: {$ref: '#/components/schemas/Arena'}
+      responses:
+        '201':
+          description: The imported arena, at revision 1.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaView'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/arenas/{arena_id}:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    get:
+      tags: [arenas]
+      operationId: getArena
+      summary: An arena at its latest revision
+      responses:
+        '200':
+          description: The arena.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaView'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+    put:
+      tags: [arenas]
+      operationId: replaceArena
+      summary: Replace an arena's document
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/Arena'}
+      responses:
+        '200': {$ref: '#/components/responses/ChangedArena'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+    patch:
+      tags: [arenas]
+      operationId: patchArena
+      summary: Apply a JSON merge patch (RFC 7386) to an arena's document
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        content:
+          application/merge-patch+json:
+            schema: {type: object}
+            example: {mission: {robots: 20, length_s: 120}}
+      responses:
+        '200': {$ref: '#/components/responses/ChangedArena'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+    delete:
+      tags: [arenas]
+      operationId: deleteArena
+      summary: Delete an arena and its revisions (jobs keep their own copy)
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      responses:
+        '200':
+          description: The arena is gone.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Deleted'}
+              example: {id: 2, deleted: true}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/arenas/{arena_id}/revisions:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    get:
+      tags: [arenas]
+      operationId: listRevisions
+      summary: Every revision of an arena
+      responses:
+        '200':
+          description: The revisions, oldest first.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RevisionList'}
+              example: {id: 1, revisions: [{revision: 1, change: created from preset aac, created_at: '2026-12-17T14:21:10.907Z'}]}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /api/v1/arenas/{arena_id}/revisions/{revision}:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+      - name: revision
+        in: path
+        required: true
+        description: A revision number, 1 for the arena as created.
+        schema: {type: integer, minimum: 1}
+    get:
+      tags: [arenas]
+      operationId: getRevision
+      summary: An arena as it was at a revision
+      responses:
+        '200':
+          description: The arena at that revision.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaView'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /api/v1/arenas/{arena_id}/export.argos:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    get:
+      tags: [arenas]
+      operationId: exportArgos
+      summary: The .argos file ARGoS3 + AutoMoDe runs, demonstrations included
+      parameters:
+        - name: fsm_config
+          in: query
+          required: false
+          description: A controller written into the file (AutoMoDe's --fsm-config text).
+          schema: {type: string}
+          example: --nstates 1 --s0 0 --rwm0 50
+      responses:
+        '200':
+          description: The .argos file.
+          headers:
+            Content-Disposition: {$ref: '#/components/headers/Attachment'}
+          content:
+            application/xml:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /api/v1/arenas/{arena_id}/export.json:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    get:
+      tags: [arenas]
+      operationId: exportJson
+      summary: The stored arena document, as a file
+      responses:
+        '200':
+          description: The document (docs/formats.md section 1).
+          headers:
+            Content-Disposition: {$ref: '#/components/headers/Attachment'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Arena'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /api/v1/arenas/{arena_id}/builds:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    post:
+      tags: [arenas]
+      operationId: buildArena
+      summary: Store the arena's .argos file under a name ("Build"), replacing a build of that name
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name]
+              properties:
+                name:
+                  type: string
+                  description: 1 to 100 letters, digits, `_ - .`, not starting with `.`; a trailing `.argos` is dropped.
+            example: {name: my_arena}
+      responses:
+        '201':
+          description: The build.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Build'}
+              example: {name: my_arena, arena_id: 1, revision: 4, created_at: '2026-12-17T14:21:20.729Z', url: /api/v1/builds/my_arena.argos, bytes: 10120}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/builds:
+    get:
+      tags: [arenas]
+      operationId: listBuilds
+      summary: The stored builds
+      responses:
+        '200':
+          description: Every build.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/BuildList'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+  /api/v1/builds/{name}.argos:
+    parameters:
+      - name: name
+        in: path
+        required: true
+        description: The build's name.
+        schema: {type: string, pattern: '^[A-Za-z0-9_.-]+$'}
+    get:
+      tags: [arenas]
+      operationId: getBuild
+      summary: A stored build's .argos file
+      responses:
+        '200':
+          description: The .argos file as it was built.
+          headers:
+            Content-Disposition: {$ref: '#/components/headers/Attachment'}
+          content:
+            application/xml:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+
+  /api/v1/arenas/{arena_id}/{collection}:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+      - $ref: '#/components/parameters/Collection'
+    post:
+      tags: [elements]
+      operationId: addElement
+      summary: Add an element to one of the arena's collections (the server gives its id)
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/Element'}
+            examples:
+              patch: {value: {kind: disk, center: [0.5, 0], diameter: 0.3, color: black}}
+              demonstration: {value: {name: on the black disc, robots: [{position: [0, 0.6], heading_deg: 0}]}}
+      responses:
+        '201':
+          description: The arena with the element added; `element` is the new element, with its id.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ArenaViewWithElement'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/arenas/{arena_id}/{collection}/{element_id}:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+      - $ref: '#/components/parameters/Collection'
+      - name: element_id
+        in: path
+        required: true
+        description: The element's id (unique within the arena, never reused).
+        schema: {type: integer, minimum: 0}
+    put:
+      tags: [elements]
+      operationId: replaceElement
+      summary: Replace an element
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/Element'}
+      responses:
+        '200': {$ref: '#/components/responses/ChangedArenaWithElement'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+    patch:
+      tags: [elements]
+      operationId: patchElement
+      summary: Merge-patch an element
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      requestBody:
+        required: true
+        content:
+          application/merge-patch+json:
+            schema: {type: object}
+            example: {center: [0.4, 0.1]}
+      responses:
+        '200': {$ref: '#/components/responses/ChangedArenaWithElement'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+    delete:
+      tags: [elements]
+      operationId: deleteElement
+      summary: Delete an element
+      parameters:
+        - $ref: '#/components/parameters/IfMatch'
+        - $ref: '#/components/parameters/Revision'
+        - $ref: '#/components/parameters/ClientId'
+      responses:
+        '200': {$ref: '#/components/responses/ChangedArena'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/StaleRevision'}
+        '428': {$ref: '#/components/responses/RevisionRequired'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+
+  /api/v1/arenas/{arena_id}/snapshot.png:
+    parameters:
+      - $ref: '#/components/parameters/ArenaId'
+    get:
+      tags: [pictures]
+      operationId: arenaSnapshot
+      summary: The arena drawn to scale
+      parameters:
+        - $ref: '#/components/parameters/Width'
+        - $ref: '#/components/parameters/Height'
+        - name: demo
+          in: query
+          required: false
+          description: The K-th demonstration (1 = the first); 0 or absent draws the hand-placed robots.
+          schema: {type: integer, minimum: 0}
+        - name: ids
+          in: query
+          required: false
+          description: 1 numbers the robots.
+          schema: {type: string, enum: ['0', '1', 'true', 'false']}
+        - name: revision
+          in: query
+          required: false
+          description: Draw an earlier revision (0 or absent, the latest).
+          schema: {type: integer, minimum: 0}
+      responses:
+        '200': {$ref: '#/components/responses/Png'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/jobs/{job_id}/tplot.png:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [pictures]
+      operationId: jobTplot
+      summary: A job's curve (Demonstration-Cho, t per iteration; the others, the best estimated score)
+      parameters:
+        - $ref: '#/components/parameters/Width'
+        - $ref: '#/components/parameters/Height'
+        - name: x
+          in: query
+          required: false
+          description: What the x axis counts.
+          schema: {type: string, enum: [iterations, simulations], default: iterations}
+      responses:
+        '200': {$ref: '#/components/responses/Png'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/jobs/{job_id}/fsm.png:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [pictures]
+      operationId: jobFsm
+      summary: A job's best PFSM so far, as a diagram
+      parameters:
+        - $ref: '#/components/parameters/Width'
+        - $ref: '#/components/parameters/Height'
+      responses:
+        '200': {$ref: '#/components/responses/Png'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+
+  /api/v1/simulate:
+    post:
+      tags: [simulation]
+      operationId: simulate
+      summary: Run a controller in an arena and answer when the runs are done
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SimulateRequest'}
+            example: {arena_id: 1, fsm_config: --nstates 1 --s0 0 --rwm0 50, seed: 3, runs: 2, length_s: 60, robots: 20}
+      responses:
+        '200':
+          description: The runs (`studio simulate --json`, docs/formats.md section 4).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SimulateResult'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+
+  /api/v1/jobs:
+    get:
+      tags: [jobs]
+      operationId: listJobs
+      summary: Every job, newest first
+      responses:
+        '200':
+          description: The jobs, without their events.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/JobList'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+    post:
+      tags: [jobs]
+      operationId: createJob
+      summary: Queue a design job
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/JobRequest'}
+            example: {method: demo-cho, arena_id: 1, iterations: 10, budget: 2000, seed: 1}
+      responses:
+        '202':
+          description: The queued job.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/JobView'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+        '503':
+          description: 100 jobs are already waiting (`queue_full`).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /api/v1/jobs/{job_id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: getJob
+      summary: A job's status, progress, every event so far and its best design
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/JobView'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /api/v1/jobs/{job_id}/cancel:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      tags: [jobs]
+      operationId: cancelJob
+      summary: Stop a job; a running job keeps its best design so far as its result
+      responses:
+        '202':
+          description: The job as the stop was asked (it ends shortly after).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/JobView'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/jobs/{job_id}/restart:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    post:
+      tags: [jobs]
+      operationId: restartJob
+      summary: Queue an interrupted, cancelled or failed job again, as a new job
+      responses:
+        '202':
+          description: The new job, with `restarted_from`.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/JobView'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+        '503':
+          description: 100 jobs are already waiting (`queue_full`).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /api/v1/jobs/{job_id}/result:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: getJobResult
+      summary: The job's design result (docs/formats.md section 5), once there is one
+      responses:
+        '200':
+          description: The design result file.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/DesignResult'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: The server's --token, when it has one.
+    token:
+      type: apiKey
+      in: query
+      name: token
+      description: The server's --token as a query parameter (what a browser page is opened with).
+
+  headers:
+    ETag:
+      description: The arena's revision, quoted; send it back as If-Match with the next change.
+      schema: {type: string, pattern: '^"[0-9]+"$'}
+      example: '"3"'
+    Attachment:
+      description: The file name a browser saves the answer under.
+      schema: {type: string}
+
+  parameters:
+    ArenaId:
+      name: arena_id
+      in: path
+      required: true
+      description: The arena's id.
+      schema: {type: integer, minimum: 0}
+    JobId:
+      name: job_id
+      in: path
+      required: true
+      description: The job's id.
+      schema: {type: integer, minimum: 0}
+    Collection:
+      name: collection
+      in: path
+      required: true
+      description: Which of the arena's collections.
+      schema: {type: string, enum: [patches, spawns, obstacles, lights, demonstrations]}
+    IfMatch:
+      name: If-Match
+      in: header
+      required: false
+      description: The revision this change was made against (an ETag of ours). This or `revision` is required.
+      schema: {type: string}
+      example: '"7"'
+    Revision:
+      name: revision
+      in: query
+      required: false
+      description: The revision this change was made against, when there is no If-Match.
+      schema: {type: integer, minimum: 1}
+    ClientId:
+      name: X-Client-Id
+      in: header
+      required: false
+      description: Echoed to WebSocket subscribers as `by`, so that a client knows its own changes.
+      schema: {type: string}
+    Width:
+      name: width
+      in: query
+      required: false
+      description: Picture width in pixels.
+      schema: {type: integer, minimum: 16, maximum: 4096}
+    Height:
+      name: height
+      in: query
+      required: false
+      description: Picture height in pixels.
+      schema: {type: integer, minimum: 16, maximum: 4096}
+
+  responses:
+    ChangedArena:
+      description: The arena after the change, at its new revision.
+      headers:
+        ETag: {$ref: '#/components/headers/ETag'}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ArenaView'}
+    ChangedArenaWithElement:
+      description: The arena after the change; `element` is the element as stored.
+      headers:
+        ETag: {$ref: '#/components/headers/ETag'}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/ArenaViewWithElement'}
+    Png:
+      description: The picture.
+      content:
+        image/png:
+          schema: {type: string, contentEncoding: binary}
+    BadRequest:
+      description: 'The request cannot be read: a body that is not JSON (`malformed_json`, the message gives the byte), not an object or an empty import (`bad_request`), a revision that is not a positive integer (`bad_revision`). A request that cannot be parsed at all gets `Connection: close`.'
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+          example: {error: {code: malformed_json, message: 'the body is not valid JSON: syntax error at byte 7', path: ''}}
+    Unauthorized:
+      description: The server has a token and the request does not carry it (`unauthorized`).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Forbidden:
+      description: A write from a browser page of another origin (`foreign_origin`).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    NotFound:
+      description: No such arena, element, revision, job, build, route or preset (`not_found`, `unknown_preset`).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+          example: {error: {code: not_found, message: there is no job 5, path: ''}}
+    StaleRevision:
+      description: The arena has moved on (`stale_revision`, with `current_revision`); reload, reapply, retry.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+          example: {error: {code: stale_revision, message: 'arena 1 is at revision 5, not 1: reload it and apply the change again', path: '', current_revision: 5}}
+    NotYet:
+      description: 'The job cannot do that now: no result yet (`no_result`), no event or design yet (`no_events`, `no_design`), or it is not interrupted, cancelled or failed (`not_restartable`).'
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    PayloadTooLarge:
+      description: The body is larger than the server's --max-body (`payload_too_large`).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    Unprocessable:
+      description: 'Well-formed JSON that says something impossible, or holds a number no double can hold (`number_out_of_range`): `invalid_arena` (with `problems`), `invalid_element`, `invalid_job`, `invalid_simulation`, `invalid_fsm_config`, `invalid_parameter`, `invalid_picture`, `not_a_pfsm`; `path` points at it.'
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+          example:
+            error:
+              code: invalid_arena
+              message: "the arena has 1 error, the first at /patches/2/color: unknown colour 'blue' (expected: black, white, gray)"
+              path: /patches/2/color
+              problems: [{path: /patches/2/color, message: "unknown colour 'blue' (expected: black, white, gray)", severity: error}]
+    RevisionRequired:
+      description: A change without If-Match or ?revision= (`revision_required`).
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    ServerFault:
+      description: The server's own failure, logged on its stderr; nothing was changed (`store_error`, `internal_error`). Bad input never gets it.
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      additionalProperties: false
+      properties:
+        error:
+          type: object
+          required: [code, message, path]
+          properties:
+            code: {type: string, description: 'What went wrong, for programs: e.g. invalid_arena, stale_revision.'}
+            message: {type: string, description: 'What went wrong, for people.'}
+            path: {type: string, description: 'The JSON pointer (or query parameter) at fault; empty when none.'}
+            problems:
+              type: array
+              items: {$ref: '#/components/schemas/Problem'}
+            current_revision: {type: integer, description: 'With stale_revision: the arena''s revision now.'}
+    Problem:
+      type: object
+      required: [path, message, severity]
+      additionalProperties: false
+      properties:
+        path: {type: string, description: The JSON pointer of the problem (empty in an .argos file).}
+        message: {type: string}
+        severity: {type: string, enum: [error, warning]}
+        line: {type: integer, description: 'In an .argos file: the line of the problem.'}
+
+    Point:
+      type: array
+      description: x, y in metres.
+      prefixItems: [{type: number}, {type: number}]
+      minItems: 2
+      maxItems: 2
+    Pose:
+      type: array
+      description: x, y in metres and the heading in degrees.
+      prefixItems: [{type: number}, {type: number}, {type: number}]
+      minItems: 3
+      maxItems: 3
+    RobotPose:
+      type: object
+      required: [position]
+      additionalProperties: false
+      properties:
+        position: {$ref: '#/components/schemas/Point'}
+        heading_deg: {type: number}
+    Mission:
+      type: object
+      additionalProperties: false
+      properties:
+        name: {type: string}
+        objective: {type: string, description: 'AAC, Homing, SAC, SCA, CFA, SPC, LCN, or empty for a demonstration-only mission.'}
+        robots: {type: integer, minimum: 1, maximum: 1000}
+        length_s: {type: number}
+        ticks_per_second: {type: integer, minimum: 1, maximum: 1000}
+        seed: {type: integer, minimum: 0}
+        obstacles_after_placement: {type: boolean}
+        loop_functions:
+          type: object
+          additionalProperties: false
+          properties:
+            library: {type: string}
+            label: {type: string}
+    Shape:
+      type: object
+      required: [kind]
+      additionalProperties: false
+      properties:
+        kind: {type: string, enum: [regular_polygon, rectangle]}
+        sides: {type: integer, minimum: 3}
+        side_length: {type: number}
+        width: {type: number}
+        height: {type: number}
+        rotation_deg: {type: number}
+        wall_thickness: {type: number}
+        wall_height: {type: number}
+    Patch:
+      type: object
+      description: A floor patch (a disk, or a quad of full extents width x height).
+      required: [kind, center, color]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        kind: {type: string, enum: [disk, quad]}
+        center: {$ref: '#/components/schemas/Point'}
+        diameter: {type: number}
+        width: {type: number}
+        height: {type: number}
+        orientation_deg: {type: number}
+        color: {type: string, enum: [black, white, gray]}
+    Spawn:
+      type: object
+      description: A spawn area; robots start uniformly in the union of them.
+      required: [kind, center]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        kind: {type: string, enum: [disk, quad]}
+        center: {$ref: '#/components/schemas/Point'}
+        diameter: {type: number}
+        width: {type: number}
+        height: {type: number}
+        orientation_deg: {type: number}
+    Obstacle:
+      type: object
+      description: A wall segment.
+      required: [center, length]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        center: {$ref: '#/components/schemas/Point'}
+        length: {type: number}
+        orientation_deg: {type: number}
+        thickness: {type: number}
+        height: {type: number}
+    Light:
+      type: object
+      required: [position]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        position: {$ref: '#/components/schemas/Point'}
+        height: {type: number}
+        intensity: {type: number}
+    Demonstration:
+      type: object
+      description: Where the swarm should end up.
+      required: [robots]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        robots:
+          type: array
+          items: {$ref: '#/components/schemas/RobotPose'}
+    Element:
+      description: An element of the collection the path names (its fields are checked against that collection).
+      anyOf:
+        - $ref: '#/components/schemas/Patch'
+        - $ref: '#/components/schemas/Spawn'
+        - $ref: '#/components/schemas/Obstacle'
+        - $ref: '#/components/schemas/Light'
+        - $ref: '#/components/schemas/Demonstration'
+    Arena:
+      type: object
+      description: An arena document (docs/formats.md section 1). Unknown fields are errors.
+      required: [format, version]
+      additionalProperties: false
+      properties:
+        format: {const: swarm-mission-studio/arena}
+        version: {type: integer, const: 1}
+        mission: {$ref: '#/components/schemas/Mission'}
+        shape: {$ref: '#/components/schemas/Shape'}
+        patches:
+          type: array
+          items: {$ref: '#/components/schemas/Patch'}
+        spawns:
+          type: array
+          items: {$ref: '#/components/schemas/Spawn'}
+        obstacles:
+          type: array
+          items: {$ref: '#/components/schemas/Obstacle'}
+        lights:
+          type: array
+          items: {$ref: '#/components/schemas/Light'}
+        placed_robots:
+          type: array
+          items: {$ref: '#/components/schemas/RobotPose'}
+        demonstrations:
+          type: array
+          items: {$ref: '#/components/schemas/Demonstration'}
+        next_id: {type: integer, minimum: 0}
+    ArenaCreation:
+      description: '{} for an empty dodecagon, a preset, a document under `arena`, or a document itself; `name` renames the mission.'
+      anyOf:
+        - type: object
+          additionalProperties: false
+          properties:
+            preset: {type: string, description: A key of GET /api/v1/presets.}
+            name: {type: string}
+        - type: object
+          required: [arena]
+          additionalProperties: false
+          properties:
+            arena: {$ref: '#/components/schemas/Arena'}
+            name: {type: string}
+        - $ref: '#/components/schemas/Arena'
+    Geometry:
+      type: object
+      description: The core's own geometry, so that an editor draws what the simulator uses.
+      required: [floor, walls, outer_radius]
+      additionalProperties: false
+      properties:
+        floor:
+          type: array
+          description: The floor inside the walls' inner faces, counter-clockwise.
+          items: {$ref: '#/components/schemas/Point'}
+        walls:
+          type: array
+          description: Each wall's footprint (four corners).
+          items:
+            type: array
+            items: {$ref: '#/components/schemas/Point'}
+        outer_radius: {type: number}
+    ArenaSummary:
+      type: object
+      required: [id, revision, name, created_at, updated_at, arena, problems, geometry]
+      properties:
+        id: {type: integer}
+        revision: {type: integer, minimum: 1}
+        name: {type: string}
+        created_at: {type: string, format: date-time}
+        updated_at: {type: string, format: date-time}
+        arena: {$ref: '#/components/schemas/Arena'}
+        problems:
+          type: array
+          description: What `studio validate` says of the document (warnings; a stored arena has no errors).
+          items: {$ref: '#/components/schemas/Problem'}
+        geometry: {$ref: '#/components/schemas/Geometry'}
+    ArenaView:
+      $ref: '#/components/schemas/ArenaSummary'
+      unevaluatedProperties: false
+    ArenaViewWithElement:
+      $ref: '#/components/schemas/ArenaSummary'
+      required: [element]
+      properties:
+        element: {$ref: '#/components/schemas/Element'}
+      unevaluatedProperties: false
+    ArenaList:
+      type: object
+      required: [arenas]
+      additionalProperties: false
+      properties:
+        arenas:
+          type: array
+          items: {$ref: '#/components/schemas/ArenaView'}
+    RevisionList:
+      type: object
+      required: [id, revisions]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        revisions:
+          type: array
+          items:
+            type: object
+            required: [revision, change, created_at]
+            additionalProperties: false
+            properties:
+              revision: {type: integer, minimum: 1}
+              change: {type: string, description: 'What made it, e.g. "patched", "element.added patches/9".'}
+              created_at: {type: string, format: date-time}
+    Deleted:
+      type: object
+      required: [id, deleted]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        deleted: {const: true}
+    Build:
+      type: object
+      required: [name, arena_id, revision, created_at, url]
+      additionalProperties: false
+      properties:
+        name: {type: string}
+        arena_id: {type: integer}
+        revision: {type: integer}
+        created_at: {type: string, format: date-time}
+        url: {type: string, description: Where GET gives the file.}
+        bytes: {type: integer, description: 'The file''s size (in the answer to a build).'}
+    BuildList:
+      type: object
+      required: [builds]
+      additionalProperties: false
+      properties:
+        builds:
+          type: array
+          items: {$ref: '#/components/schemas/Build'}
+    Preset:
+      type: object
+      required: [key, title]
+      additionalProperties: false
+      properties:
+        key: {type: string}
+        title: {type: string}
+    PresetList:
+      type: object
+      required: [presets]
+      additionalProperties: false
+      properties:
+        presets:
+          type: array
+          items: {$ref: '#/components/schemas/Preset'}
+
+    GrammarParameter:
+      type: object
+      required: [name, min, max]
+      additionalProperties: false
+      properties:
+        name: {type: string}
+        meaning: {type: string}
+        min: {type: number}
+        max: {type: number}
+    GrammarModule:
+      type: object
+      required: [id, name, parameters]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        parameters:
+          type: array
+          items: {$ref: '#/components/schemas/GrammarParameter'}
+    Info:
+      type: object
+      required: [name, version, api, websocket, missions, behaviours, conditions, limits, token_required, routes]
+      additionalProperties: false
+      properties:
+        name: {type: string}
+        version: {type: string}
+        api: {type: string, description: The API's base path.}
+        websocket:
+          type: object
+          required: [port, path, clients]
+          additionalProperties: false
+          properties:
+            port: {type: integer}
+            path: {type: string}
+            clients: {type: integer, description: WebSocket clients connected now.}
+        missions:
+          type: array
+          items:
+            type: object
+            required: [name, title, direction]
+            additionalProperties: false
+            properties:
+              name: {type: string}
+              title: {type: string}
+              direction: {type: string, enum: [maximise, minimise]}
+        behaviours:
+          type: array
+          items: {$ref: '#/components/schemas/GrammarModule'}
+        conditions:
+          type: array
+          items: {$ref: '#/components/schemas/GrammarModule'}
+        limits:
+          type: object
+          required: [max_body_bytes, simulate_max_runs, simulate_max_length_s, concurrent_jobs, max_queued_jobs]
+          additionalProperties: false
+          properties:
+            max_body_bytes: {type: integer}
+            simulate_max_runs: {type: integer}
+            simulate_max_length_s: {type: number}
+            concurrent_jobs: {type: integer}
+            max_queued_jobs: {type: integer}
+        token_required: {type: boolean}
+        routes:
+          type: array
+          description: Every route of this server, as the paths of this description.
+          items:
+            type: object
+            required: [method, path]
+            additionalProperties: false
+            properties:
+              method: {type: string, enum: [GET, POST, PUT, PATCH, DELETE]}
+              path: {type: string}
+
+    SimulateRequest:
+      type: object
+      description: An arena (stored, or a document) and a controller (a PFSM or EvoStick weights); the rest is optional.
+      additionalProperties: false
+      oneOf:
+        - required: [arena_id]
+        - required: [arena]
+      properties:
+        arena_id: {type: integer}
+        arena: {$ref: '#/components/schemas/Arena'}
+        fsm_config: {type: string, description: AutoMoDe's --fsm-config text.}
+        weights: {type: string, description: 'EvoStick: 50 weights in [-5, 5], left wheel first.'}
+        seed: {type: integer, minimum: 0}
+        runs: {type: integer, minimum: 1, maximum: 100}
+        length_s: {type: number, minimum: 0.1, maximum: 600}
+        robots: {type: integer, minimum: 1, maximum: 1000}
+        objective: {type: string}
+        trace: {type: boolean, description: Also the first run's per-tick poses and states.}
+    SimulateResult:
+      type: object
+      required: [arena, objective, settings, runs]
+      additionalProperties: false
+      properties:
+        arena: {type: string}
+        objective: {type: string}
+        settings:
+          type: object
+          required: [robots, ticks, ticks_per_second, physics_substeps]
+          additionalProperties: false
+          properties:
+            robots: {type: integer}
+            ticks: {type: integer}
+            ticks_per_second: {type: integer}
+            physics_substeps: {type: integer}
+        runs:
+          type: array
+          items:
+            type: object
+            required: [seed, final]
+            additionalProperties: false
+            properties:
+              seed: {type: integer}
+              score: {type: number, description: Absent when the arena has no objective.}
+              details:
+                type: object
+                additionalProperties: {type: number}
+              final:
+                type: array
+                items: {$ref: '#/components/schemas/Pose'}
+        summary:
+          type: object
+          required: [runs, mean, sd]
+          additionalProperties: false
+          properties:
+            runs: {type: integer}
+            mean: {type: number}
+            sd: {type: number}
+        trace: {$ref: '#/components/schemas/Trace'}
+    Trace:
+      type: object
+      required: [format, version, seed, ticks_per_second, robots, start, ticks]
+      additionalProperties: false
+      properties:
+        format: {const: swarm-mission-studio/trace}
+        version: {type: integer}
+        seed: {type: integer}
+        ticks_per_second: {type: integer}
+        robots: {type: integer}
+        start:
+          type: array
+          items: {$ref: '#/components/schemas/Pose'}
+        ticks:
+          type: array
+          items:
+            type: object
+            required: [poses, states]
+            additionalProperties: false
+            properties:
+              poses:
+                type: array
+                items: {$ref: '#/components/schemas/Pose'}
+              states:
+                type: array
+                items: {type: integer}
+
+    JobRequest:
+      type: object
+      required: [method, arena_id]
+      additionalProperties: false
+      properties:
+        method: {type: string, enum: [demo-cho, chocolate, evostick]}
+        arena_id: {type: integer}
+        budget: {type: integer, minimum: 10, maximum: 10000000, description: 'Simulation runs (Demonstration-Cho: per iteration).'}
+        seed: {type: integer, minimum: 0}
+        iterations: {type: integer, minimum: 1, maximum: 10000, default: 10, description: Demonstration-Cho's N.}
+        features: {type: string, enum: [final, patches, hungarian], default: final}
+        test_type: {type: string, enum: [F-test, t-test, t-test-bonferroni, t-test-holm], default: F-test}
+        length_s: {type: number, description: "The run length (absent or 0, the arena's)."}
+        evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}
+        evaluate_seed: {type: integer, minimum: 0, default: 100000}
+        protocol: {type: string, enum: [incremental, thesis], default: incremental}
+        warm_start: {type: string, enum: [continue, elites, archive, models, restart, none], default: continue}
+        patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
+        epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
+        stall_growth: {type: number, minimum: 1, maximum: 16, description: The budget growth after iterations with no lower t.}
+    JobSettings:
+      type: object
+      description: The settings the job runs with (those of its method).
+      required: [budget, seed, length_s]
+      additionalProperties: false
+      properties:
+        budget: {type: integer}
+        seed: {type: integer}
+        length_s: {type: number}
+        iterations: {type: integer}
+        features: {type: string}
+        protocol: {type: string}
+        warm_start: {type: string}
+        patience: {type: integer}
+        stall_growth: {type: number}
+        epsilon: {type: number}
+        test_type: {type: string}
+        evaluate: {type: integer}
+        evaluate_seed: {type: integer}
+    JobSummary:
+      type: object
+      required: [id, method, arena_id, arena_revision, settings, status, error, created_at, started_at, finished_at, progress, event_count, restarted_from]
+      properties:
+        id: {type: integer}
+        method: {type: string, enum: [demo-cho, chocolate, evostick]}
+        arena_id: {type: integer}
+        arena_revision: {type: integer, description: The revision of the arena the job runs on (its own copy).}
+        settings: {$ref: '#/components/schemas/JobSettings'}
+        status: {type: string, enum: [queued, running, finished, cancelled, failed, interrupted]}
+        error: {type: string, description: 'Why it failed (empty otherwise).'}
+        created_at: {type: string, format: date-time}
+        started_at: {type: string, description: 'Empty until it starts.'}
+        finished_at: {type: string, description: 'Empty until it ends.'}
+        progress:
+          type: object
+          required: [used, planned]
+          additionalProperties: false
+          properties:
+            used: {type: integer}
+            planned: {type: integer}
+        event_count: {type: integer}
+        restarted_from: {type: [integer, 'null']}
+    JobListItem:
+      $ref: '#/components/schemas/JobSummary'
+      unevaluatedProperties: false
+    JobList:
+      type: object
+      required: [jobs]
+      additionalProperties: false
+      properties:
+        jobs:
+          type: array
+          items: {$ref: '#/components/schemas/JobListItem'}
+    JobView:
+      $ref: '#/components/schemas/JobSummary'
+      required: [best, events, has_result]
+      properties:
+        best:
+          description: The best design so far (null before there is one).
+          oneOf:
+            - type: 'null'
+            - type: object
+              additionalProperties: false
+              properties:
+                fsm_config: {type: string}
+                weights: {type: string}
+                t: {type: number}
+                true_score: {type: [number, 'null']}
+                mean_score: {type: number}
+                runs: {type: integer}
+        events:
+          type: array
+          items:
+            type: object
+            required: [seq, event]
+            additionalProperties: false
+            properties:
+              seq: {type: integer, minimum: 1}
+              event:
+                oneOf:
+                  - $ref: '#/components/schemas/DemoChoEvent'
+                  - $ref: '#/components/schemas/IraceEvent'
+        has_result: {type: boolean}
+      unevaluatedProperties: false
+    DemoChoEvent:
+      type: object
+      description: One iteration of a Demonstration-Cho design's t-curve.
+      required: [iteration, t, w_norm, design, best_design, best_t, runs_used]
+      additionalProperties: false
+      properties:
+        iteration: {type: integer}
+        t: {type: number}
+        w_norm: {type: number}
+        design: {type: string}
+        best_design: {type: string}
+        best_t: {type: number}
+        best_true_score: {type: [number, 'null']}
+        runs_used: {type: integer}
+        simulations: {type: integer}
+        cache_hits: {type: integer}
+        evaluations: {type: integer}
+        features:
+          type: array
+          items: {type: number}
+        cache_runs: {type: integer}
+    IraceEvent:
+      type: object
+      description: One irace iteration or EvoStick generation.
+      required: [iteration, budget_used, elites]
+      additionalProperties: false
+      properties:
+        iteration: {type: integer}
+        budget_used: {type: integer}
+        elites:
+          type: array
+          items:
+            type: object
+            required: [mean_score, runs]
+            additionalProperties: false
+            properties:
+              fsm_config: {type: string}
+              weights: {type: string}
+              mean_score: {type: number}
+              runs: {type: integer}
+    DesignResult:
+      type: object
+      description: A design result file (docs/formats.md section 5, docs/design.md "Result file").
+      required: [format, version, method, arena, objective, seed, stopped, seconds]
+      properties:
+        format: {const: swarm-mission-studio/design}
+        version: {type: integer}
+        method: {type: string, enum: [demo-cho, chocolate, evostick]}
+        arena: {type: string}
+        objective: {type: string}
+        seed: {type: integer}
+        stopped: {type: boolean}
+        seconds: {type: number}
+        held_out:
+          type: object
+          required: [runs, first_seed, mean, sd]
+          properties:
+            runs: {type: integer}
+            first_seed: {type: integer}
+            mean: {type: number}
+            sd: {type: number}
