@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   phases  where a run's time goes (sensing, controllers, physics, objective) on hand-written
 #           and uniformly sampled PFSMs, and the least time the physics alone allows a design
@@ -28,13 +28,15 @@
 #   hull    where a Demonstration-Cho design's t stopped: per iteration, how many designs of
 #           other runs on the arena score above its support under its w, and the lowest t one
 #           of them gives (hull ARENA TARGET.json OTHER.json...; nothing is simulated)
+#   startup how long commands take to start: --help, simulate of one tick and of one 120-s run,
+#           a snapshot, against /bin/true (startup [RUNS], default 50)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | phases | design | server | render | cluster | experiment | protocols | hull) ;;
-  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull] [ARGS...]" >&2; exit 2 ;;
+  sim | phases | design | server | render | cluster | experiment | protocols | hull | startup) ;;
+  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
@@ -50,6 +52,9 @@ if [ "$which" = protocols ]; then
   dir=protocols
   if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
   exec bash "$root/tests/bench/demo_cho_protocols.sh" "$root/build/studio/studio" "$dir" "$@"
+fi
+if [ "$which" = startup ]; then
+  exec bash "$root/tests/bench/startup.sh" "$root/build/studio/studio" "$@"
 fi
 if [ "$which" = hull ]; then
   exec "$root/build/tests/bench/hull_probe" "$@"

@@ -16,12 +16,16 @@ target_include_directories(sms_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_scene PUBLIC sms_core PkgConfig::IMGUI PRIVATE PNG::PNG)
 
 # Off-screen pictures: OSMesa (llvmpipe) renders the scenes; one render thread.
+# OSMesa is loaded when the first picture is drawn (render/osmesa_library.cpp), not linked: it
+# brings LLVM, which would cost every command about 70 ms of start-up. Only its headers here.
 add_library(sms_render STATIC
   render/offscreen_renderer.cpp
+  render/osmesa_library.cpp
   render/render_thread.cpp
   render/pictures.cpp
 )
-target_link_libraries(sms_render PUBLIC sms_scene PRIVATE PkgConfig::OSMESA Threads::Threads)
+target_include_directories(sms_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(sms_render PUBLIC sms_scene PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 
 # The server serves docs/openapi.yaml as it was built with it (GET /api/v1/openapi.yaml).
 file(READ ${PROJECT_SOURCE_DIR}/docs/openapi.yaml SMS_OPENAPI_YAML)

@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
   io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
   const render::Fonts fonts = render::load_fonts(io);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
-  const unsigned int font_texture = render::upload_font_atlas(*io.Fonts);
+  const render::GlFunctions gl = render::linked_gl_functions();
+  const unsigned int font_texture = render::upload_font_atlas(gl, *io.Fonts);
 
   desktop::BuilderUi ui(arena);
   int exit_code = 0;
@@ -164,11 +165,11 @@ int main(int argc, char** argv) {
     ImGui::Render();
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
-    render::render_draw_data(*ImGui::GetDrawData(), fb_width, fb_height);
+    render::render_draw_data(gl, *ImGui::GetDrawData(), fb_width, fb_height);
     if (!screenshot.empty() && glfwWindowShouldClose(window)) save_screenshot(screenshot, fb_width, fb_height);
     glfwSwapBuffers(window);
   }
-  render::delete_texture(font_texture);
+  render::delete_texture(gl, font_texture);
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);

@@ -4,10 +4,12 @@
 // more than 65,535 vertices with ImGui's 16-bit indices (the packaged OpenGL2 backend aborts).
 #include <imgui.h>
 
+#include "studio/render/gl_functions.hpp"
+
 namespace sms::render {
 
-unsigned int upload_font_atlas(ImFontAtlas& atlas);
-void delete_texture(unsigned int texture);
-void render_draw_data(const ImDrawData& data, int width, int height);
+unsigned int upload_font_atlas(const GlFunctions& gl, ImFontAtlas& atlas);
+void delete_texture(const GlFunctions& gl, unsigned int texture);
+void render_draw_data(const GlFunctions& gl, const ImDrawData& data, int width, int height);
 
 }  // namespace sms::render

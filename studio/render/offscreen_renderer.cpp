@@ -1,7 +1,5 @@
 #include "studio/render/offscreen_renderer.hpp"
 
-#include <GL/osmesa.h>
-
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -9,10 +7,12 @@
 
 #include "studio/render/draw_data_gl.hpp"
 #include "studio/render/fonts.hpp"
+#include "studio/render/osmesa_library.hpp"
 
 namespace sms::render {
 
 struct OffscreenRenderer::State {
+  const OsmesaLibrary& osmesa = osmesa_library();
   OSMesaContext context = nullptr;
   ImGuiContext* imgui = nullptr;
   Fonts fonts;
@@ -21,7 +21,7 @@ struct OffscreenRenderer::State {
 };
 
 OffscreenRenderer::OffscreenRenderer() : state_(std::make_unique<State>()) {
-  state_->context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  state_->context = state_->osmesa.CreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!state_->context) throw RenderError("OSMesa could not create an off-screen OpenGL context");
   state_->imgui = ImGui::CreateContext();
   ImGui::SetCurrentContext(state_->imgui);
@@ -35,10 +35,10 @@ OffscreenRenderer::OffscreenRenderer() : state_(std::make_unique<State>()) {
 
 OffscreenRenderer::~OffscreenRenderer() {
   if (state_->font_texture) {
-    delete_texture(state_->font_texture);
+    delete_texture(state_->osmesa.gl, state_->font_texture);
   }
   ImGui::DestroyContext(state_->imgui);
-  OSMesaDestroyContext(state_->context);
+  state_->osmesa.DestroyContext(state_->context);
 }
 
 Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw, const InputFunction& input) {
@@ -47,11 +47,11 @@ Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw,
                       " pixels on each side, not " + std::to_string(width) + " x " + std::to_string(height));
   State& s = *state_;
   s.buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
-  if (!OSMesaMakeCurrent(s.context, s.buffer.data(), GL_UNSIGNED_BYTE, width, height))
+  if (!s.osmesa.MakeCurrent(s.context, s.buffer.data(), GL_UNSIGNED_BYTE, width, height))
     throw RenderError("OSMesa could not bind a " + std::to_string(width) + " x " + std::to_string(height) + " buffer");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as PNG wants
+  s.osmesa.PixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as PNG wants
   ImGui::SetCurrentContext(s.imgui);
-  if (!s.font_texture) s.font_texture = upload_font_atlas(*ImGui::GetIO().Fonts);
+  if (!s.font_texture) s.font_texture = upload_font_atlas(s.osmesa.gl, *ImGui::GetIO().Fonts);
 
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
@@ -61,7 +61,7 @@ Image OffscreenRenderer::render(int width, int height, const DrawFunction& draw,
   Canvas canvas{*ImGui::GetBackgroundDrawList(), s.fonts, static_cast<float>(width), static_cast<float>(height)};
   draw(canvas);
   ImGui::Render();
-  render_draw_data(*ImGui::GetDrawData(), width, height);
+  render_draw_data(s.osmesa.gl, *ImGui::GetDrawData(), width, height);
 
   Image image;
   image.width = width;
