@@ -10,9 +10,21 @@ option(SMS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(SMS_BUILD_TESTS "Build the unit tests" ON)
 option(SMS_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
 option(SMS_WITH_MPI "Build the MPI evaluator when Open MPI is installed (docs/cluster.md)" ON)
+# The libFuzzer targets of tests/fuzz with the design core under ASan + UBSan, and nothing else
+# (configure with CMAKE_CXX_COMPILER=clang++; scripts/fuzz.sh does).
+option(SMS_FUZZ "Build only the core and its libFuzzer targets (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(SMS_SANITIZE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # `&` on booleans is deliberate here: one branch where the simulator's hot tests would take four
+  # (sim/static_scene.cpp, sim/sensors.cpp), and every check run so every problem is reported
+  # (arena/validation.cpp).
+  add_compile_options(-Wno-bitwise-instead-of-logical)
+endif()
+if(SMS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SMS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12's flow analysis misfires on std::variant, std::function and std::string inside
   # sanitizer instrumentation (the same code is clean in the normal build).
@@ -38,6 +50,11 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 
 add_subdirectory(core)
+if(SMS_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(studio)
 
 if(SMS_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds and runs every test: the normal build, then the unit tests
-# again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Installs what is missing, builds and runs every test: the normal build, the libFuzzer targets
+# for a bounded time each, then the unit tests again under AddressSanitizer +
+# UndefinedBehaviorSanitizer.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh" --tests
@@ -9,6 +10,11 @@ echo "== build (RelWithDebInfo)"
 "$root/scripts/build.sh" build
 echo "== tests"
 ctest --test-dir "$root/build" --output-on-failure -j2
+
+echo "== build (libFuzzer targets: the core under clang, ASan + UBSan)"
+"$root/scripts/build.sh" build-fuzz -DSMS_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
+echo "== fuzz every reader (30 s each; scripts/fuzz.sh TARGET SECONDS for longer campaigns)"
+ctest --test-dir "$root/build-fuzz" --output-on-failure -j2
 
 echo "== build (ASan + UBSan)"
 "$root/scripts/build.sh" build-asan -DSMS_SANITIZE=ON -DSMS_BUILD_BENCH=OFF

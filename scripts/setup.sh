@@ -4,7 +4,8 @@
 # Open MPI is among them so that `mpirun studio design` works (docs/cluster.md); the build
 # itself does without it (cmake -DSMS_WITH_MPI=OFF, or when it is not installed).
 # With --tests, also what only the tests need: Debian's chromium, Node.js and npm (unless a
-# node is already installed), R irace, curl, wrk, and Xvfb for the desktop window's test.
+# node is already installed), R irace, curl, wrk, Xvfb for the desktop window's test, and clang
+# with its libFuzzer runtime for the fuzz targets.
 set -euo pipefail
 
 packages=(
@@ -17,7 +18,7 @@ packages=(
   libopenmpi-dev openmpi-bin
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(r-cran-irace curl wrk chromium xvfb xauth libgl1-mesa-dri)
+  packages+=(r-cran-irace curl wrk chromium xvfb xauth libgl1-mesa-dri clang libclang-rt-14-dev)
   # Debian's nodejs and npm, unless this machine already has a node (another packaging of it
   # would conflict with Debian's npm).
   command -v node >/dev/null || packages+=(nodejs)

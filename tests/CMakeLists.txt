@@ -27,10 +27,13 @@ add_executable(unit_tests
   unit/test_cluster_wire.cpp
   unit/test_worker_pool.cpp
   unit/test_run_rate.cpp
+  unit/test_fuzz_replay.cpp
   ${PROJECT_SOURCE_DIR}/studio/cli/run_rate.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
 target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_base doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 doctest_discover_tests(unit_tests)
 
 add_test(NAME cli.commands

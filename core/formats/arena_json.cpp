@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 
+#include "core/formats/json_fields.hpp"
 #include "core/formats/json_parse.hpp"
 
 namespace sms {
@@ -223,7 +224,7 @@ class Reader {
     return std::nullopt;
   }
 
-  static bool is_disk(const json& j) { return j.value("kind", "") == "disk"; }
+  static bool is_disk(const json& j) { return json_fields::string_or(j, "kind") == "disk"; }
 
   void patches(const json& root, Arena& arena) {
     const json* list = array(root, "patches", "");

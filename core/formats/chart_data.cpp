@@ -25,8 +25,8 @@ bool numbers(const json& array, std::vector<double>& out) {
 }
 
 std::string title_of(const json& doc) {
-  const std::string arena = doc.value("arena", std::string());
-  const std::string objective = doc.value("objective", std::string());
+  const std::string arena = json_fields::string_or(doc, "arena");
+  const std::string objective = json_fields::string_or(doc, "objective");
   return objective.empty() || objective == arena ? arena : arena + " (" + objective + ")";
 }
 

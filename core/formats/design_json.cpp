@@ -174,7 +174,7 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
   const auto parsed = json_fields::parse_object(text, error);
   if (!parsed) return std::nullopt;
   const json& doc = *parsed;
-  if (doc.value("format", std::string()) != "swarm-mission-studio/design" || doc.value("method", std::string()) != "demo-cho") {
+  if (json_fields::string_or(doc, "format") != "swarm-mission-studio/design" || json_fields::string_or(doc, "method") != "demo-cho") {
     error = "not a Demonstration-Cho design of the studio (\"format\" is not \"swarm-mission-studio/design\" with \"method\": \"demo-cho\")";
     return std::nullopt;
   }

@@ -171,7 +171,7 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   const auto parsed = json_fields::parse_object(text, error);
   if (!parsed) return std::nullopt;
   const json& doc = *parsed;
-  if (doc.value("format", std::string()) != "swarm-mission-studio/experiment") {
+  if (json_fields::string_or(doc, "format") != "swarm-mission-studio/experiment") {
     error = "not an experiment of the studio (\"format\" is not \"swarm-mission-studio/experiment\")";
     return std::nullopt;
   }

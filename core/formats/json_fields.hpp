@@ -26,6 +26,23 @@ bool field(const json& doc, const std::string& where, const char* key, bool (jso
   return true;
 }
 
+// doc[key] when doc is an object and that is a string, else `fallback`: where a field absent or
+// of another type only means "not this" (nlohmann's value() throws for another type).
+template <typename Json>
+std::string string_or(const Json& doc, const char* key, const std::string& fallback = "") {
+  if (!doc.is_object()) return fallback;
+  const auto it = doc.find(key);
+  return it != doc.end() && it->is_string() ? it->template get<std::string>() : fallback;
+}
+
+// doc[key] when doc is an object and that is an integer, else `fallback`.
+template <typename Json>
+long long integer_or(const Json& doc, const char* key, long long fallback) {
+  if (!doc.is_object()) return fallback;
+  const auto it = doc.find(key);
+  return it != doc.end() && it->is_number_integer() ? it->template get<long long>() : fallback;
+}
+
 // doc[key], a number in [low, high]; else false with `error` naming the key and the range.
 inline bool bounded_number(const json& doc, const char* key, double low, double high, double& out, std::string& error) {
   const auto it = doc.find(key);

@@ -6,6 +6,7 @@
 #include "core/arena/validation.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/held_out.hpp"
+#include "core/formats/json_fields.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/arena_json.hpp"
@@ -544,10 +545,10 @@ namespace {
 void take_line(std::string_view line, JobObserver& observer, std::optional<std::string>& result) {
   const Json message = Json::parse(line, nullptr, false);
   if (message.is_discarded() || !message.is_object()) return;
-  const std::string type = message.value("type", "");
+  const std::string type = json_fields::string_or(message, "type");
   if (type == "progress" && message.contains("runs") && message["runs"].is_object()) {
     const Json& runs = message["runs"];
-    observer.on_progress(runs.value("used", 0), runs.value("planned", 0));
+    observer.on_progress(static_cast<int>(json_fields::integer_or(runs, "used", 0)), static_cast<int>(json_fields::integer_or(runs, "planned", 0)));
   } else if (type == "event" && message.contains("event")) {
     observer.record(message["event"].dump());
   } else if (type == "result" && message.contains("result")) {
