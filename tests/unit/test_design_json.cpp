@@ -93,7 +93,7 @@ TEST_CASE("a Demonstration-Cho result written before the features were recorded 
   CHECK(file->result.events[1].features.empty());
 }
 
-TEST_CASE("an incremental result keeps its budget growth; one written before the growth existed read 1") {
+TEST_CASE("an incremental result keeps its budget growth, and one written before the growth existed reads 1") {
   design::DemoChoSettings s;
   s.protocol = design::DemoChoProtocol::Incremental;
   s.stall_growth = 1.5;
