@@ -6,16 +6,13 @@
 // without its description, or a description left after its route, fails here.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import Ajv2020 from 'ajv/dist/2020.js';
 import addFormats from 'ajv-formats';
 import YAML from 'yaml';
 
-const studioBinary = process.env.STUDIO ?? new URL('../../build/studio/studio', import.meta.url).pathname;
-const sourceDir = new URL('../../', import.meta.url).pathname;
+import { sourceDir, startStudio } from '../support/studio_server.mjs';
 const specText = readFileSync(join(sourceDir, 'docs/openapi.yaml'), 'utf8');
 const spec = YAML.parse(specText);
 const methods = ['get', 'post', 'put', 'patch', 'delete'];
@@ -83,22 +80,8 @@ function checkAnswer(method, url, status, contentType, text) {
 // ---------------------------------------------------------------- a server
 
 async function startServer(extra = []) {
-  const data = mkdtempSync(join(tmpdir(), 'sms-api-'));
-  const child = spawn(studioBinary, ['serve', '--port', '0', '--data', data, '--job-threads', '1', ...extra], { stdio: ['ignore', 'pipe', 'inherit'] });
-  const port = await new Promise((resolvePort, reject) => {
-    let text = '';
-    const timer = setTimeout(() => reject(new Error(`studio serve did not start: ${text}`)), 30000);
-    child.stdout.on('data', (chunk) => {
-      text += chunk;
-      const m = /http:\/\/127\.0\.0\.1:(\d+)/.exec(text);
-      if (m) {
-        clearTimeout(timer);
-        resolvePort(Number(m[1]));
-      }
-    });
-    child.on('exit', (code) => reject(new Error(`studio serve exited with ${code}: ${text}`)));
-  });
-  const base = `http://127.0.0.1:${port}/api/v1`;
+  const server = await startStudio(extra, 1);
+  const base = `${server.base}/api/v1`;
   return {
     // A request whose answer is checked against the description; `expect` is the status wanted.
     async call(method, path, { body, raw, headers = {}, expect } = {}) {
@@ -109,11 +92,7 @@ async function startServer(extra = []) {
       if (expect !== undefined) assert.equal(response.status, expect, `${method} ${path}: ${text.slice(0, 400)}`);
       return { status: response.status, body: parsed, headers: response.headers, text };
     },
-    async stop() {
-      child.kill('SIGTERM');
-      await new Promise((done) => child.once('exit', done));
-      rmSync(data, { recursive: true, force: true });
-    },
+    stop: () => server.stop(),
   };
 }
 

@@ -1,42 +1,20 @@
 // What the browser tests need: a real `studio serve` on port 0 with its own store, Debian's
 // chromium through playwright-core, and helpers that click at arena coordinates (metres).
-import { spawn } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { chromium } from 'playwright-core';
+import { startStudio } from '../support/studio_server.mjs';
 
-export const studioBinary = process.env.STUDIO ?? new URL('../../build/studio/studio', import.meta.url).pathname;
-export const sourceDir = new URL('../../', import.meta.url).pathname;
+export { studioBinary, sourceDir } from '../support/studio_server.mjs';
 
 export async function startServer(extra = []) {
-  const data = mkdtempSync(join(tmpdir(), 'sms-web-'));
-  const child = spawn(studioBinary, ['serve', '--port', '0', '--data', data, '--job-threads', '2', ...extra], { stdio: ['ignore', 'pipe', 'inherit'] });
-  const port = await new Promise((resolve, reject) => {
-    let text = '';
-    const timer = setTimeout(() => reject(new Error(`studio serve did not start: ${text}`)), 30000);
-    child.stdout.on('data', (chunk) => {
-      text += chunk;
-      const m = /http:\/\/127\.0\.0\.1:(\d+)/.exec(text);
-      if (m) {
-        clearTimeout(timer);
-        resolve(Number(m[1]));
-      }
-    });
-    child.on('exit', (code) => reject(new Error(`studio serve exited with ${code}: ${text}`)));
-  });
-  const base = `http://127.0.0.1:${port}`;
+  const server = await startStudio(extra);
+  const { base } = server;
   return {
     base,
     async rest(method, path, body, headers = {}) {
       const response = await fetch(`${base}/api/v1${path}`, { method, headers: { 'X-Client-Id': 'test-script', ...headers }, body: body === undefined ? undefined : JSON.stringify(body) });
       return { status: response.status, body: await response.json().catch(() => null) };
     },
-    async stop() {
-      child.kill('SIGTERM');
-      await new Promise((resolve) => child.once('exit', resolve));
-      rmSync(data, { recursive: true, force: true });
-    },
+    stop: () => server.stop(),
   };
 }
 
