@@ -19,7 +19,7 @@ corpus="$root/build-fuzz/tests/fuzz/corpus"
 status=0
 for t in "${selected[@]}"; do
   echo "== fuzz $t for $seconds s"
-  if ! bash "$root/tests/fuzz/run_target.sh" "$root/build-fuzz/tests/fuzz/fuzz_$t" "$t" "$seconds" "$corpus"; then
+  if ! FUZZ_SEED=${FUZZ_SEED:-0} bash "$root/tests/fuzz/run_target.sh" "$root/build-fuzz/tests/fuzz/fuzz_$t" "$t" "$seconds" "$corpus"; then
     status=1
     mkdir -p "$root/tests/data/fuzz/$t"
     for crash in "$corpus/artifacts/$t-"*; do
