@@ -184,7 +184,8 @@ class Parser {
       fields.push_back({});
       return true;
     }
-    if (key.transition != static_cast<int>(transitions.size()) - 1)
+    // A key with no transition number ("--wx0") reads as transition -1: it has no block either.
+    if (transitions.empty() || key.transition != static_cast<int>(transitions.size()) - 1)
       return fail(i, tk + " is misplaced: it belongs to transition " + std::to_string(key.transition) +
                          " but stands in the block of transition " + std::to_string(static_cast<int>(transitions.size()) - 1));
     TransitionDescription& t = transitions.back();

@@ -78,6 +78,8 @@ TEST_CASE("malformed strings are rejected with the offending token") {
   CHECK(error_of("--nstates 1 --s0 1 --foo 3").token == "--foo");
   CHECK(error_of("--nstates 1 --s0 1 --s0 1").token == "--s0");
   CHECK(error_of("--nstates 1 --s1 1").token == "--s1");
+  // Found by libFuzzer: a transition field without its transition number, before any --nXxY.
+  CHECK(error_of("--nstates 4 --s0 3 --n0 3 --wx0").token == "--wx0");
   CHECK(error_of("--nstates 1 --s0 1 --nstates 1").token == "--nstates");
   CHECK(error_of("--nstates 1 --s0 0").message.find("needs --rwm0") != std::string::npos);
   CHECK(error_of("--nstates 1 --s0 0 --rwm0 0").token == "0");
