@@ -8,19 +8,20 @@ target=$1
 dir=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "$dir"
-copy() { for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/seed-$(basename "$(dirname "$f")")-$(basename "$f")"; done; return 0; }
+# Each file under a name of its contents, so that files of one name in several folders all count.
+copy() { for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/seed-$(cksum <"$f" | cut -d' ' -f1)"; done; return 0; }
 # Every string value of KEY in the JSON files given, one seed file each.
 strings_of() {
   local key=$1 n=0
   shift
-  grep -ho "\"$key\": \"[^\"]*\"" "$@" 2>/dev/null | sed "s/^\"$key\": \"//; s/\"$//" | sort -u | head -200 |
+  grep -ho "\"$key\": \"[^\"]*\"" "$@" 2>/dev/null | sed "s/^\"$key\": \"//; s/\"$//" | sort -u | awk 'NR <= 200' |
     while IFS= read -r line; do n=$((n + 1)); printf '%s' "$line" >"$dir/seed-$key-$n"; done
 }
 case "$target" in
   arena_json) copy "$root"/assets/missions/*.json "$root"/tests/data/golden/*.json ;;
   argos) copy "$root"/assets/missions/*.argos "$root"/tests/data/argos/*.argos ;;
   fsm_config) strings_of fsm_config "$root"/docs/results/protocols/*.json; strings_of controller "$root"/docs/results/*/*/experiment.json ;;
-  weights) grep -ho '"controller": "[-0-9. ]*"' "$root"/docs/results/*/*/experiment.json | sed 's/^"controller": "//; s/"$//' | sort -u | head -50 |
+  weights) grep -ho '"controller": "[-0-9. ]*"' "$root"/docs/results/*/*/experiment.json | sed 's/^"controller": "//; s/"$//' | sort -u | awk 'NR <= 50' |
              while IFS= read -r w; do printf '%s' "$w" >"$dir/seed-weights-$(printf '%s' "$w" | cksum | cut -d' ' -f1)"; done ;;
   demo_cho_result) copy "$root"/docs/results/protocols/*.json ;;
   experiment) copy "$root"/docs/results/*/*/experiment.json ;;
