@@ -32,8 +32,8 @@ void find(void* handle, const char* name, Function& out) {
 }
 
 OsmesaLibrary load() {
-  void* handle = open_library();  // kept for the process: contexts live until its end
   OsmesaLibrary lib;
+  void* handle = lib.handle = open_library();
   find(handle, "OSMesaCreateContextExt", lib.CreateContextExt);
   find(handle, "OSMesaMakeCurrent", lib.MakeCurrent);
   find(handle, "OSMesaPixelStore", lib.PixelStore);

@@ -14,6 +14,7 @@ struct OsmesaLibrary {
   decltype(&OSMesaPixelStore) PixelStore = nullptr;
   decltype(&OSMesaDestroyContext) DestroyContext = nullptr;
   GlFunctions gl;
+  void* handle = nullptr;  // dlopen's: kept (never closed), as contexts live until the process ends
 };
 
 // Loaded once, on the first call, and kept; throws RenderError saying what could not be
