@@ -12,6 +12,9 @@ export const sourceDir = new URL('../../', import.meta.url).pathname;
 export async function startStudio(extra = [], jobThreads = 2) {
   const data = mkdtempSync(join(tmpdir(), 'sms-node-'));
   const child = spawn(studioBinary, ['serve', '--port', '0', '--data', data, '--job-threads', String(jobThreads), ...extra], { stdio: ['ignore', 'pipe', 'inherit'] });
+  // A test process that dies before its after() hooks (a closed pipe, a kill) takes the server with it.
+  const orphaned = () => child.kill('SIGTERM');
+  process.once('exit', orphaned);
   const port = await new Promise((resolve, reject) => {
     let text = '';
     const timer = setTimeout(() => reject(new Error(`studio serve did not start: ${text}`)), 30000);
@@ -28,6 +31,7 @@ export async function startStudio(extra = [], jobThreads = 2) {
   return {
     base: `http://127.0.0.1:${port}`,
     async stop() {
+      process.removeListener('exit', orphaned);
       child.kill('SIGTERM');
       await new Promise((resolve) => child.once('exit', resolve));
       rmSync(data, { recursive: true, force: true });
