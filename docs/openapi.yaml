@@ -1327,7 +1327,7 @@ components:
         evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}
         evaluate_seed: {type: integer, minimum: 0, default: 100000}
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
-        warm_start: {type: string, enum: [continue, elites, archive, models, restart, none], default: continue}
+        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, none], default: continue}
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
         epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
         stall_growth: {type: number, minimum: 1, maximum: 16, description: The budget growth after iterations with no lower t.}

@@ -22,7 +22,7 @@ constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{Demo
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
-    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}};
+    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -374,7 +374,7 @@ class Loop {
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
       const WarmStart warm = warm_start_after(iteration);
       irace.start = warm_start(warm, w, irace);
-      if (warm == WarmStart::Continue && !irace.start.empty()) irace.first_iteration = 2;
+      if ((warm == WarmStart::Continue || warm == WarmStart::Widen) && !irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
     }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
@@ -426,11 +426,12 @@ class Loop {
     return instances_[k];
   }
 
-  // How the irace after iteration i starts: Restart is Continue after an iteration that lowered
-  // t and Elites after one that did not.
+  // How the irace after iteration i starts: Restart and Widen are Continue after an iteration
+  // that lowered t; after one that did not, Restart is Elites and Widen itself.
   WarmStart warm_start_after(int i) const {
-    if (s_.warm_start != WarmStart::Restart) return s_.warm_start;
-    return last_progress_ == i ? WarmStart::Continue : WarmStart::Elites;
+    if (s_.warm_start != WarmStart::Restart && s_.warm_start != WarmStart::Widen) return s_.warm_start;
+    if (last_progress_ == i) return WarmStart::Continue;
+    return s_.warm_start == WarmStart::Restart ? WarmStart::Elites : WarmStart::Widen;
   }
 
   // What the next irace races first (design-core.md's configurations file), at most half of
@@ -442,9 +443,11 @@ class Loop {
   std::vector<StartConfiguration> warm_start(WarmStart warm, const Eigen::VectorXd& w, const IraceSettings& irace) {
     std::vector<StartConfiguration> start;
     if (warm == WarmStart::None) return start;
-    if (warm == WarmStart::Continue) {
+    if (warm == WarmStart::Continue || warm == WarmStart::Widen) {
+      // Widen: the elites' models have shrunk around them while t stalled; they start over.
       for (std::size_t k = 0; k < last_elites_.size(); ++k)
-        if (auto c = configuration_of(last_elites_[k])) start.push_back({std::move(*c), last_models_[k]});
+        if (auto c = configuration_of(last_elites_[k]))
+          start.push_back({std::move(*c), warm == WarmStart::Widen ? std::nullopt : std::optional(last_models_[k])});
       return start;
     }
     const int planned = irace_iterations(chocolate_space().size());

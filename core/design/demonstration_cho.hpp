@@ -40,12 +40,14 @@ enum class WarmStart {
   Continue, // no new start: each irace goes on from the last one's elites and their models
   Restart,  // Continue while t falls; after an iteration that brought no lower t, Elites (a new
             // race with fresh uniform samples and models), since the continued race has stalled
+  Widen,    // Continue while t falls; after an iteration that brought no lower t, the same elites
+            // go on with irace's initial sampling models (full spreads, even probabilities)
 };
-// "none", "elites", "archive", "models", "continue", "restart".
+// "none", "elites", "archive", "models", "continue", "restart", "widen".
 std::string_view warm_start_name(WarmStart warm);
 std::optional<WarmStart> warm_start_named(std::string_view name);
 std::vector<std::string> warm_start_names();
-std::string warm_start_choices();  // "none, elites, archive, models, continue or restart"
+std::string warm_start_choices();  // "none, elites, archive, models, continue, restart or widen"
 
 // Why a design ended.
 enum class DemoChoEnd {

@@ -314,7 +314,7 @@ TEST_CASE("incremental Demonstration-Cho gives the same design with the cache of
 TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design, whatever its warm start") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart}) {
+  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen}) {
     CAPTURE(design::warm_start_name(warm));
     design::DemoChoSettings settings = incremental(3);
     settings.budget_per_iteration = 300;
@@ -496,6 +496,31 @@ TEST_CASE("the restart warm start goes on like continue until an iteration bring
   CHECK(restarted[stall + 1].design != continued[stall + 1].design);
 }
 
+TEST_CASE("the widen warm start goes on like continue until an iteration brings no lower t, then its elites sample with full spreads") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  std::map<design::WarmStart, design::DemoChoResult> results;
+  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Widen, design::WarmStart::Restart}) {
+    design::DemoChoSettings settings = incremental(6);
+    settings.budget_per_iteration = 300;
+    settings.patience = 0;
+    settings.warm_start = warm;
+    results[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  }
+  const auto& continued = results[design::WarmStart::Continue].events;
+  const auto& widened = results[design::WarmStart::Widen].events;
+  const auto& restarted = results[design::WarmStart::Restart].events;
+  REQUIRE(widened.size() == 7);
+  std::size_t stall = 1;
+  while (stall < continued.size() && continued[stall].best_t < continued[stall - 1].best_t) ++stall;
+  REQUIRE(stall + 1 < continued.size());
+  CAPTURE(stall);
+  for (std::size_t i = 0; i <= stall; ++i) CHECK(widened[i].design == continued[i].design);
+  // After the stall it is neither the continued race (shrunk models) nor a new race (uniform samples).
+  CHECK(widened[stall + 1].design != continued[stall + 1].design);
+  CHECK(widened[stall + 1].design != restarted[stall + 1].design);
+}
+
 TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
@@ -549,7 +574,7 @@ TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
   for (const auto w : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models,
-                       design::WarmStart::Continue, design::WarmStart::Restart})
+                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen})
     CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
   for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
                        design::DemoChoEnd::Budget, design::DemoChoEnd::Stopped})
