@@ -21,6 +21,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # (arena/validation.cpp).
   add_compile_options(-Wno-bitwise-instead-of-logical)
 endif()
+if(SMS_FUZZ OR SMS_SANITIZE)
+  # nlohmann's own checks (a missing key read from a const object, an iterator past the end) are
+  # asserts that NDEBUG removes, leaving undefined behaviour the sanitizers see only sometimes: in
+  # the builds that hunt faults they stop the run where the misuse is.
+  # (A function-like macro: CMake's compile definitions drop those, so it is a compile option.)
+  add_compile_options("-DJSON_ASSERT(x)=((x)?(void)0:__builtin_trap())")
+endif()
 if(SMS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

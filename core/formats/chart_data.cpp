@@ -11,9 +11,10 @@ namespace sms {
 namespace {
 
 using nlohmann::json;
+using json_fields::member;
 using json_fields::parse_object;
 
-std::string format_of(const json& doc) { return doc.contains("format") && doc["format"].is_string() ? doc["format"].get<std::string>() : ""; }
+std::string format_of(const json& doc) { return json_fields::string_or(doc, "format"); }
 
 bool numbers(const json& array, std::vector<double>& out) {
   if (!array.is_array()) return false;
@@ -31,7 +32,7 @@ std::string title_of(const json& doc) {
 }
 
 // Version 1 of experiment.json had one Demonstration-Cho, the thesis's loop, named demo-cho.
-bool version_1(const json& doc) { return !doc.contains("version") || doc["version"] == 1; }
+bool version_1(const json& doc) { return !doc.contains("version") || member(doc, "version") == 1; }
 
 }  // namespace
 
@@ -43,43 +44,43 @@ SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
   const bool simulations = axis == TPlotAxis::Simulations;
   const std::string format = format_of(*doc);
   if (format == "swarm-mission-studio/design") {
-    if (doc->value("method", std::string()) != "demo-cho" || !(*doc)["t_curve"].is_array()) {
+    if (doc->value("method", std::string()) != "demo-cho" || !member(*doc, "t_curve").is_array()) {
       out.error = "this design result has no t-curve (only Demonstration-Cho designs have one)";
       return out;
     }
     // Files without a protocol ran the thesis's loop.
-    const std::string protocol = doc->contains("protocol") && (*doc)["protocol"].is_string() ? (*doc)["protocol"].get<std::string>() : "thesis";
+    const std::string protocol = json_fields::string_or(*doc, "protocol", "thesis");
     NamedSeries curve{"design", {}, {}, protocol == "thesis" ? "demo-cho-thesis" : "demo-cho"};
-    for (const json& event : (*doc)["t_curve"]) {
-      if (!event.is_object() || !event.contains("t") || !event["t"].is_number()) {
+    for (const json& event : member(*doc, "t_curve")) {
+      if (!member(event, "t").is_number()) {
         out.error = "/t_curve: every event needs a number \"t\"";
         return out;
       }
-      curve.values.push_back(event["t"].get<double>());
+      curve.values.push_back(member(event, "t").get<double>());
       if (!simulations) continue;
-      if (!event.contains("runs_used") || !event["runs_used"].is_number()) {
+      if (!member(event, "runs_used").is_number()) {
         out.error = "/t_curve: every event needs a number \"runs_used\" to be drawn over simulations";
         return out;
       }
-      curve.x.push_back(event["runs_used"].get<double>());
+      curve.x.push_back(member(event, "runs_used").get<double>());
     }
     out.series.push_back(std::move(curve));
   } else if (format == "swarm-mission-studio/experiment") {
-    const json& designs = (*doc)["designs"];
+    const json& designs = member(*doc, "designs");
     for (std::size_t k = 0; designs.is_array() && k < designs.size(); ++k) {
       const json& d = designs[k];
       if (!d.is_object() || !d.contains("t_curve")) continue;
-      std::string method = d.contains("method") && d["method"].is_string() ? d["method"].get<std::string>() : "demo-cho";
+      std::string method = json_fields::string_or(d, "method", "demo-cho");
       if (version_1(*doc) && method == "demo-cho") method = "demo-cho-thesis";
-      const int number = d.contains("design") && d["design"].is_number_integer() ? d["design"].get<int>() : static_cast<int>(k) + 1;
+      const int number = static_cast<int>(json_fields::integer_or(d, "design", static_cast<long long>(k) + 1));
       NamedSeries curve{method + " " + std::to_string(number), {}, {}, method};
       const std::string where = "/designs/" + std::to_string(k);
-      if (!numbers(d["t_curve"], curve.values)) {
+      if (!numbers(member(d, "t_curve"), curve.values)) {
         out.error = where + "/t_curve: must be an array of numbers";
         out.series.clear();
         return out;
       }
-      if (simulations && (!d.contains("simulations") || !numbers(d["simulations"], curve.x) || curve.x.size() != curve.values.size())) {
+      if (simulations && (!numbers(member(d, "simulations"), curve.x) || curve.x.size() != curve.values.size())) {
         out.error = where + ": no simulations per iteration (an experiment written before they were recorded); draw it over iterations";
         out.series.clear();
         return out;
@@ -102,23 +103,23 @@ SeriesRead read_method_scores(std::string_view text) {
     return out;
   }
   out.title = title_of(*doc);
-  const json& designs = (*doc)["designs"];
+  const json& designs = member(*doc, "designs");
   if (!designs.is_array() || designs.empty()) {
     out.error = "/designs: the experiment has no designs";
     return out;
   }
   for (std::size_t k = 0; k < designs.size(); ++k) {
     const json& d = designs[k];
-    if (!d.is_object() || !d.contains("method") || !d["method"].is_string() || !d.contains("score") || !d["score"].is_number()) {
+    if (!member(d, "method").is_string() || !member(d, "score").is_number()) {
       out.error = "/designs/" + std::to_string(k) + ": needs a string \"method\" and a number \"score\"";
       out.series.clear();
       return out;
     }
-    std::string method = d["method"].get<std::string>();
+    std::string method = member(d, "method").get<std::string>();
     if (version_1(*doc) && method == "demo-cho") method = "demo-cho-thesis";
     auto it = std::find_if(out.series.begin(), out.series.end(), [&](const NamedSeries& s) { return s.label == method; });
     if (it == out.series.end()) it = out.series.insert(out.series.end(), NamedSeries{method, {}, {}, {}});
-    it->values.push_back(d["score"].get<double>());
+    it->values.push_back(member(d, "score").get<double>());
   }
   return out;
 }
@@ -146,16 +147,16 @@ std::optional<TraceFile> read_trace_json(std::string_view text, std::string& err
     return true;
   };
   TraceFile trace;
-  trace.ticks_per_second = doc->value("ticks_per_second", 10);
-  if (!poses((*doc)["start"], "/start", trace.start)) return std::nullopt;
-  const json& ticks = (*doc)["ticks"];
+  trace.ticks_per_second = static_cast<int>(json_fields::integer_or(*doc, "ticks_per_second", 10));
+  if (!poses(member(*doc, "start"), "/start", trace.start)) return std::nullopt;
+  const json& ticks = member(*doc, "ticks");
   if (!ticks.is_array()) {
     error = "/ticks: must be an array";
     return std::nullopt;
   }
   for (std::size_t k = 0; k < ticks.size(); ++k) {
     trace.ticks.emplace_back();
-    if (!ticks[k].is_object() || !poses(ticks[k]["poses"], "/ticks/" + std::to_string(k) + "/poses", trace.ticks.back())) {
+    if (!ticks[k].is_object() || !poses(member(ticks[k], "poses"), "/ticks/" + std::to_string(k) + "/poses", trace.ticks.back())) {
       if (error.empty()) error = "/ticks/" + std::to_string(k) + ": must be an object with \"poses\"";
       return std::nullopt;
     }

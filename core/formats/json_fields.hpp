@@ -35,6 +35,15 @@ std::string string_or(const Json& doc, const char* key, const std::string& fallb
   return it != doc.end() && it->is_string() ? it->template get<std::string>() : fallback;
 }
 
+// doc[key] when doc is an object that has it, else null. On a const json, nlohmann's
+// operator[] with a key that is not there is undefined behaviour (it reads past the object).
+inline const json& member(const json& doc, const char* key) {
+  static const json null_value;
+  if (!doc.is_object()) return null_value;
+  const auto it = doc.find(key);
+  return it != doc.end() ? *it : null_value;
+}
+
 // doc[key] when doc is an object and that is an integer, else `fallback`.
 template <typename Json>
 long long integer_or(const Json& doc, const char* key, long long fallback) {

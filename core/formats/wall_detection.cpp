@@ -146,12 +146,14 @@ std::vector<bool> match_walls(const std::vector<BoxEntity>& boxes, const ArenaSh
   std::vector<bool> flags(boxes.size(), false);
   for (const Wall& wall : walls(shape)) {
     for (std::size_t i = 0; i < boxes.size(); ++i) {
-      if (flags[i]) continue;
-      const BoxSegment seg = as_segment(boxes[i]);
-      const double direction = degrees_to_radians(seg.direction_deg);
-      const bool parallel = std::abs(std::sin(direction - (wall.normal_angle + kPi / 2))) < 0.01;
-      if ((boxes[i].center - wall.footprint.center).norm() < 0.002 && std::abs(seg.length - wall.footprint.height) < 0.002 &&
-          parallel) {
+      if (flags[i] || (boxes[i].center - wall.footprint.center).norm() >= 0.002) continue;
+      // The box's extent along the wall, whichever of its sides is the longer: a wall may be
+      // thicker than it is long, and the box then reads as a segment across it.
+      const double yaw_from_normal = degrees_to_radians(boxes[i].yaw_deg) - wall.normal_angle;
+      const bool x_along_normal = std::abs(std::sin(yaw_from_normal)) < 0.01;
+      const bool y_along_normal = std::abs(std::cos(yaw_from_normal)) < 0.01;
+      const double length = x_along_normal ? boxes[i].size_y : y_along_normal ? boxes[i].size_x : -1;
+      if (std::abs(length - wall.footprint.height) < 0.002) {
         flags[i] = true;
         break;
       }

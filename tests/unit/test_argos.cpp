@@ -84,6 +84,17 @@ TEST_CASE("placed robots keep their pose in the file") {
   CHECK(back.arena->placed_robots == arena.placed_robots);
 }
 
+TEST_CASE("walls thicker than they are long read back as walls, not obstacles") {
+  Arena arena;
+  arena.shape.wall_thickness = 1.01;  // more than the side of 0.66: the box's long side is its thickness
+  const std::string text = write_arena_argos(arena);
+  const auto back = read_arena_argos(text);
+  REQUIRE_MESSAGE(back.arena, all(back.problems));
+  CHECK(back.arena->obstacles.empty());
+  CHECK(back.arena->shape.wall_thickness == Approx(1.01));
+  CHECK(write_arena_argos(*back.arena) == text);
+}
+
 TEST_CASE("shapes are recognised from walls alone (files without our metadata)") {
   auto check_shape = [](ArenaShape shape) {
     Arena arena;
