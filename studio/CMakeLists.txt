@@ -32,13 +32,17 @@ file(READ ${PROJECT_SOURCE_DIR}/docs/openapi.yaml SMS_OPENAPI_YAML)
 configure_file(server/openapi_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/openapi.yaml)
 
+# A design's run cache as a file (design --resume, the server's jobs): no database.
+add_library(sms_run_files STATIC store/run_cache_store.cpp)
+target_include_directories(sms_run_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sms_run_files PUBLIC sms_core)
+
 # The server: SQLite store, REST (cpp-httplib), WebSocket (Boost.Beast) and design jobs.
 # A library so the integration tests can use the store directly.
 add_library(sms_server STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp
   store/sqlite.cpp
   store/studio_store.cpp
-  store/run_cache_store.cpp
   server/access_policy.cpp
   server/arena_service.cpp
   server/job_manager.cpp
@@ -50,7 +54,7 @@ add_library(sms_server STATIC
   server/launched_design.cpp
 )
 target_include_directories(sms_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sms_server PUBLIC sms_core sms_render nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
+target_link_libraries(sms_server PUBLIC sms_core sms_run_files sms_render nlohmann_json::nlohmann_json PRIVATE PkgConfig::HTTPLIB PkgConfig::SQLITE3 Boost::headers Threads::Threads)
 
 # The desktop builder's UI (Dear ImGui windows over the core's Arena), shared by the window
 # and `studio render-ui`.
@@ -87,12 +91,17 @@ add_executable(studio
   cli/resume_mismatch.cpp
   cli/experiment_report.cpp
   cli/stop_on_signals.cpp
-  cli/serve_command.cpp
   cli/render_commands.cpp
-  cli/desktop_command.cpp
+  cli/sibling_program.cpp
   cli/evaluator_choice.cpp
 )
-target_link_libraries(studio PRIVATE sms_core sms_server sms_render sms_desktop_ui CLI11::CLI11)
+target_link_libraries(studio PRIVATE sms_core sms_run_files sms_render sms_desktop_ui CLI11::CLI11)
+
+# `studio serve` runs this program in its place (cli/sibling_program.hpp): the server's
+# libraries (cpp-httplib with OpenSSL and brotli, SQLite) load for it alone.
+add_executable(studio-serve serve_main.cpp cli/serve_command.cpp cli/sibling_program.cpp)
+target_link_libraries(studio-serve PRIVATE sms_server CLI11::CLI11 Threads::Threads)
+target_compile_definitions(studio-serve PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 
 # One design over many machines (docs/cluster.md): Open MPI, optional. Without it the studio
 # is the same but for mpirun.
@@ -107,8 +116,14 @@ add_library(sms_cluster_base STATIC cluster/wire.cpp cluster/worker_pool.cpp)
 target_include_directories(sms_cluster_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_cluster_base PUBLIC sms_core Threads::Threads)
 if(MPI_CXX_FOUND)
-  add_library(sms_cluster STATIC cluster/mpi_world.cpp cluster/mpi_protocol.cpp cluster/mpi_evaluator.cpp cluster/mpi_worker.cpp)
-  target_link_libraries(sms_cluster PUBLIC sms_cluster_base MPI::MPI_CXX Threads::Threads)
+  # The MPI library is loaded when mpirun started the process (cluster/mpi_library.cpp), not
+  # linked: MPI's headers here, and the runtime name of the library found (libmpi.so.40).
+  get_filename_component(SMS_MPI_REAL "${MPI_mpi_LIBRARY}" REALPATH)
+  string(REGEX REPLACE "(\\.so\\.[0-9]+)(\\.[0-9]+)*$" "\\1" SMS_MPI_RUNTIME "${SMS_MPI_REAL}")
+  add_library(sms_cluster STATIC cluster/mpi_library.cpp cluster/mpi_world.cpp cluster/mpi_protocol.cpp cluster/mpi_evaluator.cpp cluster/mpi_worker.cpp)
+  target_include_directories(sms_cluster PUBLIC ${MPI_CXX_INCLUDE_DIRS})
+  target_compile_definitions(sms_cluster PUBLIC ${MPI_CXX_COMPILE_DEFINITIONS} PRIVATE SMS_MPI_LIBRARY="${SMS_MPI_RUNTIME}")
+  target_link_libraries(sms_cluster PUBLIC sms_cluster_base Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
   target_link_libraries(studio PRIVATE sms_cluster)
   target_compile_definitions(studio PRIVATE SMS_HAVE_MPI)
   set(SMS_HAVE_MPI ON PARENT_SCOPE)

@@ -68,7 +68,7 @@ add_executable(server_tests
 target_link_libraries(server_tests PRIVATE sms_server doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)
 target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(server_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
-add_dependencies(server_tests studio)
+add_dependencies(server_tests studio studio-serve)
 doctest_discover_tests(server_tests TEST_PREFIX "server." PROPERTIES TIMEOUT 600)
 
 # The off-screen renderer (OSMesa + ImGui): pixels, golden images, limits.

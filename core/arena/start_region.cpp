@@ -38,12 +38,11 @@ bool StartRegion::contains(const Vec2& p) const {
   return in_spawn && robot_fits(p, epuck::kRadius);
 }
 
-double StartRegion::area() const {
-  // 1 cm cells (about 1% on a region of 0.1 m^2), coarser for very large arenas so that one
-  // call stays under a quarter of a million probes.
+double StartRegion::area(double cell) const {
+  // Coarser cells for very large arenas, so that one call stays under a quarter of a million probes.
   const double extent = outer_radius(arena_.shape);
   if (!(extent > 0) || !std::isfinite(extent)) return 0;
-  const double step = std::max(0.01, 2 * extent / 500);
+  const double step = std::max(cell, 2 * extent / 500);
   const int cells = static_cast<int>(std::ceil(2 * extent / step));
   long inside = 0;
   for (int i = 0; i < cells; ++i) {
@@ -57,9 +56,9 @@ double StartRegion::area() const {
   return inside * step * step;
 }
 
-int StartRegion::capacity() const {
+int StartRegion::capacity(double cell) const {
   const double footprint = kPi * epuck::kRadius * epuck::kRadius;
-  const double centres = area();
+  const double centres = area(cell);
   if (centres <= 0) return 0;
   const double dilated = centres + 2 * std::sqrt(kPi * centres) * epuck::kRadius + footprint;
   return static_cast<int>(0.5 * dilated / footprint);

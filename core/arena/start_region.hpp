@@ -18,12 +18,13 @@ class StartRegion {
   bool contains(const Vec2& p) const;
   // A disc of the given radius at p fits inside the walls and touches no obstacle.
   bool robot_fits(const Vec2& p, double radius) const;
-  // Area (m^2) of the region where a robot centre may be, measured on a 1 cm grid (coarser past 5 m).
-  double area() const;
+  // Area (m^2) of the region where a robot centre may be, measured on a grid of `cell` (1 cm:
+  // about 1% on a region of 0.1 m^2; coarser past 5 m).
+  double area(double cell = 0.01) const;
   // How many robots random sequential placement can be expected to fit there: half the
   // (body-dilated) area over one robot's footprint, since random packing of discs jams near
   // 55% coverage.
-  int capacity() const;
+  int capacity(double cell = 0.01) const;
 
  private:
   // The floor as half-planes normal . p <= offset (unit outward normals): a disc of radius r

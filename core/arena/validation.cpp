@@ -215,7 +215,12 @@ class Checker {
     }
     const int needed = arena_.mission.robots - placed;
     if (needed <= 0 || arena_.mission.robots > 1000) return;
-    const int capacity = StartRegion(arena_).capacity() - placed;
+    const StartRegion region(arena_);
+    // Every `studio simulate` validates its arena: a count on 4 cm cells (a sixteenth of the
+    // probes) settles the usual case of a region far larger than needed; only a close one is
+    // measured on the fine grid.
+    if (region.capacity(0.04) - placed >= needed + needed / 4 + 5) return;
+    const int capacity = region.capacity() - placed;
     if (capacity < needed) {
       const std::string where = arena_.spawns.empty() ? "/mission/robots" : "/spawns";
       error(where, std::string(arena_.spawns.empty() ? "the default start disc (r 1.2 m)" : "the spawn areas") + " can hold about " + std::to_string(std::max(capacity, 0)) + " robots but " + std::to_string(needed) + " must start there");

@@ -16,9 +16,8 @@
 #include "studio/cli/calibrate_command.hpp"
 #include "studio/cli/design_command.hpp"
 #include "studio/cli/experiment_command.hpp"
-#include "studio/cli/desktop_command.hpp"
 #include "studio/cli/render_commands.hpp"
-#include "studio/cli/serve_command.hpp"
+#include "studio/cli/sibling_program.hpp"
 #include "studio/cli/simulate_command.hpp"
 
 namespace sms::cli {
@@ -130,8 +129,13 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_design(app, exit_code);
   add_experiment(app, exit_code);
   add_render_commands(app, exit_code);
-  add_desktop(app, exit_code);
-  add_serve(app, exit_code);
+  add_forwarded_subcommand(app, "desktop", "Open the builder in a desktop window (GLFW + Dear ImGui); studio desktop --help lists its options",
+                           "studio-desktop",
+                           "the desktop window (studio-desktop) was not built here: it needs GLFW and OpenGL (scripts/setup.sh installs "
+                           "them); `studio render-ui` draws the builder off-screen",
+                           exit_code);
+  add_forwarded_subcommand(app, "serve", "Run the web studio: REST API, WebSocket and the browser editor, with a SQLite store",
+                           "studio-serve", "the server (studio-serve) is not installed beside this studio program", exit_code);
 }
 
 }  // namespace sms::cli

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "studio/cli/commands.hpp"
+#include "studio/cli/sibling_program.hpp"
 #include "studio/server/access_policy.hpp"
 #include "studio/server/launched_design.hpp"
 #include "studio/server/studio_server.hpp"
@@ -37,7 +38,7 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-// --job-launch: its words, and this very studio as the program the launcher runs.
+// --job-launch: its words, and the studio program beside this server as what the launcher runs.
 bool configure_launch(ServeOptions& o, int& exit_code) {
   o.server.jobs.launch = server::split_launch_command(o.job_launch);
   if (o.server.jobs.launch.empty()) return true;
@@ -46,13 +47,13 @@ bool configure_launch(ServeOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return false;
   }
-  std::error_code ec;
-  o.server.jobs.studio_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
-  if (ec) {
-    std::cerr << "studio serve: --job-launch: cannot tell where this studio program is: " << ec.message() << "\n";
+  const std::filesystem::path studio = sibling_program("studio");
+  if (studio.empty() || access(studio.c_str(), X_OK) != 0) {
+    std::cerr << "studio serve: --job-launch: cannot find the studio program beside this server (" << studio.string() << ")\n";
     exit_code = kExitIo;
     return false;
   }
+  o.server.jobs.studio_binary = studio.string();
   return true;
 }
 
@@ -114,8 +115,8 @@ void serve(ServeOptions& o, int& exit_code) {
 
 }  // namespace
 
-void add_serve(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("serve", "Run the web studio: REST API, WebSocket and the browser editor, with a SQLite store");
+void configure_serve(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = &app;
   auto o = std::make_shared<ServeOptions>();
   cmd->add_option("--host", o->server.host, "Address to bind; anything but loopback needs --token")->capture_default_str();
   cmd->add_option("--port", o->server.port, "HTTP port (0: any free one, printed at start)")->check(CLI::Range(0, 65535))->capture_default_str();

@@ -5,6 +5,8 @@ class App;
 
 namespace sms::cli {
 
-void add_serve(CLI::App& app, int& exit_code);
+// `studio serve`'s options and action, on the root of studio-serve (studio/serve_main.cpp),
+// which `studio serve` runs in its place.
+void configure_serve(CLI::App& app, int& exit_code);
 
 }  // namespace sms::cli

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "studio/cluster/mpi_library.hpp"
 #include "studio/cluster/mpi_protocol.hpp"
 
 namespace sms::cluster {
@@ -52,7 +53,7 @@ Reply next_reply(MpiWorld& world, const std::map<int, int>& owing, std::chrono::
 
 struct PendingSend {
   Bytes bytes;
-  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Request request = mpi().request_null;
 };
 
 }  // namespace
@@ -128,7 +129,7 @@ std::vector<exec::Outcome> MpiEvaluator::gather(const std::vector<exec::Experime
     const Chunk chunk{next, {batch.begin() + static_cast<std::ptrdiff_t>(next), batch.begin() + static_cast<std::ptrdiff_t>(end)}};
     next = end;
     PendingSend& s = sends.emplace_back(PendingSend{encode(chunk)});
-    MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, rank, protocol::kWork, MPI_COMM_WORLD, &s.request);
+    mpi().Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), mpi().byte, rank, protocol::kWork, mpi().comm_world, &s.request);
     ++owing[rank];
     ++traffic_.chunks;
     traffic_.bytes_sent += s.bytes.size();
@@ -157,7 +158,7 @@ std::vector<exec::Outcome> MpiEvaluator::gather(const std::vector<exec::Experime
     hand_out(reply.rank);
     sends.remove_if([](PendingSend& s) {
       int done = 0;
-      MPI_Test(&s.request, &done, MPI_STATUS_IGNORE);
+      mpi().Test(&s.request, &done, MPI_STATUS_IGNORE);
       return done != 0;
     });
   }

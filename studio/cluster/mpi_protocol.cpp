@@ -1,4 +1,5 @@
 #include "studio/cluster/mpi_protocol.hpp"
+#include "studio/cluster/mpi_library.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +24,7 @@ std::optional<MPI_Status> probe_until(int source, int tag, std::chrono::steady_c
   MPI_Status status;
   for (;;) {
     int found = 0;
-    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &found, &status);
+    mpi().Iprobe(source, tag, mpi().comm_world, &found, &status);
     if (found) return status;
     if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
     backoff.pause();
@@ -32,9 +33,9 @@ std::optional<MPI_Status> probe_until(int source, int tag, std::chrono::steady_c
 
 Bytes receive(const MPI_Status& probed) {
   int size = 0;
-  MPI_Get_count(&probed, MPI_BYTE, &size);
+  mpi().Get_count(&probed, mpi().byte, &size);
   Bytes bytes(static_cast<std::size_t>(size));
-  MPI_Recv(bytes.data(), size, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  mpi().Recv(bytes.data(), size, mpi().byte, probed.MPI_SOURCE, probed.MPI_TAG, mpi().comm_world, MPI_STATUS_IGNORE);
   return bytes;
 }
 
@@ -42,7 +43,7 @@ void wait(MPI_Request& request) {
   Backoff backoff;
   for (;;) {
     int done = 0;
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    mpi().Test(&request, &done, MPI_STATUS_IGNORE);
     if (done) return;
     backoff.pause();
   }
@@ -50,7 +51,7 @@ void wait(MPI_Request& request) {
 
 void send(const Bytes& bytes, int destination, int tag) {
   MPI_Request request;
-  MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD, &request);
+  mpi().Isend(bytes.data(), static_cast<int>(bytes.size()), mpi().byte, destination, tag, mpi().comm_world, &request);
   wait(request);
 }
 

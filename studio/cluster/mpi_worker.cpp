@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "studio/cluster/mpi_library.hpp"
 #include "studio/cluster/mpi_protocol.hpp"
 #include "studio/cluster/worker_pool.hpp"
 
@@ -68,7 +69,7 @@ int run_worker(MpiWorld&) {
       while (auto finished = pool->take_finished(std::chrono::microseconds(0))) send_finished(*finished);
     int found = 0;
     MPI_Status status;
-    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &found, &status);
+    mpi().Iprobe(0, MPI_ANY_TAG, mpi().comm_world, &found, &status);
     if (!found) {
       if (pool && pool->busy()) {
         if (auto finished = pool->take_finished(std::chrono::microseconds(500))) send_finished(*finished);

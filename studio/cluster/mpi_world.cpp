@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "studio/cluster/mpi_library.hpp"
 #include "studio/cluster/mpi_protocol.hpp"
 
 namespace sms::cluster {
@@ -22,23 +23,23 @@ bool launched_by_mpi() {
 
 MpiWorld::MpiWorld() {
   int provided = 0;
-  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
+  if (mpi().Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
     throw std::runtime_error("MPI did not start (MPI_Init_thread failed)");
   if (provided < MPI_THREAD_SERIALIZED) {
-    MPI_Finalize();
+    mpi().Finalize();
     throw std::runtime_error("this MPI library cannot be called from more than the main thread (MPI_THREAD_SERIALIZED)");
   }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  mpi().Comm_rank(mpi().comm_world, &rank_);
+  mpi().Comm_size(mpi().comm_world, &size_);
   g_world = this;
 }
 
 MpiWorld::~MpiWorld() {
   g_world = nullptr;
-  if (broken_) MPI_Abort(MPI_COMM_WORLD, 4);  // the studio's exit code for failed runs
+  if (broken_) mpi().Abort(mpi().comm_world, 4);  // the studio's exit code for failed runs
   if (rank_ == 0)
     for (int rank = 1; rank < size_; ++rank) protocol::send({}, rank, protocol::kShutdown);
-  MPI_Finalize();
+  mpi().Finalize();
 }
 
 MpiWorld* active_world() { return g_world; }

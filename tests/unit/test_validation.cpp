@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "core/arena/presets.hpp"
+#include "core/arena/start_region.hpp"
 #include "core/arena/validation.hpp"
 #include "test_support.hpp"
 
@@ -88,6 +89,24 @@ TEST_CASE("spawn rules: placement and capacity") {
   arena = valid_arena();
   add_spawn(arena, SpawnArea{0, Quad{{3, 3}, 0.5, 0.5, 0}});
   CHECK(has_problem_at(validate(arena), "/spawns/0/center"));
+}
+
+TEST_CASE("the capacity check's coarse first count never changes its verdict") {
+  // Validation settles a region far larger than needed on 4 cm cells; the verdict must be the
+  // one the 1 cm measurement gives, near the limit and far from it.
+  for (double diameter = 0.1; diameter < 1.2; diameter += 0.02) {
+    CAPTURE(diameter);
+    Arena arena = valid_arena();
+    add_spawn(arena, SpawnArea{0, Disk{{0, 0}, diameter}});
+    const bool too_small = StartRegion(arena).capacity() < arena.mission.robots;
+    CHECK(has_problem_at(validate(arena), "/spawns") == too_small);
+  }
+  for (const PresetInfo& info : preset_catalog()) {
+    CAPTURE(info.key);
+    const Arena arena = *make_preset(info.key);
+    const StartRegion region(arena);
+    CHECK(region.capacity(0.04) == doctest::Approx(region.capacity()).epsilon(0.1));
+  }
 }
 
 TEST_CASE("obstacle rules") {

@@ -1,0 +1,67 @@
+#include "studio/cluster/mpi_library.hpp"
+
+#include <dlfcn.h>
+
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace sms::cluster {
+
+namespace {
+
+void* open_library() {
+  // RTLD_GLOBAL: Open MPI's own components, which it loads as plugins, resolve its symbols.
+  if (void* handle = dlopen(SMS_MPI_LIBRARY, RTLD_NOW | RTLD_GLOBAL)) return handle;
+  throw std::runtime_error(std::string("MPI could not be loaded (") + dlerror() + "; scripts/setup.sh installs Open MPI)");
+}
+
+void* address_of(void* handle, const char* name) {
+  void* address = dlsym(handle, name);
+  if (!address) throw std::runtime_error(std::string("the MPI library ") + SMS_MPI_LIBRARY + " has no " + name);
+  return address;
+}
+
+template <typename Function>
+void find(void* handle, const char* name, Function& out) {
+  out = reinterpret_cast<Function>(address_of(handle, name));
+}
+
+MpiLibrary load() {
+  MpiLibrary lib;
+  void* handle = open_library();
+  find(handle, "MPI_Init_thread", lib.Init_thread);
+  find(handle, "MPI_Finalize", lib.Finalize);
+  find(handle, "MPI_Abort", lib.Abort);
+  find(handle, "MPI_Comm_rank", lib.Comm_rank);
+  find(handle, "MPI_Comm_size", lib.Comm_size);
+  find(handle, "MPI_Iprobe", lib.Iprobe);
+  find(handle, "MPI_Get_count", lib.Get_count);
+  find(handle, "MPI_Recv", lib.Recv);
+  find(handle, "MPI_Isend", lib.Isend);
+  find(handle, "MPI_Test", lib.Test);
+#ifdef OPEN_MPI
+  lib.comm_world = static_cast<MPI_Comm>(address_of(handle, "ompi_mpi_comm_world"));
+  lib.byte = static_cast<MPI_Datatype>(address_of(handle, "ompi_mpi_byte"));
+  lib.request_null = static_cast<MPI_Request>(address_of(handle, "ompi_request_null"));
+#else
+  // MPICH and its kin define the handles as integer constants: no symbol behind them.
+  lib.comm_world = MPI_COMM_WORLD;
+  lib.byte = MPI_BYTE;
+  lib.request_null = MPI_REQUEST_NULL;
+#endif
+  return lib;
+}
+
+}  // namespace
+
+const MpiLibrary& mpi() {
+  static std::mutex mutex;
+  static std::optional<MpiLibrary> loaded;
+  const std::lock_guard lock(mutex);
+  if (!loaded) loaded = load();
+  return *loaded;
+}
+
+}  // namespace sms::cluster
