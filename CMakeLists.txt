@@ -59,6 +59,8 @@ find_package(PNG REQUIRED)
 add_subdirectory(core)
 if(SMS_FUZZ)
   enable_testing()
+  # Only what the fuzz targets link (the REST target links the server) is built.
+  add_subdirectory(studio EXCLUDE_FROM_ALL)
   add_subdirectory(tests/fuzz)
   return()
 endif()

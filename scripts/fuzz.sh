@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan, in build-fuzz/) and fuzzes one of them
 # for SECONDS, keeping its corpus in build-fuzz/tests/fuzz/corpus/TARGET between campaigns.
-# A crash's input is copied to tests/data/fuzz/TARGET/, which the unit tests replay once the
-# fault is fixed (tests/unit/test_fuzz_replay.cpp). Usage: scripts/fuzz.sh TARGET [SECONDS]
-# TARGET: arena_json, argos, fsm_config, weights, demo_cho_result, experiment, charts (or all)
+# A crash's input is copied to tests/data/fuzz/TARGET/, which the tests replay once the fault is
+# fixed (tests/unit/test_fuzz_replay.cpp; rest: tests/server/test_rest_replay.cpp).
+# Usage: scripts/fuzz.sh TARGET [SECONDS]
+# TARGET: arena_json, argos, fsm_config, weights, demo_cho_result, experiment, charts, rest (or all)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 target=${1:?usage: scripts/fuzz.sh TARGET [SECONDS]}
 seconds=${2:-600}
-targets=(arena_json argos fsm_config weights demo_cho_result experiment charts)
+targets=(arena_json argos fsm_config weights demo_cho_result experiment charts rest)
 if [ "$target" = all ]; then selected=("${targets[@]}"); else selected=("$target"); fi
 for t in "${selected[@]}"; do
   printf '%s\n' "${targets[@]}" | grep -qx "$t" || { echo "fuzz.sh: no target $t (${targets[*]})" >&2; exit 2; }

@@ -13,7 +13,7 @@ ctest --test-dir "$root/build" --output-on-failure -j2
 
 echo "== build (libFuzzer targets: the core under clang, ASan + UBSan)"
 "$root/scripts/build.sh" build-fuzz -DSMS_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++
-echo "== fuzz every reader (30 s each; scripts/fuzz.sh TARGET SECONDS for longer campaigns)"
+echo "== fuzz every reader and the REST API (30 s each; scripts/fuzz.sh TARGET SECONDS for longer campaigns)"
 ctest --test-dir "$root/build-fuzz" --output-on-failure -j2
 
 echo "== build (ASan + UBSan)"

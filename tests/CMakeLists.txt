@@ -64,6 +64,8 @@ add_executable(server_tests
   server/test_security.cpp
   server/test_rest_fuzz.cpp
   server/test_launched_jobs.cpp
+  server/test_rest_replay.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/rest_target.cpp
 )
 target_link_libraries(server_tests PRIVATE sms_server doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)
 target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -134,6 +134,12 @@ void configure_serve(CLI::App& app, int& exit_code) {
   cmd->add_option("--ws-queue", o->server.ws_queue, "Messages one WebSocket client may fall behind before it is dropped")
       ->check(CLI::Range(8, 1 << 20))
       ->capture_default_str();
+  cmd->add_option("--simulate-max-runs", o->server.simulate.max_runs, "Most runs one POST /api/v1/simulate may ask for (the request thread runs them)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--simulate-max-length", o->server.simulate.max_length_s, "Longest run, in seconds, POST /api/v1/simulate may ask for")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
   cmd->add_option("--http-threads", o->server.http_threads, "Threads answering HTTP requests (each keep-alive connection holds one while open)")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->callback([o, &exit_code] {
     o->server.version = SMS_VERSION;

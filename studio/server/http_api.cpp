@@ -248,7 +248,7 @@ void install_misc_routes(Routes& s, ApiContext& c) {
     for (const PresetInfo& p : preset_catalog()) items.push_back({{"key", p.key}, {"title", p.title}});
     send_json(res, 200, {{"presets", items}});
   }));
-  s.Post("/api/v1/simulate", guarded([&c](const auto& req, auto& res) { send_json(res, 200, simulate(body_of(req), c.arenas)); }));
+  s.Post("/api/v1/simulate", guarded([&c](const auto& req, auto& res) { send_json(res, 200, simulate(body_of(req), c.arenas, c.simulate_limits)); }));
 }
 
 std::string default_code(int status) {

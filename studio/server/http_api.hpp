@@ -13,6 +13,7 @@
 #include "studio/server/arena_service.hpp"
 #include "studio/server/job_manager.hpp"
 #include "studio/server/picture_service.hpp"
+#include "studio/server/simulate_service.hpp"
 
 namespace httplib {
 class Server;
@@ -54,6 +55,7 @@ struct ApiContext {
   std::function<Json()> info;
   const AccessPolicy& access;
   std::size_t max_body_bytes;
+  SimulateLimits simulate_limits;
   std::shared_ptr<Routes> routes;  // set by install_api
 };
 

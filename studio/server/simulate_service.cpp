@@ -54,7 +54,7 @@ Arena arena_of(const Json& body, ArenaService& arenas) {
 
 }  // namespace
 
-Json simulate(const Json& body, ArenaService& arenas) {
+Json simulate(const Json& body, ArenaService& arenas, const SimulateLimits& limits) {
   if (!body.is_object()) throw ApiError(400, "bad_request", "the body must be a JSON object");
   for (const auto& [key, value] : body.items()) {
     static const std::vector<std::string> known = {"arena_id", "arena", "fsm_config", "weights", "seed", "runs",
@@ -64,13 +64,13 @@ Json simulate(const Json& body, ArenaService& arenas) {
   }
   auto controllers = controllers_of(body);
   Arena arena = arena_of(body, arenas);
-  arena.mission.length_s = number_field(body, "length_s", arena.mission.length_s, 0.1, kSimulateMaxLength);
+  arena.mission.length_s = number_field(body, "length_s", arena.mission.length_s, 0.1, limits.max_length_s);
   arena.mission.robots = static_cast<int>(number_field(body, "robots", arena.mission.robots, 1, 1000));
   if (body.contains("objective")) {
     if (!body["objective"].is_string()) throw ApiError(422, "invalid_simulation", "objective must be a string", "/objective");
     arena.mission.objective = body["objective"].get<std::string>();
   }
-  const int runs = static_cast<int>(number_field(body, "runs", 1, 1, kSimulateMaxRuns));
+  const int runs = static_cast<int>(number_field(body, "runs", 1, 1, limits.max_runs));
   const auto seed = static_cast<std::uint64_t>(number_field(body, "seed", 0, 0, 9.0e15));
   const bool trace = body.contains("trace") && body["trace"].is_boolean() && body["trace"].get<bool>();
   for (const Problem& p : validate(arena))

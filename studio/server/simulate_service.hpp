@@ -6,12 +6,16 @@
 
 namespace sms::server {
 
-inline constexpr int kSimulateMaxRuns = 100;
-inline constexpr double kSimulateMaxLength = 600;  // seconds per run
+// What one request may ask for (`studio serve --simulate-max-runs`, `--simulate-max-length`):
+// the request thread does the work, so these bound what one request costs the server.
+struct SimulateLimits {
+  int max_runs = 100;
+  double max_length_s = 600;  // seconds per run
+};
 
 // body: {"arena_id" | "arena", "fsm_config" | "weights", "seed", "runs", "length_s", "robots",
 // "objective", "trace"}; returns the runs (docs/formats.md section 4) and, with "trace": true,
 // the first run's trace.
-Json simulate(const Json& body, ArenaService& arenas);
+Json simulate(const Json& body, ArenaService& arenas, const SimulateLimits& limits);
 
 }  // namespace sms::server

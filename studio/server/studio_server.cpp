@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 
@@ -55,7 +56,47 @@ Json conditions_json() {
                       {{"id", 5}, {"name", "fixed-probability"}, {"parameters", probability}}});
 }
 
+// One connection's bytes without a socket: what is read comes from the request given, what is
+// written is kept.
+class BufferedConnection : public httplib::Stream {
+ public:
+  explicit BufferedConnection(std::string_view request) : request_(request) {}
+  bool is_readable() const override { return position_ < request_.size(); }
+  bool is_writable() const override { return true; }
+  ssize_t read(char* ptr, std::size_t size) override {
+    const std::size_t n = std::min(size, request_.size() - position_);
+    std::copy_n(request_.data() + position_, n, ptr);
+    position_ += n;
+    return static_cast<ssize_t>(n);
+  }
+  ssize_t write(const char* ptr, std::size_t size) override {
+    written_.append(ptr, size);
+    return static_cast<ssize_t>(size);
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override { ip = "127.0.0.1", port = 0; }
+  void get_local_ip_and_port(std::string& ip, int& port) const override { ip = "127.0.0.1", port = 0; }
+  socket_t socket() const override { return INVALID_SOCKET; }
+  std::string take_written() { return std::move(written_); }
+
+ private:
+  std::string_view request_;
+  std::size_t position_ = 0;
+  std::string written_;
+};
+
 }  // namespace
+
+// httplib's server with one more way in: a request's bytes handled as a connection's are
+// (parsing, access checks, routing, handlers, error answers), and the response's bytes back.
+class StudioServer::HttpServer : public httplib::Server {
+ public:
+  std::string answer(std::string_view request) {
+    BufferedConnection connection(request);
+    bool closed = false;
+    process_request(connection, true, closed, [](httplib::Request&) {});
+    return connection.take_written();
+  }
+};
 
 // The jobs keep their run caches beside the store.
 JobOptions job_options(const ServerOptions& o) {
@@ -120,7 +161,7 @@ struct StudioServer::Parts {
   JobManager jobs;
   render::RenderThread renders;
   PictureService pictures;
-  httplib::Server http;
+  HttpServer http;
   std::unique_ptr<ApiContext> api;
 };
 
@@ -140,8 +181,33 @@ StudioServer::StudioServer(ServerOptions options) : options_(std::move(options))
 StudioServer::~StudioServer() { stop(); }
 
 void StudioServer::bind() {
+  install_routes();
   Parts& p = *parts_;
-  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes, nullptr});
+  if (options_.port == 0) {
+    http_port_ = p.http.bind_to_any_port(options_.host);
+  } else {
+    http_port_ = p.http.bind_to_port(options_.host, options_.port) ? options_.port : -1;
+  }
+  if (http_port_ <= 0) throw std::runtime_error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) + " (in use?)");
+  // Browsers name the port they reached us on: with --port 0 it is known only now.
+  p.access = AccessPolicy(options_.token, AccessPolicy::own_origins(options_.host, http_port_, options_.extra_origins));
+  const int wanted_ws = options_.ws_port >= 0 ? options_.ws_port : (options_.port == 0 ? 0 : options_.port + 1);
+  try {
+    ws_port_ = p.hub.listen(options_.host, wanted_ws);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot listen for WebSocket clients on " + options_.host + ":" + std::to_string(wanted_ws) + ": " + e.what());
+  }
+}
+
+std::string StudioServer::answer(std::string_view request) {
+  if (!routes_installed_) install_routes();
+  return parts_->http.answer(request);
+}
+
+void StudioServer::install_routes() {
+  routes_installed_ = true;
+  Parts& p = *parts_;
+  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes, options_.simulate, nullptr});
   p.api->info = [this] {
     Json missions = Json::array();
     for (const auto& m : missions::objective_catalog())
@@ -155,8 +221,8 @@ void StudioServer::bind() {
                 {"missions", missions},
                 {"behaviours", behaviours_json()},
                 {"conditions", conditions_json()},
-                {"limits", {{"max_body_bytes", options_.max_body_bytes}, {"simulate_max_runs", kSimulateMaxRuns},
-                            {"simulate_max_length_s", kSimulateMaxLength}, {"concurrent_jobs", options_.jobs.concurrent},
+                {"limits", {{"max_body_bytes", options_.max_body_bytes}, {"simulate_max_runs", options_.simulate.max_runs},
+                            {"simulate_max_length_s", options_.simulate.max_length_s}, {"concurrent_jobs", options_.jobs.concurrent},
                             {"max_queued_jobs", options_.jobs.max_queued}}},
                 {"token_required", parts_->access.needs_token()}};
   };
@@ -172,21 +238,6 @@ void StudioServer::bind() {
   if (!options_.web_dir.empty() && !p.http.set_mount_point("/", options_.web_dir.string()))
     throw std::runtime_error("the web directory " + options_.web_dir.string() + " does not exist");
   p.http.set_file_extension_and_mimetype_mapping("mjs", "text/javascript");
-
-  if (options_.port == 0) {
-    http_port_ = p.http.bind_to_any_port(options_.host);
-  } else {
-    http_port_ = p.http.bind_to_port(options_.host, options_.port) ? options_.port : -1;
-  }
-  if (http_port_ <= 0) throw std::runtime_error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) + " (in use?)");
-  // Browsers name the port they reached us on: with --port 0 it is known only now.
-  p.access = AccessPolicy(options_.token, AccessPolicy::own_origins(options_.host, http_port_, options_.extra_origins));
-  const int wanted_ws = options_.ws_port >= 0 ? options_.ws_port : (options_.port == 0 ? 0 : options_.port + 1);
-  try {
-    ws_port_ = p.hub.listen(options_.host, wanted_ws);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot listen for WebSocket clients on " + options_.host + ":" + std::to_string(wanted_ws) + ": " + e.what());
-  }
 }
 
 void StudioServer::run() { parts_->http.listen_after_bind(); }

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "studio/server/job_manager.hpp"
+#include "studio/server/simulate_service.hpp"
 
 namespace sms::server {
 
@@ -23,6 +25,7 @@ struct ServerOptions {
   int http_threads = 64;  // httplib holds one per open keep-alive connection
   std::size_t ws_queue = 1024;  // messages waiting for one WebSocket client before it is dropped
   JobOptions jobs;
+  SimulateLimits simulate;
   std::string version;
 };
 
@@ -36,6 +39,10 @@ class StudioServer {
   StudioServer& operator=(const StudioServer&) = delete;
 
   void bind();  // both ports; throws std::runtime_error naming the one that failed
+  // One HTTP request's bytes handled in this process, as a connection's would be, without
+  // binding a port: the response's bytes (empty when the request could not be read at all).
+  // For the REST fuzz target (tests/fuzz/rest_target.cpp); not while run() serves.
+  std::string answer(std::string_view request);
   int http_port() const { return http_port_; }
   int ws_port() const { return ws_port_; }
   int interrupted_at_start() const { return interrupted_at_start_; }
@@ -43,10 +50,14 @@ class StudioServer {
   void stop();  // from any thread
 
   struct Parts;
+  class HttpServer;
 
  private:
+  void install_routes();  // the API and the web directory on the HTTP server, once
+
   ServerOptions options_;
   std::unique_ptr<Parts> parts_;
+  bool routes_installed_ = false;
   int http_port_ = 0, ws_port_ = 0, interrupted_at_start_ = 0;
 };
 

@@ -12,5 +12,6 @@ trap 'rm -rf "$seeds"' EXIT
 bash "$here/seeds.sh" "$target" "$seeds"
 mkdir -p "$corpus/$target" "$corpus/artifacts"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$here/lsan.supp
 "$fuzzer" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$corpus/artifacts/$target-" "$corpus/$target" "$seeds" 2>&1 | grep -E "^#|stat::|ERROR|==[0-9]+==|SUMMARY|crash|Test unit" | tail -25
