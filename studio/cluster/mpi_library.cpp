@@ -1,11 +1,9 @@
 #include "studio/cluster/mpi_library.hpp"
 
-#include <dlfcn.h>
-
-#include <mutex>
-#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "studio/dynamic_library.hpp"
 
 namespace sms::cluster {
 
@@ -17,15 +15,19 @@ void* open_library() {
   throw std::runtime_error(std::string("MPI could not be loaded (") + dlerror() + "; scripts/setup.sh installs Open MPI)");
 }
 
-void* address_of(void* handle, const char* name) {
-  void* address = dlsym(handle, name);
-  if (!address) throw std::runtime_error(std::string("the MPI library ") + SMS_MPI_LIBRARY + " has no " + name);
-  return address;
-}
+[[noreturn]] void lacks(const char* name) { throw std::runtime_error(std::string("the MPI library ") + SMS_MPI_LIBRARY + " has no " + name); }
 
 template <typename Function>
 void find(void* handle, const char* name, Function& out) {
-  out = reinterpret_cast<Function>(address_of(handle, name));
+  if (!find_symbol(handle, name, out)) lacks(name);
+}
+
+// Open MPI's predefined handles are the addresses of its globals.
+template <typename Handle>
+void find_handle(void* handle, const char* name, Handle& out) {
+  void* address = dlsym(handle, name);
+  if (!address) lacks(name);
+  out = static_cast<Handle>(address);
 }
 
 MpiLibrary load() {
@@ -42,9 +44,9 @@ MpiLibrary load() {
   find(handle, "MPI_Isend", lib.Isend);
   find(handle, "MPI_Test", lib.Test);
 #ifdef OPEN_MPI
-  lib.comm_world = static_cast<MPI_Comm>(address_of(handle, "ompi_mpi_comm_world"));
-  lib.byte = static_cast<MPI_Datatype>(address_of(handle, "ompi_mpi_byte"));
-  lib.request_null = static_cast<MPI_Request>(address_of(handle, "ompi_request_null"));
+  find_handle(handle, "ompi_mpi_comm_world", lib.comm_world);
+  find_handle(handle, "ompi_mpi_byte", lib.byte);
+  find_handle(handle, "ompi_request_null", lib.request_null);
 #else
   // MPICH and its kin define the handles as integer constants: no symbol behind them.
   lib.comm_world = MPI_COMM_WORLD;
@@ -56,12 +58,6 @@ MpiLibrary load() {
 
 }  // namespace
 
-const MpiLibrary& mpi() {
-  static std::mutex mutex;
-  static std::optional<MpiLibrary> loaded;
-  const std::lock_guard lock(mutex);
-  if (!loaded) loaded = load();
-  return *loaded;
-}
+const MpiLibrary& mpi() { return load_once(load); }
 
 }  // namespace sms::cluster

@@ -1,11 +1,8 @@
 #include "studio/render/osmesa_library.hpp"
 
-#include <dlfcn.h>
-
-#include <mutex>
-#include <optional>
 #include <string>
 
+#include "studio/dynamic_library.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 
 namespace sms::render {
@@ -26,9 +23,7 @@ void* open_library() {
 
 template <typename Function>
 void find(void* handle, const char* name, Function& out) {
-  void* address = dlsym(handle, name);
-  if (!address) throw RenderError(std::string("libOSMesa has no ") + name);
-  out = reinterpret_cast<Function>(address);
+  if (!find_symbol(handle, name, out)) throw RenderError(std::string("libOSMesa has no ") + name);
 }
 
 OsmesaLibrary load() {
@@ -66,14 +61,6 @@ OsmesaLibrary load() {
 
 }  // namespace
 
-const OsmesaLibrary& osmesa_library() {
-  // Not a function-local static initialised by load(): a failed load must throw every time,
-  // not only the first.
-  static std::mutex mutex;
-  static std::optional<OsmesaLibrary> loaded;
-  const std::lock_guard lock(mutex);
-  if (!loaded) loaded = load();
-  return *loaded;
-}
+const OsmesaLibrary& osmesa_library() { return load_once(load); }
 
 }  // namespace sms::render

@@ -473,52 +473,30 @@ TEST_CASE("the incremental protocol's warm starts race what earlier iterations f
       for (std::size_t j = 1; j < i; ++j) CHECK(r.events[i].design != r.events[j].design);
 }
 
-TEST_CASE("the restart warm start goes on like continue until an iteration brings no lower t, then races anew") {
+TEST_CASE("the restart and widen warm starts go on like continue until an iteration brings no lower t, then search anew") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  std::map<design::WarmStart, design::DemoChoResult> results;
-  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart}) {
+  std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
+  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen}) {
     design::DemoChoSettings settings = incremental(6);
     settings.budget_per_iteration = 300;
     settings.patience = 0;
     settings.warm_start = warm;
-    results[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr);
+    events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
+    REQUIRE(events[warm].size() == 7);
   }
-  const auto& continued = results[design::WarmStart::Continue].events;
-  const auto& restarted = results[design::WarmStart::Restart].events;
-  REQUIRE(continued.size() == 7);
-  REQUIRE(restarted.size() == 7);
+  const auto& continued = events[design::WarmStart::Continue];
   std::size_t stall = 1;
   while (stall < continued.size() && continued[stall].best_t < continued[stall - 1].best_t) ++stall;
   REQUIRE(stall + 1 < continued.size());  // at this budget the continued race stalls within six iterations
   CAPTURE(stall);
-  for (std::size_t i = 0; i <= stall; ++i) CHECK(restarted[i].design == continued[i].design);
-  CHECK(restarted[stall + 1].design != continued[stall + 1].design);
-}
-
-TEST_CASE("the widen warm start goes on like continue until an iteration brings no lower t, then its elites sample with full spreads") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  std::map<design::WarmStart, design::DemoChoResult> results;
-  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Widen, design::WarmStart::Restart}) {
-    design::DemoChoSettings settings = incremental(6);
-    settings.budget_per_iteration = 300;
-    settings.patience = 0;
-    settings.warm_start = warm;
-    results[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  for (const auto warm : {design::WarmStart::Restart, design::WarmStart::Widen}) {
+    CAPTURE(design::warm_start_name(warm));
+    for (std::size_t i = 0; i <= stall; ++i) CHECK(events[warm][i].design == continued[i].design);
+    CHECK(events[warm][stall + 1].design != continued[stall + 1].design);
   }
-  const auto& continued = results[design::WarmStart::Continue].events;
-  const auto& widened = results[design::WarmStart::Widen].events;
-  const auto& restarted = results[design::WarmStart::Restart].events;
-  REQUIRE(widened.size() == 7);
-  std::size_t stall = 1;
-  while (stall < continued.size() && continued[stall].best_t < continued[stall - 1].best_t) ++stall;
-  REQUIRE(stall + 1 < continued.size());
-  CAPTURE(stall);
-  for (std::size_t i = 0; i <= stall; ++i) CHECK(widened[i].design == continued[i].design);
-  // After the stall it is neither the continued race (shrunk models) nor a new race (uniform samples).
-  CHECK(widened[stall + 1].design != continued[stall + 1].design);
-  CHECK(widened[stall + 1].design != restarted[stall + 1].design);
+  // Widen's elites go on sampling around themselves (with full spreads): not a new uniform race.
+  CHECK(events[design::WarmStart::Widen][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
 }
 
 TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
