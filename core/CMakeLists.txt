@@ -17,13 +17,14 @@ add_library(sms_core STATIC
   formats/argos_export.cpp
   formats/argos_import.cpp
   formats/wall_detection.cpp
-  formats/fsm_config.cpp
+  control/fsm_config.cpp
   formats/run_json.cpp
   formats/design_json.cpp
   formats/irace_parameters.cpp
   formats/experiment_files.cpp
   formats/chart_data.cpp
   formats/run_cache_file.cpp
+  formats/simplified_pfsm_json.cpp
   missions/catalog.cpp
   missions/objective_factory.cpp
   missions/patch_count_objectives.cpp
@@ -33,6 +34,7 @@ add_library(sms_core STATIC
   control/behaviours.cpp
   control/conditions.cpp
   control/pfsm.cpp
+  control/pfsm_simplify.cpp
   control/evostick.cpp
   sim/static_scene.cpp
   sim/floor_map.cpp

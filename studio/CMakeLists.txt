@@ -80,6 +80,7 @@ add_executable(studio
   cli/arena_files.cpp
   cli/commands.cpp
   cli/simulate_command.cpp
+  cli/simplify_command.cpp
   cli/calibrate_command.cpp
   cli/fsm_config_argv.cpp
   cli/demo_cho_checkpoint.cpp

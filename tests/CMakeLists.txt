@@ -8,6 +8,7 @@ add_executable(unit_tests
   unit/test_arena_json.cpp
   unit/test_argos.cpp
   unit/test_fsm_config.cpp
+  unit/test_pfsm_simplify.cpp
   unit/test_presets.cpp
   unit/test_mutations.cpp
   unit/test_sensors.cpp
@@ -40,6 +41,10 @@ add_test(NAME cli.commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
 # About 2 minutes idle; 12 under ASan with both cores busy: room for a loaded CI machine.
 set_tests_properties(cli.commands PROPERTIES TIMEOUT 2700)
+# Every design in docs/results simplified, and checked to score as before (tests/cli/simplify_results.sh).
+add_test(NAME cli.simplify_results
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simplify_results.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.simplify_results PROPERTIES TIMEOUT 1200)
 
 # The simulator against the reference ARGoS3 + AutoMoDe scores (docs/fidelity.md).
 add_test(NAME sim.calibration

@@ -67,4 +67,11 @@ bool blocked_by_obstacle_or_wall(const Arena& arena, const Segment& s) {
   return false;
 }
 
+bool floor_may_show(const Arena& arena, FloorColor color) {
+  if (color == FloorColor::Gray) return true;
+  for (const FloorPatch& patch : arena.patches)
+    if (patch.color == color && area_of(patch.area) > 0) return true;
+  return false;
+}
+
 }  // namespace sms

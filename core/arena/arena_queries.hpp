@@ -20,6 +20,10 @@ double area_of(const Area& area);
 
 // Floor colour at p: the last patch containing p, grey where there is none.
 FloorColor floor_color_at(const Arena& arena, const Vec2& p);
+// Whether a ground sensor can ever read this colour on the floor: black or white where a patch
+// of it has an area; grey always (it is the floor between patches). It may say yes for a patch
+// that others cover, never no for a colour that shows.
+bool floor_may_show(const Arena& arena, FloorColor color);
 
 // True when p lies on the floor inside the walls' inner faces.
 bool inside_arena(const Arena& arena, const Vec2& p);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 
 namespace sms::design {
 

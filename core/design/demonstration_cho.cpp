@@ -11,7 +11,7 @@
 #include "core/design/min_norm_point.hpp"
 #include "core/design/name_table.hpp"
 #include "core/exec/caching_evaluator.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/random/rng.hpp"
 
 namespace sms::design {

@@ -2,7 +2,7 @@
 
 #include "core/control/evostick.hpp"
 #include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 
 namespace sms::exec {
 

@@ -7,7 +7,7 @@
 
 #include "core/arena/presets.hpp"
 #include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/sim/run.hpp"
 

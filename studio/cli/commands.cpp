@@ -10,7 +10,7 @@
 #include "core/arena/validation.hpp"
 #include "core/formats/arena_argos.hpp"
 #include "core/formats/arena_json.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/calibrate_command.hpp"
@@ -18,6 +18,7 @@
 #include "studio/cli/experiment_command.hpp"
 #include "studio/cli/render_commands.hpp"
 #include "studio/cli/sibling_program.hpp"
+#include "studio/cli/simplify_command.hpp"
 #include "studio/cli/simulate_command.hpp"
 
 namespace sms::cli {
@@ -125,6 +126,7 @@ void register_commands(CLI::App& app, int& exit_code) {
   add_export(app, exit_code);
   add_presets(app, exit_code);
   add_simulate(app, exit_code);
+  add_simplify(app, exit_code);
   add_calibrate(app, exit_code);
   add_design(app, exit_code);
   add_experiment(app, exit_code);

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "core/formats/chart_data.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/desktop/builder_ui.hpp"

@@ -7,7 +7,7 @@
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/validation.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"

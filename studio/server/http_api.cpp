@@ -6,7 +6,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/arena/presets.hpp"
 #include "studio/server/openapi_text.hpp"
 #include "studio/server/simulate_service.hpp"

@@ -1,7 +1,7 @@
 #include "studio/server/picture_service.hpp"
 
 #include "core/formats/arena_json.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
 

@@ -15,7 +15,7 @@
 #include "tests/bench/calibration_settings.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/design/chocolate_grammar.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/arena/epuck_model.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/run.hpp"

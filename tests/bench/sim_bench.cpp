@@ -14,7 +14,7 @@
 #include "tests/bench/baseline_workload.hpp"
 #include "tests/bench/hand_written.hpp"
 #include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/sim/run.hpp"
 
 namespace {

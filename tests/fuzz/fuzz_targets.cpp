@@ -9,7 +9,7 @@
 #include "core/formats/chart_data.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/experiment_files.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 
 namespace sms::fuzz {
 

@@ -15,7 +15,7 @@
 #include "core/arena/epuck.hpp"
 #include "core/arena/presets.hpp"
 #include "core/formats/chart_data.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/palette.hpp"

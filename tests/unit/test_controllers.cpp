@@ -6,7 +6,7 @@
 #include "core/control/evostick.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/control/robot_view.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/arena/epuck_model.hpp"
 
 using namespace sms;

@@ -8,7 +8,7 @@
 #include "core/design/experiment.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/formats/run_cache_file.hpp"
 #include "test_support.hpp"
 

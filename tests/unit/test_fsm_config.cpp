@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/random/rng.hpp"
 
 using namespace sms;

@@ -7,7 +7,7 @@
 
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/irace.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/formats/irace_parameters.hpp"
 #include "test_support.hpp"
 #include "core/exec/evaluator.hpp"

@@ -6,7 +6,7 @@
 #include "core/arena/validation.hpp"
 #include "core/formats/arena_argos.hpp"
 #include "core/formats/arena_json.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/random/rng.hpp"
 #include "test_support.hpp"
 #include "tests/support/mutate_text.hpp"

@@ -7,7 +7,7 @@
 #include "core/arena/arena_shape.hpp"
 #include "core/arena/presets.hpp"
 #include "core/control/pfsm.hpp"
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/sim/flush_subnormals.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/placement.hpp"

@@ -1,4 +1,4 @@
-#include "core/formats/fsm_config.hpp"
+#include "core/control/fsm_config.hpp"
 
 #include <cctype>
 #include <cmath>

@@ -1,0 +1,41 @@
+#include "core/formats/simplified_pfsm_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/control/fsm_config.hpp"
+
+namespace sms {
+
+int transition_count(const control::PfsmDescription& pfsm) {
+  int n = 0;
+  for (const auto& s : pfsm.states) n += static_cast<int>(s.transitions.size());
+  return n;
+}
+
+std::string write_simplified_pfsm_json(const control::PfsmDescription& original, const control::SimplifiedPfsm& simplified,
+                                       const std::optional<stats::TwoSampleComparison>& check) {
+  nlohmann::json removed = nlohmann::json::array();
+  for (const control::PfsmRemoval& r : simplified.removed) {
+    nlohmann::json item{{"state", r.state}, {"reason", r.reason}};
+    if (r.transition >= 0) item["transition"] = r.transition;
+    removed.push_back(item);
+  }
+  nlohmann::json out{{"fsm_config", write_fsm_config(simplified.pfsm)},
+                     {"original", write_fsm_config(original)},
+                     {"states", {original.states.size(), simplified.pfsm.states.size()}},
+                     {"transitions", {transition_count(original), transition_count(simplified.pfsm)}},
+                     {"removed", removed},
+                     {"same_random_draws", simplified.same_random_draws}};
+  if (check)
+    out["check"] = {{"runs", check->a.n},
+                    {"original_mean", check->a.mean},
+                    {"simplified_mean", check->b.mean},
+                    {"difference", check->difference},
+                    {"standard_error", check->standard_error},
+                    {"rank_sum_p", check->rank_sum_p},
+                    {"identical", check->identical},
+                    {"alike", check->alike()}};
+  return out.dump(1) + "\n";
+}
+
+}  // namespace sms
