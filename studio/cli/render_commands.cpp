@@ -8,6 +8,8 @@
 
 #include "core/formats/chart_data.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/control/pfsm_simplify.hpp"
+#include "core/formats/simplified_pfsm_json.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/desktop/builder_ui.hpp"
@@ -95,6 +97,7 @@ void render_arena(const ArenaRenderOptions& o, int& exit_code) {
 
 struct ChartOptions {
   std::string input, output, fsm_config, title;
+  std::string arena;  // render-fsm: simplify the PFSM for this arena first
   std::vector<std::string> more;  // render-tplot: further results drawn on the same axes
   std::string x_axis = "iterations";  // render-tplot: iterations or simulations
   Size size;
@@ -140,7 +143,20 @@ void render_fsm(const ChartOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  render_to(o.output, o.size, render::pfsm_picture(*parsed.pfsm, o.title.empty() ? "PFSM" : o.title), exit_code);
+  control::PfsmDescription pfsm = *parsed.pfsm;
+  std::string title = o.title.empty() ? "PFSM" : o.title;
+  if (!o.arena.empty()) {
+    auto arena = load_or_report(o.arena, exit_code);
+    if (!arena) return;
+    const control::SimplifiedPfsm simplified = control::simplify(pfsm, *arena);
+    if (!simplified.removed.empty()) {
+      const auto count = [](std::size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+      title += " (simplified for " + arena->mission.name + ": " + count(pfsm.states.size() - simplified.pfsm.states.size(), "state") + " and " +
+               count(static_cast<std::size_t>(transition_count(pfsm) - transition_count(simplified.pfsm)), "transition") + " removed)";
+      pfsm = simplified.pfsm;
+    }
+  }
+  render_to(o.output, o.size, render::pfsm_picture(pfsm, title), exit_code);
 }
 
 struct UiOptions {
@@ -221,6 +237,8 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   fsm->add_option("--fsm-config", f->fsm_config, "The PFSM, e.g. \"--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1\"")->required();
   fsm->add_option("-o,--output", f->output, "The PNG file to write")->required();
   fsm->add_option("--title", f->title, "The picture's title");
+  fsm->add_option("--arena", f->arena,
+                  "Draw the PFSM simplified for this arena (studio simplify): without the states and transitions that cannot play a part there");
   add_size(fsm, f->size);
   fsm->callback([f, &exit_code] { render_fsm(*f, exit_code); });
 }

@@ -2,14 +2,18 @@
 # Every design kept in docs/results, simplified for its mission's arena (`studio simplify`):
 # the simplified text is a valid controller, and where something was removed the two
 # controllers' scores are identical over 20 seeds when the simplifier says the random draws are
-# the same, and alike over RUNS seeds (100) otherwise (means within 3 standard errors of their
-# difference, the rank-sum test not rejecting at the 1% level; the seeds are fixed: 1..RUNS).
+# the same, and alike over RUNS seeds (100) otherwise: the means within 3 standard errors of
+# their difference, and the rank-sum tests not rejecting at the 1% level -- family-wise, with
+# Holm's correction over the designs compared, since twenty tests at 1% each would reject one
+# in five times by chance alone (the seeds are fixed: 1..RUNS).
 # Prints, per design changed, the states and transitions before and after.
 # Usage: simplify_results.sh STUDIO ROOT [RUNS]
 set -euo pipefail
 studio=$1 root=$2 runs=${3:-100}
 failures=0 designs=0 changed=0
 declare -A done
+tests=$(mktemp)
+trap 'rm -f "$tests"' EXIT
 
 field() { sed -n "s/^ \"$1\": \\(.*\\),\\{0,1\\}$/\\1/p" | head -1 | tr -d ','; }
 
@@ -34,15 +38,27 @@ check_design() {
   local seeds=$runs
   [ "$same" = true ] && seeds=$((runs < 20 ? runs : 20))
   check=$("$studio" simplify "$arena" --fsm-config "$fsm" --check "$seeds" --threads 2 --json) || true
-  local identical alike
-  identical=$(tr -d '\n ' <<<"$check" | grep -o '"identical":[a-z]*' | cut -d: -f2)
-  alike=$(tr -d '\n ' <<<"$check" | grep -o '"alike":[a-z]*' | cut -d: -f2)
-  printf '%-10s states %-7s transitions %-8s same draws %-5s -> identical %-5s alike %s\n' "$(basename "$arena" .json)" "$states" "$transitions" "$same" "$identical" "$alike"
-  if [ "$same" = true ] && [ "$identical" != true ]; then
-    echo "FAIL: the same random draws, yet the runs differ: $fsm"; failures=$((failures + 1))
-  elif [ "$alike" != true ]; then
-    echo "FAIL: the simplified controller scores differently: $fsm"; failures=$((failures + 1))
+  local flat identical difference error p
+  flat=$(tr -d '\n ' <<<"$check")
+  identical=$(grep -o '"identical":[a-z]*' <<<"$flat" | cut -d: -f2)
+  difference=$(grep -o '"difference":[-0-9.e+]*' <<<"$flat" | cut -d: -f2)
+  error=$(grep -o '"standard_error":[-0-9.e+]*' <<<"$flat" | cut -d: -f2)
+  p=$(grep -o '"rank_sum_p":[-0-9.e+]*' <<<"$flat" | cut -d: -f2)
+  printf '%-10s states %-7s transitions %-8s same draws %-5s -> identical %-5s difference %8.2f (standard error %.2f), rank-sum p %.4f\n' \
+    "$(basename "$arena" .json)" "$states" "$transitions" "$same" "$identical" "$difference" "$error" "$p"
+  if [ "$same" = true ]; then
+    [ "$identical" = true ] || { echo "FAIL: the same random draws, yet the runs differ: $fsm"; failures=$((failures + 1)); }
+    return 0
   fi
+  if ! awk -v d="$difference" -v e="$error" 'BEGIN {exit !((d < 0 ? -d : d) <= 3 * e)}'; then
+    echo "FAIL: the means differ by more than 3 standard errors: $fsm"; failures=$((failures + 1))
+  fi
+  printf '%s\t%s\n' "$p" "$fsm" >>"$tests"
+}
+
+# Holm: the k-th smallest of m p-values against 0.01 / (m - k + 1), until the first that passes.
+holm_rejections() {
+  sort -g "$tests" | awk -F'\t' -v m="$(wc -l <"$tests")" '{ if ($1 < 0.01 / (m - NR + 1)) print "FAIL: the rank-sum test rejects (Holm, family-wise 1%): p " $1 ": " $2; else exit }'
 }
 
 for experiment in "$root"/docs/results/*/*/experiment.json; do
@@ -54,5 +70,7 @@ done
 for result in "$root"/docs/results/protocols/*.json; do
   while IFS= read -r fsm; do check_design "$root/assets/missions/aac.json" "$fsm"; done < <(grep -o '"fsm_config": "--nstates[^"]*"' "$result" | sed 's/^"fsm_config": "//; s/"$//' | sort -u)
 done
-echo "$designs designs, $changed simplified, $failures failures"
+rejected=$(holm_rejections)
+[ -n "$rejected" ] && echo "$rejected" && failures=$((failures + $(wc -l <<<"$rejected")))
+echo "$designs designs, $changed simplified ($(wc -l <"$tests") compared in distribution), $failures failures"
 [ "$failures" = 0 ] && [ "$designs" -gt 0 ]
