@@ -35,6 +35,7 @@ add_library(sms_core STATIC
   control/conditions.cpp
   control/pfsm.cpp
   control/pfsm_simplify.cpp
+  control/pfsm_usage.cpp
   control/evostick.cpp
   sim/static_scene.cpp
   sim/floor_map.cpp
@@ -48,6 +49,7 @@ add_library(sms_core STATIC
   exec/simulation_target.cpp
   exec/thread_pool_evaluator.cpp
   exec/run_cache.cpp
+  exec/pfsm_usage_runs.cpp
   exec/caching_evaluator.cpp
   design/race_elimination.cpp
   design/race_statistics.cpp

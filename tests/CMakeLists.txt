@@ -9,6 +9,7 @@ add_executable(unit_tests
   unit/test_argos.cpp
   unit/test_fsm_config.cpp
   unit/test_pfsm_simplify.cpp
+  unit/test_pfsm_usage.cpp
   unit/test_presets.cpp
   unit/test_mutations.cpp
   unit/test_sensors.cpp

@@ -14,6 +14,8 @@ class Controller {
   virtual WheelSpeeds step(const SensorReadings& readings, Rng& rng) = 0;
   // The PFSM state that ran this tick, or -1 for controllers without states.
   virtual int active_state() const { return -1; }
+  // Which of that state's transitions fired this tick (its index in the state's list), or -1.
+  virtual int fired_transition() const { return -1; }
 };
 
 // Makes one fresh controller per robot for every run, so runs share no state.

@@ -13,20 +13,22 @@ Pfsm::Pfsm(const PfsmDescription& description) : description_(description) {
 WheelSpeeds Pfsm::step(const SensorReadings& readings, Rng& rng) {
   view_.update(readings);
   ran_ = current_;
+  fired_ = -1;
   if (entering_) {
     behaviours_[static_cast<std::size_t>(current_)].reset();
     entering_ = false;
-  } else if (const int next = fired_transition(rng); next >= 0) {
+  } else if (const int fired = first_holding_transition(rng); fired >= 0) {
     // The state that was running drives this tick; the new one starts on the next.
     const WheelSpeeds last = behaviours_[static_cast<std::size_t>(current_)].step(view_, rng);
-    current_ = next;
+    fired_ = fired;
+    current_ = destination_state(current_, description_.states[static_cast<std::size_t>(current_)].transitions[static_cast<std::size_t>(fired)].destination_index);
     entering_ = true;
     return last;
   }
   return behaviours_[static_cast<std::size_t>(current_)].step(view_, rng);
 }
 
-int Pfsm::fired_transition(Rng& rng) {
+int Pfsm::first_holding_transition(Rng& rng) {
   const auto& transitions = description_.states[static_cast<std::size_t>(current_)].transitions;
   if (transitions.empty()) return -1;
   order_.resize(transitions.size());
@@ -34,7 +36,7 @@ int Pfsm::fired_transition(Rng& rng) {
   for (std::size_t i = order_.size() - 1; i > 0; --i) std::swap(order_[i], order_[rng.below(i + 1)]);
   for (int index : order_) {
     const TransitionDescription& t = transitions[static_cast<std::size_t>(index)];
-    if (condition_holds(t, view_, rng)) return destination_state(current_, t.destination_index);
+    if (condition_holds(t, view_, rng)) return index;
   }
   return -1;
 }

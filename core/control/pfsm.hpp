@@ -16,11 +16,12 @@ class Pfsm final : public Controller {
   WheelSpeeds step(const SensorReadings& readings, Rng& rng) override;
   // The state whose behaviour drove the last tick (on a transition tick, the one left).
   int active_state() const override { return ran_; }
+  int fired_transition() const override { return fired_; }
 
  private:
-  // Shuffles the current state's transitions and returns the destination of the first that
-  // holds, or -1.
-  int fired_transition(Rng& rng);
+  // Shuffles the current state's transitions and returns the index of the first that holds,
+  // or -1.
+  int first_holding_transition(Rng& rng);
 
   const PfsmDescription& description_;
   std::vector<BehaviourModule> behaviours_;
@@ -28,6 +29,7 @@ class Pfsm final : public Controller {
   RobotView view_;
   int current_ = 0;
   int ran_ = 0;
+  int fired_ = -1;
   bool entering_ = true;
 };
 

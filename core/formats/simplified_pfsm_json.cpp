@@ -38,4 +38,18 @@ std::string write_simplified_pfsm_json(const control::PfsmDescription& original,
   return out.dump(1) + "\n";
 }
 
+std::string write_pfsm_usage_json(const control::PfsmDescription& pfsm, const control::PfsmUsage& usage) {
+  nlohmann::json states = nlohmann::json::array();
+  for (std::size_t s = 0; s < pfsm.states.size(); ++s) {
+    nlohmann::json transitions = nlohmann::json::array();
+    for (std::size_t k = 0; k < pfsm.states[s].transitions.size(); ++k)
+      transitions.push_back({{"to", control::destination_state(static_cast<int>(s), pfsm.states[s].transitions[k].destination_index)},
+                             {"firings", usage.firings[s][k]},
+                             {"firings_per_run", usage.firings_per_run(static_cast<int>(s), static_cast<int>(k))}});
+    states.push_back({{"state", s}, {"robot_ticks", usage.ticks_in_state[s]}, {"share", usage.share(static_cast<int>(s))}, {"transitions", transitions}});
+  }
+  const nlohmann::json out{{"fsm_config", write_fsm_config(pfsm)}, {"runs", usage.runs}, {"robot_ticks", usage.robot_ticks}, {"states", states}};
+  return out.dump(1) + "\n";
+}
+
 }  // namespace sms

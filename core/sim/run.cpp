@@ -34,7 +34,7 @@ void read_poses(const PhysicsWorld& world, SwarmPoses& swarm) {
 }  // namespace
 
 RunResult run(const CompiledArena& arena, const control::ControllerFactory& controllers, missions::Objective* objective,
-              std::uint64_t seed, const RunSettings& settings) {
+              std::uint64_t seed, const RunSettings& settings, control::PfsmUsage* usage) {
   Rng rng(seed);
   RunResult result;
   result.start = place_robots(arena.arena(), settings.robots, rng);
@@ -56,6 +56,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
     sensing.sense(swarm, needs, rng, readings);
     for (std::size_t i = 0; i < n; ++i) {
       const control::WheelSpeeds w = robots[i]->step(readings[i], rng);
+      if (usage) usage->add_tick(robots[i]->active_state(), robots[i]->fired_transition());
       // Right wheel first: the order GCC gave the two draws when they were one call's
       // arguments (unspecified in C++), kept so that recorded results stay valid.
       const double right = noisy_wheel(w.right, rng);
@@ -75,6 +76,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   }
   for (std::size_t i = 0; i < n; ++i) result.final.push_back({swarm.positions[i], swarm.headings[i]});
   if (objective) result.score = objective->finish(swarm.positions);
+  if (usage) ++usage->runs;
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
+#include "core/control/pfsm_usage.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/compiled_arena.hpp"
 #include "core/sim/placement.hpp"
@@ -36,8 +37,9 @@ struct RunResult {
   std::vector<TraceTick> trace;  // one entry per tick (after it) when asked for, else empty
 };
 
-// Throws PlacementError when the robots cannot be placed.
+// Throws PlacementError when the robots cannot be placed. With `usage`, every robot's tick is
+// counted there (the PFSM state that ran, the transition that fired) and the run too.
 RunResult run(const CompiledArena& arena, const control::ControllerFactory& controllers, missions::Objective* objective,
-              std::uint64_t seed, const RunSettings& settings);
+              std::uint64_t seed, const RunSettings& settings, control::PfsmUsage* usage = nullptr);
 
 }  // namespace sms::sim

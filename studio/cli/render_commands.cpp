@@ -9,6 +9,8 @@
 #include "core/formats/chart_data.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/control/pfsm_simplify.hpp"
+#include "core/exec/pfsm_usage_runs.hpp"
+#include "core/sim/placement.hpp"
 #include "core/formats/simplified_pfsm_json.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
@@ -98,6 +100,10 @@ void render_arena(const ArenaRenderOptions& o, int& exit_code) {
 struct ChartOptions {
   std::string input, output, fsm_config, title;
   std::string arena;  // render-fsm: simplify the PFSM for this arena first
+  std::string usage_arena;  // render-fsm: count the states' and transitions' use in runs there
+  int usage_runs = 10;
+  std::uint64_t usage_seed = 1;
+  bool usage_json = false;
   std::vector<std::string> more;  // render-tplot: further results drawn on the same axes
   std::string x_axis = "iterations";  // render-tplot: iterations or simulations
   Size size;
@@ -156,7 +162,22 @@ void render_fsm(const ChartOptions& o, int& exit_code) {
       pfsm = simplified.pfsm;
     }
   }
-  render_to(o.output, o.size, render::pfsm_picture(pfsm, title), exit_code);
+  std::optional<control::PfsmUsage> usage;
+  if (!o.usage_arena.empty()) {
+    auto arena = load_or_report(o.usage_arena, exit_code);
+    if (!arena || !valid_or_report(o.usage_arena, *arena, exit_code)) return;
+    try {
+      usage = exec::measure_pfsm_usage(*arena, pfsm, o.usage_runs, o.usage_seed);
+    } catch (const sim::PlacementError& e) {
+      std::cerr << "studio: " << o.usage_arena << ": " << e.what() << "\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    if (o.usage_json) std::cout << write_pfsm_usage_json(pfsm, *usage);
+    if (o.title.empty()) title += ", as " + std::to_string(o.usage_runs) + " runs in " + arena->mission.name + " use it";
+  }
+  if (o.output.empty()) return;
+  render_to(o.output, o.size, render::pfsm_picture(pfsm, title, usage), exit_code);
 }
 
 struct UiOptions {
@@ -235,12 +256,24 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   auto* fsm = app.add_subcommand("render-fsm", "Draw an AutoMoDe PFSM: behaviours as circles, conditions as diamonds");
   auto f = std::make_shared<ChartOptions>();
   fsm->add_option("--fsm-config", f->fsm_config, "The PFSM, e.g. \"--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1\"")->required();
-  fsm->add_option("-o,--output", f->output, "The PNG file to write")->required();
+  fsm->add_option("-o,--output", f->output, "The PNG file to write (required unless --json)");
   fsm->add_option("--title", f->title, "The picture's title");
   fsm->add_option("--arena", f->arena,
                   "Draw the PFSM simplified for this arena (studio simplify): without the states and transitions that cannot play a part there");
+  fsm->add_option("--usage", f->usage_arena,
+                  "Run the PFSM in this arena and draw how it is used: a state's fill by its share of the robot-ticks, a transition's width by its firings");
+  fsm->add_option("--runs", f->usage_runs, "--usage: runs on seeds SEED ..")->check(CLI::Range(1, 10000))->capture_default_str();
+  fsm->add_option("--seed", f->usage_seed, "--usage: the first seed")->capture_default_str();
+  fsm->add_flag("--json", f->usage_json, "--usage: print the figures as JSON (states' robot-ticks and shares, transitions' firings)");
   add_size(fsm, f->size);
-  fsm->callback([f, &exit_code] { render_fsm(*f, exit_code); });
+  fsm->callback([f, &exit_code] {
+    if (f->output.empty() && !(f->usage_json && !f->usage_arena.empty())) {
+      std::cerr << "studio render-fsm: give -o FILE.png (or --usage ARENA --json for the figures alone)\n";
+      exit_code = kExitUsage;
+      return;
+    }
+    render_fsm(*f, exit_code);
+  });
 }
 
 }  // namespace sms::cli

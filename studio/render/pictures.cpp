@@ -68,9 +68,9 @@ DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::stri
   return [chart](Canvas& canvas) { draw_box_chart(canvas, chart); };
 }
 
-DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title) {
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage) {
   if (pfsm.states.empty()) throw RenderError("the PFSM has no state");
-  return [pfsm, title](Canvas& canvas) { draw_pfsm_diagram(canvas, pfsm, title); };
+  return [pfsm, title, usage](Canvas& canvas) { draw_pfsm_diagram(canvas, pfsm, title, usage ? &*usage : nullptr); };
 }
 
 }  // namespace sms::render

@@ -7,6 +7,7 @@
 
 #include "core/arena/arena.hpp"
 #include "core/control/pfsm_description.hpp"
+#include "core/control/pfsm_usage.hpp"
 #include "core/formats/chart_data.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 
@@ -26,7 +27,7 @@ DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::st
                            const std::string& x_label = "iteration");
 // One notched box per series; throws RenderError when every series is empty.
 DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::string& title, const std::string& y_label);
-DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title);
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage = std::nullopt);
 
 // "Demonstration-Cho" for "demo-cho" and so on; other names unchanged.
 std::string method_title(const std::string& method);

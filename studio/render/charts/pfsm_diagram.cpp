@@ -63,6 +63,29 @@ std::string condition_code(Condition c) {
   return "?";
 }
 
+std::string one_decimal(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  return text;
+}
+
+std::string percent(double share) { return one_decimal(100 * share) + "%"; }
+
+// A state's fill by its share of the robot-ticks: from near white (never) to a strong blue (all).
+ImU32 usage_fill(double share) {
+  const double t = std::clamp(share, 0.0, 1.0);
+  const auto mix = [t](int from, int to) { return static_cast<int>(from + (to - from) * t + 0.5); };
+  return IM_COL32(mix(246, 96), mix(249, 158), mix(252, 222), 255);
+}
+
+double most_firings_per_run(const control::PfsmDescription& pfsm, const control::PfsmUsage& usage) {
+  double most = 0;
+  for (std::size_t s = 0; s < pfsm.states.size() && s < usage.firings.size(); ++s)
+    for (std::size_t k = 0; k < pfsm.states[s].transitions.size() && k < usage.firings[s].size(); ++k)
+      most = std::max(most, usage.firings_per_run(static_cast<int>(s), static_cast<int>(k)));
+  return most;
+}
+
 // States on a circle (one state in the middle), the first at the left, clockwise.
 std::vector<ImVec2> state_positions(std::size_t n, ImVec2 centre, float radius) {
   if (n == 1) return {centre};
@@ -115,7 +138,7 @@ std::string condition_parameters(const control::TransitionDescription& t) {
   return "p " + number(t.p);
 }
 
-void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, const std::string& title) {
+void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, const std::string& title, const control::PfsmUsage* usage) {
   ImDrawList& draw = canvas.draw;
   const Fonts& f = canvas.fonts;
   draw.AddRectFilled(ImVec2(0, 0), ImVec2(canvas.width, canvas.height), palette::kBackground);
@@ -132,9 +155,11 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
   // sideways, and each direction bends to its own right, so A->B and B->A never overlap.
   std::map<std::pair<std::size_t, std::size_t>, int> drawn;
   const float diamond = std::clamp(state_radius * 0.42f, 13.0f, 24.0f);
+  const double most_firings = usage ? most_firings_per_run(pfsm, *usage) : 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& transitions = pfsm.states[i].transitions;
-    for (const control::TransitionDescription& t : transitions) {
+    for (std::size_t ti = 0; ti < transitions.size(); ++ti) {
+      const control::TransitionDescription& t = transitions[ti];
       const auto d = static_cast<std::size_t>(control::destination_state(static_cast<int>(i), t.destination_index));
       if (d >= n) continue;
       const int k = drawn[{i, d}]++;
@@ -145,20 +170,23 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
       const ImVec2 start = at[i] + unit(mid - at[i]) * state_radius;
       const ImVec2 end = at[d] + unit(mid - at[d]) * state_radius;
       const ImU32 colour = palette::kAxis;
-      draw.AddLine(start, mid - unit(mid - start) * diamond, colour, 2.0f);
-      arrow(draw, mid + unit(end - mid) * diamond, end, colour, 2.0f);
+      // With usage, from 1 px (never fired) to 8 px (the most fired).
+      const double fired = usage ? usage->firings_per_run(static_cast<int>(i), static_cast<int>(ti)) : 0;
+      const float width = usage ? 1.0f + (most_firings > 0 ? 7.0f * static_cast<float>(fired / most_firings) : 0.0f) : 2.0f;
+      draw.AddLine(start, mid - unit(mid - start) * diamond, colour, width);
+      arrow(draw, mid + unit(end - mid) * diamond, end, colour, width);
       const ImVec2 rhombus[] = {mid + ImVec2(0, -diamond), mid + ImVec2(diamond, 0), mid + ImVec2(0, diamond), mid + ImVec2(-diamond, 0)};
       draw.AddConvexPolyFilled(rhombus, 4, IM_COL32(255, 246, 214, 255));
       draw.AddPolyline(rhombus, 4, palette::kLightRim, ImDrawFlags_Closed, 2.0f);
       centred_text(draw, f.body, mid, palette::kText, condition_code(t.condition));
-      const std::string label = condition_parameters(t);
+      const std::string label = condition_parameters(t) + (usage ? ", " + one_decimal(fired) + " per run" : "");
       boxed_text(draw, f.small, mid + side * (diamond + 12), palette::kTextMuted, label);
     }
   }
 
   for (std::size_t i = 0; i < n; ++i) {
     const control::StateDescription& s = pfsm.states[i];
-    draw.AddCircleFilled(at[i], state_radius, IM_COL32(222, 235, 250, 255), 64);
+    draw.AddCircleFilled(at[i], state_radius, usage ? usage_fill(usage->share(static_cast<int>(i))) : IM_COL32(222, 235, 250, 255), 64);
     draw.AddCircle(at[i], state_radius, palette::series(0), 64, 2.5f);
     if (i == 0) {
       draw.AddCircle(at[i], state_radius - 5, palette::series(0), 64, 1.5f);
@@ -168,11 +196,18 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
     const float line = f.body->FontSize;
     centred_text(draw, f.body, at[i] - ImVec2(0, parameter.empty() ? 0 : line * 0.55f), palette::kText, behaviour_name(s.behaviour));
     if (!parameter.empty()) centred_text(draw, f.small, at[i] + ImVec2(0, line * 0.6f), palette::kTextMuted, parameter);
-    centred_text(draw, f.small, at[i] - ImVec2(0, state_radius + 10), palette::kTextMuted, "S" + std::to_string(i));
+    centred_text(draw, f.small, at[i] - ImVec2(0, state_radius + 10), palette::kTextMuted,
+                 "S" + std::to_string(i) + (usage ? ": " + percent(usage->share(static_cast<int>(i))) + " of robot-ticks" : ""));
   }
 
   // The key to the diamonds' letters.
   const std::string key = "B black floor   G gray floor   W white floor   N neighbour count   IN inverted   P fixed probability";
+  if (usage) {
+    const std::string how = "fill: the state's share of the robot-ticks; width: the transition's firings (summed over the swarm, per run; " +
+                            std::to_string(usage->runs) + " runs)";
+    draw.AddText(f.small, f.small->FontSize, ImVec2(12, canvas.height - 2 * f.small->FontSize - 12), palette::kTextMuted,
+                 fit_text(f.small, how, canvas.width - 24).c_str());
+  }
   draw.AddText(f.small, f.small->FontSize, ImVec2(12, canvas.height - f.small->FontSize - 8), palette::kTextMuted, key.c_str());
 }
 

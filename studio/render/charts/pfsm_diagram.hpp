@@ -5,11 +5,15 @@
 #include <string>
 
 #include "core/control/pfsm_description.hpp"
+#include "core/control/pfsm_usage.hpp"
 #include "studio/render/canvas.hpp"
 
 namespace sms::render {
 
-void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, const std::string& title);
+// With `usage`, how runs used the PFSM: a state's fill by its share of the robot-ticks and a
+// transition's width by its firings, the figures printed beside them.
+void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, const std::string& title,
+                       const control::PfsmUsage* usage = nullptr);
 
 // "exploration", "attraction" ...; the parameter line ("rwm 50", "att 2.5"), or "".
 std::string behaviour_name(control::Behaviour b);
