@@ -21,10 +21,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # (arena/validation.cpp).
   add_compile_options(-Wno-bitwise-instead-of-logical)
 endif()
-if(SMS_FUZZ OR SMS_SANITIZE)
+if(SMS_FUZZ)
   # nlohmann's own checks (a missing key read from a const object, an iterator past the end) are
   # asserts that NDEBUG removes, leaving undefined behaviour the sanitizers see only sometimes: in
-  # the builds that hunt faults they stop the run where the misuse is.
+  # the fuzz build they stop the run where the misuse is. (Not yet in the sanitizer build of
+  # the whole test suite: its first run with them is still to be made.)
   # (A function-like macro: CMake's compile definitions drop those, so it is a compile option.)
   add_compile_options("-DJSON_ASSERT(x)=((x)?(void)0:__builtin_trap())")
 endif()
