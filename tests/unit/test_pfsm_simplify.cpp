@@ -37,7 +37,7 @@ TEST_CASE("simplify: states no transition reaches from the initial state go, and
   CHECK(parse_fsm_config(write_fsm_config(s.pfsm)).pfsm);  // valid --fsm-config
 }
 
-TEST_CASE("simplify: floor conditions for colours the arena never shows go; grey, the floor between patches, stays") {
+TEST_CASE("simplify: floor conditions for colours the arena never shows go, and grey (the floor between patches) stays") {
   const std::string text = "--nstates 2 --s0 0 --rwm0 50 --n0 3 --n0x0 0 --c0x0 0 --p0x0 0.7 --n0x1 0 --c0x1 1 --p0x1 0.7 "
                            "--n0x2 0 --c0x2 2 --p0x2 0.7 --s1 1";
   CHECK(simplified(text, {false, true, false}) == "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 1 --p0x0 0.7 --s1 1");
@@ -54,7 +54,7 @@ TEST_CASE("simplify: floor conditions for colours the arena never shows go; grey
   CHECK((!plain.black && !plain.white && plain.grey));
 }
 
-TEST_CASE("simplify: a probability of 0 cannot fire; neighbour-count conditions are kept whatever their parameters") {
+TEST_CASE("simplify: a probability of 0 cannot fire, and neighbour-count conditions are kept whatever their parameters") {
   const std::string text = "--nstates 2 --s0 0 --rwm0 50 --n0 3 --n0x0 0 --c0x0 5 --p0x0 0 --n0x1 0 --c0x1 0 --p0x1 0 "
                            "--n0x2 0 --c0x2 3 --p0x2 1 --w0x2 0 --s1 1";
   const auto s = control::simplify(pfsm(text), kAllColours);
