@@ -5,19 +5,14 @@
 #include "core/control/pfsm_simplify.hpp"
 #include "core/exec/simulation_target.hpp"
 #include "core/stats/two_sample.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
 
 namespace {
 
-control::PfsmDescription pfsm(const std::string& text) {
-  const FsmConfigParse parsed = parse_fsm_config(text);
-  REQUIRE_MESSAGE(parsed.pfsm, text);
-  return *parsed.pfsm;
-}
-
 std::string simplified(const std::string& text, const control::FloorColours& floor) {
-  return write_fsm_config(control::simplify(pfsm(text), floor).pfsm);
+  return write_fsm_config(control::simplify(test::parsed_pfsm(text), floor).pfsm);
 }
 
 const control::FloorColours kAllColours{true, true, true};
@@ -28,7 +23,7 @@ TEST_CASE("simplify: states no transition reaches from the initial state go, and
   // 0 -> 2 -> 0; state 1 (stop) is never entered.
   const std::string text = "--nstates 3 --s0 0 --rwm0 50 --n0 1 --n0x0 1 --c0x0 5 --p0x0 0.5 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 1 "
                            "--s2 2 --n2 1 --n2x0 0 --c2x0 5 --p2x0 0.25";
-  const auto s = control::simplify(pfsm(text), kAllColours);
+  const auto s = control::simplify(test::parsed_pfsm(text), kAllColours);
   CHECK(write_fsm_config(s.pfsm) == "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 5 --p0x0 0.5 --s1 2 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.25");
   REQUIRE(s.removed.size() == 1);
   CHECK(s.removed[0].state == 1);
@@ -57,7 +52,7 @@ TEST_CASE("simplify: floor conditions for colours the arena never shows go, and 
 TEST_CASE("simplify: a probability of 0 cannot fire, and neighbour-count conditions are kept whatever their parameters") {
   const std::string text = "--nstates 2 --s0 0 --rwm0 50 --n0 3 --n0x0 0 --c0x0 5 --p0x0 0 --n0x1 0 --c0x1 0 --p0x1 0 "
                            "--n0x2 0 --c0x2 3 --p0x2 1 --w0x2 0 --s1 1";
-  const auto s = control::simplify(pfsm(text), kAllColours);
+  const auto s = control::simplify(test::parsed_pfsm(text), kAllColours);
   CHECK(write_fsm_config(s.pfsm) == "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 3 --p0x0 1 --w0x0 0 --s1 1");
   CHECK(s.removed.size() == 2);
   CHECK_FALSE(s.same_random_draws);  // state 0 shuffles fewer transitions each tick
@@ -69,7 +64,7 @@ TEST_CASE("simplify: states that only transitions that cannot fire led to go nex
                            "--s1 1 --n1 1 --n1x0 2 --c1x0 5 --p1x0 0.5 "
                            "--s2 2 --n2 1 --n2x0 2 --c2x0 5 --p2x0 0.3 "
                            "--s3 3 --n3 1 --n3x0 0 --c3x0 5 --p3x0 0.2";
-  const auto s = control::simplify(pfsm(text), {false, true, false});
+  const auto s = control::simplify(test::parsed_pfsm(text), {false, true, false});
   CHECK(write_fsm_config(s.pfsm) == "--nstates 3 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 5 --p0x0 0.1 "
                                     "--s1 2 --n1 1 --n1x0 1 --c1x0 5 --p1x0 0.3 "
                                     "--s2 3 --n2 1 --n2x0 0 --c2x0 5 --p2x0 0.2");
@@ -82,7 +77,7 @@ TEST_CASE("simplify: states that only transitions that cannot fire led to go nex
 
 TEST_CASE("simplify: a PFSM with nothing to remove comes back as it was") {
   const std::string text = "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1";
-  const auto s = control::simplify(pfsm(text), kAllColours);
+  const auto s = control::simplify(test::parsed_pfsm(text), kAllColours);
   CHECK(write_fsm_config(s.pfsm) == text);
   CHECK(s.removed.empty());
   CHECK(s.same_random_draws);
@@ -92,7 +87,7 @@ TEST_CASE("simplify: when the random draws are the same, the runs are bit for bi
   const Arena arena = *make_preset("aac");
   const std::string original = "--nstates 3 --s0 0 --rwm0 20 --n0 1 --n0x0 1 --c0x0 0 --p0x0 0.8 --s1 1 --n1 1 --n1x0 1 --c1x0 5 --p1x0 0.05 "
                                "--s2 0 --rwm2 5 --n2 1 --n2x0 0 --c2x0 5 --p2x0 1";
-  const auto s = control::simplify(pfsm(original), arena);
+  const auto s = control::simplify(test::parsed_pfsm(original), arena);
   REQUIRE(s.removed.size() == 1);
   REQUIRE(s.same_random_draws);
   exec::TargetWorker worker(exec::SimulationTarget{arena, arena.mission.objective, sim::settings_for(arena)});

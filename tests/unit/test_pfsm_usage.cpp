@@ -1,26 +1,16 @@
 #include <doctest/doctest.h>
 
 #include "core/arena/presets.hpp"
-#include "core/control/fsm_config.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
-
-namespace {
-
-control::PfsmDescription pfsm(const std::string& text) {
-  const FsmConfigParse parsed = parse_fsm_config(text);
-  REQUIRE_MESSAGE(parsed.pfsm, text);
-  return *parsed.pfsm;
-}
-
-}  // namespace
 
 TEST_CASE("usage: every robot-tick is counted once, in the state that ran it, and transitions alternate as the PFSM goes") {
   Arena arena = *make_preset("aac");
   arena.mission.length_s = 30;
   // Explore until black, stop, go back to exploring with probability 0.05; state 2 is never entered.
-  const auto machine = pfsm("--nstates 3 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.05 --s2 2");
+  const auto machine = test::parsed_pfsm("--nstates 3 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.05 --s2 2");
   const control::PfsmUsage usage = exec::measure_pfsm_usage(arena, machine, 3, 1);
   CHECK(usage.runs == 3);
   CHECK(usage.robot_ticks == 3 * 20 * 300);
@@ -42,7 +32,7 @@ TEST_CASE("usage: every robot-tick is counted once, in the state that ran it, an
 TEST_CASE("usage: sums over runs add up, and a one-state controller spends every tick in it") {
   Arena arena = *make_preset("aac");
   arena.mission.length_s = 10;
-  const auto machine = pfsm("--nstates 1 --s0 0 --rwm0 50");
+  const auto machine = test::parsed_pfsm("--nstates 1 --s0 0 --rwm0 50");
   control::PfsmUsage total = exec::measure_pfsm_usage(arena, machine, 1, 1);
   total.add(exec::measure_pfsm_usage(arena, machine, 1, 2));
   CHECK(total.runs == 2);

@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "core/arena/presets.hpp"
 #include "core/arena/problem.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/exec/simulation_target.hpp"
 
 namespace sms::test {
@@ -42,6 +44,13 @@ inline exec::SimulationTarget short_aac(double seconds) {
   t.arena.mission.length_s = seconds;
   t.settings = sim::settings_for(t.arena);
   return t;
+}
+
+// A --fsm-config the test knows to be valid, as a PFSM description (the test fails otherwise).
+inline control::PfsmDescription parsed_pfsm(const std::string& text) {
+  const FsmConfigParse parsed = parse_fsm_config(text);
+  if (!parsed.pfsm) throw std::invalid_argument("not a valid --fsm-config: " + text);
+  return *parsed.pfsm;
 }
 
 }  // namespace sms::test
