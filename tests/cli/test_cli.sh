@@ -348,6 +348,21 @@ expect_code 0 "render-fsm" -- "$studio" render-fsm --fsm-config "--nstates 2 --s
 is_png "$work/fsm.png" && pass || fail "render-fsm writes a PNG"
 expect_code 1 "render-fsm of a bad PFSM" -- "$studio" render-fsm --fsm-config "--nstates 2 --s0 9" -o "$work/none.png"
 expect_text "$work/err" "--fsm-config" "render-fsm names the option"
+
+# simplify, and render-fsm's views of what a PFSM uses (docs/design.md, "The pruned PFSM").
+unreachable="--nstates 2 --s0 0 --rwm0 50 --s1 2 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.3"
+expect_code 0 "simplify" -- "$studio" simplify "$aac" --fsm-config "$unreachable"
+expect_text "$work/out" "--nstates 1 --s0 0 --rwm0 50" "simplify prints the smaller PFSM first"
+expect_text "$work/out" "removed state 1: no transition leads to it" "simplify says what it removed and why"
+expect_code 1 "simplify of a bad PFSM" -- "$studio" simplify "$aac" --fsm-config "--nstates 2 --s0 0"
+expect_text "$work/err" "--fsm-config: token 5" "simplify names the bad token"
+expect_code 3 "simplify of a missing arena" -- "$studio" simplify "$work/missing.json" --fsm-config "--nstates 1 --s0 1"
+expect_text "$work/err" "cannot read" "simplify names the missing file"
+expect_code 0 "render-fsm --usage --json" -- "$studio" render-fsm --fsm-config "$unreachable" --usage "$aac" --runs 1 --json
+expect_text "$work/out" '"robot_ticks"' "render-fsm --usage prints the counts"
+expect_code 2 "render-fsm without a picture or the figures" -- "$studio" render-fsm --fsm-config "$unreachable"
+expect_code 0 "render-fsm --arena --usage" -- "$studio" render-fsm --fsm-config "$unreachable" --arena "$aac" --usage "$aac" --runs 1 -o "$work/usage.png"
+is_png "$work/usage.png" && pass || fail "render-fsm --usage writes a PNG"
 [ ! -e "$work/none.png" ] && pass || fail "no picture from bad input"
 
 echo "$passes passed, $failures failed"
