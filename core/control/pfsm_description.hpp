@@ -45,6 +45,13 @@ struct PfsmDescription {
   bool operator==(const PfsmDescription&) const = default;
 };
 
+// All the states' transitions.
+inline int transition_count(const PfsmDescription& pfsm) {
+  int n = 0;
+  for (const StateDescription& s : pfsm.states) n += static_cast<int>(s.transitions.size());
+  return n;
+}
+
 // The state a transition of state `from` leads to.
 inline int destination_state(int from, int destination_index) {
   return destination_index < from ? destination_index : destination_index + 1;

@@ -6,12 +6,6 @@
 
 namespace sms {
 
-int transition_count(const control::PfsmDescription& pfsm) {
-  int n = 0;
-  for (const auto& s : pfsm.states) n += static_cast<int>(s.transitions.size());
-  return n;
-}
-
 std::string write_simplified_pfsm_json(const control::PfsmDescription& original, const control::SimplifiedPfsm& simplified,
                                        const std::optional<stats::TwoSampleComparison>& check) {
   nlohmann::json removed = nlohmann::json::array();

@@ -11,8 +11,6 @@
 
 namespace sms {
 
-int transition_count(const control::PfsmDescription& pfsm);
-
 // The usage of a PFSM's states and transitions (`studio render-fsm --usage ARENA --json`):
 // per state its share of the robot-ticks, per transition its firings per run.
 std::string write_pfsm_usage_json(const control::PfsmDescription& pfsm, const control::PfsmUsage& usage);
