@@ -102,7 +102,10 @@ target_link_libraries(studio PRIVATE sms_core sms_run_files sms_render sms_deskt
 # libraries (cpp-httplib with OpenSSL and brotli, SQLite) load for it alone.
 add_executable(studio-serve serve_main.cpp cli/serve_command.cpp cli/sibling_program.cpp)
 target_link_libraries(studio-serve PRIVATE sms_server CLI11::CLI11 Threads::Threads)
-target_compile_definitions(studio-serve PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+target_compile_definitions(studio-serve PRIVATE SMS_VERSION="${PROJECT_VERSION}")
+# The checkout's path in this one file only: in every file's compile line it would make each
+# fresh clone (CI makes one) miss ccache for all of them.
+set_source_files_properties(cli/serve_command.cpp PROPERTIES COMPILE_DEFINITIONS SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 
 # One design over many machines (docs/cluster.md): Open MPI, optional. Without it the studio
 # is the same but for mpirun.
@@ -131,4 +134,4 @@ if(MPI_CXX_FOUND)
 else()
   message(STATUS "MPI not found or SMS_WITH_MPI=OFF: the studio is built without mpirun support")
 endif()
-target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}" SMS_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+target_compile_definitions(studio PRIVATE SMS_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,10 @@
 include(doctest)
 
+# The checkout's and the studio's paths, compiled into this one file (tests/support/test_paths.hpp).
+add_library(sms_test_paths STATIC support/test_paths.cpp)
+target_include_directories(sms_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sms_test_paths PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
+
 add_executable(unit_tests
   unit/test_main.cpp
   unit/test_geometry.cpp
@@ -33,29 +38,37 @@ add_executable(unit_tests
   ${PROJECT_SOURCE_DIR}/studio/cli/run_rate.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
-target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_base doctest::doctest)
-target_compile_definitions(unit_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(unit_tests PRIVATE sms_core sms_cluster_base sms_test_paths doctest::doctest)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 doctest_discover_tests(unit_tests)
 
+# COST (seconds on a loaded 2-core machine): a fresh build tree has no timings of its own, and
+# ctest -j2 would start the long tests last, after the thousand short ones, and wait on them.
 add_test(NAME cli.commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
 # About 2 minutes idle; 12 under ASan with both cores busy: room for a loaded CI machine.
-set_tests_properties(cli.commands PROPERTIES TIMEOUT 2700)
+set_tests_properties(cli.commands PROPERTIES TIMEOUT 2700 COST 480)
 # Every design in docs/results simplified, and checked to score as before (tests/cli/simplify_results.sh).
-add_test(NAME cli.simplify_results
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simplify_results.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.simplify_results PROPERTIES TIMEOUT 1200)
+# Over seeds 1..50 here (the script's default of 100 gave docs/results/simplify-results.txt):
+# a third of the test command's CPU time was this test's at 100. Not in the sanitizer build:
+# it checks scores over thousands of full-length runs, and test_pfsm_simplify.cpp runs the
+# simplifier itself under the sanitizers.
+if(NOT SMS_SANITIZE)
+  add_test(NAME cli.simplify_results
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simplify_results.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR} 50)
+  set_tests_properties(cli.simplify_results PROPERTIES TIMEOUT 1200 COST 160)
+endif()
 
 # The simulator against the reference ARGoS3 + AutoMoDe scores (docs/fidelity.md).
 add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)
+set_tests_properties(sim.calibration PROPERTIES COST 30)
 
 # The irace R package drives `studio simulate` as its target runner (docs/design.md). Skipped
 # (exit 77) where R irace is not installed; not run in the sanitizer build (400 processes).
 if(NOT SMS_SANITIZE)
   add_test(NAME irace.r_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/irace/run-irace.sh $<TARGET_FILE:studio>)
-  set_tests_properties(irace.r_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(irace.r_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 70)
 endif()
 
 # The server against itself over real HTTP and WebSocket (each test starts `studio serve`).
@@ -73,16 +86,14 @@ add_executable(server_tests
   server/test_rest_replay.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/rest_target.cpp
 )
-target_link_libraries(server_tests PRIVATE sms_server doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)
+target_link_libraries(server_tests PRIVATE sms_server sms_test_paths doctest::doctest PkgConfig::HTTPLIB Boost::headers Threads::Threads)
 target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(server_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
 add_dependencies(server_tests studio studio-serve)
 doctest_discover_tests(server_tests TEST_PREFIX "server." PROPERTIES TIMEOUT 600)
 
 # The off-screen renderer (OSMesa + ImGui): pixels, golden images, limits.
 add_executable(render_tests render/test_render.cpp)
-target_link_libraries(render_tests PRIVATE sms_render doctest::doctest)
-target_compile_definitions(render_tests PRIVATE SMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STUDIO_BINARY="$<TARGET_FILE:studio>")
+target_link_libraries(render_tests PRIVATE sms_render sms_test_paths doctest::doctest)
 add_dependencies(render_tests studio)
 doctest_discover_tests(render_tests TEST_PREFIX "render.")
 
@@ -90,21 +101,21 @@ doctest_discover_tests(render_tests TEST_PREFIX "render.")
 # studio serve (tests/web). Skipped (77) without node or chromium; not in the sanitizer build.
 if(NOT SMS_SANITIZE)
   add_test(NAME web.editor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/run.sh $<TARGET_FILE:studio>)
-  set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(web.editor PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 150)
 endif()
 
 # The REST API against its OpenAPI description (tests/api): redocly lints docs/openapi.yaml and
 # a real studio serve's answers are checked against it with ajv. Skipped (77) without node.
 if(NOT SMS_SANITIZE)
   add_test(NAME api.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api/run.sh $<TARGET_FILE:studio>)
-  set_tests_properties(api.contract PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(api.contract PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 30)
 endif()
 
 # The studio under mpirun (docs/cluster.md): the same designs as the thread pool, worker
 # failures. Only where the studio was built with MPI, and not under the sanitizers.
 if(SMS_HAVE_MPI AND NOT SMS_SANITIZE)
   add_test(NAME cluster.mpirun COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_mpi.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cluster.mpirun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(cluster.mpirun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 240)
 endif()
 
 # The desktop builder's UI, driven headless with synthetic ImGui input.

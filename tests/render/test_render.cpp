@@ -22,6 +22,7 @@
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
 #include "studio/render/render_thread.hpp"
+#include "tests/support/test_paths.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
 #include "studio/render/fonts.hpp"
 #include "studio/render/text_fit.hpp"
@@ -88,7 +89,7 @@ TEST_CASE("an AAC snapshot has the image size, patch colours, the wall ring and 
 }
 
 TEST_CASE("the pictures match their golden images (regenerate with scripts/update-golden.sh)") {
-  const std::string root = SMS_SOURCE_DIR;
+  const std::string root = sms::test::source_dir().string();
   const std::string dir = "/tmp/sms-render-" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   std::ifstream cases(root + "/tests/render/golden_cases.txt");
@@ -99,7 +100,7 @@ TEST_CASE("the pictures match their golden images (regenerate with scripts/updat
     const auto bar = line.find('|');
     const std::string name = line.substr(0, bar), args = line.substr(bar + 1);
     const std::string out = dir + "/" + name + ".png";
-    const std::string command = "cd '" + root + "' && '" + STUDIO_BINARY + "' " + args + " -o '" + out + "' > /dev/null";
+    const std::string command = "cd '" + root + "' && '" + sms::test::studio_binary().string() + "' " + args + " -o '" + out + "' > /dev/null";
     INFO(command);
     REQUIRE(std::system(command.c_str()) == 0);
     std::string error;

@@ -13,6 +13,8 @@
 #include <regex>
 #include <stdexcept>
 
+#include "tests/support/test_paths.hpp"
+
 extern char** environ;
 
 namespace sms::test {
@@ -65,7 +67,7 @@ TempDir::~TempDir() {
 ServerProcess::ServerProcess(const std::filesystem::path& data, const std::vector<std::string>& extra_args) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  std::vector<std::string> args{STUDIO_BINARY, "serve", "--port", "0", "--data", data.string(), "--job-threads", "2"};
+  std::vector<std::string> args{sms::test::studio_binary().string(), "serve", "--port", "0", "--data", data.string(), "--job-threads", "2"};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = spawn(args, fds[1], -1);
   close(fds[1]);
@@ -106,7 +108,7 @@ void ServerProcess::kill_hard() {
 int run_serve_to_end(const std::vector<std::string>& args, std::string& error) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  std::vector<std::string> full{STUDIO_BINARY, "serve"};
+  std::vector<std::string> full{sms::test::studio_binary().string(), "serve"};
   full.insert(full.end(), args.begin(), args.end());
   const int null_fd = open("/dev/null", O_WRONLY);
   const pid_t pid = spawn(full, null_fd, fds[1]);

@@ -12,13 +12,14 @@
 #include "studio/render/png_codec.hpp"
 #include "tests/server/api_client.hpp"
 #include "tests/server/server_process.hpp"
+#include "tests/support/test_paths.hpp"
 
 using namespace sms::test;
 
 namespace {
 
 std::string file_text(const std::string& path) {
-  std::ifstream in(std::string(SMS_SOURCE_DIR) + "/" + path);
+  std::ifstream in(sms::test::source_dir() / path);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();

@@ -14,6 +14,7 @@
 #include "tests/server/api_client.hpp"
 #include "tests/support/mutate_text.hpp"
 #include "tests/server/server_process.hpp"
+#include "tests/support/test_paths.hpp"
 
 using namespace sms::test;
 
@@ -38,7 +39,7 @@ const char* const kAwkward[] = {"-1", "0", "1e308", "1e400", "-2e999", "1e-320",
 std::string mutate(const std::string& text, Mixer& rng) { return mutate_text(text, rng, kAwkward, "{}[],:\"/=-.0123456789e"); }
 
 std::string source_file(const std::string& path) {
-  std::ifstream in(std::string(SMS_SOURCE_DIR) + "/" + path);
+  std::ifstream in(sms::test::source_dir() / path);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();

@@ -15,6 +15,7 @@
 #include "studio/server/studio_server.hpp"
 #include "tests/fuzz/fuzz_targets.hpp"
 #include "tests/fuzz/rest_target.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace {
 
@@ -55,7 +56,7 @@ TEST_CASE("a request answered in process goes through the server's parsing, rout
 
 TEST_CASE("the REST fuzz target's kept inputs get no 5xx") {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SMS_SOURCE_DIR) / "tests/data/fuzz/rest"))
+  for (const auto& entry : std::filesystem::directory_iterator(sms::test::source_dir() / "tests/data/fuzz/rest"))
     if (entry.is_regular_file()) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   REQUIRE(files.size() >= 6);

@@ -11,10 +11,9 @@
 #include "core/arena/problem.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/exec/simulation_target.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace sms::test {
-
-inline std::filesystem::path source_dir() { return SMS_SOURCE_DIR; }
 
 inline std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
