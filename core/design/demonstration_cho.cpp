@@ -187,6 +187,10 @@ class Loop {
         (cache_->scope().robots != arena_.mission.robots || cache_->scope().length_s != arena_.mission.length_s))
       throw std::invalid_argument("the run cache holds runs of " + std::to_string(cache_->scope().robots) + " robots for " +
                                   std::to_string(cache_->scope().length_s) + " s, not of this mission");
+    if (cache_->scope().robots != 0 && cache_->scope().position_samples != position_samples(s_.features_over))
+      throw std::invalid_argument("the run cache keeps " + std::to_string(cache_->scope().position_samples) +
+                                  " moments of each run, and features " + std::string(feature_timing_name(s_.features_over)) +
+                                  " need " + std::to_string(position_samples(s_.features_over)));
     caching_.emplace(evaluator_, *cache_, s_.serve_cached_runs);
     epsilon_ = demo_cho_epsilon(arena_, s_);
     instance_rng_ = Rng(s_.seed ^ kInstanceStream);
@@ -331,12 +335,14 @@ class Loop {
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
 
+  Eigen::VectorXd features_of(const exec::Outcome& o) const { return run_features(map_, s_.features_over, o.final_positions, o.earlier_positions); }
+
   Eigen::VectorXd expected_features(const std::string& design) {
     std::vector<exec::Experiment> batch;
     for (int r = 0; r < s_.feature_runs; ++r)
       batch.push_back({exec::ControllerKind::Pfsm, design, incremental() ? feature_seeds_[static_cast<std::size_t>(r)] : rng_.next() >> 1});
     std::vector<Eigen::VectorXd> runs;
-    for (const auto& o : evaluate(batch)) runs.push_back(map_.features(o.final_positions));
+    for (const auto& o : evaluate(batch)) runs.push_back(features_of(o));
     return mean_features(runs);
   }
 
@@ -361,7 +367,7 @@ class Loop {
   std::string improve(const Eigen::VectorXd& w, int iteration) {
     const BatchCost cost = [&](const std::vector<CostQuery>& queries) {
       std::vector<double> costs;
-      for (const auto& o : evaluate(experiments(queries))) costs.push_back(-w.dot(map_.features(o.final_positions)));
+      for (const auto& o : evaluate(experiments(queries))) costs.push_back(-w.dot(features_of(o)));
       return costs;
     };
     IraceSettings irace;
@@ -486,7 +492,7 @@ class Loop {
         if (e >= cache_->horizon()) break;  // a replay sees only the runs made by then
         const exec::RunCache::Entry& entry = cache_->entry(e);
         if (!instance_set_.count(entry.seed)) continue;
-        sum += w.dot(map_.features(entry.outcome.final_positions));
+        sum += w.dot(features_of(entry.outcome));
         ++n;
       }
       if (n >= instances) scored.emplace_back(-sum / n, id);

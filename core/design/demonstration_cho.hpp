@@ -71,6 +71,8 @@ struct DemoChoSettings {
   int feature_runs = 10;           // runs averaged into a design's expected features
   int evaluation_runs = 10;        // held-out runs of the best design on the explicit objective
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
+  // Run: the evaluator's target must keep position_samples(Run) moments of each run.
+  FeatureTiming features_over = FeatureTiming::End;
   RaceTest race_test = RaceTest::Friedman;  // irace's test type in every iteration
   std::uint64_t seed = 0;
   // Set when the mission has an explicit objective: the best design is scored on it.

@@ -131,6 +131,7 @@ class Protocol {
     demo.iterations = s_.iterations;
     demo.budget_per_iteration = s_.budget;
     demo.features = s_.features;
+    demo.features_over = s_.features_over;
     demo.race_test = s_.race_test;
     demo.seed = seed;
     demo.protocol = method == "demo-cho-thesis" ? DemoChoProtocol::Thesis : DemoChoProtocol::Incremental;

@@ -22,6 +22,7 @@ struct ExperimentSettings {
   int budget = 10000;      // runs per design (per iteration for Demonstration-Cho)
   int evaluation_runs = 1;  // runs of each final design on the objective (the thesis: one)
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
+  FeatureTiming features_over = FeatureTiming::End;  // both Demonstration-Cho methods'
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).

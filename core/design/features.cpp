@@ -8,6 +8,7 @@
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/arena_shape.hpp"
 #include "core/design/assignment.hpp"
+#include "core/design/name_table.hpp"
 
 namespace sms::design {
 
@@ -26,6 +27,32 @@ std::optional<FeatureKind> feature_kind_named(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+constexpr std::pair<FeatureTiming, std::string_view> kTimingNames[] = {{FeatureTiming::End, "end"}, {FeatureTiming::Run, "run"}};
+}  // namespace
+
+std::string_view feature_timing_name(FeatureTiming timing) { return name_in(kTimingNames, timing); }
+std::optional<FeatureTiming> feature_timing_named(std::string_view name) { return value_named(kTimingNames, name); }
+std::vector<std::string> feature_timing_names() { return names_in(kTimingNames); }
+int position_samples(FeatureTiming timing) { return timing == FeatureTiming::Run ? kRunFeatureMoments : 1; }
+
+Eigen::VectorXd run_features(const FeatureMap& map, FeatureTiming timing, const std::vector<Vec2>& final_positions,
+                             const std::vector<Vec2>& earlier_positions) {
+  Eigen::VectorXd sum = map.features(final_positions);
+  if (timing == FeatureTiming::End) return sum;
+  const std::size_t n = final_positions.size();
+  if (n == 0 || earlier_positions.empty() || earlier_positions.size() % n != 0)
+    throw std::logic_error("features over the run need the run's positions at its earlier moments, and the run kept " +
+                           std::to_string(earlier_positions.size()) + " for " + std::to_string(n) +
+                           " robots (sim::RunSettings::position_samples was not set)");
+  const std::size_t moments = earlier_positions.size() / n;
+  std::vector<Vec2> at(n);
+  for (std::size_t k = 0; k < moments; ++k) {
+    std::copy_n(earlier_positions.begin() + static_cast<std::ptrdiff_t>(k * n), n, at.begin());
+    sum += map.features(at);
+  }
+  return sum / static_cast<double>(moments + 1);
+}
 
 double feature_decay(double x, double d) { return std::exp(-2 * std::log(10.0) * x / d); }
 

@@ -2,6 +2,7 @@
 // Features of a final swarm state (thesis 6.2, design-core.md section 3): what Demonstration-Cho
 // compares between the user's demonstrations and the swarm's runs.
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -21,6 +22,20 @@ enum class FeatureKind {
 // "hungarian". An unknown name gives nullopt.
 std::string_view feature_kind_name(FeatureKind kind);
 std::optional<FeatureKind> feature_kind_named(std::string_view name);
+
+// When a run's features are taken (docs/design.md, "Features over the run"):
+enum class FeatureTiming {
+  End,  // its final state, as the thesis
+  Run,  // the mean over kRunFeatureMoments moments spread evenly over the run, the end the last:
+        // a swarm that reaches the demonstrated configuration early and stays scores higher
+};
+inline constexpr int kRunFeatureMoments = 10;
+// "end", "run".
+std::string_view feature_timing_name(FeatureTiming timing);
+std::optional<FeatureTiming> feature_timing_named(std::string_view name);
+std::vector<std::string> feature_timing_names();
+// The moments of a run whose positions the features need (sim::RunSettings::position_samples).
+int position_samples(FeatureTiming timing);
 
 // f(x) = exp(-2 ln 10 x / d): 1 at 0, 0.1 at d/2 (d: the diameter of the arena's inner circle).
 double feature_decay(double x, double d);
@@ -45,6 +60,12 @@ class FeatureMap {
   std::vector<Vec2> reference_;
   double d_;
 };
+
+// A run's feature vector under `timing`: of its final positions, or their mean with those of
+// its earlier sampled moments (robots x moments positions, moment after moment). Throws
+// std::logic_error when `timing` needs moments the run did not keep.
+Eigen::VectorXd run_features(const FeatureMap& map, FeatureTiming timing, const std::vector<Vec2>& final_positions,
+                             const std::vector<Vec2>& earlier_positions);
 
 // The mean of feature vectors of equal size (an expected feature vector over runs).
 Eigen::VectorXd mean_features(const std::vector<Eigen::VectorXd>& vectors);

@@ -21,6 +21,9 @@ struct Experiment {
 struct Outcome {
   double score = 0;                  // the objective's score (0 when the target has none)
   std::vector<Vec2> final_positions;  // where the robots ended
+  // Where they were at the run's earlier sampled moments (sim::RunSettings::position_samples),
+  // moment after moment: robots x (samples - 1) positions, none by default.
+  std::vector<Vec2> earlier_positions{};
 };
 
 }  // namespace sms::exec

@@ -21,6 +21,7 @@ struct RunScope {
   std::string arena_digest;  // text_digest of the arena's JSON as the runs saw it
   double length_s = 0;
   int robots = 0;
+  int position_samples = 1;  // sim::RunSettings::position_samples of every run
   bool operator==(const RunScope&) const = default;
 };
 

@@ -22,6 +22,7 @@ Outcome TargetWorker::run(const Experiment& experiment) {
   Outcome outcome;
   outcome.score = result.score ? result.score->score : 0.0;
   for (const sim::Pose& p : result.final) outcome.final_positions.push_back(p.position);
+  for (const auto& sample : result.earlier_samples) outcome.earlier_positions.insert(outcome.earlier_positions.end(), sample.begin(), sample.end());
   return outcome;
 }
 

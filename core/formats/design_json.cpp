@@ -134,6 +134,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"iterations", s.iterations},
                    {"budget_per_iteration", s.budget_per_iteration},
                    {"features", std::string(design::feature_kind_name(s.features))},
+                   {"features_over", std::string(design::feature_timing_name(s.features_over))},
                    {"test_type", std::string(design::race_test_name(s.race_test))},
                    {"feature_runs", s.feature_runs},
                    {"evaluation_runs", s.evaluation_runs},
@@ -197,6 +198,10 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       (doc.contains("evaluation_runs") &&
        !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error)) ||
       !json_fields::named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
+      // Written before session 15: the features were those of the final state.
+      !json_fields::named_setting(doc, "features_over", "end", design::feature_timing_named,
+                                  "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")",
+                                  s.features_over, error) ||
       !json_fields::named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(),
                                   s.race_test, error) ||
       // Files written before the incremental protocol ran the thesis's loop.

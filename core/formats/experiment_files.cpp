@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/design/name_table.hpp"
 #include "core/formats/demo_cho_event_json.hpp"
 #include "core/formats/json_fields.hpp"
 #include "core/formats/number_text.hpp"
@@ -70,6 +71,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"budget", s.budget},
                              {"evaluation_runs", s.evaluation_runs},
                              {"features", std::string(design::feature_kind_name(s.features))},
+                             {"features_over", std::string(design::feature_timing_name(s.features_over))},
                              {"test_type", std::string(design::race_test_name(s.race_test))},
                              {"seed", s.seed},
                              {"warm_start", std::string(design::warm_start_name(s.warm_start))},
@@ -192,7 +194,10 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
     return std::nullopt;
   // Written before 2026-12-15: the features were the final ones; before session 8 the only
   // race test was the F-test.
+  // Written before session 15: the features were those of the final state.
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
+      !named_setting(doc, "features_over", "end", design::feature_timing_named,
+                     "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")", s.features_over, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
   // Version 1 (before session 10): no incremental Demonstration-Cho, so none of its settings.

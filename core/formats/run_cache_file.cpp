@@ -9,7 +9,10 @@ namespace sms {
 
 namespace {
 
+// Version 1 keeps the end of each run; version 2 (runs that keep earlier moments too, for
+// features over the run) adds the moment count to the header and the positions to each run.
 constexpr std::string_view kMagic = "SMSRUNS1";
+constexpr std::string_view kMagicWithMoments = "SMSRUNS2";
 constexpr char kController = 'C';
 constexpr char kRun = 'R';
 // A final-position count beyond this is a damaged record, not a swarm.
@@ -67,21 +70,44 @@ bool read_header(Reader& in, exec::RunScope& scope) {
   std::string magic(kMagic.size(), '\0');
   for (char& c : magic)
     if (!in.get(c)) return false;
-  return magic == kMagic && in.text(scope.arena_digest) && in.get(scope.length_s) && in.get(scope.robots);
+  if (magic != kMagic && magic != kMagicWithMoments) return false;
+  if (!in.text(scope.arena_digest) || !in.get(scope.length_s) || !in.get(scope.robots)) return false;
+  scope.position_samples = 1;
+  return magic == kMagic || (in.get(scope.position_samples) && scope.position_samples > 1);
 }
+
+bool keeps_moments(const exec::RunScope& scope) { return scope.position_samples > 1; }
 
 std::string describe(const exec::RunScope& s) {
   return "arena " + (s.arena_digest.empty() ? std::string("(no digest)") : s.arena_digest) + ", " + std::to_string(s.robots) +
-         " robots, " + std::to_string(s.length_s) + " s";
+         " robots, " + std::to_string(s.length_s) + " s" +
+         (keeps_moments(s) ? ", " + std::to_string(s.position_samples) + " moments a run" : std::string());
+}
+
+void put_positions(std::string& out, const std::vector<Vec2>& positions) {
+  for (const Vec2& p : positions) {
+    put(out, p.x());
+    put(out, p.y());
+  }
+}
+
+bool get_positions(Reader& in, std::uint32_t count, std::vector<Vec2>& out) {
+  for (std::uint32_t k = 0; k < count; ++k) {
+    double x = 0, y = 0;
+    if (!in.get(x) || !in.get(y)) return false;
+    out.emplace_back(x, y);
+  }
+  return true;
 }
 
 }  // namespace
 
 std::string encode_run_cache_header(const exec::RunScope& scope) {
-  std::string out(kMagic);
+  std::string out(keeps_moments(scope) ? kMagicWithMoments : kMagic);
   put_text(out, scope.arena_digest);
   put(out, scope.length_s);
   put(out, scope.robots);
+  if (keeps_moments(scope)) put(out, scope.position_samples);
   return out;
 }
 
@@ -103,9 +129,10 @@ std::string encode_run_cache_runs(const exec::RunCache& cache, RunCacheCursor& c
     put(out, e.seed);
     put(out, e.outcome.score);
     put(out, static_cast<std::uint32_t>(e.outcome.final_positions.size()));
-    for (const Vec2& p : e.outcome.final_positions) {
-      put(out, p.x());
-      put(out, p.y());
+    put_positions(out, e.outcome.final_positions);
+    if (keeps_moments(cache.scope())) {
+      put(out, static_cast<std::uint32_t>(e.outcome.earlier_positions.size()));
+      put_positions(out, e.outcome.earlier_positions);
     }
     put(out, checksum(std::string_view(out).substr(start)));
   }
@@ -150,10 +177,12 @@ RunCacheRead decode_run_cache(std::string_view bytes, std::size_t runs, const ex
     std::uint64_t seed = 0;
     if (!in.get(controller) || !in.get(seed) || !in.get(outcome.score) || !in.get(robots) || robots > kMostRobots)
       return damaged(start, "a run record is cut short");
-    for (std::uint32_t k = 0; k < robots; ++k) {
-      double x = 0, y = 0;
-      if (!in.get(x) || !in.get(y)) return damaged(start, "a run record is cut short");
-      outcome.final_positions.emplace_back(x, y);
+    if (!get_positions(in, robots, outcome.final_positions)) return damaged(start, "a run record is cut short");
+    if (keeps_moments(scope)) {
+      std::uint32_t earlier = 0;
+      if (!in.get(earlier) || std::uint64_t{earlier} > std::uint64_t{kMostRobots} * static_cast<std::uint64_t>(scope.position_samples) ||
+          !get_positions(in, earlier, outcome.earlier_positions))
+        return damaged(start, "a run record is cut short");
     }
     const std::uint32_t expected_sum = checksum(in.since(start));
     if (!in.get(sum) || sum != expected_sum) return damaged(start, "a run record is damaged");

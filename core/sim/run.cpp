@@ -33,6 +33,17 @@ void read_poses(const PhysicsWorld& world, SwarmPoses& swarm) {
 
 }  // namespace
 
+std::vector<int> earlier_sample_ticks(const RunSettings& settings) {
+  std::vector<int> ticks;
+  const int samples = settings.position_samples;
+  for (int j = 1; j < samples; ++j) {
+    const auto tick = static_cast<int>(std::lround(static_cast<double>(settings.ticks) * j / samples));
+    // Fewer ticks than samples: a moment that falls on an earlier one is that one.
+    if (tick >= 1 && (ticks.empty() || tick > ticks.back()) && tick < settings.ticks) ticks.push_back(tick);
+  }
+  return ticks;
+}
+
 RunResult run(const CompiledArena& arena, const control::ControllerFactory& controllers, missions::Objective* objective,
               std::uint64_t seed, const RunSettings& settings, control::PfsmUsage* usage) {
   Rng rng(seed);
@@ -51,6 +62,8 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   const double dt = 1.0 / settings.ticks_per_second;
   if (objective) objective->reset();
   if (settings.record_trace) result.trace.reserve(static_cast<std::size_t>(settings.ticks));
+  const std::vector<int> sample_ticks = earlier_sample_ticks(settings);
+  auto next_sample = sample_ticks.begin();
 
   for (int tick = 0; tick < settings.ticks; ++tick) {
     sensing.sense(swarm, needs, rng, readings);
@@ -66,6 +79,10 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
     world.advance(dt, settings.physics_substeps);
     read_poses(world, swarm);
     if (objective) objective->observe_tick(swarm.positions);
+    if (next_sample != sample_ticks.end() && *next_sample == tick + 1) {
+      result.earlier_samples.push_back(swarm.positions);
+      ++next_sample;
+    }
     if (settings.record_trace) {
       TraceTick& t = result.trace.emplace_back();
       for (std::size_t i = 0; i < n; ++i) {

@@ -20,6 +20,10 @@ struct RunSettings {
   // The reference runs 10 physics steps per control step; docs/fidelity.md says why fewer hold.
   int physics_substeps = 1;
   bool record_trace = false;
+  // The swarm's positions are kept at this many moments spread evenly over the run, the last of
+  // them the end: after ticks round(ticks j / samples), j = 1 .. samples (Demonstration-Cho's
+  // run-averaged features). 1 keeps the end alone, as RunResult::final does anyway.
+  int position_samples = 1;
 };
 
 // The arena's own settings: its robot count, length and ticks per second.
@@ -34,8 +38,14 @@ struct RunResult {
   std::optional<missions::ObjectiveScore> score;  // empty when run without an objective
   std::vector<Pose> start;
   std::vector<Pose> final;
+  // The positions at the sampled moments before the end (position_samples - 1 of them).
+  std::vector<std::vector<Vec2>> earlier_samples;
   std::vector<TraceTick> trace;  // one entry per tick (after it) when asked for, else empty
 };
+
+// The ticks after which RunResult::earlier_samples are taken, in order (fewer than
+// position_samples - 1 when the run has fewer ticks than samples).
+std::vector<int> earlier_sample_ticks(const RunSettings& settings);
 
 // Throws PlacementError when the robots cannot be placed. With `usage`, every robot's tick is
 // counted there (the PFSM state that ran, the transition that fired) and the run too.

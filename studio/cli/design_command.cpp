@@ -31,7 +31,7 @@ namespace sms::cli {
 namespace {
 
 struct DesignOptions {
-  std::string method = "chocolate", arena, output, objective, features = "final", test_type = "F-test";
+  std::string method = "chocolate", arena, output, objective, features = "final", features_over = "end", test_type = "F-test";
   int budget = 10000;
   int iterations = 50;
   std::uint64_t seed = 0;
@@ -144,7 +144,7 @@ std::string end_text(const design::DemoChoResult& r) {
 std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const std::string& arena_digest) {
   const design::DemoChoSettings& was = file.settings;
   const auto resumable = [](const design::DemoChoSettings& d, const std::string& digest) {
-    return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.race_test};
+    return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.features_over, d.race_test};
   };
   if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
     return why;
@@ -238,6 +238,7 @@ design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& a
   settings.iterations = o.iterations;
   settings.budget_per_iteration = o.budget;
   settings.features = *design::feature_kind_named(o.features);  // CLI11 checked the names
+  settings.features_over = *design::feature_timing_named(o.features_over);
   settings.seed = o.seed;
   settings.race_test = *design::race_test_named(o.test_type);
   settings.protocol = *design::demo_cho_protocol_named(o.protocol);
@@ -271,7 +272,7 @@ std::optional<store::RunCacheFile> cache_file_or_report(const DesignOptions& o, 
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   const design::DemoChoSettings settings = demo_cho_settings(o, arena);
   DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(write_arena_json(arena))};
-  exec::RunCache cache({context.arena_digest, arena.mission.length_s, arena.mission.robots});
+  exec::RunCache cache({context.arena_digest, arena.mission.length_s, arena.mission.robots, design::position_samples(settings.features_over)});
   std::optional<DemoChoFile> earlier;
   if (!o.resume.empty()) {
     earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, cache, exit_code);
@@ -367,7 +368,8 @@ void design(const DesignOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  const exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
+  exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
+  if (demo) target.settings.position_samples = design::position_samples(*design::feature_timing_named(o.features_over));
   const auto pool = evaluator_or_report(o, target, exit_code);
   if (!pool) return;
   StopOnSignals stop(*pool);
@@ -392,6 +394,12 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--iterations", o->iterations, "demo-cho: iterations N")->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--features", o->features, "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3) or hungarian (6.1)")
       ->check(CLI::IsMember({"final", "patches", "hungarian"}))
+      ->capture_default_str();
+  cmd->add_option("--features-over", o->features_over,
+                  "demo-cho: end (a run's features are those of its final state, as the thesis) or run (their mean over " +
+                      std::to_string(design::kRunFeatureMoments) +
+                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts)")
+      ->check(CLI::IsMember(design::feature_timing_names()))
       ->capture_default_str();
   cmd->add_option("--test-type", o->test_type,
                   "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
@@ -447,7 +455,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
                   "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations or --patience, or a smaller --epsilon, extends it), "
-                  "with the same arena, --budget, --seed, --features, --test-type and --protocol (incremental: --warm-start and "
+                  "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start and "
                   "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });

@@ -32,7 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "continue";
+  std::string test_type = "F-test", warm_start = "continue", features_over = "end";
   double length_s = 0;
   bool resume = false;
 };
@@ -57,7 +57,7 @@ std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
 std::string experiment_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
   const design::ExperimentSettings& was = file.settings;
   const auto resumable = [](const design::ExperimentSettings& e, const std::string& digest) {
-    return ResumableSettings{digest, e.budget, e.seed, e.features, e.race_test};
+    return ResumableSettings{digest, e.budget, e.seed, e.features, e.features_over, e.race_test};
   };
   if (const std::string why = resume_mismatch(resumable(was, file.header.arena_digest), resumable(s, header.arena_digest)); !why.empty())
     return why;
@@ -218,9 +218,12 @@ class Saving final : public ExperimentSaver {
 std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, const Arena& arena, const ExperimentHeader& header,
                                                    const design::ExperimentResult& earlier, int& exit_code) {
   try {
-    auto cache = in_progress_cache(o, earlier, {header.arena_digest, arena.mission.length_s, arena.mission.robots}, exit_code);
+    const int samples = design::position_samples(o.settings.features_over);
+    auto cache = in_progress_cache(o, earlier, {header.arena_digest, arena.mission.length_s, arena.mission.robots, samples}, exit_code);
     if (!cache) return std::nullopt;
-    const auto pool = make_evaluator({arena, arena.mission.objective, sim::settings_for(arena)}, o.evaluation);
+    sim::RunSettings run = sim::settings_for(arena);
+    run.position_samples = samples;
+    const auto pool = make_evaluator({arena, arena.mission.objective, run}, o.evaluation);
     StopOnSignals stop(*pool);
     Saving saving(o, header, *pool, exit_code);
     ExperimentReport report(stderr, &saving);
@@ -336,6 +339,10 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--warm-start", o->warm_start, "demo-cho: what each irace races first (as studio design --warm-start)")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
+  cmd->add_option("--features-over", o->features_over,
+                  "both demo-cho methods: end (the final state's features) or run (their mean over the run; as studio design --features-over)")
+      ->check(CLI::IsMember(design::feature_timing_names()))
+      ->capture_default_str();
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
@@ -356,6 +363,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.warm_start = *design::warm_start_named(o->warm_start);
+    o->settings.features_over = *design::feature_timing_named(o->features_over);
     experiment(*o, exit_code);
   });
 

@@ -15,6 +15,9 @@ std::string resume_mismatch(const ResumableSettings& then, const ResumableSettin
   if (then.features != now.features)
     return setting_differs("--features", std::string(design::feature_kind_name(then.features)),
                            std::string(design::feature_kind_name(now.features)));
+  if (then.features_over != now.features_over)
+    return setting_differs("--features-over", std::string(design::feature_timing_name(then.features_over)),
+                           std::string(design::feature_timing_name(now.features_over)));
   if (then.race_test != now.race_test)
     return setting_differs("--test-type", std::string(design::race_test_name(then.race_test)),
                            std::string(design::race_test_name(now.race_test)));

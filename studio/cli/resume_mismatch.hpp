@@ -15,6 +15,7 @@ struct ResumableSettings {
   int budget = 0;
   std::uint64_t seed = 0;
   design::FeatureKind features{};
+  design::FeatureTiming features_over{};
   design::RaceTest race_test{};
 };
 

@@ -93,6 +93,7 @@ Bytes encode(const TargetMessage& m) {
   w.put(static_cast<std::int32_t>(m.target.settings.ticks_per_second));
   w.put(static_cast<std::int32_t>(m.target.settings.physics_substeps));
   w.put(static_cast<std::uint8_t>(m.target.settings.record_trace));
+  w.put(static_cast<std::int32_t>(m.target.settings.position_samples));
   w.put(static_cast<std::int32_t>(m.threads));
   return w.take();
 }
@@ -110,6 +111,7 @@ TargetMessage decode_target(const Bytes& bytes) {
   m.target.settings.ticks_per_second = r.get<std::int32_t>();
   m.target.settings.physics_substeps = r.get<std::int32_t>();
   m.target.settings.record_trace = r.get<std::uint8_t>() != 0;
+  m.target.settings.position_samples = r.get<std::int32_t>();
   m.threads = r.get<std::int32_t>();
   r.end();
   return m;
@@ -141,17 +143,34 @@ Chunk decode_chunk(const Bytes& bytes) {
   return c;
 }
 
+namespace {
+
+void put_positions(Writer& w, const std::vector<Vec2>& positions) {
+  w.put(static_cast<std::uint64_t>(positions.size()));
+  for (const Vec2& p : positions) {
+    w.put(p.x());
+    w.put(p.y());
+  }
+}
+
+void get_positions(Reader& r, std::vector<Vec2>& positions) {
+  positions.resize(r.count(16));
+  for (Vec2& p : positions) {
+    p.x() = r.get<double>();
+    p.y() = r.get<double>();
+  }
+}
+
+}  // namespace
+
 Bytes encode(const ChunkOutcomes& c) {
   Writer w;
   w.put(c.first);
   w.put(static_cast<std::uint64_t>(c.outcomes.size()));
   for (const exec::Outcome& o : c.outcomes) {
     w.put(o.score);
-    w.put(static_cast<std::uint64_t>(o.final_positions.size()));
-    for (const Vec2& p : o.final_positions) {
-      w.put(p.x());
-      w.put(p.y());
-    }
+    put_positions(w, o.final_positions);
+    put_positions(w, o.earlier_positions);
   }
   return w.take();
 }
@@ -160,14 +179,11 @@ ChunkOutcomes decode_outcomes(const Bytes& bytes) {
   Reader r(bytes, "result message");
   ChunkOutcomes c;
   c.first = r.get<std::uint64_t>();
-  c.outcomes.resize(r.count(8 + 8));
+  c.outcomes.resize(r.count(8 + 8 + 8));
   for (exec::Outcome& o : c.outcomes) {
     o.score = r.get<double>();
-    o.final_positions.resize(r.count(16));
-    for (Vec2& p : o.final_positions) {
-      p.x() = r.get<double>();
-      p.y() = r.get<double>();
-    }
+    get_positions(r, o.final_positions);
+    get_positions(r, o.earlier_positions);
   }
   r.end();
   return c;

@@ -31,6 +31,7 @@ struct JobSettings {
   int iterations = 10;
   std::uint64_t seed = 0;
   std::string features = "final";
+  std::string features_over = "end";
   std::string test_type = "F-test";  // chocolate, demo-cho: irace's race test
   double length_s = 0;  // 0: the arena's
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
@@ -46,6 +47,7 @@ struct JobSettings {
     if (method == "demo-cho") {
       out["iterations"] = iterations;
       out["features"] = features;
+      out["features_over"] = features_over;
       out["protocol"] = protocol;
       if (protocol == "incremental") {
         out["warm_start"] = warm_start;
@@ -118,6 +120,7 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
       throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
     s.features = it->get<std::string>();
   }
+  s.features_over = named_field(body, "features_over", s.features_over, design::feature_timing_names());
   if (const auto it = body.find("test_type"); it != body.end()) {
     if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
       throw ApiError(422, "invalid_job", "test_type must be one of " + design::race_test_choices(), "/test_type");
@@ -285,7 +288,7 @@ Json JobManager::create(const Json& body) {
   for (const auto& [key, value] : body.items()) {
     static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
                                                    "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
-                                                   "patience", "epsilon",  "stall_growth"};
+                                                   "patience", "epsilon",  "stall_growth", "features_over"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -425,6 +428,7 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   d.iterations = s.iterations;
   d.budget_per_iteration = s.budget;
   d.features = *design::feature_kind_named(s.features);  // parse_settings checked the names
+  d.features_over = *design::feature_timing_named(s.features_over);
   d.seed = s.seed;
   d.race_test = *design::race_test_named(s.test_type);
   d.protocol = *design::demo_cho_protocol_named(s.protocol);
@@ -436,7 +440,13 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   return d;
 }
 
-exec::RunScope run_scope(const Arena& arena) { return {text_digest(write_arena_json(arena)), arena.mission.length_s, arena.mission.robots}; }
+int position_samples(const JobSettings& s) {
+  return s.method == "demo-cho" ? design::position_samples(*design::feature_timing_named(s.features_over)) : 1;
+}
+
+exec::RunScope run_scope(const Arena& arena, const JobSettings& s) {
+  return {text_digest(write_arena_json(arena)), arena.mission.length_s, arena.mission.robots, position_samples(s)};
+}
 
 // `earlier`: the events of the job this one goes on from, and the runs it had made; `runs_file`,
 // where this job saves its runs (empty: nowhere).
@@ -447,7 +457,7 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   if (s.method == "demo-cho") {
     const design::DemoChoSettings d = demo_cho_settings(arena, s);
-    exec::RunCache runs = earlier_runs ? std::move(*earlier_runs) : exec::RunCache(run_scope(arena));
+    exec::RunCache runs = earlier_runs ? std::move(*earlier_runs) : exec::RunCache(run_scope(arena, s));
     if (earlier) {
       design::check_resumable(arena, pool, d, *earlier, &runs);
       // The new job's history is the whole t-curve: the earlier job's events come first.
@@ -481,7 +491,7 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
     argv.push_back(word);
   if (s.method == "demo-cho") {
     for (const std::string& word : {std::string("--iterations"), std::to_string(s.iterations), std::string("--features"), s.features,
-                                    std::string("--protocol"), s.protocol})
+                                    std::string("--features-over"), s.features_over, std::string("--protocol"), s.protocol})
       argv.push_back(word);
     if (s.protocol == "incremental") {
       for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience),
@@ -572,6 +582,7 @@ DesignEnd JobManager::run_launched(std::int64_t id, const Arena& arena, const Jo
 DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSettings& s, JobObserver& observer, Earlier* earlier) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
+  target.settings.position_samples = position_samples(s);
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
   return run_in_process(arena, s, pool, observer, earlier ? &earlier->result : nullptr, earlier && earlier->runs ? &*earlier->runs : nullptr,
@@ -607,7 +618,7 @@ std::optional<JobManager::Earlier> JobManager::resumable_from(std::optional<std:
     const std::filesystem::path path = run_cache_path(*old);
     std::string error;
     if (path.empty()) return std::nullopt;
-    earlier.runs = store::read_run_cache_file(path, static_cast<std::size_t>(earlier.result.events.back().cache_runs), run_scope(arena), error);
+    earlier.runs = store::read_run_cache_file(path, static_cast<std::size_t>(earlier.result.events.back().cache_runs), run_scope(arena, settings), error);
     if (!earlier.runs) return std::nullopt;
   }
   return earlier;

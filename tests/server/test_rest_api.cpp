@@ -218,7 +218,9 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
                                                                                 {"stall_growth", 0.5},
                                                                                 {"stall_growth", "2"},
                                                                                 {"epsilon", -0.5},
-                                                                                {"epsilon", "small"}}) {
+                                                                                {"epsilon", "small"},
+                                                                                {"features_over", "final"},
+                                                                                {"features_over", 1}}) {
     CAPTURE(field);
     const Reply bad = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {field, value}});
     expect(bad, 422, "invalid_job");
@@ -302,6 +304,18 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
   CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
+  CHECK(api.get(path).body["settings"]["features_over"] == "end");
+  // Features over the run: recorded, and measured so (the same first design, other features).
+  const Reply over = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 1}, {"budget", 100},
+                                                   {"features_over", "run"}});
+  const std::string over_path = "/api/v1/jobs/" + std::to_string(over.body["id"].get<int>());
+  for (int k = 0; k < 600 && api.get(over_path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(api.get(over_path).body["status"] == "finished");
+  CHECK(api.get(over_path).body["settings"]["features_over"] == "run");
+  const json over_result = json::parse(api.get(over_path + "/result").text), end_result = json::parse(api.get(path + "/result").text);
+  CHECK(over_result["features_over"] == "run");
+  CHECK(over_result["t_curve"][0]["design"] == end_result["t_curve"][0]["design"]);
+  CHECK(over_result["t_curve"][0]["features"] != end_result["t_curve"][0]["features"]);
   const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
   REQUIRE(fsm.status == 200);
   CHECK(sms::render::decode_png(fsm.text, error)->height == 300);

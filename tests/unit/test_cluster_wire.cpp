@@ -19,17 +19,21 @@ TEST_CASE("a target crosses the wire unchanged: a worker's runs equal the sender
     sent.target.arena.mission.length_s = 8;
     sent.target.settings = sim::settings_for(sent.target.arena);
     sent.target.settings.physics_substeps = 2;
+    sent.target.settings.position_samples = 4;
     const cluster::TargetMessage got = cluster::decode_target(cluster::encode(sent));
     CHECK(got.threads == 3);
     CHECK(got.target.objective == sent.target.objective);
     CHECK(got.target.settings.ticks == sent.target.settings.ticks);
     CHECK(got.target.settings.physics_substeps == 2);
+    CHECK(got.target.settings.position_samples == 4);
     const exec::Experiment experiment{exec::ControllerKind::Pfsm, "--nstates 2 --s0 0 --rwm0 20 --n0 1 --n0x0 0 --c0x0 2 --p0x0 0.7 --s1 2", 17};
     exec::TargetWorker here(sent.target), there(got.target);
     const exec::Outcome a = here.run(experiment), b = there.run(experiment);
     CHECK(a.score == b.score);
     REQUIRE(a.final_positions.size() == b.final_positions.size());
     for (std::size_t i = 0; i < a.final_positions.size(); ++i) CHECK(a.final_positions[i] == b.final_positions[i]);
+    CHECK(a.earlier_positions.size() == 3 * a.final_positions.size());
+    CHECK(a.earlier_positions == b.earlier_positions);
   }
 }
 
@@ -46,13 +50,14 @@ TEST_CASE("chunks and outcomes round-trip exactly, doubles to the last bit") {
     CHECK(got.experiments[i].seed == chunk.experiments[i].seed);
   }
   cluster::ChunkOutcomes outcomes{7, {{0.1 + 0.2, {Vec2(1.0 / 3, -0.0), Vec2(1e-300, 5e300)}}, {-7.25, {}}}};
-  outcomes.outcomes.push_back({std::numeric_limits<double>::denorm_min(), {Vec2(2, 3)}});
+  outcomes.outcomes.push_back({std::numeric_limits<double>::denorm_min(), {Vec2(2, 3)}, {Vec2(-1, 0.5), Vec2(1e-310, 7)}});
   const cluster::ChunkOutcomes back = cluster::decode_outcomes(cluster::encode(outcomes));
   CHECK(back.first == 7);
   REQUIRE(back.outcomes.size() == 3);
   for (std::size_t i = 0; i < 3; ++i) {
     CHECK(std::memcmp(&back.outcomes[i].score, &outcomes.outcomes[i].score, sizeof(double)) == 0);
     CHECK(back.outcomes[i].final_positions == outcomes.outcomes[i].final_positions);
+    CHECK(back.outcomes[i].earlier_positions == outcomes.outcomes[i].earlier_positions);
   }
   CHECK(std::signbit(back.outcomes[0].final_positions[0].y()));
   const cluster::WorkerFailure failure = cluster::decode_failure(cluster::encode(cluster::WorkerFailure{true, "fsm-config: token 3"}));

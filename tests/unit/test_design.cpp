@@ -365,6 +365,37 @@ TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to t
                        std::invalid_argument);
 }
 
+TEST_CASE("Demonstration-Cho with features over the run: its own design, the same with the cache off, resumed from its saved cache") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator end_only(target, 2);
+  target.settings.position_samples = design::position_samples(design::FeatureTiming::Run);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(2);
+  settings.features_over = design::FeatureTiming::Run;
+  const exec::RunScope scope{"digest", 10, target.arena.mission.robots, target.settings.position_samples};
+  exec::RunCache whole_cache(scope);
+  const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
+  REQUIRE(whole.events.size() == 3);
+  design::DemoChoSettings at_end = settings;
+  at_end.features_over = design::FeatureTiming::End;
+  const auto thesis_features = design::demonstration_cho(target.arena, pool, at_end, nullptr);
+  CHECK(whole.events[0].design == thesis_features.events[0].design);  // the same first draw...
+  CHECK(whole.events[0].features != thesis_features.events[0].features);  // ...measured over its run
+  settings.serve_cached_runs = false;
+  check_same_events(design::demonstration_cho(target.arena, pool, settings, nullptr).events, whole.events);
+  settings.serve_cached_runs = true;
+  design::DemoChoResult cut;
+  design::add_event(cut, whole.events[0]);
+  design::add_event(cut, whole.events[1]);
+  exec::RunCache cache = cache_after(whole_cache, whole.events[1]);
+  check_same_events(design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache).events, whole.events);
+  // Runs that kept only their end cannot give features over the run, and a cache of them is refused.
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, end_only, settings, nullptr), doctest::Contains("position_samples"), std::logic_error);
+  exec::RunCache end_cache({"digest", 10, target.arena.mission.robots, 1});
+  CHECK_THROWS_WITH_AS(design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &end_cache), doctest::Contains("moments"),
+                       std::invalid_argument);
+}
+
 TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reaches epsilon, and a resume with a stop passed is refused") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);

@@ -31,6 +31,7 @@ std::string sample_json() {
   s.feature_runs = 4;
   s.evaluation_runs = 3;
   s.features = design::FeatureKind::Patches;
+  s.features_over = design::FeatureTiming::Run;
   s.race_test = design::RaceTest::TTestHolm;
   s.seed = 9223372036854775813ULL;
   design::DemoChoResult r;
@@ -59,6 +60,7 @@ TEST_CASE("a Demonstration-Cho result reads back as written, its features to the
   CHECK(file->settings.feature_runs == 4);
   CHECK(file->settings.evaluation_runs == 3);
   CHECK(file->settings.features == design::FeatureKind::Patches);
+  CHECK(file->settings.features_over == design::FeatureTiming::Run);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->result.runs_used == 57);
   CHECK(file->result.stopped);
@@ -80,7 +82,7 @@ TEST_CASE("a Demonstration-Cho result reads back as written, its features to the
 
 TEST_CASE("a Demonstration-Cho result written before the features were recorded reads with the old defaults") {
   auto doc = nlohmann::json::parse(sample_json());
-  for (const char* key : {"arena_digest", "feature_runs", "evaluation_runs", "features", "test_type"}) doc.erase(key);
+  for (const char* key : {"arena_digest", "feature_runs", "evaluation_runs", "features", "features_over", "test_type"}) doc.erase(key);
   for (auto& e : doc["t_curve"]) e.erase("features");
   std::string error;
   const auto file = read_demo_cho_json(doc.dump(), error);
@@ -89,8 +91,12 @@ TEST_CASE("a Demonstration-Cho result written before the features were recorded 
   CHECK(file->settings.feature_runs == 10);
   CHECK(file->settings.evaluation_runs == 10);
   CHECK(file->settings.features == design::FeatureKind::PatchesObstaclesNeighbours);
+  CHECK(file->settings.features_over == design::FeatureTiming::End);
   CHECK(file->settings.race_test == design::RaceTest::Friedman);
   CHECK(file->result.events[1].features.empty());
+  doc["features_over"] = "final";
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error.find("/features_over") != std::string::npos);
 }
 
 TEST_CASE("an incremental result keeps its budget growth, and one written before the growth existed reads 1") {

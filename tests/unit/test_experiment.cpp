@@ -172,6 +172,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}, {}, 60});
   design::ExperimentSettings s = tiny();
   s.features = design::FeatureKind::Hungarian;
+  s.features_over = design::FeatureTiming::Run;
   s.race_test = design::RaceTest::TTestHolm;
   s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
@@ -188,6 +189,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.budget == 80);
   CHECK(file->settings.seed == 7);
   CHECK(file->settings.features == design::FeatureKind::Hungarian);
+  CHECK(file->settings.features_over == design::FeatureTiming::Run);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);

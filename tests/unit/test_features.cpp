@@ -97,3 +97,21 @@ TEST_CASE("expected features are the mean over runs") {
   CHECK(m(1) == 3);
   CHECK_THROWS(mean_features({}));
 }
+
+TEST_CASE("features over the run are the mean of its moments' features, the end's alone otherwise") {
+  const Arena aac = *make_preset("aac");
+  const FeatureMap map(aac, FeatureKind::PatchesObstaclesNeighbours);
+  const std::vector<Vec2> end{Vec2(0, 0.6), Vec2(0.1, 0.6)};
+  const std::vector<Vec2> earlier{Vec2(0, -0.6), Vec2(0.1, -0.6), Vec2(0.3, 0.2), Vec2(-0.3, 0.2)};
+  CHECK(run_features(map, FeatureTiming::End, end, earlier) == map.features(end));
+  const Eigen::VectorXd over = run_features(map, FeatureTiming::Run, end, earlier);
+  const Eigen::VectorXd expected =
+      (map.features(end) + map.features({earlier[0], earlier[1]}) + map.features({earlier[2], earlier[3]})) / 3;
+  CHECK((over - expected).norm() < 1e-15);
+  CHECK_THROWS_AS(run_features(map, FeatureTiming::Run, end, {}), std::logic_error);
+  CHECK_THROWS_AS(run_features(map, FeatureTiming::Run, end, {Vec2(0, 0)}), std::logic_error);
+  CHECK(position_samples(FeatureTiming::End) == 1);
+  CHECK(position_samples(FeatureTiming::Run) == kRunFeatureMoments);
+  for (const auto timing : {FeatureTiming::End, FeatureTiming::Run}) CHECK(feature_timing_named(feature_timing_name(timing)) == timing);
+  CHECK_FALSE(feature_timing_named("final"));
+}

@@ -143,6 +143,32 @@ TEST_CASE("the run cache file reads back its first runs exactly, cut where the d
   CHECK_FALSE(decode_run_cache(file.substr(0, file.size() - 3), 4, scope).cache);
 }
 
+TEST_CASE("a run cache that keeps earlier moments reads them back exactly, and is another setting than one that does not") {
+  const exec::RunScope scope{"digest-1", 180, 2, 3};
+  exec::RunCache cache(scope);
+  cache.add("a", 1, {1.5, {Vec2(0.1, -0.2), Vec2(1.0 / 3, 2e-300)}, {Vec2(1, 2), Vec2(3, 4), Vec2(-5, 6e-310), Vec2(7, 8)}});
+  cache.add("b", 2, {2, {Vec2(4, 5), Vec2(6, 7)}, {Vec2(0, 0), Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}});
+  RunCacheCursor cursor;
+  const std::string file = encode_run_cache_header(scope) + encode_run_cache_runs(cache, cursor);
+  CHECK(file.substr(0, 8) == "SMSRUNS2");
+  const RunCacheRead back = decode_run_cache(file, 2, scope);
+  REQUIRE(back.cache);
+  CHECK(back.cache->scope() == scope);
+  for (const auto& [controller, seed] : {std::pair<const char*, std::uint64_t>{"a", 1}, {"b", 2}}) {
+    CAPTURE(controller);
+    CHECK(back.cache->find(controller, seed)->earlier_positions == cache.find(controller, seed)->earlier_positions);
+    CHECK(back.cache->find(controller, seed)->final_positions == cache.find(controller, seed)->final_positions);
+  }
+  const RunCacheRead end_only = decode_run_cache(file, 2, {"digest-1", 180, 2});
+  CHECK_FALSE(end_only.cache);
+  CHECK(end_only.error.find("3 moments a run") != std::string::npos);
+  // A version-1 file (the end alone) is still read, and its header has not changed.
+  const exec::RunScope plain{"digest-1", 180, 2};
+  CHECK(encode_run_cache_header(plain).substr(0, 8) == "SMSRUNS1");
+  CHECK_FALSE(decode_run_cache(encode_run_cache_header(plain), 0, scope).cache);
+  CHECK(decode_run_cache(encode_run_cache_header(plain), 0, plain).cache);
+}
+
 TEST_CASE("a damaged, foreign or short run cache file is refused with where and why") {
   const exec::RunScope scope{"digest-1", 180, 1};
   exec::RunCache cache(scope);

@@ -204,3 +204,28 @@ TEST_CASE("placement before the obstacles, as the reference SCA: robots may star
   const RunResult r = run(compiled, pfsm("--nstates 1 --s0 1"), nullptr, 3, settings_for(compiled.arena()));
   for (const Pose& p : r.final) CHECK(distance(footprint(arena.obstacles[0]), p.position) >= 0.035 - 0.003);
 }
+
+TEST_CASE("a run keeps the swarm's positions at moments spread evenly over it, and runs as without them") {
+  Arena aac = *make_preset("aac");
+  aac.mission.length_s = 20;
+  const CompiledArena arena(aac);
+  const auto controllers = pfsm("--nstates 1 --s0 0 --rwm0 20");
+  RunSettings settings = settings_for(arena.arena());
+  settings.record_trace = true;
+  const RunResult plain = run(arena, controllers, nullptr, 7, settings);
+  CHECK(plain.earlier_samples.empty());
+  settings.position_samples = 4;
+  CHECK(earlier_sample_ticks(settings) == std::vector<int>{50, 100, 150});
+  const RunResult sampled = run(arena, controllers, nullptr, 7, settings);
+  REQUIRE(sampled.earlier_samples.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    const auto& tick = sampled.trace[50 * (k + 1) - 1];  // the trace's entry k is after tick k + 1
+    for (std::size_t i = 0; i < tick.robots.size(); ++i) CHECK(sampled.earlier_samples[k][i] == tick.robots[i].position);
+  }
+  for (std::size_t i = 0; i < plain.final.size(); ++i) CHECK(sampled.final[i].position == plain.final[i].position);
+  // A run shorter than its moments has fewer of them, never one twice.
+  settings.ticks = 3;
+  settings.position_samples = 10;
+  CHECK(earlier_sample_ticks(settings) == std::vector<int>{1, 2});
+}

@@ -296,6 +296,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.fill('#design-evaluate', '3');
   await page.selectOption('#design-test', 't-test');
   await page.selectOption('#design-protocol', 'thesis');
+  await page.selectOption('#design-features-over', 'run');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
   // The runs it made against those it planned; no time left once it is done.
@@ -307,6 +308,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   assert.equal(stored.held_out.runs, 3);
   assert.equal(stored.test_type, 't-test');
   assert.equal(stored.protocol, 'thesis');
+  assert.equal(stored.features_over, 'run');
   assert.match(await page.textContent('#best-score'), new RegExp(`^held-out score ${stored.held_out.mean.toFixed(1)} \\(sd ${stored.held_out.sd.toFixed(1)}\\) over 3 runs, t `));
   assert.equal(await page.locator('#tplot circle').count(), 3);
   assert.match(await page.textContent('#best-design'), /^--nstates/);

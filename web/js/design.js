@@ -30,6 +30,7 @@ export class DesignPanel {
     if (method === 'demo-cho') {
       body.iterations = Number(this.el.iterations.value);
       body.protocol = this.el.protocol.value;
+      body.features_over = this.el.featuresOver.value;
     }
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
@@ -84,6 +85,7 @@ export class DesignPanel {
     this.el.resume.textContent = job?.method === 'demo-cho' || (!job && this.el.method.value === 'demo-cho') ? 'Resume' : 'Run again';
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
     this.el.protocol.disabled = this.el.method.value !== 'demo-cho';
+    this.el.featuresOver.disabled = this.el.method.value !== 'demo-cho';
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
     this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}${this.cacheText()}` : 'no design yet';
