@@ -60,6 +60,7 @@ add_library(sms_core STATIC
   design/min_norm_point.cpp
   design/assignment.cpp
   design/features.cpp
+  design/reward_map.cpp
   design/demonstration_cho.cpp
   design/experiment.cpp
   design/held_out.cpp

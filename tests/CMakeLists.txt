@@ -31,6 +31,7 @@ add_executable(unit_tests
   unit/test_design_json.cpp
   unit/test_min_norm_point.cpp
   unit/test_features.cpp
+  unit/test_reward_map.cpp
   unit/test_cluster_wire.cpp
   unit/test_worker_pool.cpp
   unit/test_run_rate.cpp

@@ -12,6 +12,7 @@
 #include "core/arena/arena.hpp"
 #include "core/design/features.hpp"
 #include "core/design/irace.hpp"
+#include "core/design/min_norm_point.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/exec/run_cache.hpp"
 #include "core/missions/catalog.hpp"
@@ -133,6 +134,16 @@ struct DemoChoResult {
 // (its feature runs, and with an objective its scoring). The incremental protocol never passes it; the thesis's loop adds the feature runs of
 // every design (and the scoring of its best designs) on top.
 long demo_cho_design_budget(const DemoChoSettings& settings);
+
+// The demonstration's robot positions; the feature vectors of the arena's demonstrations; the
+// feature map a design of this kind uses (the Hungarian kind assigns to the first demonstration).
+std::vector<Vec2> positions_of(const Demonstration& demonstration);
+std::vector<Eigen::VectorXd> demonstration_features(const FeatureMap& map, const Arena& arena);
+FeatureMap feature_map(const Arena& arena, FeatureKind kind);
+// The margin (t_i, w_i) after iteration `iteration` of a design, worked out again from the
+// features its events recorded: w_i is the reward iteration i + 1's irace ran on. Throws
+// std::invalid_argument for an iteration the events do not have, or features of another size.
+MaxMargin margin_after(const Arena& arena, FeatureKind kind, const std::vector<DemoChoEvent>& events, std::size_t iteration);
 
 // The standard error of the demonstrations' mean feature vector: sqrt(sum_k ||phi_k - mu_E||^2
 // / (m (m - 1))) over m demonstrations (0 when m is 1): the incremental protocol's default epsilon.

@@ -1,0 +1,87 @@
+#include "core/design/reward_map.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/arena/arena_queries.hpp"
+#include "core/arena/arena_shape.hpp"
+
+namespace sms::design {
+
+namespace {
+
+std::vector<Vec2> positions(const Demonstration& d) {
+  std::vector<Vec2> p;
+  for (const RobotPose& r : d.robots) p.push_back(r.position);
+  return p;
+}
+
+// The mean reward change of moving each demonstration robot in turn to p.
+double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std::vector<std::vector<Vec2>>& demos,
+                      const std::vector<double>& rewards, const Vec2& p) {
+  double sum = 0;
+  std::size_t moves = 0;
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    std::vector<Vec2> moved = demos[d];
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      const Vec2 kept = moved[k];
+      moved[k] = p;
+      sum += w.dot(map.features(moved)) - rewards[d];
+      moved[k] = kept;
+      ++moves;
+    }
+  }
+  return moves ? sum / static_cast<double>(moves) : 0;
+}
+
+}  // namespace
+
+RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell) {
+  if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: the map moves their robots");
+  if (!(cell >= 0.005 && cell <= 0.5)) throw std::invalid_argument("the map's cells must be 0.005 .. 0.5 m wide");
+  std::vector<std::vector<Vec2>> demos;
+  std::vector<double> rewards;
+  for (const Demonstration& d : arena.demonstrations) {
+    demos.push_back(positions(d));
+    const Eigen::VectorXd phi = map.features(demos.back());
+    if (phi.size() != w.size())
+      throw std::invalid_argument("the reward has " + std::to_string(w.size()) + " weights and the features " + std::to_string(phi.size()) +
+                                  " (another arena or feature kind)");
+    rewards.push_back(w.dot(phi));
+  }
+  RewardMap out;
+  out.cell = cell;
+  const double radius = outer_radius(arena.shape);
+  out.columns = out.rows = static_cast<int>(std::ceil(2 * radius / cell));
+  const double half = out.columns * cell / 2;
+  out.first_cell = Vec2(-half + cell / 2, -half + cell / 2);
+  out.values.assign(static_cast<std::size_t>(out.columns * out.rows), std::numeric_limits<double>::quiet_NaN());
+  for (int row = 0; row < out.rows; ++row)
+    for (int column = 0; column < out.columns; ++column) {
+      const Vec2 p = out.centre(column, row);
+      if (!inside_arena(arena, p)) continue;
+      const double h = one_more_robot(map, w, demos, rewards, p);
+      out.values[static_cast<std::size_t>(row * out.columns + column)] = h;
+      out.largest = std::max(out.largest, std::abs(h));
+    }
+  return out;
+}
+
+std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w) {
+  std::vector<WeightGroup> groups;
+  const auto sum = [&](Eigen::Index from, Eigen::Index count) { return w.segment(from, count).sum(); };
+  if (kind == FeatureKind::Hungarian) return {{"assigned distances", w.sum()}};
+  const auto patches = static_cast<Eigen::Index>(arena.patches.size());
+  const Eigen::Index groups_count = patches + (kind == FeatureKind::PatchesObstaclesNeighbours ? 1 : 0);
+  if (groups_count == 0 || w.size() % groups_count != 0)
+    throw std::invalid_argument("the reward's " + std::to_string(w.size()) + " weights do not split into this arena's feature groups");
+  const Eigen::Index n = w.size() / groups_count;
+  for (Eigen::Index k = 0; k < patches; ++k)
+    groups.push_back({"patch " + std::to_string(k + 1) + " (" + std::string(to_string(arena.patches[static_cast<std::size_t>(k)].color)) + ")",
+                      sum(k * n, n)});
+  if (kind == FeatureKind::PatchesObstaclesNeighbours) groups.push_back({"neighbours", sum(patches * n, n)});
+  return groups;
+}
+
+}  // namespace sms::design

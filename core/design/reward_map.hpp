@@ -1,0 +1,38 @@
+#pragma once
+// Where a learned reward wants one more robot (issue 21, view 1): over a grid on the arena's
+// floor, H(p) = mean over the demonstrations D and their robots k of R(D with robot k moved to
+// p) - R(D), R = w . phi(positions) under the design's feature map. Positive where moving a
+// demonstration's robot there raises the reward, negative where it lowers it.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/arena/arena.hpp"
+#include "core/design/features.hpp"
+
+namespace sms::design {
+
+struct RewardMap {
+  Vec2 first_cell;  // the centre of cell (0, 0), the lowest x and y
+  double cell = 0.02;
+  int columns = 0, rows = 0;
+  std::vector<double> values;  // row after row (y rising); NaN off the floor
+  double largest = 0;          // the largest |H| on the floor: 0 when w = 0
+  double at(int column, int row) const { return values[static_cast<std::size_t>(row * columns + column)]; }
+  Vec2 centre(int column, int row) const { return first_cell + Vec2(column * cell, row * cell); }
+};
+
+// Throws std::invalid_argument without demonstrations, or for a w of another size than the
+// features, or a cell not in 0.005 .. 0.5 m.
+RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell = 0.02);
+
+// The weights summed per group of features: each patch (its robots nearest first), and the
+// neighbour distances (final), or the assigned distances (hungarian).
+struct WeightGroup {
+  std::string label;
+  double sum = 0;
+};
+std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w);
+
+}  // namespace sms::design
