@@ -6,7 +6,14 @@
 #include <iostream>
 #include <memory>
 
+#include "core/arena/presets.hpp"
+#include "core/design/demonstration_cho.hpp"
+#include "core/design/reward_map.hpp"
+#include "core/formats/arena_json.hpp"
 #include "core/formats/chart_data.hpp"
+#include "core/formats/design_json.hpp"
+#include "core/formats/number_text.hpp"
+#include "core/formats/text_digest.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/control/pfsm_simplify.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
@@ -18,6 +25,7 @@
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
+#include "studio/render/scene/reward_drawing.hpp"
 
 namespace sms::cli {
 
@@ -180,6 +188,69 @@ void render_fsm(const ChartOptions& o, int& exit_code) {
   render_to(o.output, o.size, render::pfsm_picture(pfsm, title, usage), exit_code);
 }
 
+struct RewardOptions {
+  std::string input, output, arena;
+  int iteration = -1;  // -1: the best design's
+  int demo = 1;
+  double cell = 0.02;
+  Size size{900, 700};
+};
+
+// The arena a result ran on: --arena, or the preset of its name when the result's digest is
+// that preset's; nullopt after saying why there is none.
+std::optional<Arena> result_arena(const RewardOptions& o, const DemoChoFile& file, int& exit_code) {
+  if (!o.arena.empty()) return load_or_report(o.arena, exit_code);
+  std::string key = file.context.arena;
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (auto preset = make_preset(key); preset && text_digest(write_arena_json(*preset)) == file.context.arena_digest) return preset;
+  std::cerr << "studio: " << o.input << ": it ran on the arena '" << file.context.arena
+            << "', which is no preset as it was then: give the arena file with --arena\n";
+  exit_code = kExitBadInput;
+  return std::nullopt;
+}
+
+// The first iteration whose design is the result's best (the thesis's lowest-t rule).
+std::size_t best_iteration(const design::DemoChoResult& r) {
+  for (std::size_t k = 0; k < r.events.size(); ++k)
+    if (r.events[k].design == r.best_design) return k;
+  return r.events.empty() ? 0 : r.events.size() - 1;
+}
+
+void render_reward(const RewardOptions& o, int& exit_code) {
+  const auto text = read_result(o.input, exit_code);
+  if (!text) return;
+  std::string error;
+  const auto file = read_demo_cho_json(*text, error);
+  if (!file) {
+    std::cerr << "studio: " << o.input << ": " << error << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  auto arena = result_arena(o, *file, exit_code);
+  if (!arena) return;
+  if (o.demo > static_cast<int>(arena->demonstrations.size())) {
+    std::cerr << "studio: the arena has " << arena->demonstrations.size() << " demonstration(s); there is no demonstration " << o.demo << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  const std::size_t iteration = o.iteration < 0 ? best_iteration(file->result) : static_cast<std::size_t>(o.iteration);
+  try {
+    const design::FeatureKind kind = file->settings.features;
+    const design::MaxMargin margin = design::margin_after(*arena, kind, file->result.events, iteration);
+    render::RewardPicture picture;
+    picture.map = design::reward_map(*arena, design::feature_map(*arena, kind), margin.w, o.cell);
+    picture.groups = design::weight_groups(*arena, kind, margin.w);
+    picture.robots = arena->demonstrations[static_cast<std::size_t>(o.demo - 1)].robots;
+    picture.caption = arena->mission.name + " reward after iteration " + std::to_string(iteration) + " (t = " + format_rounded(margin.t, 3) +
+                      (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
+    const Arena shown = *arena;
+    render_to(o.output, o.size, [shown, picture](render::Canvas& canvas) { render::draw_reward_picture(canvas, shown, picture); }, exit_code);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "studio: " << o.input << ": " << e.what() << "\n";
+    exit_code = kExitBadInput;
+  }
+}
+
 struct UiOptions {
   std::string arena, output;
   Size size{1280, 800};
@@ -252,6 +323,19 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   box->add_option("--title", b->title, "The chart's title");
   add_size(box, b->size);
   box->callback([b, &exit_code] { render_chart(*b, true, exit_code); });
+
+  auto* reward = app.add_subcommand("render-reward",
+                                    "Draw where a Demonstration-Cho iteration's learned reward wants one more robot: over the floor, the mean "
+                                    "reward change of moving each demonstration robot there, with the weights per feature group");
+  auto r = std::make_shared<RewardOptions>();
+  reward->add_option("RESULT", r->input, "A Demonstration-Cho result (studio design --method demo-cho -o)")->required();
+  reward->add_option("-o,--output", r->output, "The PNG file to write")->required();
+  reward->add_option("--arena", r->arena, "The arena the design ran on (default: the preset of its name, when it is the same arena)");
+  reward->add_option("--iteration", r->iteration, "The iteration whose reward w_i to draw (default: the best design's)")->check(CLI::NonNegativeNumber);
+  reward->add_option("--demo", r->demo, "The demonstration whose robots are drawn (1 = the first)")->check(CLI::PositiveNumber)->capture_default_str();
+  reward->add_option("--cell", r->cell, "The grid's cell width in metres")->check(CLI::Range(0.005, 0.5))->capture_default_str();
+  add_size(reward, r->size);
+  reward->callback([r, &exit_code] { render_reward(*r, exit_code); });
 
   auto* fsm = app.add_subcommand("render-fsm", "Draw an AutoMoDe PFSM: behaviours as circles, conditions as diamonds");
   auto f = std::make_shared<ChartOptions>();

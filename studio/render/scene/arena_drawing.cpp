@@ -85,16 +85,6 @@ void fill_area(ImDrawList& draw, const Area& area, const ViewTransform& view, Im
   }
 }
 
-void outline_area(ImDrawList& draw, const Area& area, const ViewTransform& view, ImU32 colour, float thickness) {
-  if (const Disk* d = std::get_if<Disk>(&area)) {
-    const float r = view.length(d->diameter / 2);
-    draw.AddCircle(view.to_screen(d->center), r, colour, circle_segments(r), thickness);
-  } else {
-    const auto c = screen_corners(to_rect(std::get<Quad>(area)), view);
-    draw.AddPolyline(c.data(), 4, colour, ImDrawFlags_Closed, thickness);
-  }
-}
-
 // Diagonal hatching, clipped to the area: chords of a disc, or segments clipped to the
 // rectangle in its own frame.
 void hatch_area(ImDrawList& draw, const Area& area, const ViewTransform& view, ImU32 colour) {
@@ -156,6 +146,16 @@ std::string metres_text(double metres) {
 }
 
 }  // namespace
+
+void outline_area(ImDrawList& draw, const Area& area, const ViewTransform& view, ImU32 colour, float thickness) {
+  if (const Disk* d = std::get_if<Disk>(&area)) {
+    const float r = view.length(d->diameter / 2);
+    draw.AddCircle(view.to_screen(d->center), r, colour, circle_segments(r), thickness);
+  } else {
+    const auto c = screen_corners(to_rect(std::get<Quad>(area)), view);
+    draw.AddPolyline(c.data(), 4, colour, ImDrawFlags_Closed, thickness);
+  }
+}
 
 WorldBox world_box(const Arena& arena) {
   double half = outer_radius(arena.shape);

@@ -18,6 +18,7 @@ struct WorldBox {
 WorldBox world_box(const Arena& arena);
 
 void draw_arena(ImDrawList& draw, const Arena& arena, const ViewTransform& view);
+void outline_area(ImDrawList& draw, const Area& area, const ViewTransform& view, ImU32 colour, float thickness);
 void draw_robots(ImDrawList& draw, const Fonts& fonts, const std::vector<RobotPose>& robots, const ViewTransform& view,
                  bool with_ids, ImU32 colour);
 void draw_trajectories(ImDrawList& draw, const std::vector<std::vector<Vec2>>& paths, const ViewTransform& view);

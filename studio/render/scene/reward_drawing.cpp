@@ -1,0 +1,99 @@
+#include "studio/render/scene/reward_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "studio/render/palette.hpp"
+#include "studio/render/scene/arena_drawing.hpp"
+#include "studio/render/text_fit.hpp"
+
+namespace sms::render {
+
+namespace {
+
+constexpr float kPanelWidth = 190;  // the colour bar and the weights, right of the arena
+
+// Blue (negative) through white (0) to red (positive), for v in -1 .. 1.
+ImU32 diverging(double v) {
+  const double t = std::clamp(std::abs(v), 0.0, 1.0);
+  const auto mix = [t](int from, int to) { return static_cast<int>(std::lround(from + (to - from) * t)); };
+  return v >= 0 ? palette::rgb(mix(247, 178), mix(247, 24), mix(247, 43), 215) : palette::rgb(mix(247, 33), mix(247, 102), mix(247, 172), 215);
+}
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.3g", v);
+  return text;
+}
+
+void draw_cells(ImDrawList& draw, const design::RewardMap& map, const ViewTransform& view) {
+  const double half = map.cell / 2;
+  for (int row = 0; row < map.rows; ++row)
+    for (int column = 0; column < map.columns; ++column) {
+      const double h = map.at(column, row);
+      if (std::isnan(h)) continue;
+      const Vec2 c = map.centre(column, row);
+      const ImVec2 a = view.to_screen(c + Vec2(-half, half)), b = view.to_screen(c + Vec2(half, -half));
+      draw.AddRectFilled(a, b, diverging(map.largest > 0 ? h / map.largest : 0));
+    }
+}
+
+void draw_colour_bar(Canvas& canvas, const design::RewardMap& map, float left, float top, float bottom) {
+  ImDrawList& draw = canvas.draw;
+  const float width = 22;
+  const int steps = 64;
+  for (int k = 0; k < steps; ++k) {
+    const float y0 = top + (bottom - top) * static_cast<float>(k) / steps, y1 = top + (bottom - top) * static_cast<float>(k + 1) / steps;
+    draw.AddRectFilled(ImVec2(left, y0), ImVec2(left + width, y1), diverging(1 - 2 * (k + 0.5) / steps));
+  }
+  draw.AddRect(ImVec2(left, top), ImVec2(left + width, bottom), palette::kAxis);
+  const float x = left + width + 6;
+  const auto label = [&](float y, const std::string& text) {
+    draw.AddText(canvas.fonts.small, canvas.fonts.small->FontSize, ImVec2(x, y - canvas.fonts.small->FontSize / 2), palette::kText, text.c_str());
+  };
+  if (map.largest > 0) {
+    label(top, number_text(map.largest));
+    label((top + bottom) / 2, "0");
+    label(bottom, number_text(-map.largest));
+  } else {
+    label((top + bottom) / 2, "0 (w = 0)");
+  }
+  draw.AddText(canvas.fonts.small, canvas.fonts.small->FontSize, ImVec2(left, bottom + 6), palette::kTextMuted, "reward change, one more robot");
+}
+
+void draw_weight_groups(Canvas& canvas, const std::vector<design::WeightGroup>& groups, float left, float top) {
+  ImDrawList& draw = canvas.draw;
+  draw.AddText(canvas.fonts.body, canvas.fonts.body->FontSize, ImVec2(left, top), palette::kText, "weights per group");
+  float y = top + canvas.fonts.body->FontSize + 4;
+  for (const design::WeightGroup& g : groups) {
+    const std::string line = g.label + ": " + number_text(g.sum);
+    draw.AddText(canvas.fonts.small, canvas.fonts.small->FontSize, ImVec2(left, y), palette::kText,
+                 fit_text(canvas.fonts.small, line, kPanelWidth - 8).c_str());
+    y += canvas.fonts.small->FontSize + 3;
+  }
+}
+
+}  // namespace
+
+void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture& picture) {
+  ImDrawList& draw = canvas.draw;
+  draw.AddRectFilled(ImVec2(0, 0), ImVec2(canvas.width, canvas.height), palette::kBackground);
+  const float arena_width = std::max(80.0f, canvas.width - kPanelWidth);
+  const ViewTransform view = arena_picture_view(arena, arena_width, canvas.height, canvas.fonts, !picture.caption.empty());
+  draw_arena(draw, arena, view);
+  draw_cells(draw, picture.map, view);
+  for (const FloorPatch& p : arena.patches) outline_area(draw, p.area, view, palette::kAxis, 2.0f);
+  for (const Obstacle& o : arena.obstacles) outline_area(draw, Quad{o.center, o.length, o.thickness, o.orientation_deg}, view, palette::kObstacle, 3.0f);
+  draw_robots(draw, canvas.fonts, picture.robots, view, false, palette::kRobot);
+  if (!picture.caption.empty())
+    draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText,
+                 fit_text(canvas.fonts.title, picture.caption, canvas.width - 20).c_str());
+  const float top = canvas.fonts.title->FontSize + 24;
+  const float bar_bottom = top + std::min(260.0f, canvas.height * 0.45f);
+  draw_colour_bar(canvas, picture.map, arena_width + 8, top, bar_bottom);
+  draw_weight_groups(canvas, picture.groups, arena_width + 8, bar_bottom + canvas.fonts.small->FontSize + 20);
+  draw_scale_bar(draw, canvas.fonts, view, ImVec2(12, canvas.height - 12), arena_width * 0.25f);
+}
+
+}  // namespace sms::render
