@@ -74,21 +74,58 @@ Eigen::VectorXd FeatureMap::features(const std::vector<Vec2>& positions) const {
 
 // Per patch, robots in order of their distance to it: 1 inside, 0 when an obstacle or a wall
 // stands between the robot and the patch's nearest point (with_obstacles), f(distance) otherwise.
+double FeatureMap::patch_value(const FloorPatch& patch, const Vec2& p, double x, bool with_obstacles) const {
+  if (contains(patch.area, p)) return 1;
+  if (with_obstacles && blocked_by_obstacle_or_wall(arena_, Segment{p, closest_point(patch.area, p)})) return 0;
+  return feature_decay(x, d_);
+}
+
 void FeatureMap::patch_features(const std::vector<Vec2>& positions, bool with_obstacles, std::vector<double>& out) const {
   for (const FloorPatch& patch : arena_.patches) {
     std::vector<std::pair<double, std::size_t>> by_distance;
     for (std::size_t i = 0; i < positions.size(); ++i) by_distance.emplace_back(distance(patch.area, positions[i]), i);
     std::stable_sort(by_distance.begin(), by_distance.end());
-    for (const auto& [x, i] : by_distance) {
-      if (contains(patch.area, positions[i])) {
-        out.push_back(1);
-      } else if (with_obstacles && blocked_by_obstacle_or_wall(arena_, Segment{positions[i], closest_point(patch.area, positions[i])})) {
-        out.push_back(0);
-      } else {
-        out.push_back(feature_decay(x, d_));
-      }
+    for (const auto& [x, i] : by_distance) out.push_back(patch_value(patch, positions[i], x, with_obstacles));
+  }
+}
+
+FeatureMap::Prepared FeatureMap::prepare(const std::vector<Vec2>& positions) const {
+  Prepared out{positions, {}};
+  if (kind_ == FeatureKind::Hungarian) return out;
+  const bool with_obstacles = kind_ == FeatureKind::PatchesObstaclesNeighbours;
+  for (const FloorPatch& patch : arena_.patches) {
+    auto& entries = out.patch_entries.emplace_back();
+    for (const Vec2& p : positions) {
+      const double x = distance(patch.area, p);
+      entries.emplace_back(x, patch_value(patch, p, x, with_obstacles));
     }
   }
+  return out;
+}
+
+Eigen::VectorXd FeatureMap::features_moved(const Prepared& prepared, std::size_t k, const Vec2& p) const {
+  std::vector<Vec2> moved = prepared.positions;
+  moved.at(k) = p;
+  if (kind_ == FeatureKind::Hungarian) return features(moved);
+  const bool with_obstacles = kind_ == FeatureKind::PatchesObstaclesNeighbours;
+  std::vector<double> out;
+  std::vector<std::pair<std::pair<double, std::size_t>, double>> order;  // ((distance, robot), value): features()' sort key
+  for (std::size_t a = 0; a < arena_.patches.size(); ++a) {
+    const FloorPatch& patch = arena_.patches[a];
+    order.clear();
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+      if (i == k) {
+        const double x = distance(patch.area, p);
+        order.push_back({{x, i}, patch_value(patch, p, x, with_obstacles)});
+      } else {
+        order.push_back({{prepared.patch_entries[a][i].first, i}, prepared.patch_entries[a][i].second});
+      }
+    }
+    std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+    for (const auto& entry : order) out.push_back(entry.second);
+  }
+  if (with_obstacles) neighbour_features(moved, out);
+  return Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
 }
 
 void FeatureMap::neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {

@@ -50,7 +50,19 @@ class FeatureMap {
   Eigen::VectorXd features(const std::vector<Vec2>& positions) const;
   FeatureKind kind() const { return kind_; }
 
+  // What features_moved() reuses of a swarm: each robot's value for each patch, and the
+  // distance it is sorted by.
+  struct Prepared {
+    std::vector<Vec2> positions;
+    std::vector<std::vector<std::pair<double, double>>> patch_entries;  // per patch, per robot: (distance, value)
+  };
+  Prepared prepare(const std::vector<Vec2>& positions) const;
+  // features(positions with robot k at p), exactly, computing only robot k's patch values anew
+  // (the reward map moves each robot of a demonstration to every cell of the floor).
+  Eigen::VectorXd features_moved(const Prepared& prepared, std::size_t k, const Vec2& p) const;
+
  private:
+  double patch_value(const FloorPatch& patch, const Vec2& p, double distance, bool with_obstacles) const;
   void patch_features(const std::vector<Vec2>& positions, bool with_obstacles, std::vector<double>& out) const;
   void neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
   void hungarian_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;

@@ -18,20 +18,12 @@ std::vector<Vec2> positions(const Demonstration& d) {
 }
 
 // The mean reward change of moving each demonstration robot in turn to p.
-double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std::vector<std::vector<Vec2>>& demos,
+double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std::vector<FeatureMap::Prepared>& demos,
                       const std::vector<double>& rewards, const Vec2& p) {
   double sum = 0;
   std::size_t moves = 0;
-  for (std::size_t d = 0; d < demos.size(); ++d) {
-    std::vector<Vec2> moved = demos[d];
-    for (std::size_t k = 0; k < moved.size(); ++k) {
-      const Vec2 kept = moved[k];
-      moved[k] = p;
-      sum += w.dot(map.features(moved)) - rewards[d];
-      moved[k] = kept;
-      ++moves;
-    }
-  }
+  for (std::size_t d = 0; d < demos.size(); ++d)
+    for (std::size_t k = 0; k < demos[d].positions.size(); ++k, ++moves) sum += w.dot(map.features_moved(demos[d], k, p)) - rewards[d];
   return moves ? sum / static_cast<double>(moves) : 0;
 }
 
@@ -40,11 +32,11 @@ double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std
 RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell) {
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: the map moves their robots");
   if (!(cell >= 0.005 && cell <= 0.5)) throw std::invalid_argument("the map's cells must be 0.005 .. 0.5 m wide");
-  std::vector<std::vector<Vec2>> demos;
+  std::vector<FeatureMap::Prepared> demos;
   std::vector<double> rewards;
   for (const Demonstration& d : arena.demonstrations) {
-    demos.push_back(positions(d));
-    const Eigen::VectorXd phi = map.features(demos.back());
+    demos.push_back(map.prepare(positions(d)));
+    const Eigen::VectorXd phi = map.features(demos.back().positions);
     if (phi.size() != w.size())
       throw std::invalid_argument("the reward has " + std::to_string(w.size()) + " weights and the features " + std::to_string(phi.size()) +
                                   " (another arena or feature kind)");

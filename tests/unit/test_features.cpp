@@ -115,3 +115,24 @@ TEST_CASE("features over the run are the mean of its moments' features, the end'
   for (const auto timing : {FeatureTiming::End, FeatureTiming::Run}) CHECK(feature_timing_named(feature_timing_name(timing)) == timing);
   CHECK_FALSE(feature_timing_named("final"));
 }
+
+TEST_CASE("features with one robot moved, from a prepared swarm, are the features of the moved swarm to the last bit") {
+  for (const char* preset : {"aac", "sca", "cfa"}) {
+    CAPTURE(preset);
+    const Arena arena = *make_preset(preset);
+    std::vector<Vec2> swarm;
+    Rng rng(5);
+    for (int i = 0; i < 12; ++i) swarm.emplace_back(rng.uniform(-1, 1), rng.uniform(-1, 1));
+    swarm.push_back(swarm[3]);  // a tie in every distance
+    for (const auto kind : {FeatureKind::PatchesObstaclesNeighbours, FeatureKind::Patches, FeatureKind::Hungarian}) {
+      const FeatureMap map(arena, kind, swarm);
+      const FeatureMap::Prepared prepared = map.prepare(swarm);
+      for (std::size_t k : {std::size_t{0}, std::size_t{3}, swarm.size() - 1})
+        for (const Vec2& p : {Vec2(0, 0), Vec2(0.3, -0.5), swarm[5], Vec2(-0.9, 0.2)}) {
+          std::vector<Vec2> moved = swarm;
+          moved[k] = p;
+          CHECK(map.features_moved(prepared, k, p) == map.features(moved));
+        }
+    }
+  }
+}
