@@ -570,6 +570,39 @@ paths:
         '422': {$ref: '#/components/responses/Unprocessable'}
         '500': {$ref: '#/components/responses/ServerFault'}
 
+  /api/v1/jobs/{job_id}/reward.png:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [pictures]
+      operationId: jobReward
+      summary: Where a Demonstration-Cho job's learned reward wants one more robot
+      description: >-
+        The reward map of an iteration (docs/design.md, "The reward map"): over 2 cm cells of the
+        floor, the mean reward change of moving each demonstration robot there, in a diverging
+        colour map centred on 0, with the weights per feature group. 409 before the first
+        iteration, 422 `not_demo_cho` for a job of another method.
+      parameters:
+        - name: iteration
+          in: query
+          required: false
+          description: "The iteration whose reward w_i to draw (absent: the best design's)."
+          schema: {type: integer, minimum: 0}
+        - name: demo
+          in: query
+          required: false
+          description: The demonstration whose robots are drawn (1 = the first).
+          schema: {type: integer, minimum: 1, default: 1}
+        - $ref: '#/components/parameters/Width'
+        - $ref: '#/components/parameters/Height'
+      responses:
+        '200': {$ref: '#/components/responses/Png'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+
   /api/v1/simulate:
     post:
       tags: [simulation]
@@ -838,7 +871,7 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     Unprocessable:
-      description: 'Well-formed JSON that says something impossible, or holds a number no double can hold (`number_out_of_range`): `invalid_arena` (with `problems`), `invalid_element`, `invalid_job`, `invalid_simulation`, `invalid_fsm_config`, `invalid_parameter`, `invalid_picture`, `not_a_pfsm`; `path` points at it.'
+      description: 'Well-formed JSON that says something impossible, or holds a number no double can hold (`number_out_of_range`): `invalid_arena` (with `problems`), `invalid_element`, `invalid_job`, `invalid_simulation`, `invalid_fsm_config`, `invalid_parameter`, `invalid_picture`, `not_a_pfsm`, `not_demo_cho`; `path` points at it.'
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}

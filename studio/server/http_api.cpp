@@ -224,6 +224,10 @@ void install_picture_routes(Routes& s, ApiContext& c) {
   s.Get("/api/v1/jobs/{job_id}/fsm.png", guarded([&c](const auto& req, auto& res) {
     send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600})));
   }));
+  s.Get("/api/v1/jobs/{job_id}/reward.png", guarded([&c](const auto& req, auto& res) {
+    send_png(res, c.pictures.job_reward(id_in(req, 1), picture_size(req, {900, 700}), integer_param(req, "iteration", -1, 0, 1 << 20),
+                                        integer_param(req, "demo", 1, 1, 1 << 20)));
+  }));
 }
 
 void install_job_routes(Routes& s, ApiContext& c) {

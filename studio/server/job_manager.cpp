@@ -367,6 +367,24 @@ std::string JobManager::result(std::int64_t id) {
   return *record->result_json;
 }
 
+JobManager::DemoChoView JobManager::demo_cho_view(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  if (record->spec.method != "demo-cho")
+    throw ApiError(422, "not_demo_cho", "job " + std::to_string(id) + " designs for an objective; only Demonstration-Cho learns a reward");
+  const JobSettings s = parse_settings(record->spec.method, Json::parse(record->spec.settings_json), true);
+  DemoChoView view{job_arena(record->spec.arena_json, s), *design::feature_kind_named(s.features), {}, {}};
+  for (const store::JobEvent& stored : store_.job_events(id)) {
+    std::string error;
+    auto event = read_demo_cho_event_json(stored.json, error);
+    if (!event) throw ApiError(500, "internal_error", "a stored event of job " + std::to_string(id) + " does not read: " + error);
+    view.events.push_back(std::move(*event));
+  }
+  if (view.events.empty()) throw ApiError(409, "no_events", "job " + std::to_string(id) + " has no finished iteration yet");
+  view.best_design = view.events.back().best_design;
+  return view;
+}
+
 std::optional<JobManager::History> JobManager::history(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) return std::nullopt;

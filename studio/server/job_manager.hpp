@@ -57,6 +57,15 @@ class JobManager {
   Json get(std::int64_t id);  // with its events
   Json cancel(std::int64_t id);
   std::string result(std::int64_t id);
+  // What a Demonstration-Cho job's reward map needs: the arena it runs in (with its overrides),
+  // its feature kind and its events so far. 404 unknown, 422 another method, 409 no event yet.
+  struct DemoChoView {
+    Arena arena;
+    design::FeatureKind features{};
+    std::vector<design::DemoChoEvent> events;
+    std::string best_design;
+  };
+  DemoChoView demo_cho_view(std::int64_t id);
 
   // What a late "job:<id>" subscriber is sent first; nullopt for an unknown job.
   struct History {

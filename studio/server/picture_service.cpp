@@ -2,8 +2,11 @@
 
 #include "core/formats/arena_json.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/design/reward_map.hpp"
+#include "core/formats/number_text.hpp"
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
+#include "studio/render/scene/reward_drawing.hpp"
 
 namespace sms::server {
 
@@ -63,6 +66,37 @@ std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size) {
   const auto parsed = parse_fsm_config(best["fsm_config"].get<std::string>());
   if (parsed.error) throw ApiError(500, "internal_error", "the job's best design does not parse");
   return png(size, render::pfsm_picture(*parsed.pfsm, "Best design of job " + std::to_string(id)));
+}
+
+std::string PictureService::job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo) {
+  const JobManager::DemoChoView job = jobs_.demo_cho_view(id);
+  std::size_t at = job.events.size() - 1;
+  if (iteration < 0) {
+    for (std::size_t k = 0; k < job.events.size(); ++k)
+      if (job.events[k].design == job.best_design) {
+        at = k;
+        break;
+      }
+  } else if (static_cast<std::size_t>(iteration) < job.events.size()) {
+    at = static_cast<std::size_t>(iteration);
+  } else {
+    throw ApiError(422, "invalid_parameter",
+                   "job " + std::to_string(id) + " has iterations 0 to " + std::to_string(job.events.size() - 1) + " so far", "/iteration");
+  }
+  if (demo < 1 || static_cast<std::size_t>(demo) > job.arena.demonstrations.size())
+    throw ApiError(422, "invalid_parameter", "the job's arena has " + std::to_string(job.arena.demonstrations.size()) + " demonstration(s)", "/demo");
+  render::RewardPicture picture;
+  try {
+    const design::MaxMargin margin = design::margin_after(job.arena, job.features, job.events, at);
+    picture.map = design::reward_map(job.arena, design::feature_map(job.arena, job.features), margin.w);
+    picture.groups = design::weight_groups(job.arena, job.features, margin.w);
+    picture.caption = "Job " + std::to_string(id) + ": reward after iteration " + std::to_string(at) + " (t = " + format_rounded(margin.t, 3) +
+                      (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
+  } catch (const std::invalid_argument& e) {
+    throw ApiError(422, "invalid_picture", e.what());
+  }
+  picture.robots = job.arena.demonstrations[static_cast<std::size_t>(demo - 1)].robots;
+  return png(size, [arena = job.arena, picture](render::Canvas& canvas) { render::draw_reward_picture(canvas, arena, picture); });
 }
 
 }  // namespace sms::server

@@ -23,6 +23,9 @@ class PictureService {
   // by_simulations: x is the runs the design had used by each point, not the iteration.
   std::string job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations = false);
   std::string job_fsm(std::int64_t id, const PictureSize& size);
+  // A Demonstration-Cho job's learned reward after `iteration` (-1: its best design's) over the
+  // floor, with demonstration `demo`'s robots (1-based).
+  std::string job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo);
 
  private:
   std::string png(const PictureSize& size, render::DrawFunction draw);

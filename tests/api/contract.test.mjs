@@ -237,10 +237,13 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=simulations&width=300&height=200`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=seconds`, { expect: 422 });
   await server.call('GET', `/jobs/${jobId}/fsm.png`, { expect: 200 });
+  await server.call('GET', `/jobs/${jobId}/reward.png?iteration=1&width=300&height=240`, { expect: 200 });
+  await server.call('GET', `/jobs/${jobId}/reward.png?iteration=99`, { expect: 422 });
   await server.call('POST', `/jobs/${jobId}/restart`, { expect: 409 });
   await server.call('GET', '/jobs/999999/result', { expect: 404 });
   await server.call('GET', '/jobs/999999/tplot.png', { expect: 404 });
   await server.call('GET', '/jobs/999999/fsm.png', { expect: 404 });
+  await server.call('GET', '/jobs/999999/reward.png', { expect: 404 });
 
   // A long job: nothing drawn or stored yet, then cancelled, restarted and cancelled again.
   const evo = await server.call('POST', '/jobs', { body: { method: 'evostick', arena_id: id, budget: 10000000 }, expect: 202 });
@@ -250,6 +253,7 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   for (let k = 0; k < 100 && (await server.call('GET', `/jobs/${evo.body.id}`)).body.status !== 'cancelled'; k += 1)
     await new Promise((done) => setTimeout(done, 100));
   await server.call('GET', `/jobs/${evo.body.id}/fsm.png`, { expect: 422 });
+  await server.call('GET', `/jobs/${evo.body.id}/reward.png`, { expect: 422 });
   const again = await server.call('POST', `/jobs/${evo.body.id}/restart`, { expect: 202 });
   assert.equal(again.body.restarted_from, evo.body.id);
   await server.call('POST', `/jobs/${again.body.id}/cancel`, { expect: 202 });

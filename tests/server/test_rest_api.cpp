@@ -316,6 +316,16 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(over_result["features_over"] == "run");
   CHECK(over_result["t_curve"][0]["design"] == end_result["t_curve"][0]["design"]);
   CHECK(over_result["t_curve"][0]["features"] != end_result["t_curve"][0]["features"]);
+  // The reward map of any iteration, and refusals that say what is wrong.
+  const Reply reward = api.get(path + "/reward.png?iteration=1&width=450&height=350");
+  REQUIRE(reward.status == 200);
+  CHECK(sms::render::decode_png(reward.text, error)->width == 450);
+  CHECK(api.get(path + "/reward.png").status == 200);
+  const Reply no_iteration = api.get(path + "/reward.png?iteration=7");
+  CHECK(no_iteration.status == 422);
+  CHECK(no_iteration.error()["path"] == "/iteration");
+  CHECK(api.get(path + "/reward.png?demo=9").error()["path"] == "/demo");
+  CHECK(api.get("/api/v1/jobs/999/reward.png").status == 404);
   const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
   REQUIRE(fsm.status == 200);
   CHECK(sms::render::decode_png(fsm.text, error)->height == 300);
@@ -323,6 +333,7 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   const Reply evo = api.post("/api/v1/jobs", json{{"method", "evostick"}, {"arena_id", created.body["id"]}, {"budget", 10000000}});
   const std::string evo_path = "/api/v1/jobs/" + std::to_string(evo.body["id"].get<int>());
   CHECK(api.get(evo_path + "/fsm.png").error()["code"] == "not_a_pfsm");
+  CHECK(api.get(evo_path + "/reward.png").error()["code"] == "not_demo_cho");
   CHECK(api.post(evo_path + "/cancel", json::object()).status == 202);
   CHECK(api.get("/api/v1/jobs/999/tplot.png").status == 404);
 }
