@@ -311,6 +311,15 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   assert.equal(stored.features_over, 'run');
   assert.match(await page.textContent('#best-score'), new RegExp(`^held-out score ${stored.held_out.mean.toFixed(1)} \\(sd ${stored.held_out.sd.toFixed(1)}\\) over 3 runs, t `));
   assert.equal(await page.locator('#tplot circle').count(), 3);
+  // The reward map: the best design's iteration, then the one whose t-plot point is clicked.
+  assert.equal(await page.isHidden('#reward-map'), true);
+  await page.check('#reward-toggle');
+  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return !img.hidden && img.complete && img.naturalWidth === 360; }, null, { timeout: 60000 });
+  assert.match(await page.textContent('#reward-iteration'), /best design/);
+  await page.locator('#tplot circle').first().dispatchEvent('click');
+  assert.match(await page.getAttribute('#reward-map', 'src'), /iteration=0/);
+  assert.equal(await page.textContent('#reward-iteration'), '(iteration 0)');
+  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return img.complete && img.naturalWidth === 360; }, null, { timeout: 60000 });
   assert.match(await page.textContent('#best-design'), /^--nstates/);
   await page.waitForFunction(() => { const img = document.querySelector('#best-fsm'); return !img.hidden && img.complete && img.naturalWidth === 520; });
   await page.click('#simulate-best');

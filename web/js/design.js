@@ -21,6 +21,7 @@ export class DesignPanel {
     this.el.resume.onclick = () => this.resume().catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
     this.el.axis.onchange = () => this.update();
+    this.el.rewardToggle.onchange = () => this.update();
     this.update();
   }
 
@@ -50,6 +51,7 @@ export class DesignPanel {
     this.points = [];
     this.best = null;
     this.heldOut = null;
+    this.rewardIteration = null;  // null: the best design's, redrawn as the design goes on
     this.rate = new RunRate();
     this.live.subscribe(`job:${this.job.id}`, (m) => this.onMessage(m));
     this.update();
@@ -103,6 +105,7 @@ export class DesignPanel {
       }
       this.el.fsm.hidden = false;
     } else this.el.fsm.hidden = true;
+    this.updateRewardMap();
   }
 
   // ", 3100/10000 runs, about 2 min left" (the time left only while it runs and once known).
@@ -124,6 +127,22 @@ export class DesignPanel {
     if (this.job?.id !== jobId || !result.held_out) return;
     this.heldOut = result.held_out;
     this.update();
+  }
+
+  // The reward map of the chosen iteration (a clicked t-plot point), or of the best design's.
+  updateRewardMap() {
+    const job = this.job;
+    const shown = this.el.rewardToggle.checked && job?.method === 'demo-cho' && this.points.length > 0;
+    this.el.rewardToggle.disabled = !(job?.method === 'demo-cho');
+    this.el.rewardMap.hidden = !shown;
+    this.el.rewardIteration.textContent = shown ? (this.rewardIteration === null ? '(the best design\'s iteration)' : `(iteration ${this.rewardIteration})`) : '';
+    if (!shown) return;
+    const which = this.rewardIteration === null ? `v=${this.points.length}` : `iteration=${this.rewardIteration}`;
+    const url = withToken(`/api/v1/jobs/${job.id}/reward.png?width=360&height=280&${which}`);
+    if (this.el.rewardMap.dataset.src !== url) {
+      this.el.rewardMap.dataset.src = url;
+      this.el.rewardMap.src = url;
+    }
   }
 
   scoreText(best) {
@@ -160,7 +179,10 @@ export class DesignPanel {
     for (const v of [minY, (minY + maxY) / 2, maxY]) add('text', { x: m.l - 4, y: sy(v) + 4, 'text-anchor': 'end', class: 'tick' }, v.toPrecision(3));
     add('text', { x: sx(maxX), y: h - m.b + 14, 'text-anchor': 'middle', class: 'tick' }, String(maxX));
     add('polyline', { points: pts.map((p) => `${sx(p.x)},${sy(p.value)}`).join(' '), class: 'curve' });
-    for (const p of pts) add('circle', { cx: sx(p.x), cy: sy(p.value), r: 2.5, class: 'dot' });
+    for (const p of pts) {
+      const dot = add('circle', { cx: sx(p.x), cy: sy(p.value), r: 3.5, class: 'dot', 'data-iteration': p.iteration });
+      if (demo) dot.onclick = () => { this.rewardIteration = p.iteration; this.el.rewardToggle.checked = true; this.update(); };
+    }
   }
 
   async simulateBest() {

@@ -335,6 +335,7 @@ async function start() {
   const design = new DesignPanel({
     method: $('#design-method'), budget: $('#design-budget'), iterations: $('#design-iterations'), seed: $('#design-seed'),
     protocol: $('#design-protocol'), featuresOver: $('#design-features-over'), axis: $('#tplot-axis'),
+    rewardToggle: $('#reward-toggle'), rewardMap: $('#reward-map'), rewardIteration: $('#reward-iteration'),
     length: $('#design-length'), test: $('#design-test'), evaluate: $('#design-evaluate'), start: $('#design-start'), cancel: $('#design-cancel'), resume: $('#design-resume'), status: $('#design-status'),
     progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'),
     simulate: $('#simulate-best'), playback: $('#playback'),
