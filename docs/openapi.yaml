@@ -560,6 +560,21 @@ paths:
       operationId: jobFsm
       summary: A job's best PFSM so far, as a diagram
       parameters:
+        - name: simplify
+          in: query
+          required: false
+          description: "1: the PFSM as `studio simplify` leaves it for the job's arena (states and transitions that cannot play a part there removed)."
+          schema: {type: string, enum: ['0', '1', 'true', 'false']}
+        - name: usage
+          in: query
+          required: false
+          description: "1: each state filled by its share of the robot-ticks and each transition drawn as wide as it fired, over `runs` runs in the job's arena (seeds 1 ..)."
+          schema: {type: string, enum: ['0', '1', 'true', 'false']}
+        - name: runs
+          in: query
+          required: false
+          description: The runs `usage` counts.
+          schema: {type: integer, minimum: 1, maximum: 100, default: 10}
         - $ref: '#/components/parameters/Width'
         - $ref: '#/components/parameters/Height'
       responses:

@@ -222,7 +222,9 @@ void install_picture_routes(Routes& s, ApiContext& c) {
     send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600}), x == "simulations"));
   }));
   s.Get("/api/v1/jobs/{job_id}/fsm.png", guarded([&c](const auto& req, auto& res) {
-    send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600})));
+    const auto flag = [&req](const char* name) { return req.has_param(name) && req.get_param_value(name) != "0" && req.get_param_value(name) != "false"; };
+    const int runs = integer_param(req, "runs", 10, 1, 100);
+    send_png(res, c.pictures.job_fsm(id_in(req, 1), picture_size(req, {800, 600}), flag("simplify"), flag("usage") ? runs : 0));
   }));
   s.Get("/api/v1/jobs/{job_id}/reward.png", guarded([&c](const auto& req, auto& res) {
     send_png(res, c.pictures.job_reward(id_in(req, 1), picture_size(req, {900, 700}), integer_param(req, "iteration", -1, 0, 1 << 20),

@@ -367,6 +367,12 @@ std::string JobManager::result(std::int64_t id) {
   return *record->result_json;
 }
 
+Arena JobManager::arena_of(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  return job_arena(record->spec.arena_json, parse_settings(record->spec.method, Json::parse(record->spec.settings_json), true));
+}
+
 JobManager::DemoChoView JobManager::demo_cho_view(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));

@@ -66,6 +66,8 @@ class JobManager {
     std::string best_design;
   };
   DemoChoView demo_cho_view(std::int64_t id);
+  // The arena a job runs in, with its settings' overrides (404 for an unknown job).
+  Arena arena_of(std::int64_t id);
 
   // What a late "job:<id>" subscriber is sent first; nullopt for an unknown job.
   struct History {

@@ -2,6 +2,9 @@
 
 #include "core/formats/arena_json.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/control/pfsm_simplify.hpp"
+#include "core/exec/pfsm_usage_runs.hpp"
+#include "core/sim/placement.hpp"
 #include "core/design/reward_map.hpp"
 #include "core/formats/number_text.hpp"
 #include "studio/render/pictures.hpp"
@@ -56,7 +59,7 @@ std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size, 
   }
 }
 
-std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size) {
+std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size, bool simplify, int usage_runs) {
   const Json job = jobs_.get(id);
   if (job["method"] == "evostick")
     throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick perceptron, which has no states to draw");
@@ -65,7 +68,28 @@ std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size) {
     throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
   const auto parsed = parse_fsm_config(best["fsm_config"].get<std::string>());
   if (parsed.error) throw ApiError(500, "internal_error", "the job's best design does not parse");
-  return png(size, render::pfsm_picture(*parsed.pfsm, "Best design of job " + std::to_string(id)));
+  control::PfsmDescription pfsm = *parsed.pfsm;
+  std::string title = "Best design of job " + std::to_string(id);
+  if (!simplify && usage_runs == 0) return png(size, render::pfsm_picture(pfsm, title));
+  const Arena arena = jobs_.arena_of(id);
+  if (simplify) {
+    const control::SimplifiedPfsm simplified = control::simplify(pfsm, arena);
+    if (!simplified.removed.empty()) {
+      title += ", simplified for its arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
+               std::to_string(transition_count(pfsm) - transition_count(simplified.pfsm)) + " transitions fewer)";
+      pfsm = simplified.pfsm;
+    }
+  }
+  std::optional<control::PfsmUsage> usage;
+  if (usage_runs > 0) {
+    try {
+      usage = exec::measure_pfsm_usage(arena, pfsm, usage_runs, 1);
+    } catch (const sim::PlacementError& e) {
+      throw ApiError(422, "invalid_arena", std::string("the job's arena cannot place its robots: ") + e.what());
+    }
+    title += ", as " + std::to_string(usage_runs) + " runs use it";
+  }
+  return png(size, render::pfsm_picture(pfsm, title, usage));
 }
 
 std::string PictureService::job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo) {

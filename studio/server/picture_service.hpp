@@ -22,7 +22,9 @@ class PictureService {
   std::string arena_snapshot(std::int64_t id, std::int64_t revision, const PictureSize& size, int demo, bool ids);
   // by_simulations: x is the runs the design had used by each point, not the iteration.
   std::string job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations = false);
-  std::string job_fsm(std::int64_t id, const PictureSize& size);
+  // simplify: the PFSM as studio simplify leaves it for the job's arena; usage_runs > 0: filled
+  // by how that many runs there use its states and transitions (render-fsm --usage).
+  std::string job_fsm(std::int64_t id, const PictureSize& size, bool simplify = false, int usage_runs = 0);
   // A Demonstration-Cho job's learned reward after `iteration` (-1: its best design's) over the
   // floor, with demonstration `demo`'s robots (1-based).
   std::string job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo);

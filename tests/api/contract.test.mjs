@@ -237,6 +237,8 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=simulations&width=300&height=200`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=seconds`, { expect: 422 });
   await server.call('GET', `/jobs/${jobId}/fsm.png`, { expect: 200 });
+  await server.call('GET', `/jobs/${jobId}/fsm.png?simplify=1&usage=1&runs=2&width=300&height=240`, { expect: 200 });
+  await server.call('GET', `/jobs/${jobId}/fsm.png?usage=1&runs=500`, { expect: 422 });
   await server.call('GET', `/jobs/${jobId}/reward.png?iteration=1&width=300&height=240`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/reward.png?iteration=99`, { expect: 422 });
   await server.call('POST', `/jobs/${jobId}/restart`, { expect: 409 });

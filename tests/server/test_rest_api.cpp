@@ -329,6 +329,10 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   const Reply fsm = api.get(path + "/fsm.png?width=400&height=300");
   REQUIRE(fsm.status == 200);
   CHECK(sms::render::decode_png(fsm.text, error)->height == 300);
+  const Reply used = api.get(path + "/fsm.png?width=400&height=300&simplify=1&usage=1&runs=2");
+  REQUIRE(used.status == 200);
+  CHECK(used.text != fsm.text);  // the title says how the runs used it, and the fills show it
+  CHECK(api.get(path + "/fsm.png?usage=1&runs=0").error()["path"] == "/runs");
 
   const Reply evo = api.post("/api/v1/jobs", json{{"method", "evostick"}, {"arena_id", created.body["id"]}, {"budget", 10000000}});
   const std::string evo_path = "/api/v1/jobs/" + std::to_string(evo.body["id"].get<int>());
