@@ -325,6 +325,12 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.click('#simulate-best');
   await page.waitForFunction(() => /played/.test(document.querySelector('#playback').textContent), null, { timeout: 60000 });
   assert.equal(await page.locator('#arena .epuck.playback').count(), 20);
+  // Every robot coloured by the PFSM state it ended in, as the run's trace gives them.
+  const run = (await server.rest('POST', '/simulate', { arena_id: id, fsm_config: stored.best.fsm_config, seed: 1, trace: true })).body;
+  const lastStates = run.trace.ticks[run.trace.ticks.length - 1].states;
+  for (let r = 0; r < 20; r += 1)
+    assert.equal(await page.locator(`#arena .epuck.playback >> nth=${r}`).getAttribute('class'), `epuck playback state-${lastStates[r] % 4}`);
+  assert.match(await page.textContent('#playback'), /^played/);
   await shot(page, 'design-panel');
   assert.deepEqual(page.errors, []);
   await page.close();

@@ -122,6 +122,7 @@ export class ArenaView {
           g.dataset.id = k;
           if (selection && selection.collection === collection && selection.id === k) g.classList.add('selected');
         }
+        if (r.state !== undefined && r.state >= 0) g.classList.add(`state-${r.state % 4}`);
         node('circle', { cx: r.position[0], cy: r.position[1], r: EPUCK_RADIUS }, g);
         const a = (r.heading_deg * Math.PI) / 180;
         node('line', { x1: r.position[0], y1: r.position[1], x2: r.position[0] + EPUCK_RADIUS * Math.cos(a), y2: r.position[1] + EPUCK_RADIUS * Math.sin(a) }, g);

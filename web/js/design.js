@@ -185,18 +185,30 @@ export class DesignPanel {
     }
   }
 
+  // "state 0 (5)" and so on: the robots in each state at this tick, as the playback colours them.
+  stateKey(states = []) {
+    const counts = new Map();
+    for (const s of states) if (s >= 0) counts.set(s, (counts.get(s) ?? 0) + 1);
+    return [...counts.keys()].sort((a, b) => a - b).flatMap((s) => {
+      const key = document.createElement('span');
+      key.className = `state-key state-${s % 4}`;
+      return [' ', key, ` ${s} (${counts.get(s)})`];
+    });
+  }
+
   async simulateBest() {
     const result = await api.simulate({ arena_id: this.editor.arenaId, fsm_config: this.best.fsm_config, seed: Number(this.el.seed.value), trace: true });
     const ticks = result.trace.ticks;
-    const toRobots = (poses) => poses.map(([x, y, h]) => ({ position: [x, y], heading_deg: h }));
+    // Each robot with the PFSM state it is in at that tick: playback colours them by it.
+    const toRobots = (tick) => tick.poses.map(([x, y, h], r) => ({ position: [x, y], heading_deg: h, state: tick.states?.[r] }));
     const score = result.runs[0].score;
     this.notify(`Run of the best design: score ${score === null || score === undefined ? '(no objective)' : score}. Playing it back.`, 'info');
     const started = performance.now(), speed = 10 * result.trace.ticks_per_second;  // ten times real time
     const step = () => {
       const k = Math.min(ticks.length - 1, Math.floor(((performance.now() - started) / 1000) * speed));
-      this.editor.playback = toRobots(ticks[k].poses);
+      this.editor.playback = toRobots(ticks[k]);
       this.editor.render();
-      this.el.playback.textContent = `playback ${(k / result.trace.ticks_per_second).toFixed(1)} s`;
+      this.el.playback.replaceChildren(`playback ${(k / result.trace.ticks_per_second).toFixed(1)} s, robots by state:`, ...this.stateKey(ticks[k].states));
       if (k < ticks.length - 1) requestAnimationFrame(step);
       else this.el.playback.textContent = `played ${(ticks.length / result.trace.ticks_per_second).toFixed(0)} s (the robots stay shown; Escape clears)`;
     };
