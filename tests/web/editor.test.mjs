@@ -322,6 +322,11 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return img.complete && img.naturalWidth === 360; }, null, { timeout: 60000 });
   assert.match(await page.textContent('#best-design'), /^--nstates/);
   await page.waitForFunction(() => { const img = document.querySelector('#best-fsm'); return !img.hidden && img.complete && img.naturalWidth === 520; });
+  // The PFSM shown is simplified for the arena and filled by its use; the one designed is a link away.
+  assert.match(await page.getAttribute('#best-fsm', 'src'), /simplify=1&usage=1/);
+  const original = await page.getAttribute('#best-fsm-original', 'href');
+  assert.doesNotMatch(original, /simplify/);
+  assert.equal((await server.rest('GET', original.replace(/^\/api\/v1/, ''))).status, 200);
   await page.click('#simulate-best');
   await page.waitForFunction(() => /played/.test(document.querySelector('#playback').textContent), null, { timeout: 60000 });
   assert.equal(await page.locator('#arena .epuck.playback').count(), 20);

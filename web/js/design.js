@@ -98,13 +98,17 @@ export class DesignPanel {
     this.el.bestScore.textContent = best ? this.scoreText(best) : '';
     this.el.simulate.disabled = !best?.fsm_config;
     if (best?.fsm_config && job) {
-      const url = withToken(`/api/v1/jobs/${job.id}/fsm.png?width=520&height=390&v=${this.points.length}`);
+      // Simplified for the arena (what can play a part there), and once the job is done filled by
+      // how ten runs use it; the PFSM as designed is one click away.
+      const base = `/api/v1/jobs/${job.id}/fsm.png?width=520&height=390&v=${this.points.length}`;
+      const url = withToken(`${base}&simplify=1${job.status === 'finished' ? '&usage=1' : ''}`);
       if (this.el.fsm.dataset.src !== url) {
         this.el.fsm.dataset.src = url;
         this.el.fsm.src = url;
       }
-      this.el.fsm.hidden = false;
-    } else this.el.fsm.hidden = true;
+      this.el.fsmOriginal.href = withToken(base);
+      this.el.fsm.hidden = this.el.fsmOriginal.hidden = false;
+    } else this.el.fsm.hidden = this.el.fsmOriginal.hidden = true;
     this.updateRewardMap();
   }
 

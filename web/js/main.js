@@ -337,7 +337,7 @@ async function start() {
     protocol: $('#design-protocol'), featuresOver: $('#design-features-over'), axis: $('#tplot-axis'),
     rewardToggle: $('#reward-toggle'), rewardMap: $('#reward-map'), rewardIteration: $('#reward-iteration'),
     length: $('#design-length'), test: $('#design-test'), evaluate: $('#design-evaluate'), start: $('#design-start'), cancel: $('#design-cancel'), resume: $('#design-resume'), status: $('#design-status'),
-    progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'),
+    progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'), fsmOriginal: $('#best-fsm-original'),
     simulate: $('#simulate-best'), playback: $('#playback'),
   }, editor, live, notify);
   $('#design-method').onchange = () => design.update();
