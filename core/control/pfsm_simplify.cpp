@@ -1,6 +1,7 @@
 #include "core/control/pfsm_simplify.hpp"
 
 #include "core/arena/arena_queries.hpp"
+#include "core/control/fsm_config.hpp"
 #include "core/control/pfsm.hpp"
 
 namespace sms::control {
@@ -112,5 +113,13 @@ SimplifiedPfsm simplify(const PfsmDescription& pfsm, const FloorColours& floor) 
 }
 
 SimplifiedPfsm simplify(const PfsmDescription& pfsm, const Arena& arena) { return simplify(pfsm, floor_colours_of(arena)); }
+
+std::optional<std::string> simplified_fsm_config(std::string_view fsm_config, const Arena& arena) {
+  const FsmConfigParse parsed = parse_fsm_config(fsm_config);
+  if (!parsed.pfsm) return std::nullopt;
+  const SimplifiedPfsm simplified = simplify(*parsed.pfsm, arena);
+  if (simplified.removed.empty()) return std::nullopt;
+  return write_fsm_config(simplified.pfsm);
+}
 
 }  // namespace sms::control

@@ -1,7 +1,9 @@
 #pragma once
 // A PFSM made smaller for one arena without changing what it does (docs/design.md, "The pruned
 // PFSM"): what `studio simplify` prints, and what the studio's pictures show of a design.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/arena/arena.hpp"
@@ -37,5 +39,8 @@ struct SimplifiedPfsm {
 // unreachable. Everything else is kept as it was.
 SimplifiedPfsm simplify(const PfsmDescription& pfsm, const FloorColours& floor);
 SimplifiedPfsm simplify(const PfsmDescription& pfsm, const Arena& arena);
+// The --fsm-config text simplified for the arena, when the rules remove something from it;
+// nullopt when nothing goes or the text is no PFSM (an EvoStick controller).
+std::optional<std::string> simplified_fsm_config(std::string_view fsm_config, const Arena& arena);
 
 }  // namespace sms::control

@@ -23,6 +23,10 @@ ordered_json iteration_json(const design::DesignIteration& it, exec::ControllerK
   return {{"iteration", it.iteration}, {"budget_used", it.budget_used}, {"elites", elites}};
 }
 
+void add_simplified(ordered_json& out, const DesignContext& context) {
+  if (context.simplified_best && out["best"].is_object()) out["best"]["simplified_fsm_config"] = *context.simplified_best;
+}
+
 void add_held_out(ordered_json& out, const DesignContext& context) {
   if (!context.held_out) return;
   const design::HeldOutScore& h = *context.held_out;
@@ -116,6 +120,7 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
                    {"seconds", context.seconds}};
   if (r.race_test) out["test_type"] = std::string(design::race_test_name(*r.race_test));
   out["best"] = r.best.controller.empty() ? ordered_json(nullptr) : controller_json(r.best, r.kind);
+  add_simplified(out, context);
   add_held_out(out, context);
   ordered_json history = ordered_json::array();
   for (const design::DesignIteration& it : r.history) history.push_back(iteration_json(it, r.kind));
@@ -157,6 +162,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
   if (!context.arena_digest.empty()) out["arena_digest"] = context.arena_digest;
   out["best"] = r.best_design.empty() ? ordered_json(nullptr)
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
+  add_simplified(out, context);
   add_held_out(out, context);
   ordered_json curve = ordered_json::array();
   for (const auto& e : r.events) curve.push_back(demo_cho_event_to_json(e));

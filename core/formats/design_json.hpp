@@ -18,6 +18,9 @@ struct DesignContext {
   double seconds = 0;  // wall time of the design
   std::optional<design::HeldOutScore> held_out;  // written as "held_out" when present
   std::string arena_digest;  // text_digest of the arena's JSON as the design ran it (written when not empty)
+  // The best PFSM as studio simplify leaves it for the arena, when that removes something:
+  // written beside it as best.simplified_fsm_config (the design itself is kept as it was raced).
+  std::optional<std::string> simplified_best{};
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/control/pfsm_simplify.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
@@ -304,6 +305,7 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
                                   (result.stopped ? "" : "; it " + end_text(result)) + "\n";
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
+  context.simplified_best = control::simplified_fsm_config(result.best_design, arena);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
 }
 
@@ -330,6 +332,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
               format_rounded(seconds, 1) + " s\n";
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pool, result.kind, result.best.controller, context, stopped);
+  if (chocolate) context.simplified_best = control::simplified_fsm_config(result.best.controller, arena);
   conclude(o, report, write_design_json(result, context), stopped, summary, exit_code);
 }
 

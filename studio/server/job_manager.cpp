@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/arena/validation.hpp"
+#include "core/control/pfsm_simplify.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/held_out.hpp"
 #include "core/formats/json_fields.hpp"
@@ -442,9 +443,13 @@ namespace {
 // design ran to its end. A stop during the scoring leaves the result without it.
 DesignContext finish_context(const Arena& arena, const JobSettings& s, double seconds, exec::Evaluator& pool, exec::ControllerKind kind,
                              const std::string& controller, bool& stopped) {
-  return {arena.mission.name, arena.mission.objective, s.seed, seconds,
+  return {arena.mission.name,
+          arena.mission.objective,
+          s.seed,
+          seconds,
           design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped),
-          text_digest(write_arena_json(arena))};
+          text_digest(write_arena_json(arena)),
+          kind == exec::ControllerKind::Pfsm ? control::simplified_fsm_config(controller, arena) : std::nullopt};
 }
 
 design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings& s) {

@@ -41,7 +41,7 @@ std::string sample_json() {
   r.best_true_score = 12.5;
   r.runs_used = 57;
   r.stopped = true;
-  const DesignContext context{"AAC", "AAC", s.seed, 12.25, std::nullopt, "0123456789abcdef"};
+  const DesignContext context{"AAC", "AAC", s.seed, 12.25, std::nullopt, "0123456789abcdef", "--nstates 1 --s0 0 --rwm0 5"};
   return write_demo_cho_json(r, s, context);
 }
 
@@ -54,6 +54,7 @@ TEST_CASE("a Demonstration-Cho result reads back as written, its features to the
   CHECK(file->context.arena == "AAC");
   CHECK(file->context.arena_digest == "0123456789abcdef");
   CHECK(file->context.seconds == 12.25);
+  CHECK(nlohmann::json::parse(sample_json())["best"]["simplified_fsm_config"] == "--nstates 1 --s0 0 --rwm0 5");  // beside the design
   CHECK(file->settings.seed == 9223372036854775813ULL);
   CHECK(file->settings.iterations == 7);
   CHECK(file->settings.budget_per_iteration == 321);

@@ -118,3 +118,13 @@ TEST_CASE("two samples: identical, alike and different") {
   // approximation with continuity correction gives 0.012.
   CHECK(stats::rank_sum_p_value({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10}) == doctest::Approx(0.0122).epsilon(0.02));
 }
+
+TEST_CASE("the simplified text a result keeps beside its design: only when something goes, never for weights") {
+  const Arena aac = *make_preset("aac");
+  const std::string text = "--nstates 3 --s0 0 --rwm0 50 --n0 1 --n0x0 1 --c0x0 5 --p0x0 0.5 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 1 "
+                           "--s2 2 --n2 1 --n2x0 0 --c2x0 5 --p2x0 0.25";
+  CHECK(control::simplified_fsm_config(text, aac) ==
+        "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 5 --p0x0 0.5 --s1 2 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.25");
+  CHECK_FALSE(control::simplified_fsm_config("--nstates 1 --s0 0 --rwm0 50", aac));
+  CHECK_FALSE(control::simplified_fsm_config("0.5 0.5 0.5", aac));
+}
