@@ -8,6 +8,7 @@
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/validation.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/control/pfsm_simplify.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -352,10 +353,22 @@ void BuilderUi::design_panel() {
   ImGui::TextWrapped("best: %s", state.best.c_str());
   const auto parsed = parse_fsm_config(state.best);
   if (!parsed.pfsm || !fonts_) return;
+  // Simplified for this arena (what can play a part in it) unless the design as raced is asked for.
+  control::PfsmDescription pfsm = *parsed.pfsm;
+  std::string title = "best design";
+  const control::SimplifiedPfsm simplified = control::simplify(pfsm, arena_);
+  if (!simplified.removed.empty()) {
+    ImGui::Checkbox("as designed (not simplified for the arena)", &show_designed_pfsm_);
+    if (!show_designed_pfsm_) {
+      title += ", simplified for the arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
+               std::to_string(control::transition_count(pfsm) - control::transition_count(simplified.pfsm)) + " transitions fewer)";
+      pfsm = simplified.pfsm;
+    }
+  }
   // The PFSM diagram of the picture renderer, drawn into this window.
   const float width = ImGui::GetContentRegionAvail().x;
   draw_here(ImGui::GetCursorScreenPos(), width, width * 0.75f,
-            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *parsed.pfsm, "best design"); });
+            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, pfsm, title); });
 }
 
 // The t-plot (or the best score) as it grows, over iterations or over simulations: there as a

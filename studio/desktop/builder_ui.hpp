@@ -90,6 +90,7 @@ class BuilderUi {
   DesignRunner design_;
   DesignRequest request_;
   int curve_axis_ = 0;  // the design curve over 0: iterations, 1: simulations
+  bool show_designed_pfsm_ = false;  // the best PFSM as raced, not simplified for the arena
   const render::Fonts* fonts_ = nullptr;
 };
 
