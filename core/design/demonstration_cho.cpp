@@ -67,6 +67,12 @@ FeatureMap feature_map(const Arena& arena, FeatureKind kind) {
   return FeatureMap(arena, kind, arena.demonstrations.empty() ? std::vector<Vec2>{} : positions_of(arena.demonstrations[0]));
 }
 
+std::size_t best_iteration(const std::vector<DemoChoEvent>& events, const std::string& best_design) {
+  for (std::size_t k = 0; k < events.size(); ++k)
+    if (events[k].design == best_design) return k;
+  return events.empty() ? 0 : events.size() - 1;
+}
+
 MaxMargin margin_after(const Arena& arena, FeatureKind kind, const std::vector<DemoChoEvent>& events, std::size_t iteration) {
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration");
   if (iteration >= events.size())

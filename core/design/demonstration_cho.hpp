@@ -144,6 +144,9 @@ FeatureMap feature_map(const Arena& arena, FeatureKind kind);
 // features its events recorded: w_i is the reward iteration i + 1's irace ran on. Throws
 // std::invalid_argument for an iteration the events do not have, or features of another size.
 MaxMargin margin_after(const Arena& arena, FeatureKind kind, const std::vector<DemoChoEvent>& events, std::size_t iteration);
+// The first iteration whose design is `best_design` (the thesis's lowest-t rule picks it); the
+// last one when none is.
+std::size_t best_iteration(const std::vector<DemoChoEvent>& events, const std::string& best_design);
 
 // The standard error of the demonstrations' mean feature vector: sqrt(sum_k ||phi_k - mu_E||^2
 // / (m (m - 1))) over m demonstrations (0 when m is 1): the incremental protocol's default epsilon.

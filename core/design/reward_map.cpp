@@ -6,16 +6,11 @@
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/arena_shape.hpp"
+#include "core/design/demonstration_cho.hpp"
 
 namespace sms::design {
 
 namespace {
-
-std::vector<Vec2> positions(const Demonstration& d) {
-  std::vector<Vec2> p;
-  for (const RobotPose& r : d.robots) p.push_back(r.position);
-  return p;
-}
 
 // The mean reward change of moving each demonstration robot in turn to p.
 double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std::vector<FeatureMap::Prepared>& demos,
@@ -35,7 +30,7 @@ RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::Vec
   std::vector<FeatureMap::Prepared> demos;
   std::vector<double> rewards;
   for (const Demonstration& d : arena.demonstrations) {
-    demos.push_back(map.prepare(positions(d)));
+    demos.push_back(map.prepare(positions_of(d)));
     const Eigen::VectorXd phi = map.features(demos.back().positions);
     if (phi.size() != w.size())
       throw std::invalid_argument("the reward has " + std::to_string(w.size()) + " weights and the features " + std::to_string(phi.size()) +

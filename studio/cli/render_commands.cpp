@@ -209,13 +209,6 @@ std::optional<Arena> result_arena(const RewardOptions& o, const DemoChoFile& fil
   return std::nullopt;
 }
 
-// The first iteration whose design is the result's best (the thesis's lowest-t rule).
-std::size_t best_iteration(const design::DemoChoResult& r) {
-  for (std::size_t k = 0; k < r.events.size(); ++k)
-    if (r.events[k].design == r.best_design) return k;
-  return r.events.empty() ? 0 : r.events.size() - 1;
-}
-
 void render_reward(const RewardOptions& o, int& exit_code) {
   const auto text = read_result(o.input, exit_code);
   if (!text) return;
@@ -233,7 +226,7 @@ void render_reward(const RewardOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  const std::size_t iteration = o.iteration < 0 ? best_iteration(file->result) : static_cast<std::size_t>(o.iteration);
+  const std::size_t iteration = o.iteration < 0 ? design::best_iteration(file->result.events, file->result.best_design) : static_cast<std::size_t>(o.iteration);
   try {
     const design::FeatureKind kind = file->settings.features;
     const design::MaxMargin margin = design::margin_after(*arena, kind, file->result.events, iteration);

@@ -94,19 +94,10 @@ std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size, bo
 
 std::string PictureService::job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo) {
   const JobManager::DemoChoView job = jobs_.demo_cho_view(id);
-  std::size_t at = job.events.size() - 1;
-  if (iteration < 0) {
-    for (std::size_t k = 0; k < job.events.size(); ++k)
-      if (job.events[k].design == job.best_design) {
-        at = k;
-        break;
-      }
-  } else if (static_cast<std::size_t>(iteration) < job.events.size()) {
-    at = static_cast<std::size_t>(iteration);
-  } else {
+  if (iteration >= 0 && static_cast<std::size_t>(iteration) >= job.events.size())
     throw ApiError(422, "invalid_parameter",
                    "job " + std::to_string(id) + " has iterations 0 to " + std::to_string(job.events.size() - 1) + " so far", "/iteration");
-  }
+  const std::size_t at = iteration < 0 ? design::best_iteration(job.events, job.best_design) : static_cast<std::size_t>(iteration);
   if (demo < 1 || static_cast<std::size_t>(demo) > job.arena.demonstrations.size())
     throw ApiError(422, "invalid_parameter", "the job's arena has " + std::to_string(job.arena.demonstrations.size()) + " demonstration(s)", "/demo");
   render::RewardPicture picture;
