@@ -192,15 +192,40 @@ std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return se
 
 bool is_demo_cho_method(const std::string& method) { return method == "demo-cho" || method == "demo-cho-thesis"; }
 
+std::vector<std::string> all_experiment_methods() { return {std::begin(kExperimentMethods), std::end(kExperimentMethods)}; }
+
+bool is_experiment_method(const std::string& method) {
+  return std::find(std::begin(kExperimentMethods), std::end(kExperimentMethods), method) != std::end(kExperimentMethods);
+}
+
+std::string experiment_methods_problem(const std::vector<std::string>& methods) {
+  if (methods.empty()) return "no method given (choose from " + method_list(all_experiment_methods()) + ")";
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    if (!is_experiment_method(methods[i]))
+      return "'" + methods[i] + "' is not an experiment method (" + method_list(all_experiment_methods()) + ")";
+    if (std::find(methods.begin(), methods.begin() + static_cast<std::ptrdiff_t>(i), methods[i]) != methods.begin() + static_cast<std::ptrdiff_t>(i))
+      return "'" + methods[i] + "' is given twice";
+  }
+  return "";
+}
+
+std::string method_list(const std::vector<std::string>& methods) {
+  std::string out;
+  for (const std::string& m : methods) out += (out.empty() ? "" : ", ") + m;
+  return out;
+}
+
 ExperimentResult run_experiment(const Arena& arena, exec::Evaluator& evaluator, const ExperimentSettings& s,
                                 ExperimentProgress* progress, const std::vector<DesignOutcome>& earlier,
                                 const DesignInProgress* in_progress, exec::RunCache* in_progress_runs) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   if (!info) throw std::invalid_argument("the experiment scores designs on the mission's objective, and the arena names none");
   if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration for Demonstration-Cho");
+  if (const std::string why = experiment_methods_problem(s.methods); !why.empty()) throw std::invalid_argument("the experiment's methods: " + why);
   std::vector<Task> tasks;
   for (int k = 1; k <= s.designs; ++k)
-    for (const char* method : kExperimentMethods) tasks.push_back({k, method});
+    for (const char* method : kExperimentMethods)
+      if (std::find(s.methods.begin(), s.methods.end(), method) != s.methods.end()) tasks.push_back({k, method});
   // What remains to run, at nominal plans: the progress's denominator.
   int planned_after = 0;
   for (const Task& t : tasks)

@@ -16,6 +16,8 @@
 
 namespace sms::design {
 
+std::vector<std::string> all_experiment_methods();
+
 struct ExperimentSettings {
   int designs = 10;        // K per method
   int iterations = 50;     // Demonstration-Cho's N
@@ -30,6 +32,9 @@ struct ExperimentSettings {
   std::optional<double> epsilon;
   int patience = 3;
   double stall_growth = DemoChoSettings{}.stall_growth;
+  // The methods to run, in any order (they run in kExperimentMethods' order): all four unless
+  // a comparison needs fewer, e.g. one Demonstration-Cho variant beside an earlier experiment.
+  std::vector<std::string> methods = all_experiment_methods();
 };
 
 struct DesignOutcome {
@@ -80,15 +85,20 @@ std::optional<double> median_runs(const ExperimentResult& result, const std::str
 // The methods in the order the protocol runs them for each k: Demonstration-Cho with the
 // incremental protocol, with the thesis's, Objective-Cho and Objective-Evo.
 inline constexpr const char* kExperimentMethods[] = {"demo-cho", "demo-cho-thesis", "chocolate", "evostick"};
-inline constexpr int kExperimentMethodCount = 4;
 bool is_demo_cho_method(const std::string& method);
+bool is_experiment_method(const std::string& method);
+// Why `methods` cannot be an experiment's (empty, unknown or repeated names); empty if it can.
+std::string experiment_methods_problem(const std::vector<std::string>& methods);
+// "demo-cho, chocolate": the methods as a reader would list them.
+std::string method_list(const std::vector<std::string>& methods);
 
 // A design's seed in an experiment of seed `seed`: every design depends only on it, so designs
 // done before (`earlier`, e.g. read back from an interrupted experiment's files) can be taken
 // over instead of run again, and the result is the same as an uninterrupted run's.
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design);
 
-// Throws std::invalid_argument when the arena has no objective or no demonstration. Designs of
+// Throws std::invalid_argument when the arena has no objective, no demonstration or the
+// settings' methods are not a list of experiment methods. Designs of
 // `earlier` whose method, number and seed match a design of the protocol are reused; the
 // Demonstration-Cho design `in_progress` matches goes on from its iterations (CannotResume
 // when they do not follow from its seed and the demonstrations), an incremental one from

@@ -67,6 +67,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"objective", header.objective},
                              {"arena_digest", header.arena_digest},
                              {"designs_per_method", s.designs},
+                             {"methods", s.methods},
                              {"iterations", s.iterations},
                              {"budget", s.budget},
                              {"evaluation_runs", s.evaluation_runs},
@@ -106,6 +107,39 @@ using json_fields::named_setting;
 // Version 1 had one Demonstration-Cho, the thesis's loop, named "demo-cho".
 std::string method_of(std::string method, int version) { return version < 2 && method == "demo-cho" ? "demo-cho-thesis" : method; }
 
+// The methods the experiment runs: all four in files written before session 16.
+bool read_methods(const json& doc, std::vector<std::string>& out, std::string& error) {
+  const auto it = doc.find("methods");
+  if (it == doc.end()) return true;
+  if (!it->is_array() || !std::all_of(it->begin(), it->end(), [](const json& m) { return m.is_string(); })) {
+    error = "/methods: expected an array of method names (" + design::method_list(design::all_experiment_methods()) + ")";
+    return false;
+  }
+  out = it->get<std::vector<std::string>>();
+  if (const std::string why = design::experiment_methods_problem(out); !why.empty()) {
+    error = "/methods: " + why;
+    return false;
+  }
+  return true;
+}
+
+// A design of a method the experiment does not run: the file contradicts itself.
+bool designs_within_methods(const ExperimentFile& file, std::string& error) {
+  const auto& methods = file.settings.methods;
+  for (std::size_t i = 0; i < file.result.designs.size(); ++i) {
+    const std::string& method = file.result.designs[i].method;
+    if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
+      error = "/designs/" + std::to_string(i) + "/method: '" + method + "' is not among the experiment's methods (" + design::method_list(methods) + ")";
+      return false;
+    }
+  }
+  if (const auto& running = file.result.in_progress; running && std::find(methods.begin(), methods.end(), running->method) == methods.end()) {
+    error = "/in_progress/method: '" + running->method + "' is not among the experiment's methods (" + design::method_list(methods) + ")";
+    return false;
+  }
+  return true;
+}
+
 // The Demonstration-Cho design the experiment was in the middle of.
 bool read_in_progress(const json& doc, int version, std::optional<design::DesignInProgress>& out, std::string& error) {
   const auto it = doc.find("in_progress");
@@ -138,9 +172,8 @@ bool read_design(const json& d, const std::string& where, int version, design::D
       !field(d, where, "controller", &json::is_string, "a string", out.controller, error))
     return false;
   out.method = method_of(out.method, version);
-  if (std::find(std::begin(design::kExperimentMethods), std::end(design::kExperimentMethods), out.method) ==
-      std::end(design::kExperimentMethods)) {
-    error = where + "/method: '" + out.method + "' is not demo-cho, demo-cho-thesis, chocolate or evostick";
+  if (!design::is_experiment_method(out.method)) {
+    error = where + "/method: '" + out.method + "' is not " + design::method_list(design::all_experiment_methods());
     return false;
   }
   if (d.contains("runs") && !field(d, where, "runs", &json::is_number_unsigned, "a count", out.runs, error)) return false;
@@ -223,8 +256,8 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   const auto read = [version](const json& d, const std::string& where, design::DesignOutcome& out, std::string& e) {
     return read_design(d, where, version, out, e);
   };
-  if (!json_fields::array_field(doc, "designs", read, file.result.designs, error) ||
-      !read_in_progress(doc, version, file.result.in_progress, error))
+  if (!read_methods(doc, s.methods, error) || !json_fields::array_field(doc, "designs", read, file.result.designs, error) ||
+      !read_in_progress(doc, version, file.result.in_progress, error) || !designs_within_methods(file, error))
     return std::nullopt;
   return file;
 }

@@ -33,6 +33,7 @@ struct ExperimentOptions {
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
   std::string test_type = "F-test", warm_start = "continue", features_over = "end";
+  std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
 };
@@ -70,6 +71,13 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.stall_growth != s.stall_growth)
     return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.epsilon != s.epsilon) return setting_differs("--epsilon", epsilon_text(was.epsilon), epsilon_text(s.epsilon));
+  for (const auto& d : file.result.designs)
+    if (std::find(s.methods.begin(), s.methods.end(), d.method) == s.methods.end())
+      return "it holds " + d.method + " designs, which --methods " + design::method_list(s.methods) +
+             " would drop (list the methods it has: " + design::method_list(was.methods) + ")";
+  if (const auto& running = file.result.in_progress;
+      running && std::find(s.methods.begin(), s.methods.end(), running->method) == s.methods.end())
+    return "it is in the middle of a " + running->method + " design, which --methods " + design::method_list(s.methods) + " leaves out";
   for (const auto& d : file.result.designs)
     if (d.design > s.designs)
       return "it holds design " + std::to_string(d.design) + " of each method, which --designs " + std::to_string(s.designs) +
@@ -266,7 +274,7 @@ void experiment(const ExperimentOptions& o, int& exit_code) {
   }
   const auto result = run_saving(o, *arena, header, *earlier, exit_code);
   if (!result) return;
-  const int total = design::kExperimentMethodCount * o.settings.designs;
+  const std::size_t total = o.settings.methods.size() * static_cast<std::size_t>(o.settings.designs);
   if (result->stopped) {
     std::cerr << "studio: stopped after " << result->designs.size() << " of " << total << " designs; they are in " << o.output
               << ", and the same command with --resume runs the rest\n";
@@ -303,7 +311,7 @@ void summary(const std::string& input, bool csv, int& exit_code) {
   }
   const auto& s = file->settings;
   std::cout << file->header.arena << " (" << file->header.objective << "): " << file->result.designs.size() << " of "
-            << design::kExperimentMethodCount * s.designs
+            << s.methods.size() * static_cast<std::size_t>(s.designs)
             << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
             << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed
             << (s.race_test == design::RaceTest::Friedman ? "" : ", irace's " + std::string(design::race_test_name(s.race_test)) + " race")
@@ -330,6 +338,12 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", o->settings.seed, "The experiment's seed")->capture_default_str();
+  cmd->add_option("--methods", o->methods,
+                  "The methods to run, comma-separated (each runs its designs with the seeds it has in the full experiment, so "
+                  "a method run alone matches the others' designs of another experiment; --resume may add methods)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(design::all_experiment_methods()))
+      ->capture_default_str();
   cmd->add_option("--test-type", o->test_type,
                   "irace's race test in Objective-Cho and Demonstration-Cho: F-test (AutoMoDe's), t-test, "
                   "t-test-bonferroni or t-test-holm")
@@ -364,6 +378,12 @@ void add_experiment(CLI::App& app, int& exit_code) {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.warm_start = *design::warm_start_named(o->warm_start);
     o->settings.features_over = *design::feature_timing_named(o->features_over);
+    if (const std::string why = design::experiment_methods_problem(o->methods); !why.empty()) {
+      std::cerr << "studio: --methods: " << why << "\n";
+      exit_code = kExitBadInput;
+      return;
+    }
+    o->settings.methods = o->methods;
     experiment(*o, exit_code);
   });
 

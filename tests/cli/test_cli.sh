@@ -264,6 +264,19 @@ expect_code 1 "resume with another race test" -- "$studio" experiment aac --desi
 expect_text "$work/err" "it was run with --test-type F-test, not t-test" "resume names the race test that differs"
 expect_code 1 "resume with another run length" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 6 --resume -o "$work/experiment"
 expect_text "$work/err" "another arena or run length" "resume refuses another arena"
+# Some methods alone: their designs are the full experiment's; --resume may add methods, not drop them.
+expect_code 0 "experiment of one method" -- "$studio" experiment aac --methods evostick --designs 2 --iterations 1 --budget 80 --length 5 -o "$work/experiment-evo"
+[ "$(grep -c '^evostick,' "$work/experiment-evo/scores.csv")" -eq 2 ] && [ "$(grep -vc '^evostick,' "$work/experiment-evo/scores.csv")" -eq 1 ] && pass ||
+  fail "an experiment of evostick alone has its two designs and nothing else"
+[ "$(grep '^evostick,' "$work/experiment-evo/scores.csv")" = "$(grep '^evostick,' "$work/experiment/scores.csv")" ] && pass ||
+  fail "a method run alone gives the full experiment's designs of it"
+expect_code 0 "resume adding a method" -- "$studio" experiment aac --methods evostick,chocolate --designs 2 --iterations 1 --budget 80 --length 5 --resume -o "$work/experiment-evo"
+[ "$(grep -c '^chocolate,' "$work/experiment-evo/scores.csv")" -eq 2 ] && pass || fail "a resume that adds a method runs its designs"
+expect_code 1 "resume dropping a method" -- "$studio" experiment aac --methods chocolate --designs 2 --iterations 1 --budget 80 --length 5 --resume -o "$work/experiment-evo"
+expect_text "$work/err" "it holds evostick designs, which --methods chocolate would drop" "resume names the method it would drop"
+expect_code 2 "an unknown method" -- "$studio" experiment aac --methods annealing --designs 1 -o "$work/experiment-none"
+expect_code 1 "a method given twice" -- "$studio" experiment aac --methods chocolate,chocolate --designs 1 -o "$work/experiment-none"
+expect_text "$work/err" "--methods: 'chocolate' is given twice" "a repeated method is named"
 # Ctrl-C after the first design, then --resume: the same files as an uninterrupted run.
 exp=(experiment aac --designs 2 --iterations 2 --budget 300 --length 20 --seed 5 --threads 1)
 expect_code 0 "experiment run through" -- "$studio" "${exp[@]}" -o "$work/through"

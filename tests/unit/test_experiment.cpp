@@ -89,6 +89,22 @@ TEST_CASE("an experiment taken up from some of its designs gives the uninterrupt
   check_same(full, again);
   CHECK(saved.done == std::vector<int>{6, 7, 8});
 
+  // Some of the methods alone: the same designs as theirs in the full experiment, so a method
+  // run on its own is paired with another experiment's designs.
+  design::ExperimentSettings two = tiny();
+  two.methods = {"evostick", "demo-cho"};
+  const auto some = design::run_experiment(target.arena, pool, two, nullptr);
+  design::ExperimentResult expected;
+  for (const auto& d : full.designs)
+    if (d.method == "demo-cho" || d.method == "evostick") expected.designs.push_back(d);
+  check_same(expected, some);
+  CHECK(some.designs[0].method == "demo-cho");  // the protocol's order, whatever the list's
+  two.methods = {"demo-cho", "simulated-annealing"};
+  CHECK_THROWS_WITH_AS(design::run_experiment(target.arena, pool, two, nullptr), doctest::Contains("'simulated-annealing' is not an experiment method"),
+                       std::invalid_argument);
+  two.methods = {};
+  CHECK_THROWS_WITH_AS(design::run_experiment(target.arena, pool, two, nullptr), doctest::Contains("no method given"), std::invalid_argument);
+
   // A design of another seed is not the protocol's: it is run again.
   auto foreign = full.designs[0];
   foreign.seed += 1;
@@ -178,6 +194,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   s.patience = 5;
   s.stall_growth = 2;
   s.epsilon = 0.125;
+  s.methods = {"evostick", "demo-cho-thesis", "demo-cho"};
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
   const std::string text = write_experiment_json(result, s, header);
   std::string error;
@@ -195,6 +212,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.patience == 5);
   CHECK(file->settings.stall_growth == 2);
   CHECK(file->settings.epsilon == 0.125);
+  CHECK(file->settings.methods == std::vector<std::string>{"evostick", "demo-cho-thesis", "demo-cho"});
   CHECK(file->result.stopped);
   check_same(result, file->result);
   CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
@@ -254,6 +272,10 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
   CHECK(damaged("\"score\": 5.0", "\"score\": null") == "/designs/0/score: expected a number");
   CHECK(damaged("\"arena_digest\": \"0123456789abcdef\"", "\"arena_digest\": 12") == "/arena_digest: expected a string");
+  CHECK(damaged("\"methods\": [", "\"methods\": [\"annealing\",").find("/methods: 'annealing' is not an experiment method") != std::string::npos);
+  CHECK(damaged("\"methods\": [", "\"methods\": [\"evostick\",") == "/methods: 'evostick' is given twice");
+  CHECK(damaged("\"methods\": [", "\"methods\": 3, \"x\": [").find("/methods: expected an array of method names") != std::string::npos);
+  CHECK(damaged("\"chocolate\",\n", "") == "/designs/0/method: 'chocolate' is not among the experiment's methods (demo-cho, demo-cho-thesis, evostick)");
   // Written before the fingerprint and the feature kind were recorded: still readable.
   std::string old_file = good;
   for (const std::string field : {"\"arena_digest\": \"0123456789abcdef\",", "\"features\": \"final\",", "\"test_type\": \"F-test\","})
@@ -264,6 +286,13 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(file->header.arena_digest.empty());
   CHECK(file->settings.features == design::FeatureKind::PatchesObstaclesNeighbours);
   CHECK(file->settings.race_test == design::RaceTest::Friedman);
+  // Written before the methods were chosen: all four ran.
+  std::string all_methods = good;
+  const auto from = all_methods.find(" \"methods\"");
+  all_methods.erase(from, all_methods.find('\n', all_methods.find(']', from)) + 1 - from);
+  const auto without = read_experiment_json(all_methods, error);
+  REQUIRE_MESSAGE(without, error);
+  CHECK(without->settings.methods == design::all_experiment_methods());
 }
 
 TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the thesis's loop, which they ran") {
@@ -277,6 +306,8 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   const auto replace_all = [&](const std::string& from, const std::string& to) {
     for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
   };
+  const auto methods = text.find(" \"methods\"");
+  text.erase(methods, text.find('\n', text.find(']', methods)) + 1 - methods);
   replace_all("\"version\": 2", "\"version\": 1");
   replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
   for (const std::string field : {" \"warm_start\": \"continue\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
