@@ -59,7 +59,7 @@ target_link_libraries(sms_server PUBLIC sms_core sms_run_files sms_render nlohma
 
 # The desktop builder's UI (Dear ImGui windows over the core's Arena), shared by the window
 # and `studio render-ui`.
-add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp desktop/design_runner.cpp)
+add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp desktop/design_runner.cpp desktop/design_views.cpp)
 target_include_directories(sms_desktop_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_desktop_ui PUBLIC sms_scene)
 

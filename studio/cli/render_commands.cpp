@@ -228,14 +228,8 @@ void render_reward(const RewardOptions& o, int& exit_code) {
   }
   const std::size_t iteration = o.iteration < 0 ? design::best_iteration(file->result.events, file->result.best_design) : static_cast<std::size_t>(o.iteration);
   try {
-    const design::FeatureKind kind = file->settings.features;
-    const design::MaxMargin margin = design::margin_after(*arena, kind, file->result.events, iteration);
-    render::RewardPicture picture;
-    picture.map = design::reward_map(*arena, design::feature_map(*arena, kind), margin.w, o.cell);
-    picture.groups = design::weight_groups(*arena, kind, margin.w);
-    picture.robots = arena->demonstrations[static_cast<std::size_t>(o.demo - 1)].robots;
-    picture.caption = arena->mission.name + " reward after iteration " + std::to_string(iteration) + " (t = " + format_rounded(margin.t, 3) +
-                      (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
+    const render::RewardPicture picture =
+        render::reward_picture(*arena, file->settings.features, file->result.events, iteration, o.demo, arena->mission.name, o.cell);
     const Arena shown = *arena;
     render_to(o.output, o.size, [shown, picture](render::Canvas& canvas) { render::draw_reward_picture(canvas, shown, picture); }, exit_code);
   } catch (const std::invalid_argument& e) {

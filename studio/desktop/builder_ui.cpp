@@ -12,6 +12,7 @@
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
+#include "studio/render/scene/reward_drawing.hpp"
 
 namespace sms::desktop {
 
@@ -115,6 +116,7 @@ void BuilderUi::canvas() {
   ImDrawList& draw = *ImGui::GetWindowDrawList();
   draw.AddRectFilled(min, max, render::palette::kBackground);
   render::draw_arena(draw, arena_, view_);
+  reward_overlay(draw);
   if (selection_) {
     const auto outline = [&](const Vec2& c, double r) { draw.AddCircle(view_.to_screen(c), std::max(8.0f, view_.length(r)), render::palette::series(0), 48, 3.0f); };
     for (const FloorPatch& p : arena_.patches) if (selection_->kind == Selection::Kind::Patch && p.id == selection_->id) outline(center(p.area), std::sqrt(area_of(p.area)) / 1.6);
@@ -351,24 +353,101 @@ void BuilderUi::design_panel() {
   if (!state.curve.empty()) design_curve(state);
   if (state.best.empty()) return;
   ImGui::TextWrapped("best: %s", state.best.c_str());
-  const auto parsed = parse_fsm_config(state.best);
-  if (!parsed.pfsm || !fonts_) return;
-  // Simplified for this arena (what can play a part in it) unless the design as raced is asked for.
-  control::PfsmDescription pfsm = *parsed.pfsm;
-  std::string title = "best design";
-  const control::SimplifiedPfsm simplified = control::simplify(pfsm, arena_);
-  if (!simplified.removed.empty()) {
-    ImGui::Checkbox("as designed (not simplified for the arena)", &show_designed_pfsm_);
-    if (!show_designed_pfsm_) {
-      title += ", simplified for the arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
-               std::to_string(control::transition_count(pfsm) - control::transition_count(simplified.pfsm)) + " transitions fewer)";
-      pfsm = simplified.pfsm;
-    }
-  }
+  if (!fonts_) return;
+  std::string title;
+  const auto pfsm = shown_pfsm(state, &title);
+  if (!pfsm) return;
+  const DesignViews::Snapshot views = views_.snapshot();
+  const control::PfsmUsage* usage = views.usage && views.usage_of == write_fsm_config(*pfsm) ? &*views.usage : nullptr;
+  if (usage) title += ", as " + std::to_string(usage->runs) + " runs used it";
   // The PFSM diagram of the picture renderer, drawn into this window.
   const float width = ImGui::GetContentRegionAvail().x;
   draw_here(ImGui::GetCursorScreenPos(), width, width * 0.75f,
-            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, pfsm, title); });
+            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *pfsm, title, usage); });
+  if (!state.running) design_views(state, views);
+}
+
+// The best PFSM as the panel shows it: simplified for the arena it was designed in (what can
+// play a part there) unless the design as raced is asked for; nullopt for EvoStick weights.
+std::optional<control::PfsmDescription> BuilderUi::shown_pfsm(const DesignRunner::Snapshot& state, std::string* title) {
+  const auto parsed = parse_fsm_config(state.best);
+  if (!parsed.pfsm) return std::nullopt;
+  control::PfsmDescription pfsm = *parsed.pfsm;
+  if (title) *title = "best design";
+  const control::SimplifiedPfsm simplified = control::simplify(pfsm, state.arena ? *state.arena : arena_);
+  if (simplified.removed.empty()) return pfsm;
+  if (title) ImGui::Checkbox("as designed (not simplified for the arena)", &show_designed_pfsm_);
+  if (show_designed_pfsm_) return pfsm;
+  if (title)
+    *title += ", simplified for the arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
+              std::to_string(control::transition_count(pfsm) - control::transition_count(simplified.pfsm)) + " transitions fewer)";
+  return simplified.pfsm;
+}
+
+// The views that take seconds: how runs use the PFSM shown, and Demonstration-Cho's reward map.
+void BuilderUi::design_views(const DesignRunner::Snapshot& state, const DesignViews::Snapshot& views) {
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("runs##usage", &usage_runs_);
+  usage_runs_ = std::clamp(usage_runs_, 1, 1000);
+  ImGui::SameLine();
+  if (ImGui::Button("Measure state usage")) measure_usage(usage_runs_);
+  if (!state.events.empty()) {
+    ImGui::Checkbox("the best design's iteration", &reward_at_best_);
+    if (!reward_at_best_) {
+      reward_iteration_ = std::clamp(reward_iteration_, 0, static_cast<int>(state.events.size()) - 1);
+      ImGui::SliderInt("iteration##reward", &reward_iteration_, 0, static_cast<int>(state.events.size()) - 1);
+    }
+    const int demos = state.arena ? static_cast<int>(state.arena->demonstrations.size()) : 1;
+    if (demos > 1) ImGui::SliderInt("demonstration##reward", &reward_demo_, 1, demos);
+    reward_demo_ = std::clamp(reward_demo_, 1, std::max(1, demos));
+    if (ImGui::Button("Draw reward map")) show_reward_map(reward_at_best_ ? std::nullopt : std::optional<std::size_t>(reward_iteration_), reward_demo_);
+  }
+  if (!views.message.empty()) ImGui::TextWrapped("%s%s", views.message.c_str(), views.running ? " ..." : "");
+  if (!views.reward || !views.reward_arena) return;
+  ImGui::Checkbox("over the arena", &reward_on_arena_);
+  if (reward_on_arena_ && !(*views.reward_arena == arena_)) ImGui::TextWrapped("(not drawn there: the arena has changed since the design)");
+  const float width = ImGui::GetContentRegionAvail().x;
+  draw_here(ImGui::GetCursorScreenPos(), width, width * 0.75f,
+            [&](render::Canvas& canvas) { render::draw_reward_picture(canvas, *views.reward_arena, *views.reward); });
+}
+
+// The reward map over the arena being edited, while it is still the arena the design learned in.
+void BuilderUi::reward_overlay(ImDrawList& draw) {
+  if (!reward_on_arena_ || !fonts_) return;
+  const DesignViews::Snapshot views = views_.snapshot();
+  if (views.reward && views.reward_arena && *views.reward_arena == arena_) render::draw_reward_overlay(draw, *fonts_, arena_, *views.reward, view_);
+}
+
+bool BuilderUi::measure_usage(int runs) {
+  const DesignRunner::Snapshot state = design_.snapshot();
+  const auto pfsm = state.running || !state.arena ? std::nullopt : shown_pfsm(state, nullptr);
+  if (!pfsm) {
+    message_ = "no finished PFSM design to measure";
+    return false;
+  }
+  if (!views_.start_usage({state.arena, *pfsm, write_fsm_config(*pfsm), runs, 1})) {
+    message_ = "a view is being computed: wait for it";
+    return false;
+  }
+  return true;
+}
+
+bool BuilderUi::show_reward_map(std::optional<std::size_t> iteration, int demo) {
+  const DesignRunner::Snapshot state = design_.snapshot();
+  if (state.running || state.events.empty() || !state.arena) {
+    message_ = "no finished Demonstration-Cho design to draw the reward of";
+    return false;
+  }
+  const std::size_t at = iteration.value_or(design::best_iteration(state.events, state.best));
+  if (at >= state.events.size()) {
+    message_ = "the design has iterations 0 to " + std::to_string(state.events.size() - 1);
+    return false;
+  }
+  if (!views_.start_reward({state.arena, state.features, state.events, at, demo})) {
+    message_ = "a view is being computed: wait for it";
+    return false;
+  }
+  return true;
 }
 
 // The t-plot (or the best score) as it grows, over iterations or over simulations: there as a

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/control/pfsm_description.hpp"
 #include "studio/desktop/design_runner.hpp"
+#include "studio/desktop/design_views.hpp"
 #include "studio/render/canvas.hpp"
 #include "studio/render/scene/view_transform.hpp"
 
@@ -60,6 +62,13 @@ class BuilderUi {
   bool start_design(const DesignRequest& request);
   void cancel_design() { design_.cancel(); }
   DesignRunner::Snapshot design_state() const { return design_.snapshot(); }
+  // The panel's views of a finished design, computed on a worker thread: how `runs` runs use
+  // the PFSM shown, and the reward map after an iteration (default: the best design's) over a
+  // demonstration (from 1). False, with message() saying why, when there is nothing to show.
+  bool measure_usage(int runs);
+  bool show_reward_map(std::optional<std::size_t> iteration, int demo);
+  DesignViews::Snapshot views_state() const { return views_.snapshot(); }
+  void wait_for_views() { views_.wait(); }
 
  private:
   void palette();
@@ -71,6 +80,9 @@ class BuilderUi {
   void keyboard();
   void design_panel();
   void design_curve(const DesignRunner::Snapshot& state);
+  std::optional<control::PfsmDescription> shown_pfsm(const DesignRunner::Snapshot& state, std::string* title);
+  void design_views(const DesignRunner::Snapshot& state, const DesignViews::Snapshot& views);
+  void reward_overlay(ImDrawList& draw);
   void draw_here(ImVec2 at, float width, float height, const std::function<void(render::Canvas&)>& draw_picture);
   void change(const std::function<void(Arena&)>& edit, const std::string& what);
   Vec2 world(ImVec2 screen) const;
@@ -91,6 +103,11 @@ class BuilderUi {
   DesignRequest request_;
   int curve_axis_ = 0;  // the design curve over 0: iterations, 1: simulations
   bool show_designed_pfsm_ = false;  // the best PFSM as raced, not simplified for the arena
+  DesignViews views_;
+  int usage_runs_ = 10;
+  bool reward_at_best_ = true;
+  bool reward_on_arena_ = true;  // the reward map drawn over the arena canvas too  // the reward map of the best design's iteration, else reward_iteration_'s
+  int reward_iteration_ = 0, reward_demo_ = 1;
   const render::Fonts* fonts_ = nullptr;
 };
 

@@ -39,6 +39,7 @@ class Observer final : public design::DesignObserver, public design::DemoChoObse
     shared_.state.cache_hits += e.cache_hits;
     shared_.state.evaluations += e.evaluations();
     shared_.state.best = e.best_design;
+    shared_.state.events.push_back(e);
   }
 
  private:
@@ -125,6 +126,8 @@ bool DesignRunner::start(const Arena& arena, const DesignRequest& request, std::
   shared_ = std::make_shared<Shared>();
   shared_->state.running = true;
   shared_->state.status = "running";
+  shared_->state.features = design::DemoChoSettings{}.features;
+  shared_->state.arena = std::make_shared<const Arena>(copy);
   worker_ = std::thread(run, shared_, std::move(copy), request);
   return true;
 }

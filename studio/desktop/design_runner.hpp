@@ -42,6 +42,11 @@ class DesignRunner {
     int cache_hits = 0, evaluations = 0;  // incremental demo-cho: evaluations so far, and how many the run cache served
     std::string best;           // the best design so far: --fsm-config or weights
     int used = 0, planned = 0;  // simulation runs
+    // Demonstration-Cho: its iterations as they ended (the reward map's weights come from them),
+    // the feature map it learned with and the arena it ran on (the window's may have changed since).
+    std::vector<design::DemoChoEvent> events;
+    design::FeatureKind features = design::FeatureKind::PatchesObstaclesNeighbours;
+    std::shared_ptr<const Arena> arena;
   };
   Snapshot snapshot() const;
 

@@ -102,15 +102,10 @@ std::string PictureService::job_reward(std::int64_t id, const PictureSize& size,
     throw ApiError(422, "invalid_parameter", "the job's arena has " + std::to_string(job.arena.demonstrations.size()) + " demonstration(s)", "/demo");
   render::RewardPicture picture;
   try {
-    const design::MaxMargin margin = design::margin_after(job.arena, job.features, job.events, at);
-    picture.map = design::reward_map(job.arena, design::feature_map(job.arena, job.features), margin.w);
-    picture.groups = design::weight_groups(job.arena, job.features, margin.w);
-    picture.caption = "Job " + std::to_string(id) + ": reward after iteration " + std::to_string(at) + " (t = " + format_rounded(margin.t, 3) +
-                      (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
+    picture = render::reward_picture(job.arena, job.features, job.events, at, demo, "Job " + std::to_string(id) + ":");
   } catch (const std::invalid_argument& e) {
     throw ApiError(422, "invalid_picture", e.what());
   }
-  picture.robots = job.arena.demonstrations[static_cast<std::size_t>(demo - 1)].robots;
   return png(size, [arena = job.arena, picture](render::Canvas& canvas) { render::draw_reward_picture(canvas, arena, picture); });
 }
 

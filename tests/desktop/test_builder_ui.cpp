@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "core/arena/presets.hpp"
+#include "core/control/fsm_config.hpp"
+#include "core/exec/pfsm_usage_runs.hpp"
 #include "core/formats/arena_argos.hpp"
 #include "studio/desktop/builder_ui.hpp"
 #include "studio/render/offscreen_renderer.hpp"
@@ -176,6 +178,48 @@ TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while fram
   // The panel with its curve and PFSM diagram, kept for a look (a test artifact).
   const render::Image shown = d.frame();
   std::ofstream(std::filesystem::temp_directory_path() / "sms-desktop-design.png", std::ios::binary) << render::encode_png(shown);
+  // The views of the finished design: how runs use the PFSM shown, and the reward map, each
+  // computed on a worker thread while frames go on, and each what the CLI and REST draw.
+  REQUIRE(d.ui.measure_usage(4));
+  for (int k = 0; k < 20000 && d.ui.views_state().running; ++k) d.frame();
+  d.ui.wait_for_views();
+  auto views = d.ui.views_state();
+  CHECK(views.message.empty());
+  REQUIRE(views.usage);
+  const auto parsed = parse_fsm_config(views.usage_of);
+  REQUIRE(parsed.pfsm);
+  CHECK(parsed.pfsm->states.size() <= parse_fsm_config(state.best).pfsm->states.size());  // the simplified PFSM
+  REQUIRE(state.arena);
+  const control::PfsmUsage direct = exec::measure_pfsm_usage(*state.arena, *parsed.pfsm, 4, 1);
+  CHECK(views.usage->runs == 4);
+  CHECK(views.usage->ticks_in_state == direct.ticks_in_state);
+  CHECK(views.usage->firings == direct.firings);
+  REQUIRE(d.ui.show_reward_map(std::nullopt, 2));
+  CHECK_FALSE(d.ui.measure_usage(4));  // one view at a time
+  d.ui.wait_for_views();
+  views = d.ui.views_state();
+  CHECK(views.message.empty());
+  REQUIRE(views.reward);
+  const std::size_t best = design::best_iteration(state.events, state.best);
+  CHECK(views.reward_iteration == best);
+  CHECK(views.reward_demo == 2);
+  const render::RewardPicture reward = render::reward_picture(*state.arena, state.features, state.events, best, 2, "AAC");
+  CHECK(views.reward->caption == reward.caption);
+  CHECK(views.reward->map.values.size() == reward.map.values.size());
+  CHECK(views.reward->map.largest == reward.map.largest);
+  CHECK(views.reward->robots.size() == aac.demonstrations[1].robots.size());
+  CHECK_FALSE(d.ui.show_reward_map(state.events.size(), 1));
+  CHECK(d.ui.message().find("has iterations 0 to 1") != std::string::npos);
+  // A view that cannot be made says why, in the panel.
+  REQUIRE(d.ui.show_reward_map(0, 7));
+  d.ui.wait_for_views();
+  CHECK(d.ui.views_state().message.find("there is no demonstration 7") != std::string::npos);
+  d.frame();
+  // Tall enough that the side panel shows the views below the diagram without scrolling.
+  const auto tall = [&](render::Canvas& c) { d.ui.frame(c.fonts, ImVec2(c.width, c.height)); };
+  d.renderer.render(1280, 2300, tall);
+  const render::Image with_views = d.renderer.render(1280, 2300, tall);
+  std::ofstream(std::filesystem::temp_directory_path() / "sms-desktop-design-views.png", std::ios::binary) << render::encode_png(with_views);
   // The thesis's protocol, from the panel's "protocol": it keeps no run cache, so no hits.
   request.protocol = design::DemoChoProtocol::Thesis;
   REQUIRE(d.ui.start_design(request));

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
+#include "core/formats/number_text.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
 #include "studio/render/text_fit.hpp"
@@ -76,16 +78,20 @@ void draw_weight_groups(Canvas& canvas, const std::vector<design::WeightGroup>& 
 
 }  // namespace
 
+void draw_reward_overlay(ImDrawList& draw, const Fonts& fonts, const Arena& arena, const RewardPicture& picture, const ViewTransform& view) {
+  draw_cells(draw, picture.map, view);
+  for (const FloorPatch& p : arena.patches) outline_area(draw, p.area, view, palette::kAxis, 2.0f);
+  for (const Obstacle& o : arena.obstacles) outline_area(draw, Quad{o.center, o.length, o.thickness, o.orientation_deg}, view, palette::kObstacle, 3.0f);
+  draw_robots(draw, fonts, picture.robots, view, false, palette::kRobot);
+}
+
 void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture& picture) {
   ImDrawList& draw = canvas.draw;
   draw.AddRectFilled(ImVec2(0, 0), ImVec2(canvas.width, canvas.height), palette::kBackground);
   const float arena_width = std::max(80.0f, canvas.width - kPanelWidth);
   const ViewTransform view = arena_picture_view(arena, arena_width, canvas.height, canvas.fonts, !picture.caption.empty());
   draw_arena(draw, arena, view);
-  draw_cells(draw, picture.map, view);
-  for (const FloorPatch& p : arena.patches) outline_area(draw, p.area, view, palette::kAxis, 2.0f);
-  for (const Obstacle& o : arena.obstacles) outline_area(draw, Quad{o.center, o.length, o.thickness, o.orientation_deg}, view, palette::kObstacle, 3.0f);
-  draw_robots(draw, canvas.fonts, picture.robots, view, false, palette::kRobot);
+  draw_reward_overlay(draw, canvas.fonts, arena, picture, view);
   if (!picture.caption.empty())
     draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText,
                  fit_text(canvas.fonts.title, picture.caption, canvas.width - 20).c_str());
@@ -94,6 +100,21 @@ void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture
   draw_colour_bar(canvas, picture.map, arena_width + 8, top, bar_bottom);
   draw_weight_groups(canvas, picture.groups, arena_width + 8, bar_bottom + canvas.fonts.small->FontSize + 20);
   draw_scale_bar(draw, canvas.fonts, view, ImVec2(12, canvas.height - 12), arena_width * 0.25f);
+}
+
+RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const std::vector<design::DemoChoEvent>& events,
+                             std::size_t iteration, int demo, const std::string& who, double cell) {
+  if (demo < 1 || static_cast<std::size_t>(demo) > arena.demonstrations.size())
+    throw std::invalid_argument("the arena has " + std::to_string(arena.demonstrations.size()) + " demonstration(s); there is no demonstration " +
+                                std::to_string(demo));
+  const design::MaxMargin margin = design::margin_after(arena, kind, events, iteration);
+  RewardPicture picture;
+  picture.map = design::reward_map(arena, design::feature_map(arena, kind), margin.w, cell);
+  picture.groups = design::weight_groups(arena, kind, margin.w);
+  picture.robots = arena.demonstrations[static_cast<std::size_t>(demo - 1)].robots;
+  picture.caption = who + " reward after iteration " + std::to_string(iteration) + " (t = " + format_rounded(margin.t, 3) +
+                    (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
+  return picture;
 }
 
 }  // namespace sms::render

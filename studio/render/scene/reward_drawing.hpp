@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/design/demonstration_cho.hpp"
 #include "core/design/reward_map.hpp"
 #include "studio/render/canvas.hpp"
+#include "studio/render/scene/view_transform.hpp"
 
 namespace sms::render {
 
@@ -19,5 +21,15 @@ struct RewardPicture {
 };
 
 void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture& picture);
+// The map's cells, the patch and obstacle outlines and the demonstration's robots over an arena
+// already drawn with `view` (the desktop's arena canvas).
+void draw_reward_overlay(ImDrawList& draw, const Fonts& fonts, const Arena& arena, const RewardPicture& picture, const ViewTransform& view);
+
+// The picture of the reward a Demonstration-Cho design had learned after `iteration` of its
+// events, over demonstration `demo` (from 1), captioned "`who` reward after iteration I (t = ..)".
+// Throws std::invalid_argument as design::margin_after and design::reward_map do, and for a
+// demonstration the arena does not have.
+RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const std::vector<design::DemoChoEvent>& events,
+                             std::size_t iteration, int demo, const std::string& who, double cell = 0.02);
 
 }  // namespace sms::render

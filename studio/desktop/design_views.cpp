@@ -1,0 +1,64 @@
+#include "studio/desktop/design_views.hpp"
+
+#include <exception>
+#include <functional>
+
+#include "core/exec/pfsm_usage_runs.hpp"
+
+namespace sms::desktop {
+
+DesignViews::~DesignViews() { wait(); }
+
+void DesignViews::wait() {
+  if (worker_.joinable()) worker_.join();
+}
+
+bool DesignViews::start(const std::string& what, std::function<void(Shared&)> work) {
+  {
+    std::lock_guard lock(shared_->mutex);
+    if (shared_->state.running) return false;
+    shared_->state.running = true;
+    shared_->state.message = what;
+  }
+  wait();  // the last one has ended (running was false): only its thread is left to join
+  worker_ = std::thread([shared = shared_, work = std::move(work)] {
+    std::string failure;
+    try {
+      work(*shared);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    std::lock_guard lock(shared->mutex);
+    shared->state.running = false;
+    shared->state.message = failure;
+  });
+  return true;
+}
+
+bool DesignViews::start_reward(RewardRequest request) {
+  return start("computing the reward map of iteration " + std::to_string(request.iteration), [request = std::move(request)](Shared& shared) {
+    auto picture = std::make_shared<const render::RewardPicture>(
+        render::reward_picture(*request.arena, request.features, request.events, request.iteration, request.demo, request.arena->mission.name));
+    std::lock_guard lock(shared.mutex);
+    shared.state.reward = std::move(picture);
+    shared.state.reward_arena = request.arena;
+    shared.state.reward_iteration = request.iteration;
+    shared.state.reward_demo = request.demo;
+  });
+}
+
+bool DesignViews::start_usage(UsageRequest request) {
+  return start("running the best design " + std::to_string(request.runs) + " times", [request = std::move(request)](Shared& shared) {
+    control::PfsmUsage usage = exec::measure_pfsm_usage(*request.arena, request.pfsm, request.runs, request.first_seed);
+    std::lock_guard lock(shared.mutex);
+    shared.state.usage = std::move(usage);
+    shared.state.usage_of = request.fsm_config;
+  });
+}
+
+DesignViews::Snapshot DesignViews::snapshot() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->state;
+}
+
+}  // namespace sms::desktop
