@@ -51,6 +51,44 @@ void boxed_text(ImDrawList& draw, ImFont* font, ImVec2 centre, ImU32 colour, con
   centred_text(draw, font, centre, colour, text);
 }
 
+// Where transition labels go: beside their diamond, at the first of the places touching it
+// that covers no diamond, no state and no label placed before (else beside it on its side).
+class LabelPlacer {
+ public:
+  struct Box {
+    ImVec2 min, max;
+    bool overlaps(const Box& o) const { return min.x < o.max.x && o.min.x < max.x && min.y < o.max.y && o.min.y < max.y; }
+  };
+  LabelPlacer(ImVec2 canvas_min, ImVec2 canvas_max) : min_(canvas_min), max_(canvas_max) {}
+  void block(const Box& box) { taken_.push_back(box); }
+  // The centre of a label of `size` beside a diamond of half-diagonal `diamond` at `at`,
+  // preferring the side `side` points to.
+  ImVec2 place(ImVec2 at, float diamond, ImVec2 side, ImVec2 size) {
+    const float gap = 6;
+    // Towards `side` (or away), the label's near edge or corner at the diamond.
+    const auto beside = [&](ImVec2 s) { return at + s * (diamond + gap) + ImVec2(s.x * size.x / 2, s.y * size.y / 2); };
+    // Only places touching the diamond: a label further off would seem another's.
+    const ImVec2 candidates[] = {beside(side),                                 at + ImVec2(diamond + gap + size.x / 2, 0),
+                                 at - ImVec2(diamond + gap + size.x / 2, 0),   beside(side * -1.0f),
+                                 at + ImVec2(0, -(diamond + gap + size.y / 2)), at + ImVec2(0, diamond + gap + size.y / 2)};
+    for (const ImVec2& c : candidates) {
+      const Box box = around(c, size);
+      const bool inside = box.min.x >= min_.x && box.min.y >= min_.y && box.max.x <= max_.x && box.max.y <= max_.y;
+      if (inside && std::none_of(taken_.begin(), taken_.end(), [&](const Box& t) { return t.overlaps(box); })) return take(c, size);
+    }
+    return take(candidates[0], size);
+  }
+  static Box around(ImVec2 centre, ImVec2 size) { return {centre - size * 0.5f - ImVec2(3, 1), centre + size * 0.5f + ImVec2(3, 1)}; }
+
+ private:
+  ImVec2 take(ImVec2 centre, ImVec2 size) {
+    taken_.push_back(around(centre, size));
+    return centre;
+  }
+  ImVec2 min_, max_;
+  std::vector<Box> taken_;
+};
+
 std::string condition_code(Condition c) {
   switch (c) {
     case Condition::BlackFloor: return "B";
@@ -154,6 +192,11 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
   // Transitions first, under the states. Arrows between the same two states are spread
   // sideways, and each direction bends to its own right, so A->B and B->A never overlap.
   std::map<std::pair<std::size_t, std::size_t>, int> drawn;
+  struct Label {
+    ImVec2 diamond, side;
+    std::string text;
+  };
+  std::vector<Label> labels;
   const float diamond = std::clamp(state_radius * 0.42f, 13.0f, 24.0f);
   const double most_firings = usage ? most_firings_per_run(pfsm, *usage) : 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -162,8 +205,8 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
       const control::TransitionDescription& t = transitions[ti];
       const auto d = static_cast<std::size_t>(control::destination_state(static_cast<int>(i), t.destination_index));
       if (d >= n) continue;
-      const int k = drawn[{i, d}]++;
       const ImVec2 dir = unit(at[d] - at[i]), side(dir.y, -dir.x);
+      const int k = drawn[{i, d}]++;
       const float offset = diamond * 1.2f + static_cast<float>(k) * diamond * 2.6f;
       // A little before the middle, so the diamonds of crossing diagonals do not meet.
       const ImVec2 mid = at[i] + (at[d] - at[i]) * 0.42f + side * offset;
@@ -179,9 +222,16 @@ void draw_pfsm_diagram(Canvas& canvas, const control::PfsmDescription& pfsm, con
       draw.AddConvexPolyFilled(rhombus, 4, IM_COL32(255, 246, 214, 255));
       draw.AddPolyline(rhombus, 4, palette::kLightRim, ImDrawFlags_Closed, 2.0f);
       centred_text(draw, f.body, mid, palette::kText, condition_code(t.condition));
-      const std::string label = condition_parameters(t) + (usage ? ", " + one_decimal(fired) + " per run" : "");
-      boxed_text(draw, f.small, mid + side * (diamond + 12), palette::kTextMuted, label);
+      labels.push_back({mid, side, condition_parameters(t) + (usage ? ", " + one_decimal(fired) + " per run" : "")});
     }
+  }
+  // Once every diamond is known, so that no label is put over one; drawn over the lines.
+  LabelPlacer placer(ImVec2(4, top), ImVec2(canvas.width - 4, canvas.height - (usage ? 2 : 1) * f.small->FontSize - 14));
+  for (const Label& l : labels) placer.block({l.diamond - ImVec2(diamond, diamond), l.diamond + ImVec2(diamond, diamond)});
+  for (const ImVec2& c : at) placer.block({c - ImVec2(state_radius, state_radius + 18), c + ImVec2(state_radius, state_radius)});
+  for (const Label& l : labels) {
+    const ImVec2 size = f.small->CalcTextSizeA(f.small->FontSize, 1e9f, 0, l.text.c_str());
+    boxed_text(draw, f.small, placer.place(l.diamond, diamond, l.side, size), palette::kTextMuted, l.text);
   }
 
   for (std::size_t i = 0; i < n; ++i) {
