@@ -6,7 +6,7 @@ add_library(sms_core STATIC
   arena/arena.cpp
   arena/arena_shape.cpp
   arena/arena_queries.cpp
-  arena/floor_color.cpp
+  arena/floor_color.cpp arena/mission_settings.cpp
   arena/validation.cpp
   arena/start_region.cpp
   arena/problem.cpp
@@ -45,6 +45,7 @@ add_library(sms_core STATIC
   sim/physics.cpp
   sim/run.cpp
   sim/calibration.cpp
+  sim/pose_calibration.cpp
   exec/controller_text.cpp
   exec/simulation_target.cpp
   exec/thread_pool_evaluator.cpp

@@ -964,6 +964,7 @@ components:
         ticks_per_second: {type: integer, minimum: 1, maximum: 1000}
         seed: {type: integer, minimum: 0}
         obstacles_after_placement: {type: boolean}
+        placement: {type: string, enum: [uniform, reference-grid], description: 'How robots not placed by hand start (docs/formats.md); absent means uniform.'}
         loop_functions:
           type: object
           additionalProperties: false

@@ -1,8 +1,20 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace sms {
+
+// How the robots not placed by hand get their start (missions.md section 2).
+enum class Placement {
+  Uniform,        // each drawn in turn, clear of the robots placed before it
+  ReferenceGrid,  // as the reference Chocolate loop functions: the robots wait on the .argos file's
+                  // creation grid and move one at a time, in the string order of their ids,
+                  // a try refused when it meets a robot placed or still waiting
+};
+std::string_view placement_name(Placement placement);  // "uniform", "reference-grid"
+std::optional<Placement> placement_named(std::string_view name);
 
 struct MissionSettings {
   std::string name = "untitled";
@@ -14,9 +26,10 @@ struct MissionSettings {
   int ticks_per_second = 10;
   std::uint64_t seed = 0;
   // Robots are placed as if the obstacles were not there yet, and a robot that starts inside
-  // one is pushed out by the physics: what the reference Chocolate SCA loop function does (it
-  // adds the shelter walls after placing the robots). docs/fidelity.md measures the effect.
+  // one is not pushed out of it: what the reference Chocolate SCA loop function and physics do
+  // (it adds the shelter walls after placing the robots). docs/fidelity.md measures the effect.
   bool obstacles_after_placement = false;
+  Placement placement = Placement::Uniform;
   // Written to the .argos <loop_functions> element, kept as text, never loaded.
   std::string loop_functions_library = "loop-functions/orchestra/libtemplate_loopfunc.so";
   std::string loop_functions_label = "template_loop_functions";

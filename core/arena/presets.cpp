@@ -111,6 +111,7 @@ Arena sac() {
 Arena sca() {
   Arena arena = base("SCA", "SCA", 120);
   arena.mission.obstacles_after_placement = true;  // as the reference Chocolate loop function
+  arena.mission.placement = Placement::ReferenceGrid;  // likewise (docs/fidelity.md, "Where a run starts")
   add_patch(arena, FloorPatch{0, Quad{{0, 0}, 0.6, 0.15, 0}, FloorColor::White});
   disc_patch(arena, {0.8, -0.1}, FloorColor::Black);
   disc_patch(arena, {-0.8, -0.1}, FloorColor::Black);

@@ -58,6 +58,7 @@ ordered mission_json(const MissionSettings& m) {
             {"ticks_per_second", m.ticks_per_second},
             {"seed", m.seed}};
   if (m.obstacles_after_placement) j["obstacles_after_placement"] = true;  // written only when set
+  if (m.placement != Placement::Uniform) j["placement"] = std::string(placement_name(m.placement));  // likewise
   j["loop_functions"] = {{"library", m.loop_functions_library}, {"label", m.loop_functions_label}};
   return j;
 }
@@ -364,7 +365,8 @@ class Reader {
     if (!j || !expect_object(*j, "/mission")) return;
     MissionSettings& m = arena.mission;
     reject_unknown(*j, "/mission",
-                   {"name", "objective", "robots", "length_s", "ticks_per_second", "seed", "obstacles_after_placement", "loop_functions"});
+                   {"name", "objective", "robots", "length_s", "ticks_per_second", "seed", "obstacles_after_placement", "placement",
+                    "loop_functions"});
     text(*j, "name", "/mission", m.name);
     text(*j, "objective", "/mission", m.objective);
     integer(*j, "robots", "/mission", m.robots);
@@ -372,6 +374,10 @@ class Reader {
     integer(*j, "ticks_per_second", "/mission", m.ticks_per_second);
     integer(*j, "seed", "/mission", m.seed);
     boolean(*j, "obstacles_after_placement", "/mission", m.obstacles_after_placement);
+    std::string placement(placement_name(m.placement));
+    text(*j, "placement", "/mission", placement);
+    if (const auto named = placement_named(placement)) m.placement = *named;
+    else error("/mission/placement", "unknown placement '" + placement + "' (expected: uniform, reference-grid)");
     if (const json* lf = field(*j, "loop_functions", "/mission", false); lf && expect_object(*lf, "/mission/loop_functions")) {
       reject_unknown(*lf, "/mission/loop_functions", {"library", "label"});
       text(*lf, "library", "/mission/loop_functions", m.loop_functions_library);

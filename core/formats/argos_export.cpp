@@ -70,6 +70,7 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
   set(mission, "objective", m.objective);
   set(mission, "next_id", std::to_string(arena.next_id));
   if (m.obstacles_after_placement) set(mission, "obstacles_after_placement", "true");
+  if (m.placement != Placement::Uniform) set(mission, "placement", std::string(placement_name(m.placement)));
 
   const ArenaShape& s = arena.shape;
   auto shape = lf.append_child("arena_shape");

@@ -276,6 +276,10 @@ class ArgosReader {
         else if (std::string_view(later) != "false")
           error(mission, std::string("attribute 'obstacles_after_placement' of <mission> must be true or false, not '") + later + "'");
       }
+      if (const char* placement = attr_text(mission, "placement", false)) {
+        if (const auto named = placement_named(placement)) m.placement = *named;
+        else error(mission, std::string("attribute 'placement' of <mission> must be uniform or reference-grid, not '") + placement + "'");
+      }
       if (const char* objective = attr_text(mission, "objective", false)) m.objective = objective;
       if (auto v = integer(mission, "next_id", false); v && *v > 0 && *v < (1LL << 31)) arena.next_id = static_cast<ElementId>(*v);
     } else {

@@ -2,6 +2,9 @@
 
 #include <box2d/box2d.h>
 
+#include <set>
+#include <utility>
+
 #include "core/arena/epuck_model.hpp"
 #include "core/sim/flush_subnormals.hpp"
 
@@ -22,6 +25,24 @@ constexpr int kPositionIterations = 8;
 b2Vec2 to_box2d(const Vec2& p) { return {static_cast<float>(p.x() * kUnitsPerMetre), static_cast<float>(p.y() * kUnitsPerMetre)}; }
 
 }  // namespace
+
+// A robot that starts inside a wall (one added after the robots were placed: the reference SCA
+// loop function's shelter) is not pushed out of it, as in the reference: the pair's contact is
+// left out of the solver until the robot has left the wall, and only then does the wall stop it.
+class StartOverlaps final : public b2ContactListener {
+ public:
+  void add(const b2Fixture* wall, const b2Fixture* robot) { pairs_.insert(key(wall, robot)); }
+  bool empty() const { return pairs_.empty(); }
+  void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    if (pairs_.count(key(contact->GetFixtureA(), contact->GetFixtureB()))) contact->SetEnabled(false);
+  }
+  void EndContact(b2Contact* contact) override { pairs_.erase(key(contact->GetFixtureA(), contact->GetFixtureB())); }
+
+ private:
+  using Key = std::pair<const b2Fixture*, const b2Fixture*>;
+  static Key key(const b2Fixture* a, const b2Fixture* b) { return a < b ? Key{a, b} : Key{b, a}; }
+  std::set<Key> pairs_;
+};
 
 PhysicsWorld::PhysicsWorld(const StaticScene& scene, const std::vector<Pose>& start)
     : world_(std::make_unique<b2World>(b2Vec2(0, 0))) {
@@ -57,6 +78,12 @@ PhysicsWorld::PhysicsWorld(const StaticScene& scene, const std::vector<Pose>& st
     body->CreateFixture(&fixture);
     bodies_.push_back(body);
   }
+  overlaps_ = std::make_unique<StartOverlaps>();
+  for (b2Body* body : bodies_)
+    for (const b2Fixture* wall = ground->GetFixtureList(); wall; wall = wall->GetNext())
+      if (b2TestOverlap(wall->GetShape(), 0, body->GetFixtureList()->GetShape(), 0, ground->GetTransform(), body->GetTransform()))
+        overlaps_->add(wall, body->GetFixtureList());
+  if (!overlaps_->empty()) world_->SetContactListener(overlaps_.get());
   wheels_.assign(start.size(), {0, 0});
   // The wheels act through a force-limited velocity servo, as in the reference's
   // differential-steering model (1.5 N, 1.5 N m): a free robot reaches its wheel speeds at once,

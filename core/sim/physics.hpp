@@ -15,6 +15,8 @@ class b2MotorJoint;
 
 namespace sms::sim {
 
+class StartOverlaps;
+
 class PhysicsWorld {
  public:
   PhysicsWorld(const StaticScene& scene, const std::vector<Pose>& start);
@@ -33,6 +35,7 @@ class PhysicsWorld {
  private:
   void apply_wheels(float h);
 
+  std::unique_ptr<StartOverlaps> overlaps_;  // before world_: the world, destroyed first, may still call it
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> bodies_;
   std::vector<b2MotorJoint*> servos_;

@@ -96,6 +96,12 @@ TEST_CASE("JSON errors name the path of the bad field") {
     CHECK_FALSE(r.arena);
     CHECK(has_problem_at(r.problems, "/mission/obstacles_after_placement"));
   }
+  SUBCASE("a placement the studio does not know") {
+    const auto r = read(R"(, "mission": {"placement": "hexagonal"})");
+    CHECK_FALSE(r.arena);
+    CHECK(has_problem_at(r.problems, "/mission/placement"));
+    CHECK(test::all(r.problems).find("unknown placement 'hexagonal' (expected: uniform, reference-grid)") != std::string::npos);
+  }
   SUBCASE("misspelt field") {
     const auto r = read(R"(, "patches": [{"kind": "disk", "center": [0, 0], "diamter": 0.5, "color": "black"}])");
     CHECK(has_problem_at(r.problems, "/patches/0/diamter"));

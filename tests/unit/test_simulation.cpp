@@ -11,6 +11,9 @@
 #include "core/sim/flush_subnormals.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/placement.hpp"
+#include "core/sim/pose_calibration.hpp"
+#include "core/stats/two_sample.hpp"
+#include "test_support.hpp"
 #include "core/sim/run.hpp"
 
 using namespace sms;
@@ -189,7 +192,7 @@ TEST_CASE("the per-tick states of a trace follow the PFSM") {
   for (std::size_t t = 0; t < states.size(); ++t) CHECK(states[t] == static_cast<int>((t / 2) % 2));
 }
 
-TEST_CASE("placement before the obstacles, as the reference SCA: robots may start inside one and are pushed out") {
+TEST_CASE("placement before the obstacles, as the reference SCA: a robot that starts inside one is not pushed out") {
   Arena arena = plain_arena();
   add_obstacle(arena, Obstacle{0, {0, 0}, 1.0, 0, 0.4, 0.2});  // a big block in the middle
   arena.mission.obstacles_after_placement = true;
@@ -201,8 +204,22 @@ TEST_CASE("placement before the obstacles, as the reference SCA: robots may star
   CHECK(inside > 0);
   arena.mission.length_s = 3;
   const CompiledArena compiled(arena);
-  const RunResult r = run(compiled, pfsm("--nstates 1 --s0 1"), nullptr, 3, settings_for(compiled.arena()));
-  for (const Pose& p : r.final) CHECK(distance(footprint(arena.obstacles[0]), p.position) >= 0.035 - 0.003);
+  // Robots that never move stay exactly where they were placed, inside the block or not.
+  const RunResult still = run(compiled, pfsm("--nstates 1 --s0 1"), nullptr, 3, settings_for(compiled.arena()));
+  REQUIRE(still.final.size() == still.start.size());
+  for (std::size_t i = 0; i < still.final.size(); ++i) CHECK((still.final[i].position - still.start[i].position).norm() < 1e-6);
+  // A robot that drives leaves the block it started in, and from then on the block stops it.
+  Arena block = plain_arena();
+  add_obstacle(block, Obstacle{0, {0, 0}, 1.0, 0, 0.2, 0.2});  // 20 cm deep, from y = -0.1 to 0.1
+  const StaticScene scene(block);
+  PhysicsWorld inside_world(scene, {{{0, 0}, kPi / 2}});  // inside it, facing +y
+  inside_world.set_wheels(0, 0.12, 0.12);
+  for (int t = 0; t < 30; ++t) inside_world.advance(0.1, 1);
+  CHECK(inside_world.pose(0).position.y() == Approx(0.36).epsilon(0.02));  // through the face ahead
+  inside_world.set_wheels(0, -0.12, -0.12);
+  for (int t = 0; t < 30; ++t) inside_world.advance(0.1, 1);
+  CHECK(inside_world.pose(0).position.y() >= 0.1 + 0.035 - 0.003);  // back against it: out of it, it stops the robot
+  CHECK(inside_world.pose(0).position.y() <= 0.1 + 0.035 + 0.002);
 }
 
 TEST_CASE("a run keeps the swarm's positions at moments spread evenly over it, and runs as without them") {
@@ -228,4 +245,39 @@ TEST_CASE("a run keeps the swarm's positions at moments spread evenly over it, a
   settings.ticks = 3;
   settings.position_samples = 10;
   CHECK(earlier_sample_ticks(settings) == std::vector<int>{1, 2});
+}
+
+TEST_CASE("reference-grid placement: robots waiting on the creation grid keep the others off it, as in the reference") {
+  Arena sca = *make_preset("sca");
+  REQUIRE(sca.mission.placement == Placement::ReferenceGrid);
+  const auto in_shelter = [](const Pose& p) { return std::abs(p.position.x()) < 0.3 && std::abs(p.position.y()) < 0.075; };
+  const auto shelter_counts = [&](const Arena& arena) {
+    std::vector<double> counts;
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      Rng rng(seed);
+      const auto robots = place_robots(arena, 20, rng);
+      check_no_overlap(robots);
+      counts.push_back(static_cast<double>(std::count_if(robots.begin(), robots.end(), in_shelter)));
+    }
+    return counts;
+  };
+  // The reference's start, from its poses (tests/data/calibration/argos-poses.tsv).
+  const auto table = parse_pose_table(test::read_file(test::source_dir() / "tests/data/calibration/argos-poses.tsv"));
+  REQUIRE_MESSAGE(table.error.empty(), table.error);
+  std::vector<double> reference;
+  for (const PoseRuns& r : table.runs)
+    if (r.mission == "SCA" && r.fsm == "stop")
+      for (const auto& [seed, robots] : r.start)
+        reference.push_back(static_cast<double>(std::count_if(robots.begin(), robots.end(), [](const Vec2& p) {
+          return std::abs(p.x()) < 0.3 && std::abs(p.y()) < 0.075;
+        })));
+  REQUIRE(reference.size() == 100);
+  const auto grid = stats::compare_samples(reference, shelter_counts(sca));
+  MESSAGE("robots in SCA's shelter at the start: reference " << grid.a.mean << ", reference-grid " << grid.b.mean);
+  CHECK(std::abs(grid.difference) <= 3 * grid.standard_error);
+  // Drawn uniformly instead, the shelter starts with its share of the disc: far more.
+  sca.mission.placement = Placement::Uniform;
+  const auto uniform = stats::compare_samples(reference, shelter_counts(sca));
+  MESSAGE("uniform: " << uniform.b.mean);
+  CHECK(uniform.difference < -3 * uniform.standard_error);
 }

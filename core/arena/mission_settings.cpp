@@ -1,0 +1,13 @@
+#include "core/arena/mission_settings.hpp"
+
+namespace sms {
+
+std::string_view placement_name(Placement placement) { return placement == Placement::ReferenceGrid ? "reference-grid" : "uniform"; }
+
+std::optional<Placement> placement_named(std::string_view name) {
+  if (name == "uniform") return Placement::Uniform;
+  if (name == "reference-grid") return Placement::ReferenceGrid;
+  return std::nullopt;
+}
+
+}  // namespace sms

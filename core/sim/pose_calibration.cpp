@@ -1,0 +1,162 @@
+#include "core/sim/pose_calibration.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/arena/presets.hpp"
+#include "core/control/fsm_config.hpp"
+#include "core/control/pfsm.hpp"
+#include "core/formats/number_text.hpp"
+#include "core/sim/run.hpp"
+
+namespace sms::sim {
+
+namespace {
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, '\t')) cells.push_back(cell);
+  return cells;
+}
+
+PoseRuns& runs_of(std::vector<PoseRuns>& all, const std::string& mission, const std::string& fsm) {
+  for (PoseRuns& r : all)
+    if (r.mission == mission && r.fsm == fsm) return r;
+  all.push_back({mission, fsm, {}, {}});
+  return all.back();
+}
+
+// A region whose robots a figure counts.
+struct Region {
+  std::string name;
+  std::function<bool(const Vec2&)> contains;
+};
+
+std::vector<Region> regions(const std::string& mission) {
+  std::vector<Region> out;
+  // As the objectives count them (missions.md): SCA's shelter strictly inside, AAC's disc within 0.3 m.
+  if (mission == "SCA") out.push_back({"in the shelter", [](const Vec2& p) { return std::abs(p.x()) < 0.3 && std::abs(p.y()) < 0.075; }});
+  if (mission == "AAC") out.push_back({"on the black disc", [](const Vec2& p) { return (p - Vec2(0, 0.6)).norm() <= 0.3; }});
+  for (const double r : {0.0, 0.4, 0.8})
+    out.push_back({"within " + format_rounded(r, 1) + " - " + format_rounded(r + 0.4, 1) + " m of the centre",
+                   [r](const Vec2& p) { return p.norm() >= r && p.norm() < r + 0.4; }});
+  return out;
+}
+
+std::vector<double> counts(const std::map<int, std::vector<Vec2>>& runs, const Region& region) {
+  std::vector<double> out;
+  for (const auto& [seed, robots] : runs) {
+    int n = 0;
+    for (const Vec2& p : robots) n += region.contains(p) ? 1 : 0;
+    out.push_back(n);
+  }
+  return out;
+}
+
+std::vector<double> distances(const std::map<int, std::vector<Vec2>>& runs) {
+  std::vector<double> out;
+  for (const auto& [seed, robots] : runs)
+    for (const Vec2& p : robots) out.push_back(p.norm());
+  return out;
+}
+
+}  // namespace
+
+bool PoseFigure::within() const {
+  if (counts.identical) return true;
+  return distribution ? counts.rank_sum_p >= 0.01 : std::abs(counts.difference) <= 3 * counts.standard_error;
+}
+
+PoseTable parse_pose_table(std::string_view text) {
+  PoseTable table;
+  std::istringstream in{std::string(text)};
+  std::string line;
+  int number = 0;
+  const std::vector<std::string> header{"mission", "fsm", "seed", "robot", "x0", "y0", "yaw0", "x", "y", "yaw", "score"};
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto cells = split_tabs(line);
+    if (number == 1) {
+      if (cells != header) {
+        table.error = "line 1: the header must be the 11 tab-separated columns mission fsm seed robot x0 y0 yaw0 x y yaw score";
+        return table;
+      }
+      continue;
+    }
+    if (cells.size() != header.size()) {
+      table.error = "line " + std::to_string(number) + ": " + std::to_string(cells.size()) + " columns, 11 expected";
+      return table;
+    }
+    const auto seed = parse_integer(cells[2]);
+    std::optional<double> v[4];
+    for (int k = 0; k < 2; ++k) v[k] = parse_number(cells[static_cast<std::size_t>(4 + k)]);
+    for (int k = 0; k < 2; ++k) v[2 + k] = parse_number(cells[static_cast<std::size_t>(7 + k)]);
+    if (!seed || !v[0] || !v[1] || !v[2] || !v[3]) {
+      table.error = "line " + std::to_string(number) + ": seed, x0, y0, x and y must be numbers";
+      return table;
+    }
+    PoseRuns& runs = runs_of(table.runs, cells[0], cells[1]);
+    runs.start[static_cast<int>(*seed)].push_back({*v[0], *v[1]});
+    runs.final[static_cast<int>(*seed)].push_back({*v[2], *v[3]});
+  }
+  if (table.runs.empty() && table.error.empty()) table.error = "the table has no rows";
+  return table;
+}
+
+std::string pose_table_controller(const std::string& fsm) {
+  if (fsm == "a") return "--nstates 1 --s0 0 --rwm0 50";
+  if (fsm == "b") return "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1";
+  if (fsm == "e") return "--nstates 1 --s0 5 --rep0 3";
+  if (fsm == "stop") return "--nstates 1 --s0 1";
+  return "";
+}
+
+PoseCalibration compare_poses(const std::vector<PoseRuns>& reference, const std::vector<PoseRuns>& ours) {
+  PoseCalibration out;
+  for (const PoseRuns& ref : reference) {
+    const PoseRuns* mine = nullptr;
+    for (const PoseRuns& o : ours)
+      if (o.mission == ref.mission && o.fsm == ref.fsm) mine = &o;
+    if (!mine) continue;
+    for (const Region& region : regions(ref.mission)) {
+      out.figures.push_back({ref.mission, ref.fsm, region.name + " at the start", false, stats::compare_samples(counts(ref.start, region), counts(mine->start, region))});
+      out.figures.push_back({ref.mission, ref.fsm, region.name + " at the end", false, stats::compare_samples(counts(ref.final, region), counts(mine->final, region))});
+    }
+    out.distances.push_back({ref.mission, ref.fsm, "distance from the centre at the end", true,
+                             stats::compare_samples(distances(ref.final), distances(mine->final))});
+  }
+  return out;
+}
+
+std::vector<PoseRuns> run_pose_experiments(const std::vector<PoseRuns>& reference, int seeds, std::uint64_t first_seed) {
+  std::vector<PoseRuns> out;
+  for (const PoseRuns& ref : reference) {
+    std::string key = ref.mission;
+    for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto arena = make_preset(key);
+    if (!arena) throw std::runtime_error("no preset for mission '" + ref.mission + "'");
+    const auto parsed = parse_fsm_config(pose_table_controller(ref.fsm));
+    if (!parsed.pfsm) throw std::runtime_error("the pose table's controller '" + ref.fsm + "' is not one of a, b, e, stop");
+    const CompiledArena compiled(*arena);
+    const control::PfsmFactory controllers(*parsed.pfsm);
+    const RunSettings settings = settings_for(compiled.arena());
+    PoseRuns mine{ref.mission, ref.fsm, {}, {}};
+    for (int k = 0; k < seeds; ++k) {
+      const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+      const RunResult r = run(compiled, controllers, nullptr, seed, settings);
+      for (const Pose& p : r.start) mine.start[static_cast<int>(seed)].push_back(p.position);
+      for (const Pose& p : r.final) mine.final[static_cast<int>(seed)].push_back(p.position);
+    }
+    out.push_back(std::move(mine));
+  }
+  return out;
+}
+
+}  // namespace sms::sim
