@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "core/sim/calibration.hpp"
+#include "core/sim/pose_calibration.hpp"
 #include "test_support.hpp"
 
 using namespace sms;
@@ -38,4 +39,28 @@ TEST_CASE("ranking disagreements count only clear reference gaps") {
   const auto reversed = ranking_disagreements({a, b, c});
   REQUIRE(reversed.size() == 1);
   CHECK(reversed[0] == std::pair<std::size_t, std::size_t>{0, 1});
+}
+
+TEST_CASE("the reference's poses are read run by run, and a malformed table names the line") {
+  const auto table = parse_pose_table(test::read_file(test::source_dir() / "tests/data/calibration/argos-poses.tsv"));
+  REQUIRE_MESSAGE(table.error.empty(), table.error);
+  REQUIRE(table.runs.size() == 8);  // AAC and SCA, four controllers each
+  for (const PoseRuns& r : table.runs) {
+    CAPTURE(r.mission + "/" + r.fsm);
+    CHECK(!pose_table_controller(r.fsm).empty());
+    REQUIRE(r.start.size() == 100);
+    CHECK(r.start.begin()->second.size() == 20);
+    if (r.fsm == "stop") CHECK(r.start == r.final);  // a robot that never moves ends where it started
+  }
+  const std::string header = "mission\tfsm\tseed\trobot\tx0\ty0\tyaw0\tx\ty\tyaw\tscore\n";
+  CHECK(parse_pose_table("mission\tfsm\n").error.find("line 1: the header") == 0);
+  CHECK(parse_pose_table(header + "SCA\tstop\t1\tepuck1\t0\t0\t0\t0\t0\n").error == "line 2: 9 columns, 11 expected");
+  CHECK(parse_pose_table(header + "SCA\tstop\t1\tepuck1\tnorth\t0\t0\t0\t0\t0\t5\n").error == "line 2: seed, x0, y0, x and y must be numbers");
+  CHECK(parse_pose_table(header).error == "the table has no rows");
+  // Compared with itself, every figure is within.
+  const PoseCalibration same = compare_poses(table.runs, table.runs);
+  CHECK(same.figures.size() == 64);
+  CHECK(same.distances.size() == 8);
+  for (const auto* list : {&same.figures, &same.distances})
+    for (const PoseFigure& f : *list) CHECK(f.within());
 }
