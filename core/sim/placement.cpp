@@ -66,7 +66,7 @@ std::vector<int> id_string_order(int first, int count) {
                        std::to_string(kPlacementTries) + " tries: the start region is too small or too crowded for the robots");
 }
 
-// Draws tries until one fits the arena and `clear(p)`; false after kPlacementTries.
+// Draws tries until one fits the arena and `clear(p)`; nullopt after kPlacementTries.
 class Draw {
  public:
   Draw(const Arena& arena, Rng& rng) : arena_(arena), region_(arena), rng_(rng) {

@@ -1,7 +1,8 @@
 #pragma once
 // Where the robots start a run (missions.md section 2): hand-placed robots where the user put
 // them, the others uniformly inside the union of the spawn areas (or within 1.2 m of the
-// centre), with a uniform heading, clear of walls, obstacles and each other.
+// centre), with a uniform heading, clear of walls, obstacles and each other: one after another,
+// or (mission.placement reference-grid) as the reference moves them off its creation grid.
 #include <stdexcept>
 #include <vector>
 
