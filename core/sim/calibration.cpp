@@ -9,19 +9,12 @@
 #include "core/control/pfsm.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/formats/number_text.hpp"
+#include "core/formats/tab_separated.hpp"
 #include "core/sim/run.hpp"
 
 namespace sms::sim {
 
 namespace {
-
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, '\t')) cells.push_back(cell);
-  return cells;
-}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
