@@ -68,6 +68,7 @@ Arena aac() {
   // Reference (Chocolate) geometry: black spot away from the light. The Orchestra version of
   // the thesis swaps the two colours; docs/missions.md says why the reference one is kept.
   Arena arena = base("AAC", "AAC", 180);
+  arena.mission.placement = Placement::ReferenceGrid;  // as the reference (docs/fidelity.md, "Where a run starts")
   disc_patch(arena, {0, 0.6}, FloorColor::Black);
   disc_patch(arena, {0, -0.6}, FloorColor::White);
   add_light(arena, Light{0, {0, -1.5}, 0.4, 3.0});
@@ -124,6 +125,7 @@ Arena sca() {
 
 Arena cfa() {
   Arena arena = base("CFA", "CFA", 180);
+  arena.mission.placement = Placement::ReferenceGrid;  // as AAC
   const std::array<Vec2, 3> spots{Vec2{0.5, 0.5}, Vec2{0.5, -0.5}, Vec2{-0.5, 0}};
   for (const Vec2& s : spots) disc_patch(arena, s, FloorColor::Black);
   const auto accept = [&arena, spots](const Vec2& p) {
@@ -162,6 +164,20 @@ std::optional<Arena> make_preset(std::string_view key) {
   if (key == "spc") return spc();
   if (key == "lcn") return lcn();
   return std::nullopt;
+}
+
+std::vector<Arena> preset_versions(std::string_view key) {
+  std::vector<Arena> versions;
+  auto preset = make_preset(key);
+  if (!preset) return versions;
+  versions.push_back(*preset);
+  // Before session 17 AAC and CFA drew their robots uniformly (SCA before session 16, when it
+  // had no demonstrations, so no design result names it).
+  if (key == "aac" || key == "cfa") {
+    preset->mission.placement = Placement::Uniform;
+    versions.push_back(*preset);
+  }
+  return versions;
 }
 
 }  // namespace sms

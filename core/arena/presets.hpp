@@ -4,6 +4,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "core/arena/arena.hpp"
 
@@ -16,5 +17,9 @@ struct PresetInfo {
 
 std::span<const PresetInfo> preset_catalog();
 std::optional<Arena> make_preset(std::string_view key);
+// The preset as it is, then as it was before each change that altered its file, newest first
+// (empty for no preset): a result kept before a change still finds the arena it ran on by its
+// fingerprint.
+std::vector<Arena> preset_versions(std::string_view key);
 
 }  // namespace sms

@@ -202,7 +202,8 @@ std::optional<Arena> result_arena(const RewardOptions& o, const DemoChoFile& fil
   if (!o.arena.empty()) return load_or_report(o.arena, exit_code);
   std::string key = file.context.arena;
   for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (auto preset = make_preset(key); preset && text_digest(write_arena_json(*preset)) == file.context.arena_digest) return preset;
+  for (Arena& preset : preset_versions(key))
+    if (text_digest(write_arena_json(preset)) == file.context.arena_digest) return std::move(preset);
   std::cerr << "studio: " << o.input << ": it ran on the arena '" << file.context.arena
             << "', which is no preset as it was then: give the arena file with --arena\n";
   exit_code = kExitBadInput;
