@@ -131,7 +131,7 @@ class Protocol {
     demo.iterations = s_.iterations;
     demo.budget_per_iteration = s_.budget;
     demo.features = s_.features;
-    demo.features_over = s_.features_over;
+    demo.features_over = features_over_of(s_, method);
     demo.race_test = s_.race_test;
     demo.seed = seed;
     demo.protocol = method == "demo-cho-thesis" ? DemoChoProtocol::Thesis : DemoChoProtocol::Incremental;
@@ -191,6 +191,17 @@ std::optional<double> median_runs(const ExperimentResult& result, const std::str
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
 
 bool is_demo_cho_method(const std::string& method) { return method == "demo-cho" || method == "demo-cho-thesis"; }
+
+FeatureTiming features_over_of(const ExperimentSettings& s, const std::string& method) {
+  return method == "demo-cho-thesis" ? s.thesis_features_over : s.incremental_features_over;
+}
+
+int experiment_position_samples(const ExperimentSettings& s) {
+  int samples = 1;
+  for (const std::string& method : s.methods)
+    if (is_demo_cho_method(method)) samples = std::max(samples, position_samples(features_over_of(s, method)));
+  return samples;
+}
 
 std::vector<std::string> all_experiment_methods() { return {std::begin(kExperimentMethods), std::end(kExperimentMethods)}; }
 

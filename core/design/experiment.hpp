@@ -24,7 +24,10 @@ struct ExperimentSettings {
   int budget = 10000;      // runs per design (per iteration for Demonstration-Cho)
   int evaluation_runs = 1;  // runs of each final design on the objective (the thesis: one)
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
-  FeatureTiming features_over = FeatureTiming::End;  // both Demonstration-Cho methods'
+  // When each Demonstration-Cho method takes a run's features: its protocol's default unless
+  // one timing is asked for both.
+  FeatureTiming incremental_features_over = default_features_over(DemoChoProtocol::Incremental);
+  FeatureTiming thesis_features_over = default_features_over(DemoChoProtocol::Thesis);
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
@@ -75,6 +78,12 @@ struct ExperimentProgress {
   // come counts at its nominal plan, so `planned` settles as designs end).
   virtual void on_runs(int used, int planned) { (void)used, (void)planned; }
 };
+
+// The timing of a Demonstration-Cho method's features (demo-cho or demo-cho-thesis).
+FeatureTiming features_over_of(const ExperimentSettings& s, const std::string& method);
+// The moments of each run the experiment's evaluator must keep: the most any of its
+// Demonstration-Cho methods needs (a run keeping more has the same end, score and draws).
+int experiment_position_samples(const ExperimentSettings& s);
 
 // The designs' scores grouped by method, in the protocol's order of the methods (those with designs).
 std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result);

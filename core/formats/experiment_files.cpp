@@ -72,7 +72,8 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"budget", s.budget},
                              {"evaluation_runs", s.evaluation_runs},
                              {"features", std::string(design::feature_kind_name(s.features))},
-                             {"features_over", std::string(design::feature_timing_name(s.features_over))},
+                             {"features_over", {{"demo-cho", std::string(design::feature_timing_name(s.incremental_features_over))},
+                                                {"demo-cho-thesis", std::string(design::feature_timing_name(s.thesis_features_over))}}},
                              {"test_type", std::string(design::race_test_name(s.race_test))},
                              {"seed", s.seed},
                              {"warm_start", std::string(design::warm_start_name(s.warm_start))},
@@ -119,6 +120,34 @@ bool read_methods(const json& doc, std::vector<std::string>& out, std::string& e
   if (const std::string why = design::experiment_methods_problem(out); !why.empty()) {
     error = "/methods: " + why;
     return false;
+  }
+  return true;
+}
+
+// When each Demonstration-Cho method took a run's features: {"demo-cho": T, "demo-cho-thesis": T};
+// written before session 17 as one name for both (absent before session 15: "end").
+bool read_features_over(const json& doc, design::ExperimentSettings& s, std::string& error) {
+  const std::string what = "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")";
+  const auto it = doc.find("features_over");
+  if (it == doc.end() || it->is_string()) {
+    if (!named_setting(doc, "features_over", "end", design::feature_timing_named, what, s.incremental_features_over, error)) return false;
+    s.thesis_features_over = s.incremental_features_over;
+    return true;
+  }
+  if (!it->is_object()) {
+    error = "/features_over: expected a name or an object of one name per Demonstration-Cho method";
+    return false;
+  }
+  for (const char* method : {"demo-cho", "demo-cho-thesis"}) {
+    if (!it->contains(method)) {
+      error = "/features_over: no timing for " + std::string(method);
+      return false;
+    }
+    design::FeatureTiming& out = std::string(method) == "demo-cho" ? s.incremental_features_over : s.thesis_features_over;
+    if (!named_setting(*it, method, "", design::feature_timing_named, what, out, error)) {
+      error = "/features_over" + error;
+      return false;
+    }
   }
   return true;
 }
@@ -229,8 +258,7 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   // race test was the F-test.
   // Written before session 15: the features were those of the final state.
   if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
-      !named_setting(doc, "features_over", "end", design::feature_timing_named,
-                     "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")", s.features_over, error) ||
+      !read_features_over(doc, s, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
   // Version 1 (before session 10): no incremental Demonstration-Cho, so none of its settings.

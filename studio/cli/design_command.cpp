@@ -32,7 +32,7 @@ namespace sms::cli {
 namespace {
 
 struct DesignOptions {
-  std::string method = "chocolate", arena, output, objective, features = "final", features_over = "end", test_type = "F-test";
+  std::string method = "chocolate", arena, output, objective, features = "final", features_over, test_type = "F-test";
   int budget = 10000;
   int iterations = 50;
   std::uint64_t seed = 0;
@@ -147,11 +147,12 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
   const auto resumable = [](const design::DemoChoSettings& d, const std::string& digest) {
     return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.features_over, d.race_test};
   };
-  if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
-    return why;
+  // The protocol first: it brings its own default of the others (--features-over).
   if (was.protocol != s.protocol)
     return setting_differs("--protocol", std::string(design::demo_cho_protocol_name(was.protocol)),
                            std::string(design::demo_cho_protocol_name(s.protocol)));
+  if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
+    return why;
   if (s.protocol == design::DemoChoProtocol::Incremental && was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)),
                            std::string(design::warm_start_name(s.warm_start)));
@@ -401,9 +402,9 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--features-over", o->features_over,
                   "demo-cho: end (a run's features are those of its final state, as the thesis) or run (their mean over " +
                       std::to_string(design::kRunFeatureMoments) +
-                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts)")
-      ->check(CLI::IsMember(design::feature_timing_names()))
-      ->capture_default_str();
+                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts); "
+                      "default: run for --protocol incremental, end for thesis")
+      ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--test-type", o->test_type,
                   "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
                   "t-test, t-test-bonferroni or t-test-holm (keep what is best on average)")
@@ -461,7 +462,11 @@ void add_design(CLI::App& app, int& exit_code) {
                   "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start and "
                   "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
-  cmd->callback([o, &exit_code] { design(*o, exit_code); });
+  cmd->callback([o, &exit_code] {
+    if (o->features_over.empty())
+      o->features_over = design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(o->protocol)));
+    design(*o, exit_code);
+  });
 
   auto* parameters = app.add_subcommand("irace-parameters",
                                         "Print the AutoMoDe-Chocolate design space as an irace R package parameter file");

@@ -32,7 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "continue", features_over = "end";
+  std::string test_type = "F-test", warm_start = "continue", features_over;  // features_over empty: each protocol's
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
@@ -58,10 +58,13 @@ std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
 std::string experiment_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
   const design::ExperimentSettings& was = file.settings;
   const auto resumable = [](const design::ExperimentSettings& e, const std::string& digest) {
-    return ResumableSettings{digest, e.budget, e.seed, e.features, e.features_over, e.race_test};
+    return ResumableSettings{digest, e.budget, e.seed, e.features, e.incremental_features_over, e.race_test};
   };
   if (const std::string why = resume_mismatch(resumable(was, file.header.arena_digest), resumable(s, header.arena_digest)); !why.empty())
     return why;
+  if (was.thesis_features_over != s.thesis_features_over)
+    return setting_differs("--features-over (demo-cho-thesis)", std::string(design::feature_timing_name(was.thesis_features_over)),
+                           std::string(design::feature_timing_name(s.thesis_features_over)));
   if (was.iterations != s.iterations) return setting_differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
   if (was.evaluation_runs != s.evaluation_runs)
     return setting_differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
@@ -226,11 +229,12 @@ class Saving final : public ExperimentSaver {
 std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, const Arena& arena, const ExperimentHeader& header,
                                                    const design::ExperimentResult& earlier, int& exit_code) {
   try {
-    const int samples = design::position_samples(o.settings.features_over);
+    // The run cache is the incremental design's; the evaluator keeps what every method needs.
+    const int samples = design::position_samples(o.settings.incremental_features_over);
     auto cache = in_progress_cache(o, earlier, {header.arena_digest, arena.mission.length_s, arena.mission.robots, samples}, exit_code);
     if (!cache) return std::nullopt;
     sim::RunSettings run = sim::settings_for(arena);
-    run.position_samples = samples;
+    run.position_samples = design::experiment_position_samples(o.settings);
     const auto pool = make_evaluator({arena, arena.mission.objective, run}, o.evaluation);
     StopOnSignals stop(*pool);
     Saving saving(o, header, *pool, exit_code);
@@ -354,9 +358,9 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
-                  "both demo-cho methods: end (the final state's features) or run (their mean over the run; as studio design --features-over)")
-      ->check(CLI::IsMember(design::feature_timing_names()))
-      ->capture_default_str();
+                  "both demo-cho methods: end (the final state's features) or run (their mean over the run; as studio design "
+                  "--features-over); default: run for demo-cho, end for demo-cho-thesis")
+      ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
@@ -377,7 +381,8 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.warm_start = *design::warm_start_named(o->warm_start);
-    o->settings.features_over = *design::feature_timing_named(o->features_over);
+    if (!o->features_over.empty())
+      o->settings.incremental_features_over = o->settings.thesis_features_over = *design::feature_timing_named(o->features_over);
     if (const std::string why = design::experiment_methods_problem(o->methods); !why.empty()) {
       std::cerr << "studio: --methods: " << why << "\n";
       exit_code = kExitBadInput;

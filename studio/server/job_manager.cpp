@@ -32,7 +32,7 @@ struct JobSettings {
   int iterations = 10;
   std::uint64_t seed = 0;
   std::string features = "final";
-  std::string features_over = "end";
+  std::string features_over = "end";  // a new job's: its protocol's default (parse_settings)
   std::string test_type = "F-test";  // chocolate, demo-cho: irace's race test
   double length_s = 0;  // 0: the arena's
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
@@ -121,7 +121,9 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
       throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
     s.features = it->get<std::string>();
   }
-  s.features_over = named_field(body, "features_over", s.features_over, design::feature_timing_names());
+  // Stored jobs made before session 15 took the final state's features.
+  const std::string timing = stored ? "end" : std::string(design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(s.protocol))));
+  s.features_over = named_field(body, "features_over", timing, design::feature_timing_names());
   if (const auto it = body.find("test_type"); it != body.end()) {
     if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
       throw ApiError(422, "invalid_job", "test_type must be one of " + design::race_test_choices(), "/test_type");

@@ -217,11 +217,13 @@ expect_text "$work/err" "it was run with --protocol thesis, not incremental" "re
 expect_code 0 "resume a thesis design" -- "$studio" "${demo[@]}" --iterations 3 --protocol thesis --resume "$work/demo-thesis.json" -o "$work/demo-thesis.json"
 expect_code 1 "demo-cho --resume with another budget" -- "$studio" design "$aac" --method demo-cho --budget 500 --length 20 --seed 3 --iterations 3 --resume "$work/demo-whole.json" -o "$work/z.json"
 expect_text "$work/err" "cannot resume the design in $work/demo-whole.json: it was run with --budget 600, not 500" "resume names the setting that differs"
-expect_code 1 "resume with features over the run" -- "$studio" "${demo[@]}" --iterations 3 --features-over run --resume "$work/demo-whole.json" -o "$work/z.json"
-expect_text "$work/err" "it was run with --features-over end, not run" "resume names --features-over"
+expect_code 1 "resume with features at the end" -- "$studio" "${demo[@]}" --iterations 3 --features-over end --resume "$work/demo-whole.json" -o "$work/z.json"
+expect_text "$work/err" "it was run with --features-over run, not end" "resume names --features-over"
 expect_code 2 "an unknown --features-over" -- "$studio" design "$aac" --method demo-cho --features-over final -o "$work/z.json"
 expect_code 0 "demo-cho with features over the run" -- "$studio" design "$aac" --method demo-cho --features-over run --iterations 1 --budget 100 --length 5 -o "$work/over.json"
 expect_text "$work/over.json" '"features_over": "run"' "the result says when its features were taken"
+expect_text "$work/demo-whole.json" '"features_over": "run"' "the incremental protocol's features are over the run by default"
+expect_text "$work/demo-thesis.json" '"features_over": "end"' "the thesis protocol's are at the end by default"
 [ "$(head -c 8 "$work/over.runs")" = SMSRUNS2 ] && pass || fail "a design with features over the run keeps their moments in its cache"
 expect_code 1 "demo-cho --resume with fewer iterations" -- "$studio" "${demo[@]}" --iterations 2 --resume "$work/demo-whole.json" -o "$work/z.json"
 expect_text "$work/err" "give --iterations 3 or more" "resume says how many iterations it needs"
@@ -264,6 +266,10 @@ expect_code 1 "resume with another race test" -- "$studio" experiment aac --desi
 expect_text "$work/err" "it was run with --test-type F-test, not t-test" "resume names the race test that differs"
 expect_code 1 "resume with another run length" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 6 --resume -o "$work/experiment"
 expect_text "$work/err" "another arena or run length" "resume refuses another arena"
+grep -A3 '"features_over"' "$work/experiment/experiment.json" | tr -d ' \n' | grep -q '"features_over":{"demo-cho":"run","demo-cho-thesis":"end"}' && pass ||
+  fail "experiment.json records each protocol's default timing"
+expect_code 1 "resume with one timing for both" -- "$studio" experiment aac --designs 2 --iterations 1 --budget 80 --length 5 --features-over end --resume -o "$work/experiment"
+expect_text "$work/err" "it was run with --features-over run, not end" "resume names the timing that differs"
 # Some methods alone: their designs are the full experiment's; --resume may add methods, not drop them.
 expect_code 0 "experiment of one method" -- "$studio" experiment aac --methods evostick --designs 2 --iterations 1 --budget 80 --length 5 -o "$work/experiment-evo"
 [ "$(grep -c '^evostick,' "$work/experiment-evo/scores.csv")" -eq 2 ] && [ "$(grep -vc '^evostick,' "$work/experiment-evo/scores.csv")" -eq 1 ] && pass ||

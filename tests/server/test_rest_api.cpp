@@ -304,16 +304,18 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
   CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
-  CHECK(api.get(path).body["settings"]["features_over"] == "end");
-  // Features over the run: recorded, and measured so (the same first design, other features).
-  const Reply over = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 1}, {"budget", 100},
-                                                   {"features_over", "run"}});
-  const std::string over_path = "/api/v1/jobs/" + std::to_string(over.body["id"].get<int>());
-  for (int k = 0; k < 600 && api.get(over_path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  REQUIRE(api.get(over_path).body["status"] == "finished");
-  CHECK(api.get(over_path).body["settings"]["features_over"] == "run");
-  const json over_result = json::parse(api.get(over_path + "/result").text), end_result = json::parse(api.get(path + "/result").text);
+  // The incremental protocol's features are over the run unless asked otherwise.
+  CHECK(api.get(path).body["settings"]["features_over"] == "run");
+  // Features at the end: recorded, and measured so (the same first design, other features).
+  const Reply at_end = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 1}, {"budget", 100},
+                                                     {"features_over", "end"}});
+  const std::string end_path = "/api/v1/jobs/" + std::to_string(at_end.body["id"].get<int>());
+  for (int k = 0; k < 600 && api.get(end_path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(api.get(end_path).body["status"] == "finished");
+  CHECK(api.get(end_path).body["settings"]["features_over"] == "end");
+  const json over_result = json::parse(api.get(path + "/result").text), end_result = json::parse(api.get(end_path + "/result").text);
   CHECK(over_result["features_over"] == "run");
+  CHECK(end_result["features_over"] == "end");
   CHECK(over_result["t_curve"][0]["design"] == end_result["t_curve"][0]["design"]);
   CHECK(over_result["t_curve"][0]["features"] != end_result["t_curve"][0]["features"]);
   // The reward map of any iteration, and refusals that say what is wrong.

@@ -212,12 +212,13 @@ TEST_CASE("Demonstration-Cho refuses an arena without demonstrations or with a d
 
 TEST_CASE("the experiment: K designs per method, each scored, with the Demonstration-Cho t-curves") {
   auto target = short_aac(5);
-  exec::ThreadPoolEvaluator pool(target, 2);
   design::ExperimentSettings settings;
   settings.designs = 2;
   settings.iterations = 1;
   settings.budget = 80;
   settings.seed = 4;
+  target.settings.position_samples = design::experiment_position_samples(settings);
+  exec::ThreadPoolEvaluator pool(target, 2);
   const auto a = design::run_experiment(target.arena, pool, settings, nullptr);
   REQUIRE(a.designs.size() == 8);
   int demo = 0;

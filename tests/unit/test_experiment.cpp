@@ -24,6 +24,14 @@ design::ExperimentSettings tiny() {
   return s;
 }
 
+// The short AAC the experiment's Demonstration-Cho methods can run on: its runs keep the
+// moments features over the run need.
+exec::SimulationTarget experiment_target(const design::ExperimentSettings& s) {
+  auto target = short_aac(5);
+  target.settings.position_samples = design::experiment_position_samples(s);
+  return target;
+}
+
 class Recorder final : public design::ExperimentProgress {
  public:
   void on_design(const design::ExperimentResult& so_far, int total) override {
@@ -56,7 +64,7 @@ void check_same(const design::ExperimentResult& a, const design::ExperimentResul
 }  // namespace
 
 TEST_CASE("an experiment taken up from some of its designs gives the uninterrupted result and runs only the rest") {
-  const auto target = short_aac(5);
+  const auto target = experiment_target(tiny());
   exec::ThreadPoolEvaluator pool(target, 2);
   Recorder whole;
   const auto full = design::run_experiment(target.arena, pool, tiny(), &whole);
@@ -114,9 +122,9 @@ TEST_CASE("an experiment taken up from some of its designs gives the uninterrupt
 }
 
 TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the middle of, running only the rest") {
-  const auto target = short_aac(5);
-  exec::ThreadPoolEvaluator pool(target, 2);
   design::ExperimentSettings s = tiny();
+  const auto target = experiment_target(s);
+  exec::ThreadPoolEvaluator pool(target, 2);
   s.designs = 1;
   s.iterations = 2;
   struct Iterations final : design::ExperimentProgress {
@@ -147,6 +155,7 @@ TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the
     demo.budget_per_iteration = s.budget;
     demo.seed = design::experiment_design_seed(s.seed, 1);
     demo.protocol = method == "demo-cho" ? design::DemoChoProtocol::Incremental : design::DemoChoProtocol::Thesis;
+    demo.features_over = design::features_over_of(s, method);
     exec::RunCache all_runs;
     const auto alone = design::demonstration_cho(target.arena, pool, demo, nullptr, nullptr, &all_runs);
     design::DesignInProgress running{1, demo.seed, {}, method};
@@ -188,7 +197,8 @@ TEST_CASE("experiment.json reads back to what was written") {
   result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}, {}, 60});
   design::ExperimentSettings s = tiny();
   s.features = design::FeatureKind::Hungarian;
-  s.features_over = design::FeatureTiming::Run;
+  s.incremental_features_over = design::FeatureTiming::End;
+  s.thesis_features_over = design::FeatureTiming::Run;
   s.race_test = design::RaceTest::TTestHolm;
   s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
@@ -206,7 +216,8 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.budget == 80);
   CHECK(file->settings.seed == 7);
   CHECK(file->settings.features == design::FeatureKind::Hungarian);
-  CHECK(file->settings.features_over == design::FeatureTiming::Run);
+  CHECK(file->settings.incremental_features_over == design::FeatureTiming::End);
+  CHECK(file->settings.thesis_features_over == design::FeatureTiming::Run);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);
@@ -275,6 +286,10 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(damaged("\"methods\": [", "\"methods\": [\"annealing\",").find("/methods: 'annealing' is not an experiment method") != std::string::npos);
   CHECK(damaged("\"methods\": [", "\"methods\": [\"evostick\",") == "/methods: 'evostick' is given twice");
   CHECK(damaged("\"methods\": [", "\"methods\": 3, \"x\": [").find("/methods: expected an array of method names") != std::string::npos);
+  CHECK(damaged("\"demo-cho\": \"run\"", "\"demo-cho\": \"always\"").find("/features_over/demo-cho: 'always'") != std::string::npos);
+  CHECK(damaged("\"demo-cho\": \"run\",", "") == "/features_over: no timing for demo-cho");
+  CHECK(damaged("\"features_over\": {", "\"features_over\": 3, \"x\": {") ==
+        "/features_over: expected a name or an object of one name per Demonstration-Cho method");
   CHECK(damaged("\"chocolate\",\n", "") == "/designs/0/method: 'chocolate' is not among the experiment's methods (demo-cho, demo-cho-thesis, evostick)");
   // Written before the fingerprint and the feature kind were recorded: still readable.
   std::string old_file = good;
@@ -293,6 +308,14 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   const auto without = read_experiment_json(all_methods, error);
   REQUIRE_MESSAGE(without, error);
   CHECK(without->settings.methods == design::all_experiment_methods());
+  // Written before session 17: one timing for both Demonstration-Cho methods.
+  std::string one_timing = good;
+  const auto timing = one_timing.find("\"features_over\": {");
+  one_timing.replace(timing, one_timing.find('}', timing) + 1 - timing, "\"features_over\": \"run\"");
+  const auto both = read_experiment_json(one_timing, error);
+  REQUIRE_MESSAGE(both, error);
+  CHECK(both->settings.incremental_features_over == design::FeatureTiming::Run);
+  CHECK(both->settings.thesis_features_over == design::FeatureTiming::Run);
 }
 
 TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the thesis's loop, which they ran") {
@@ -308,6 +331,8 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   };
   const auto methods = text.find(" \"methods\"");
   text.erase(methods, text.find('\n', text.find(']', methods)) + 1 - methods);
+  const auto timings = text.find(" \"features_over\"");
+  text.erase(timings, text.find('\n', text.find('}', timings)) + 1 - timings);
   replace_all("\"version\": 2", "\"version\": 1");
   replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
   for (const std::string field : {" \"warm_start\": \"continue\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})

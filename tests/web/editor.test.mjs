@@ -295,7 +295,10 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.fill('#design-length', '10');
   await page.fill('#design-evaluate', '3');
   await page.selectOption('#design-test', 't-test');
+  // Each protocol brings its default timing of the features: over the run, at the end for the thesis's.
+  assert.equal(await page.inputValue('#design-features-over'), 'run');
   await page.selectOption('#design-protocol', 'thesis');
+  assert.equal(await page.inputValue('#design-features-over'), 'end');
   await page.selectOption('#design-features-over', 'run');
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });

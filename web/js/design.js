@@ -21,6 +21,8 @@ export class DesignPanel {
     this.el.resume.onclick = () => this.resume().catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
     this.el.axis.onchange = () => this.update();
+    // Each protocol's default timing (the server's too): the incremental one over the run, the thesis's at the end.
+    this.el.protocol.onchange = () => { this.el.featuresOver.value = this.el.protocol.value === 'thesis' ? 'end' : 'run'; };
     this.el.rewardToggle.onchange = () => this.update();
     this.update();
   }
