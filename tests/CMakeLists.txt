@@ -64,10 +64,10 @@ endif()
 add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)
 set_tests_properties(sim.calibration PROPERTIES COST 30)
-# Where the robots start and end against the reference's poses (issue 23): SCA, whose preset
-# places robots as the reference does; AAC's preset does not yet (docs/fidelity.md).
+# Where the robots start and end against the reference's poses (issue 23): AAC and SCA, whose
+# presets place robots as the reference does (docs/fidelity.md).
 add_test(NAME sim.poses
-  COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv --mission SCA
+  COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv
           --poses ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-poses.tsv)
 set_tests_properties(sim.poses PROPERTIES COST 30)
 

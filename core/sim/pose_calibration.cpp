@@ -133,8 +133,9 @@ std::vector<PoseRuns> run_pose_experiments(const std::vector<PoseRuns>& referenc
   for (const PoseRuns& ref : reference) {
     std::string key = ref.mission;
     for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    const auto arena = make_preset(key);
+    auto arena = make_preset(key);
     if (!arena) throw std::runtime_error("no preset for mission '" + ref.mission + "'");
+    arena->mission.length_s = kPoseTableLengthS;
     const auto parsed = parse_fsm_config(pose_table_controller(ref.fsm));
     if (!parsed.pfsm) throw std::runtime_error("the pose table's controller '" + ref.fsm + "' is not one of a, b, e, stop");
     const CompiledArena compiled(*arena);

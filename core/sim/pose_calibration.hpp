@@ -49,9 +49,13 @@ struct PoseCalibration {
 // The figures of `reference` against `ours` (the same missions and controllers, any seeds).
 PoseCalibration compare_poses(const std::vector<PoseRuns>& reference, const std::vector<PoseRuns>& ours);
 
-// Runs the table's controllers on the mission presets (seeds first_seed ..), keeping each run's
-// start and end: the studio's side of the comparison. Throws std::runtime_error for a mission
-// without a preset.
+// The length of the reference's runs (the calibration README: the Chocolate settings, not the
+// presets' 180 s for AAC).
+constexpr double kPoseTableLengthS = 120;
+
+// Runs the table's controllers on the mission presets, for kPoseTableLengthS (seeds
+// first_seed ..), keeping each run's start and end: the studio's side of the comparison.
+// Throws std::runtime_error for a mission without a preset.
 std::vector<PoseRuns> run_pose_experiments(const std::vector<PoseRuns>& reference, int seeds, std::uint64_t first_seed);
 
 }  // namespace sms::sim
