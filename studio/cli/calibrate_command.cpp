@@ -125,7 +125,7 @@ void add_calibrate(CLI::App& app, int& exit_code) {
   cmd->add_option("--mission", o->mission, "Only the rows of this mission (AAC, SCA, ...)");
   cmd->add_option("--poses", o->poses,
                   "The reference's start and final poses (tests/data/calibration/argos-poses.tsv): also compare where the robots "
-                  "start and end, per run (robots in SCA's shelter, on AAC's black disc, in rings around the centre; 3 standard "
+                  "start and end in the reference's 120-s runs on the presets (as many seeds as the table has runs, or --seeds, from --first-seed), per run (robots in SCA's shelter, on AAC's black disc, in rings around the centre; 3 standard "
                   "errors) and the robots' distances from the centre at the end (rank-sum test at 1%)");
   cmd->callback([o, &exit_code] {
     calibrate_all(*o, exit_code);
