@@ -189,6 +189,23 @@ TEST_CASE("an experiment goes on from the Demonstration-Cho design it was in the
   }
 }
 
+TEST_CASE("each Demonstration-Cho method takes its protocol's timing, and the thesis's designs are those of runs that keep only their end") {
+  design::ExperimentSettings s = tiny();
+  CHECK(design::features_over_of(s, "demo-cho") == design::FeatureTiming::Run);
+  CHECK(design::features_over_of(s, "demo-cho-thesis") == design::FeatureTiming::End);
+  CHECK(design::experiment_position_samples(s) == design::position_samples(design::FeatureTiming::Run));
+  s.methods = {"demo-cho-thesis", "chocolate"};
+  CHECK(design::experiment_position_samples(s) == 1);
+  s.designs = 1;
+  // The experiment's evaluator keeps the moments the incremental method needs; the thesis's
+  // loop, at the end, gives the design it gives on runs that keep only their end.
+  const auto target = short_aac(5);
+  auto sampled = target;
+  sampled.settings.position_samples = design::position_samples(design::FeatureTiming::Run);
+  exec::ThreadPoolEvaluator end_only(target, 2), with_moments(sampled, 2);
+  check_same(design::run_experiment(target.arena, end_only, s, nullptr), design::run_experiment(target.arena, with_moments, s, nullptr));
+}
+
 TEST_CASE("experiment.json reads back to what was written") {
   design::ExperimentResult result;
   result.stopped = true;
