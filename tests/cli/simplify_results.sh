@@ -67,7 +67,7 @@ for experiment in "$root"/docs/results/*/*/experiment.json; do
   [ -f "$arena" ] || continue
   while IFS= read -r fsm; do check_design "$arena" "$fsm"; done < <(grep -o '"controller": "--nstates[^"]*"' "$experiment" | sed 's/^"controller": "//; s/"$//')
 done
-for result in "$root"/docs/results/protocols/*.json; do
+for result in "$root"/docs/results/protocols/*.json "$root"/docs/results/features-over-run/*.json "$root"/docs/results/reference-start-protocols/*.json; do
   while IFS= read -r fsm; do check_design "$root/assets/missions/aac.json" "$fsm"; done < <(grep -o '"fsm_config": "--nstates[^"]*"' "$result" | sed 's/^"fsm_config": "//; s/"$//' | sort -u)
 done
 rejected=$(holm_rejections)
