@@ -28,13 +28,20 @@ std::optional<FeatureKind> feature_kind_named(std::string_view name) {
 }
 
 namespace {
-constexpr std::pair<FeatureTiming, std::string_view> kTimingNames[] = {{FeatureTiming::End, "end"}, {FeatureTiming::Run, "run"}};
+constexpr std::pair<FeatureTiming, std::string_view> kTimingNames[] = {
+    {FeatureTiming::End, "end"}, {FeatureTiming::Run, "run"}, {FeatureTiming::Late, "late"}};
+// The first of a run's earlier moments that Late averages: of the run's moments + 1 (the end
+// among them) it keeps the later half, the end included.
+std::size_t late_moments_start(std::size_t earlier_moments) {
+  const std::size_t all = earlier_moments + 1;
+  return all - (all + 1) / 2;
+}
 }  // namespace
 
 std::string_view feature_timing_name(FeatureTiming timing) { return name_in(kTimingNames, timing); }
 std::optional<FeatureTiming> feature_timing_named(std::string_view name) { return value_named(kTimingNames, name); }
 std::vector<std::string> feature_timing_names() { return names_in(kTimingNames); }
-int position_samples(FeatureTiming timing) { return timing == FeatureTiming::Run ? kRunFeatureMoments : 1; }
+int position_samples(FeatureTiming timing) { return timing == FeatureTiming::End ? 1 : kRunFeatureMoments; }
 
 Eigen::VectorXd run_features(const FeatureMap& map, FeatureTiming timing, const std::vector<Vec2>& final_positions,
                              const std::vector<Vec2>& earlier_positions) {
@@ -46,12 +53,13 @@ Eigen::VectorXd run_features(const FeatureMap& map, FeatureTiming timing, const 
                            std::to_string(earlier_positions.size()) + " for " + std::to_string(n) +
                            " robots (sim::RunSettings::position_samples was not set)");
   const std::size_t moments = earlier_positions.size() / n;
+  const std::size_t first = timing == FeatureTiming::Late ? late_moments_start(moments) : 0;
   std::vector<Vec2> at(n);
-  for (std::size_t k = 0; k < moments; ++k) {
+  for (std::size_t k = first; k < moments; ++k) {
     std::copy_n(earlier_positions.begin() + static_cast<std::ptrdiff_t>(k * n), n, at.begin());
     sum += map.features(at);
   }
-  return sum / static_cast<double>(moments + 1);
+  return sum / static_cast<double>(moments - first + 1);
 }
 
 double feature_decay(double x, double d) { return std::exp(-2 * std::log(10.0) * x / d); }

@@ -28,9 +28,12 @@ enum class FeatureTiming {
   End,  // its final state, as the thesis
   Run,  // the mean over kRunFeatureMoments moments spread evenly over the run, the end the last:
         // a swarm that reaches the demonstrated configuration early and stays scores higher
+  Late,  // the mean over the same moments' second half (the last kLateFeatureMoments): staying
+         // counts, the travel from the start that no controller avoids does not
 };
 inline constexpr int kRunFeatureMoments = 10;
-// "end", "run".
+inline constexpr int kLateFeatureMoments = kRunFeatureMoments / 2;
+// "end", "run", "late".
 std::string_view feature_timing_name(FeatureTiming timing);
 std::optional<FeatureTiming> feature_timing_named(std::string_view name);
 std::vector<std::string> feature_timing_names();
@@ -74,8 +77,9 @@ class FeatureMap {
 };
 
 // A run's feature vector under `timing`: of its final positions, or their mean with those of
-// its earlier sampled moments (robots x moments positions, moment after moment). Throws
-// std::logic_error when `timing` needs moments the run did not keep.
+// its earlier sampled moments (robots x moments positions, moment after moment; Late takes the
+// last kLateFeatureMoments - 1 of them). Throws std::logic_error when `timing` needs moments
+// the run did not keep.
 Eigen::VectorXd run_features(const FeatureMap& map, FeatureTiming timing, const std::vector<Vec2>& final_positions,
                              const std::vector<Vec2>& earlier_positions);
 

@@ -400,9 +400,12 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"final", "patches", "hungarian"}))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
-                  "demo-cho: end (a run's features are those of its final state, as the thesis) or run (their mean over " +
+                  "demo-cho: end (a run's features are those of its final state, as the thesis), run (their mean over " +
                       std::to_string(design::kRunFeatureMoments) +
-                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts); "
+                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts) "
+                      "or late (their mean over the last " +
+                      std::to_string(design::kLateFeatureMoments) +
+                      " of those moments: being there from half-way on counts, the way there does not); "
                       "default: run for --protocol incremental, end for thesis")
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--test-type", o->test_type,

@@ -358,8 +358,8 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
-                  "both demo-cho methods: end (the final state's features) or run (their mean over the run; as studio design "
-                  "--features-over); default: run for demo-cho, end for demo-cho-thesis")
+                  "both demo-cho methods: end (the final state's features), run (their mean over the run) or late (over its "
+                  "second half; as studio design --features-over); default: run for demo-cho, end for demo-cho-thesis")
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));

@@ -397,6 +397,24 @@ TEST_CASE("Demonstration-Cho with features over the run: its own design, the sam
                        std::invalid_argument);
 }
 
+TEST_CASE("Demonstration-Cho with features over the run's second half: the runs of features over the run, measured on their later moments") {
+  auto target = short_aac(10);
+  target.settings.position_samples = design::position_samples(design::FeatureTiming::Late);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(2);
+  settings.features_over = design::FeatureTiming::Late;
+  exec::RunCache cache({"digest", 10, target.arena.mission.robots, target.settings.position_samples});
+  const auto late = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
+  REQUIRE(late.events.size() >= 2);
+  design::DemoChoSettings over_run = settings;
+  over_run.features_over = design::FeatureTiming::Run;
+  const auto run = design::demonstration_cho(target.arena, pool, over_run, nullptr);
+  CHECK(late.events[0].design == run.events[0].design);      // the same first draw, the same runs...
+  CHECK(late.events[0].features != run.events[0].features);  // ...of which fewer moments count
+  settings.serve_cached_runs = false;
+  check_same_events(design::demonstration_cho(target.arena, pool, settings, nullptr).events, late.events);
+}
+
 TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reaches epsilon, and a resume with a stop passed is refused") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);

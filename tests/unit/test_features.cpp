@@ -112,8 +112,34 @@ TEST_CASE("features over the run are the mean of its moments' features, the end'
   CHECK_THROWS_AS(run_features(map, FeatureTiming::Run, end, {Vec2(0, 0)}), std::logic_error);
   CHECK(position_samples(FeatureTiming::End) == 1);
   CHECK(position_samples(FeatureTiming::Run) == kRunFeatureMoments);
-  for (const auto timing : {FeatureTiming::End, FeatureTiming::Run}) CHECK(feature_timing_named(feature_timing_name(timing)) == timing);
+  for (const auto timing : {FeatureTiming::End, FeatureTiming::Run, FeatureTiming::Late})
+    CHECK(feature_timing_named(feature_timing_name(timing)) == timing);
   CHECK_FALSE(feature_timing_named("final"));
+}
+
+TEST_CASE("features over the run's second half are the mean of its later moments' features, the end among them") {
+  const Arena aac = *make_preset("aac");
+  const FeatureMap map(aac, FeatureKind::PatchesObstaclesNeighbours);
+  // One robot, the run's ten moments: x = 0.1 k at moment k (k = 1 .. 9), the end at x = 1.
+  std::vector<Vec2> earlier;
+  for (int k = 1; k < kRunFeatureMoments; ++k) earlier.emplace_back(0.1 * k, 0.3);
+  const std::vector<Vec2> end{Vec2(1.0, 0.3)};
+  Eigen::VectorXd expected = map.features(end);
+  for (int k = kRunFeatureMoments - kLateFeatureMoments + 1; k < kRunFeatureMoments; ++k)
+    expected += map.features({earlier[static_cast<std::size_t>(k - 1)]});
+  expected /= kLateFeatureMoments;
+  CHECK(kLateFeatureMoments == 5);
+  CHECK((run_features(map, FeatureTiming::Late, end, earlier) - expected).norm() < 1e-15);
+  // Moments of the first half leave it as it is; those of the second change it.
+  std::vector<Vec2> other_start = earlier;
+  other_start[0] = Vec2(-0.5, -0.5);
+  CHECK(run_features(map, FeatureTiming::Late, end, other_start) == run_features(map, FeatureTiming::Late, end, earlier));
+  CHECK(run_features(map, FeatureTiming::Run, end, other_start) != run_features(map, FeatureTiming::Run, end, earlier));
+  std::vector<Vec2> other_late = earlier;
+  other_late[7] = Vec2(-0.5, -0.5);
+  CHECK(run_features(map, FeatureTiming::Late, end, other_late) != run_features(map, FeatureTiming::Late, end, earlier));
+  CHECK(position_samples(FeatureTiming::Late) == kRunFeatureMoments);
+  CHECK_THROWS_AS(run_features(map, FeatureTiming::Late, end, {}), std::logic_error);
 }
 
 TEST_CASE("features with one robot moved, from a prepared swarm, are the features of the moved swarm to the last bit") {
