@@ -169,6 +169,15 @@ const DesignOutcome* find_earlier(const std::vector<DesignOutcome>& earlier, con
 
 }  // namespace
 
+ExperimentResult rescored(const ExperimentResult& result, exec::Evaluator& evaluator, int runs, std::uint64_t first_seed) {
+  ExperimentResult again = result;
+  for (DesignOutcome& d : again.designs) {
+    const auto kind = d.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
+    d.score = score_held_out(evaluator, kind, d.controller, runs, first_seed).mean;
+  }
+  return again;
+}
+
 std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result) {
   std::vector<std::pair<std::string, std::vector<double>>> out;
   for (const char* method : kExperimentMethods) {

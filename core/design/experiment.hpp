@@ -85,6 +85,11 @@ FeatureTiming features_over_of(const ExperimentSettings& s, const std::string& m
 // Demonstration-Cho methods needs (a run keeping more has the same end, score and draws).
 int experiment_position_samples(const ExperimentSettings& s);
 
+// The experiment with every design scored again, on `runs` runs of seeds first_seed.. (the same
+// seeds for every design, so the methods compare run by run; the experiment's own scoring
+// gives each design its own few). Throws exec::Cancelled if the evaluator is stopped.
+ExperimentResult rescored(const ExperimentResult& result, exec::Evaluator& evaluator, int runs, std::uint64_t first_seed);
+
 // The designs' scores grouped by method, in the protocol's order of the methods (those with designs).
 std::vector<std::pair<std::string, std::vector<double>>> scores_by_method(const ExperimentResult& result);
 // The median of the simulations the method's designs used, over those that record it (the

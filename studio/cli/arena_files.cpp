@@ -1,5 +1,6 @@
 #include "studio/cli/arena_files.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -8,7 +9,9 @@
 
 #include "core/formats/arena_argos.hpp"
 #include "core/arena/validation.hpp"
+#include "core/arena/presets.hpp"
 #include "core/formats/arena_json.hpp"
+#include "core/formats/text_digest.hpp"
 #include "studio/cli/commands.hpp"
 
 namespace sms::cli {
@@ -151,6 +154,14 @@ bool valid_or_report(const fs::path& input, const Arena& arena, int& exit_code) 
   std::cerr << "studio: " << input.string() << " has errors (see above); fix them before simulating\n";
   exit_code = kExitBadInput;
   return false;
+}
+
+std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest) {
+  std::string key = mission;
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (Arena& preset : preset_versions(key))
+    if (text_digest(write_arena_json(preset)) == arena_digest) return std::move(preset);
+  return std::nullopt;
 }
 
 }  // namespace sms::cli

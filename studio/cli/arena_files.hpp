@@ -34,6 +34,10 @@ std::optional<Arena> load_or_report(const std::filesystem::path& input, int& exi
 // Validates an arena about to be simulated; prints every problem and returns false (setting
 // `exit_code` to 1) when there is an error.
 bool valid_or_report(const std::filesystem::path& input, const Arena& arena, int& exit_code);
+// The preset a result recorded as run on: the version of the preset named `mission` (a
+// mission's name, "AAC", or a key) whose JSON has `arena_digest`, as it is or as it was
+// (preset_versions); none when no version has it.
+std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest);
 // Writes atomically; on failure prints why and sets `exit_code` to 3.
 bool write_or_report(const std::filesystem::path& output, const std::string& content, int& exit_code);
 

@@ -299,9 +299,63 @@ std::string in_progress_text(const design::ExperimentResult& result) {
          std::to_string(running->so_far.events.back().iteration) + " (--resume goes on from there)";
 }
 
-// `studio summary EXPERIMENT`: the table of an experiment's scores per method.
-void summary(const std::string& input, bool csv, int& exit_code) {
-  const fs::path path = fs::is_directory(input) ? fs::path(input) / "experiment.json" : fs::path(input);
+struct SummaryOptions {
+  std::string input, arena;
+  bool csv = false;
+  int rescore_runs = 0;  // 0: the experiment's own scores
+  std::uint64_t rescore_seed = 100000;
+  double length_s = 0;  // the run length the experiment had, when not its arena's
+  EvaluatorOptions evaluation;
+};
+
+// The arena the experiment ran on: --arena, or the preset of its name as it was then.
+std::optional<Arena> experiment_arena(const SummaryOptions& o, const ExperimentHeader& header, int& exit_code) {
+  std::optional<Arena> arena = o.arena.empty() ? preset_as_recorded(header.arena, header.arena_digest) : mission_arena(o.arena, exit_code);
+  if (arena && o.length_s > 0) arena->mission.length_s = o.length_s;
+  if (!arena) {
+    if (o.arena.empty()) {
+      std::cerr << "studio: " << o.input << ": it ran on the arena '" << header.arena
+                << "', which is no preset as it was then: give it with --arena (and --length if the experiment had one)\n";
+      exit_code = kExitBadInput;
+    }
+    return std::nullopt;
+  }
+  if (!header.arena_digest.empty() && text_digest(write_arena_json(*arena)) != header.arena_digest) {
+    std::cerr << "studio: " << o.arena << " is not the arena the experiment in " << o.input << " ran on (another fingerprint; --length if the experiment had one)\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  if (!valid_or_report(o.arena.empty() ? header.arena : o.arena, *arena, exit_code)) return std::nullopt;
+  return arena;
+}
+
+// Every design scored again on the same --rescore runs, each listed with its own score.
+std::optional<design::ExperimentResult> rescore(const SummaryOptions& o, const ExperimentFile& file, int& exit_code) {
+  const auto arena = experiment_arena(o, file.header, exit_code);
+  if (!arena) return std::nullopt;
+  try {
+    const auto pool = make_evaluator({*arena, arena->mission.objective, sim::settings_for(*arena)}, o.evaluation);
+    StopOnSignals stop(*pool);
+    design::ExperimentResult again = design::rescored(file.result, *pool, o.rescore_runs, o.rescore_seed);
+    if (!o.csv)
+      for (std::size_t i = 0; i < again.designs.size(); ++i)
+        std::cout << again.designs[i].method << " " << again.designs[i].design << ": " << format_rounded(again.designs[i].score, 2)
+                  << " (the experiment's " << format_rounded(file.result.designs[i].score, 2) << ")\n";
+    return again;
+  } catch (const exec::Cancelled&) {
+    std::cerr << "studio: stopped\n";
+    exit_code = 130;
+  } catch (const std::exception& e) {
+    std::cerr << "studio: " << o.input << ": the designs could not be run: " << e.what() << "\n";
+    exit_code = kExitFailure;
+  }
+  return std::nullopt;
+}
+
+// `studio summary EXPERIMENT`: the table of an experiment's scores per method (with
+// --rescore, of its designs scored again on the same runs).
+void summary(const SummaryOptions& o, int& exit_code) {
+  const fs::path path = fs::is_directory(o.input) ? fs::path(o.input) / "experiment.json" : fs::path(o.input);
   const auto file = read_experiment_or_report(path, exit_code);
   if (!file) return;
   if (file->result.designs.empty()) {
@@ -309,8 +363,11 @@ void summary(const std::string& input, bool csv, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  if (csv) {
-    std::cout << write_experiment_summary_csv(file->result);
+  std::optional<design::ExperimentResult> again;
+  if (o.rescore_runs > 0 && !(again = rescore(o, *file, exit_code))) return;
+  const design::ExperimentResult& scored = again ? *again : file->result;
+  if (o.csv) {
+    std::cout << write_experiment_summary_csv(scored);
     return;
   }
   const auto& s = file->settings;
@@ -319,8 +376,11 @@ void summary(const std::string& input, bool csv, int& exit_code) {
             << " designs, " << s.iterations << " iterations, budget " << s.budget << ", " << s.evaluation_runs
             << (s.evaluation_runs == 1 ? " evaluation run" : " evaluation runs") << " each, seed " << s.seed
             << (s.race_test == design::RaceTest::Friedman ? "" : ", irace's " + std::string(design::race_test_name(s.race_test)) + " race")
-            << (file->result.stopped ? " (stopped)" : "") << in_progress_text(file->result) << "\n"
-            << summary_table(file->result);
+            << (file->result.stopped ? " (stopped)" : "") << in_progress_text(file->result) << "\n";
+  if (again)
+    std::cout << "scores: each design's mean over " << o.rescore_runs << " runs, seeds " << o.rescore_seed << ".."
+              << o.rescore_seed + static_cast<std::uint64_t>(o.rescore_runs) - 1 << ", the same for every design\n";
+  std::cout << summary_table(scored);
 }
 
 }  // namespace
@@ -393,11 +453,22 @@ void add_experiment(CLI::App& app, int& exit_code) {
   });
 
   auto* table = app.add_subcommand("summary", "An experiment's scores per method: designs, median and its notch, hinges, min, max");
-  auto input = std::make_shared<std::string>();
-  auto csv = std::make_shared<bool>(false);
-  table->add_option("EXPERIMENT", *input, "The directory studio experiment wrote (or its experiment.json)")->required();
-  table->add_flag("--csv", *csv, "Print summary.csv's columns instead of a table");
-  table->callback([input, csv, &exit_code] { summary(*input, *csv, exit_code); });
+  auto s = std::make_shared<SummaryOptions>();
+  table->add_option("EXPERIMENT", s->input, "The directory studio experiment wrote (or its experiment.json)")->required();
+  table->add_flag("--csv", s->csv, "Print summary.csv's columns instead of a table");
+  table->add_option("--rescore", s->rescore_runs,
+                    "Score every design again on N runs, the same seeds for every design (the experiment's own scoring gives "
+                    "each design its own few), and summarise those scores; the experiment is not changed")
+      ->check(CLI::Range(1, 100000));
+  table->add_option("--rescore-seed", s->rescore_seed, "The first of --rescore's seeds (consecutive, as studio simulate --seed S --runs N)")
+      ->capture_default_str();
+  table->add_option("--arena", s->arena,
+                    "--rescore: the arena the experiment ran on, a preset or a file (default: the preset of its name, as it was "
+                    "when the experiment ran)");
+  table->add_option("--length", s->length_s, "--rescore: the run length the experiment had, when it was given one with --length")
+      ->check(CLI::Range(0.1, 86400.0));
+  add_evaluator_options(*table, s->evaluation);
+  table->callback([s, &exit_code] { summary(*s, exit_code); });
 }
 
 }  // namespace sms::cli

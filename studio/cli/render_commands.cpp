@@ -6,14 +6,11 @@
 #include <iostream>
 #include <memory>
 
-#include "core/arena/presets.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/reward_map.hpp"
-#include "core/formats/arena_json.hpp"
 #include "core/formats/chart_data.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
-#include "core/formats/text_digest.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/control/pfsm_simplify.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
@@ -200,10 +197,7 @@ struct RewardOptions {
 // that preset's; nullopt after saying why there is none.
 std::optional<Arena> result_arena(const RewardOptions& o, const DemoChoFile& file, int& exit_code) {
   if (!o.arena.empty()) return load_or_report(o.arena, exit_code);
-  std::string key = file.context.arena;
-  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (Arena& preset : preset_versions(key))
-    if (text_digest(write_arena_json(preset)) == file.context.arena_digest) return std::move(preset);
+  if (auto preset = preset_as_recorded(file.context.arena, file.context.arena_digest)) return preset;
   std::cerr << "studio: " << o.input << ": it ran on the arena '" << file.context.arena
             << "', which is no preset as it was then: give the arena file with --arena\n";
   exit_code = kExitBadInput;

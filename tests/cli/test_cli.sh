@@ -257,6 +257,21 @@ expect_code 0 "summary of a t-test experiment" -- "$studio" summary "$work/exper
 expect_text "$work/out" "irace's t-test race" "summary names a race test other than the F-test"
 expect_code 0 "summary --csv" -- "$studio" summary "$work/experiment/experiment.json" --csv
 cmp -s "$work/out" "$work/experiment/summary.csv" && pass || fail "summary --csv prints summary.csv"
+unrescored=$(cat "$work/experiment/"*.csv "$work/experiment/experiment.json" | md5sum)
+expect_code 1 "summary --rescore of an experiment with another run length" -- "$studio" summary "$work/experiment" --rescore 3
+expect_text "$work/err" "give it with --arena (and --length if the experiment had one)" "rescore says how to name the arena"
+expect_code 1 "summary --rescore on another arena" -- "$studio" summary "$work/experiment" --rescore 3 --arena sca --length 5
+expect_text "$work/err" "is not the arena the experiment" "rescore refuses another arena"
+expect_code 0 "summary --rescore" -- "$studio" summary "$work/experiment" --rescore 3 --arena aac --length 5 --threads 2
+expect_text "$work/out" "scores: each design's mean over 3 runs, seeds 100000..100002, the same for every design" "rescore says which runs"
+[ "$(grep -cE '^(demo-cho|demo-cho-thesis|chocolate|evostick) [12]: .* \(the experiment.s ' "$work/out")" -eq 8 ] && pass || fail "rescore lists every design"
+rescored=$(sed -n 's/^chocolate 1: \([^ ]*\) .*/\1/p' "$work/out")
+fsm=$(sed -n 's/^chocolate,1,[0-9]*,[^,]*,"\(.*\)"$/\1/p' "$work/experiment/scores.csv")
+simulated=$("$studio" simulate "$aac" --fsm-config "$fsm" --seed 100000 --runs 3 --length 5 | sed -n 's/^Mean \([^ ]*\) .*/\1/p')
+awk -v a="$rescored" -v b="$simulated" 'BEGIN { d = a - b; exit !(a != "" && d < 0.006 && d > -0.006) }' && pass || fail "a rescored design scores what studio simulate gives on those runs ($rescored, $simulated)"
+expect_code 0 "summary --rescore --csv" -- "$studio" summary "$work/experiment" --rescore 3 --arena aac --length 5 --csv
+expect_text "$work/out" "method,designs,median,notch_low" "rescore --csv prints the summary's columns"
+[ "$(cat "$work/experiment/"*.csv "$work/experiment/experiment.json" | md5sum)" = "$unrescored" ] && pass || fail "rescore leaves the experiment's files as they were"
 expect_code 3 "summary of a missing experiment" -- "$studio" summary "$work/nowhere"
 expect_code 1 "summary of something else" -- "$studio" summary "$work/demo.json"
 expect_text "$work/err" "not an experiment" "summary says what the file is not"

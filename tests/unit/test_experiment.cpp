@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/design/experiment.hpp"
+#include "core/design/held_out.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/experiment_files.hpp"
 #include "core/formats/number_text.hpp"
@@ -204,6 +205,27 @@ TEST_CASE("each Demonstration-Cho method takes its protocol's timing, and the th
   sampled.settings.position_samples = design::position_samples(design::FeatureTiming::Run);
   exec::ThreadPoolEvaluator end_only(target, 2), with_moments(sampled, 2);
   check_same(design::run_experiment(target.arena, end_only, s, nullptr), design::run_experiment(target.arena, with_moments, s, nullptr));
+}
+
+TEST_CASE("an experiment scored again gives every design its mean over the same runs, and changes nothing else") {
+  auto s = tiny();
+  s.methods = {"chocolate", "evostick"};
+  auto target = experiment_target(s);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  const auto result = design::run_experiment(target.arena, pool, s, nullptr);
+  REQUIRE(result.designs.size() == 4);
+  const auto again = design::rescored(result, pool, 6, 4242);
+  REQUIRE(again.designs.size() == result.designs.size());
+  for (std::size_t i = 0; i < again.designs.size(); ++i) {
+    const auto& d = result.designs[i];
+    const auto kind = d.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
+    CHECK(again.designs[i].score == design::score_held_out(pool, kind, d.controller, 6, 4242).mean);
+    CHECK(again.designs[i].controller == d.controller);
+    CHECK(again.designs[i].simulations == d.simulations);
+    CHECK(again.designs[i].runs == d.runs);
+  }
+  // Other seeds, other scores: the rescoring is not the experiment's own.
+  CHECK(design::rescored(result, pool, 6, 4243).designs[0].score != again.designs[0].score);
 }
 
 TEST_CASE("experiment.json reads back to what was written") {
