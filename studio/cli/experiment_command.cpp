@@ -456,17 +456,20 @@ void add_experiment(CLI::App& app, int& exit_code) {
   auto s = std::make_shared<SummaryOptions>();
   table->add_option("EXPERIMENT", s->input, "The directory studio experiment wrote (or its experiment.json)")->required();
   table->add_flag("--csv", s->csv, "Print summary.csv's columns instead of a table");
-  table->add_option("--rescore", s->rescore_runs,
+  auto* rescore = table->add_option("--rescore", s->rescore_runs,
                     "Score every design again on N runs, the same seeds for every design (the experiment's own scoring gives "
                     "each design its own few), and summarise those scores; the experiment is not changed")
       ->check(CLI::Range(1, 100000));
   table->add_option("--rescore-seed", s->rescore_seed, "The first of --rescore's seeds (consecutive, as studio simulate --seed S --runs N)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(rescore);
   table->add_option("--arena", s->arena,
                     "--rescore: the arena the experiment ran on, a preset or a file (default: the preset of its name, as it was "
-                    "when the experiment ran)");
+                    "when the experiment ran)")
+      ->needs(rescore);
   table->add_option("--length", s->length_s, "--rescore: the run length the experiment had, when it was given one with --length")
-      ->check(CLI::Range(0.1, 86400.0));
+      ->check(CLI::Range(0.1, 86400.0))
+      ->needs(rescore);
   add_evaluator_options(*table, s->evaluation);
   table->callback([s, &exit_code] { summary(*s, exit_code); });
 }

@@ -269,6 +269,7 @@ rescored=$(sed -n 's/^chocolate 1: \([^ ]*\) .*/\1/p' "$work/out")
 fsm=$(sed -n 's/^chocolate,1,[0-9]*,[^,]*,"\(.*\)"$/\1/p' "$work/experiment/scores.csv")
 simulated=$("$studio" simulate "$aac" --fsm-config "$fsm" --seed 100000 --runs 3 --length 5 | sed -n 's/^Mean \([^ ]*\) .*/\1/p')
 awk -v a="$rescored" -v b="$simulated" 'BEGIN { d = a - b; exit !(a != "" && d < 0.006 && d > -0.006) }' && pass || fail "a rescored design scores what studio simulate gives on those runs ($rescored, $simulated)"
+expect_code 2 "summary --arena without --rescore" -- "$studio" summary "$work/experiment" --arena aac
 expect_code 0 "summary --rescore --csv" -- "$studio" summary "$work/experiment" --rescore 3 --arena aac --length 5 --csv
 expect_text "$work/out" "method,designs,median,notch_low" "rescore --csv prints the summary's columns"
 [ "$(cat "$work/experiment/"*.csv "$work/experiment/experiment.json" | md5sum)" = "$unrescored" ] && pass || fail "rescore leaves the experiment's files as they were"
