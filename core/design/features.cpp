@@ -30,11 +30,11 @@ std::optional<FeatureKind> feature_kind_named(std::string_view name) {
 namespace {
 constexpr std::pair<FeatureTiming, std::string_view> kTimingNames[] = {
     {FeatureTiming::End, "end"}, {FeatureTiming::Run, "run"}, {FeatureTiming::Late, "late"}};
-// The first of a run's earlier moments that Late averages: of the run's moments + 1 (the end
-// among them) it keeps the later half, the end included.
+// The first of a run's earlier moments that Late averages: the last kLateFeatureMoments of
+// all its moments, the end among them.
 std::size_t late_moments_start(std::size_t earlier_moments) {
-  const std::size_t all = earlier_moments + 1;
-  return all - (all + 1) / 2;
+  const auto late = static_cast<std::size_t>(kLateFeatureMoments);
+  return earlier_moments + 1 > late ? earlier_moments + 1 - late : 0;
 }
 }  // namespace
 

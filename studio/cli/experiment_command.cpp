@@ -310,6 +310,7 @@ struct SummaryOptions {
 
 // The arena the experiment ran on: --arena, or the preset of its name as it was then.
 std::optional<Arena> experiment_arena(const SummaryOptions& o, const ExperimentHeader& header, int& exit_code) {
+  const std::string& named = o.arena.empty() ? header.arena : o.arena;
   std::optional<Arena> arena = o.arena.empty() ? preset_as_recorded(header.arena, header.arena_digest) : mission_arena(o.arena, exit_code);
   if (arena && o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!arena) {
@@ -321,11 +322,11 @@ std::optional<Arena> experiment_arena(const SummaryOptions& o, const ExperimentH
     return std::nullopt;
   }
   if (!header.arena_digest.empty() && text_digest(write_arena_json(*arena)) != header.arena_digest) {
-    std::cerr << "studio: " << o.arena << " is not the arena the experiment in " << o.input << " ran on (another fingerprint; --length if the experiment had one)\n";
+    std::cerr << "studio: " << named << " is not the arena the experiment in " << o.input << " ran on (another fingerprint; --length if the experiment had one)\n";
     exit_code = kExitBadInput;
     return std::nullopt;
   }
-  if (!valid_or_report(o.arena.empty() ? header.arena : o.arena, *arena, exit_code)) return std::nullopt;
+  if (!valid_or_report(named, *arena, exit_code)) return std::nullopt;
   return arena;
 }
 
