@@ -1,6 +1,7 @@
 #include "core/formats/experiment_files.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/design/name_table.hpp"
@@ -207,8 +208,8 @@ bool read_design(const json& d, const std::string& where, int version, design::D
   }
   if (d.contains("runs") && !field(d, where, "runs", &json::is_number_unsigned, "a count", out.runs, error)) return false;
   if (const auto sims = d.find("simulations"); sims != d.end()) {
-    if (!sims->is_array() || !std::all_of(sims->begin(), sims->end(), [](const json& v) { return v.is_number_unsigned(); })) {
-      error = where + "/simulations: expected an array of counts";
+    if (!sims->is_array() || !std::all_of(sims->begin(), sims->end(), [](const json& v) { return v.is_number_unsigned() && json_fields::fits_integer<int>(v); })) {
+      error = where + "/simulations: expected an array of counts (each at most " + std::to_string(std::numeric_limits<int>::max()) + ")";
       return false;
     }
     out.simulations = sims->get<std::vector<int>>();

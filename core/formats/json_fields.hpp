@@ -1,8 +1,11 @@
 #pragma once
 // Reading the studio's own JSON files field by field, with errors that name the field (a JSON
 // pointer) and what it should have held. Only for the formats' sources: it brings nlohmann-json.
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +16,32 @@ namespace sms::json_fields {
 
 using nlohmann::json;
 
-// Reads doc[key] as T when it has json type `is`; else sets error naming the key.
+// Whether a JSON number is an integer that T can hold: nlohmann's get<int>() of 3000000000
+// wraps to a negative count without a word, and of 1e300 is undefined behaviour.
+template <typename T>
+bool fits_integer(const json& value) {
+  static_assert(std::is_integral_v<T>);
+  using Limits = std::numeric_limits<T>;
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>() <= static_cast<std::uint64_t>(Limits::max());
+  if (value.is_number_integer()) {
+    const auto v = value.get<std::int64_t>();
+    if (v < 0) return std::is_signed_v<T> && v >= static_cast<std::int64_t>(Limits::min());
+    return static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(Limits::max());
+  }
+  return false;
+}
+
+// For an error about an integer T cannot hold: " (at most MAX)", or " (at least MIN)" when
+// `value` is below T's range.
+template <typename T>
+std::string integer_bound(const json& value) {
+  if (value.is_number_integer() && !value.is_number_unsigned() && value.get<std::int64_t>() < 0)
+    return " (at least " + std::to_string(std::numeric_limits<T>::min()) + ")";
+  return " (at most " + std::to_string(std::numeric_limits<T>::max()) + ")";
+}
+
+// Reads doc[key] as T when it has json type `is` (and, for an integer T, a value T holds); else
+// sets error naming the key.
 template <typename T>
 bool field(const json& doc, const std::string& where, const char* key, bool (json::*is)() const noexcept, const char* what, T& out,
            std::string& error) {
@@ -21,6 +49,12 @@ bool field(const json& doc, const std::string& where, const char* key, bool (jso
   if (it == doc.end() || !((*it).*is)()) {
     error = where + "/" + key + ": expected " + what;
     return false;
+  }
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (!fits_integer<T>(*it)) {
+      error = where + "/" + key + ": expected " + what + integer_bound<T>(*it);
+      return false;
+    }
   }
   out = it->get<T>();
   return true;

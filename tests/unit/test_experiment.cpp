@@ -329,6 +329,11 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(damaged("\"demo-cho\": \"run\",", "") == "/features_over: no timing for demo-cho");
   CHECK(damaged("\"features_over\": {", "\"features_over\": 3, \"x\": {") ==
         "/features_over: expected a name or an object of one name per Demonstration-Cho method");
+  // Counts no int holds (libFuzzer's find): refused, not wrapped to a negative that the
+  // studio's own file then fails to read back.
+  CHECK(damaged("\"runs\": 60", "\"runs\": 3000000000") == "/designs/0/runs: expected a count (at most 2147483647)");
+  CHECK(damaged("\"patience\": ", "\"patience\": 4294967296, \"x\": ") == "/patience: expected a count (at most 2147483647)");
+  CHECK(damaged("\"budget\": 80", "\"budget\": -3000000000") == "/budget: expected an integer (at least -2147483648)");
   CHECK(damaged("\"chocolate\",\n", "") == "/designs/0/method: 'chocolate' is not among the experiment's methods (demo-cho, demo-cho-thesis, evostick)");
   // Written before the fingerprint and the feature kind were recorded: still readable.
   std::string old_file = good;
