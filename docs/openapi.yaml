@@ -965,6 +965,7 @@ components:
         seed: {type: integer, minimum: 0}
         obstacles_after_placement: {type: boolean}
         placement: {type: string, enum: [uniform, reference-grid], description: 'How robots not placed by hand start (docs/formats.md); absent means uniform.'}
+        demonstrations_hold: {type: string, enum: [throughout, at-the-end], description: 'When the swarm should be in the demonstrations'' configuration (docs/formats.md); absent means throughout. A Demonstration-Cho job of the incremental protocol without features_over takes its features over the run (throughout) or its second half (at-the-end).'}
         loop_functions:
           type: object
           additionalProperties: false
@@ -1371,7 +1372,7 @@ components:
         seed: {type: integer, minimum: 0}
         iterations: {type: integer, minimum: 1, maximum: 10000, default: 10, description: Demonstration-Cho's N.}
         features: {type: string, enum: [final, patches, hungarian], default: final}
-        features_over: {type: string, enum: [end, run, late], description: "Demonstration-Cho: a run's features are its final state's (end), their mean over 10 moments of the run (run) or over the last 5 of them (late, the run's second half). Default: run for the incremental protocol, end for the thesis's."}
+        features_over: {type: string, enum: [end, run, late], description: "Demonstration-Cho: a run's features are its final state's (end), their mean over 10 moments of the run (run) or over the last 5 of them (late, the run's second half). Default: end for the thesis protocol; for the incremental one run, or late when the arena's mission.demonstrations_hold is at-the-end."}
         test_type: {type: string, enum: [F-test, t-test, t-test-bonferroni, t-test-holm], default: F-test}
         length_s: {type: number, description: "The run length (absent or 0, the arena's)."}
         evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}

@@ -10,4 +10,12 @@ std::optional<Placement> placement_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view demonstration_hold_name(DemonstrationHold hold) { return hold == DemonstrationHold::AtTheEnd ? "at-the-end" : "throughout"; }
+
+std::optional<DemonstrationHold> demonstration_hold_named(std::string_view name) {
+  if (name == "throughout") return DemonstrationHold::Throughout;
+  if (name == "at-the-end") return DemonstrationHold::AtTheEnd;
+  return std::nullopt;
+}
+
 }  // namespace sms

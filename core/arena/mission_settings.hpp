@@ -16,6 +16,17 @@ enum class Placement {
 std::string_view placement_name(Placement placement);  // "uniform", "reference-grid"
 std::optional<Placement> placement_named(std::string_view name);
 
+// When the swarm should be in the demonstrations' configuration, as the user who placed them
+// says (a demonstration is a configuration, and it cannot tell): Demonstration-Cho's
+// incremental protocol takes a run's features over the run or over its second half by it
+// (design::default_features_over, docs/design.md "When the demonstrations hold").
+enum class DemonstrationHold {
+  Throughout,  // early and until the end: missions that count every tick (AAC, SAC, SCA)
+  AtTheEnd,    // by the end: missions that look at the final state (Homing, CFA, SPC, LCN)
+};
+std::string_view demonstration_hold_name(DemonstrationHold hold);  // "throughout", "at-the-end"
+std::optional<DemonstrationHold> demonstration_hold_named(std::string_view name);
+
 struct MissionSettings {
   std::string name = "untitled";
   // Name of an objective of the mission catalogue (core/missions/catalog.hpp); empty when the
@@ -30,6 +41,7 @@ struct MissionSettings {
   // (it adds the shelter walls after placing the robots). docs/fidelity.md measures the effect.
   bool obstacles_after_placement = false;
   Placement placement = Placement::Uniform;
+  DemonstrationHold demonstrations_hold = DemonstrationHold::Throughout;
   // Written to the .argos <loop_functions> element, kept as text, never loaded.
   std::string loop_functions_library = "loop-functions/orchestra/libtemplate_loopfunc.so";
   std::string loop_functions_label = "template_loop_functions";

@@ -25,8 +25,11 @@ constexpr std::array kPresets{
 constexpr int kRobots = 20;
 constexpr double kDiscRadius = 0.3;
 
-Arena base(const std::string& name, const std::string& objective, double length_s) {
+// `hold`: when the objective looks at the swarm, which is what the demonstrations of a user who
+// knew it would say (every tick: throughout; the final state: at the end).
+Arena base(const std::string& name, const std::string& objective, double length_s, DemonstrationHold hold) {
   Arena arena;
+  arena.mission.demonstrations_hold = hold;
   arena.mission.name = name;
   arena.mission.objective = objective;
   arena.mission.robots = kRobots;
@@ -67,7 +70,7 @@ void aggregation_demos(Arena& arena, Vec2 spot, Vec2 toward) {
 Arena aac() {
   // Reference (Chocolate) geometry: black spot away from the light. The Orchestra version of
   // the thesis swaps the two colours; docs/missions.md says why the reference one is kept.
-  Arena arena = base("AAC", "AAC", 180);
+  Arena arena = base("AAC", "AAC", 180, DemonstrationHold::Throughout);
   arena.mission.placement = Placement::ReferenceGrid;  // as the reference (docs/fidelity.md, "Where a run starts")
   disc_patch(arena, {0, 0.6}, FloorColor::Black);
   disc_patch(arena, {0, -0.6}, FloorColor::White);
@@ -77,7 +80,7 @@ Arena aac() {
 }
 
 Arena homing() {
-  Arena arena = base("Homing", "Homing", 120);
+  Arena arena = base("Homing", "Homing", 120, DemonstrationHold::AtTheEnd);
   disc_patch(arena, {0, -0.7}, FloorColor::Black);
   add_spawn(arena, SpawnArea{0, Quad{{0, 0.8}, 1.3, 0.4, 0}});
   aggregation_demos(arena, {0, -0.7}, {0, -1});
@@ -87,7 +90,7 @@ Arena homing() {
 Arena sac() {
   // Thesis 7.3 geometry. Orchestra's rectangle sizes are half extents, so the thesis's
   // 25 x 15 cm shelter is 0.5 x 0.3 m, which its 0.50 m back wall and 0.35 m side walls close.
-  Arena arena = base("SAC", "SAC", 180);
+  Arena arena = base("SAC", "SAC", 180, DemonstrationHold::Throughout);
   const double half_w = 0.25, half_h = 0.15, t = 0.01;
   add_patch(arena, FloorPatch{0, Quad{{0, -0.575}, 2.6, 1.45, 0}, FloorColor::Black});
   add_patch(arena, FloorPatch{0, Quad{{0, 0}, 2 * half_w, 2 * half_h, 0}, FloorColor::White});
@@ -110,7 +113,7 @@ Arena sac() {
 }
 
 Arena sca() {
-  Arena arena = base("SCA", "SCA", 120);
+  Arena arena = base("SCA", "SCA", 120, DemonstrationHold::Throughout);
   arena.mission.obstacles_after_placement = true;  // as the reference Chocolate loop function
   arena.mission.placement = Placement::ReferenceGrid;  // likewise (docs/fidelity.md, "Where a run starts")
   add_patch(arena, FloorPatch{0, Quad{{0, 0}, 0.6, 0.15, 0}, FloorColor::White});
@@ -124,7 +127,7 @@ Arena sca() {
 }
 
 Arena cfa() {
-  Arena arena = base("CFA", "CFA", 180);
+  Arena arena = base("CFA", "CFA", 180, DemonstrationHold::AtTheEnd);
   arena.mission.placement = Placement::ReferenceGrid;  // as AAC
   const std::array<Vec2, 3> spots{Vec2{0.5, 0.5}, Vec2{0.5, -0.5}, Vec2{-0.5, 0}};
   for (const Vec2& s : spots) disc_patch(arena, s, FloorColor::Black);
@@ -143,13 +146,13 @@ Arena cfa() {
 }
 
 Arena spc() {
-  Arena arena = base("SPC", "SPC", 120);
+  Arena arena = base("SPC", "SPC", 120, DemonstrationHold::AtTheEnd);
   add_patch(arena, FloorPatch{0, Quad{{-0.6, 0}, 0.6, 0.6, 0}, FloorColor::White});
   disc_patch(arena, {0.6, 0}, FloorColor::Black);
   return arena;
 }
 
-Arena lcn() { return base("LCN", "LCN", 120); }
+Arena lcn() { return base("LCN", "LCN", 120, DemonstrationHold::AtTheEnd); }
 
 }  // namespace
 
@@ -171,6 +174,12 @@ std::vector<Arena> preset_versions(std::string_view key) {
   auto preset = make_preset(key);
   if (!preset) return versions;
   versions.push_back(*preset);
+  // Before session 19 every preset's demonstrations held throughout (the end-time missions'
+  // now hold at the end).
+  if (preset->mission.demonstrations_hold != DemonstrationHold::Throughout) {
+    preset->mission.demonstrations_hold = DemonstrationHold::Throughout;
+    versions.push_back(*preset);
+  }
   // Before session 17 AAC and CFA drew their robots uniformly (SCA before session 16, when it
   // had no demonstrations, so no design result names it).
   if (key == "aac" || key == "cfa") {

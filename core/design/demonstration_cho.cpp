@@ -35,8 +35,9 @@ constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::It
 std::string_view demo_cho_protocol_name(DemoChoProtocol protocol) { return name_in(kProtocolNames, protocol); }
 std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name) { return value_named(kProtocolNames, name); }
 std::vector<std::string> demo_cho_protocol_names() { return names_in(kProtocolNames); }
-FeatureTiming default_features_over(DemoChoProtocol protocol) {
-  return protocol == DemoChoProtocol::Incremental ? FeatureTiming::Run : FeatureTiming::End;
+FeatureTiming default_features_over(DemoChoProtocol protocol, DemonstrationHold hold) {
+  if (protocol == DemoChoProtocol::Thesis) return FeatureTiming::End;
+  return hold == DemonstrationHold::AtTheEnd ? FeatureTiming::Late : FeatureTiming::Run;
 }
 std::vector<std::string> warm_start_names() { return names_in(kWarmStartNames); }
 std::string warm_start_choices() { return choice_list(warm_start_names()); }

@@ -31,11 +31,12 @@ enum class DemoChoProtocol { Incremental, Thesis };
 std::string_view demo_cho_protocol_name(DemoChoProtocol protocol);
 std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name);
 std::vector<std::string> demo_cho_protocol_names();
-// When a protocol takes a run's features unless told otherwise: the incremental protocol over
-// the run (it measured better on AAC, SAC and CFA, docs/benchmarks.md), the thesis's at the end
-// of it, as the thesis does. The CLI, REST and experiments default to this; DemoChoSettings
-// itself to End.
-FeatureTiming default_features_over(DemoChoProtocol protocol);
+// When a protocol takes a run's features unless told otherwise: the thesis's at the end of the
+// run, as the thesis does; the incremental protocol's by when the demonstrations hold, over the
+// run (Throughout) or its second half (AtTheEnd), each the better on its missions
+// (docs/benchmarks.md). The CLI, REST and experiments default to this; DemoChoSettings itself
+// to End.
+FeatureTiming default_features_over(DemoChoProtocol protocol, DemonstrationHold hold);
 
 // What each incremental iteration's irace starts from (docs/design.md; Continue measured best).
 enum class WarmStart {

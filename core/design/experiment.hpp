@@ -24,10 +24,10 @@ struct ExperimentSettings {
   int budget = 10000;      // runs per design (per iteration for Demonstration-Cho)
   int evaluation_runs = 1;  // runs of each final design on the objective (the thesis: one)
   FeatureKind features = FeatureKind::PatchesObstaclesNeighbours;
-  // When each Demonstration-Cho method takes a run's features: its protocol's default unless
-  // one timing is asked for both.
-  FeatureTiming incremental_features_over = default_features_over(DemoChoProtocol::Incremental);
-  FeatureTiming thesis_features_over = default_features_over(DemoChoProtocol::Thesis);
+  // When each Demonstration-Cho method takes a run's features: its protocol's default for the
+  // mission's demonstrations (those that hold throughout here) unless one timing is asked for both.
+  FeatureTiming incremental_features_over = default_features_over(DemoChoProtocol::Incremental, DemonstrationHold::Throughout);
+  FeatureTiming thesis_features_over = default_features_over(DemoChoProtocol::Thesis, DemonstrationHold::Throughout);
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).

@@ -59,6 +59,8 @@ ordered mission_json(const MissionSettings& m) {
             {"seed", m.seed}};
   if (m.obstacles_after_placement) j["obstacles_after_placement"] = true;  // written only when set
   if (m.placement != Placement::Uniform) j["placement"] = std::string(placement_name(m.placement));  // likewise
+  if (m.demonstrations_hold != DemonstrationHold::Throughout)
+    j["demonstrations_hold"] = std::string(demonstration_hold_name(m.demonstrations_hold));  // likewise
   j["loop_functions"] = {{"library", m.loop_functions_library}, {"label", m.loop_functions_label}};
   return j;
 }
@@ -366,7 +368,7 @@ class Reader {
     MissionSettings& m = arena.mission;
     reject_unknown(*j, "/mission",
                    {"name", "objective", "robots", "length_s", "ticks_per_second", "seed", "obstacles_after_placement", "placement",
-                    "loop_functions"});
+                    "demonstrations_hold", "loop_functions"});
     text(*j, "name", "/mission", m.name);
     text(*j, "objective", "/mission", m.objective);
     integer(*j, "robots", "/mission", m.robots);
@@ -378,6 +380,10 @@ class Reader {
     text(*j, "placement", "/mission", placement);
     if (const auto named = placement_named(placement)) m.placement = *named;
     else error("/mission/placement", "unknown placement '" + placement + "' (expected: uniform, reference-grid)");
+    std::string hold(demonstration_hold_name(m.demonstrations_hold));
+    text(*j, "demonstrations_hold", "/mission", hold);
+    if (const auto named = demonstration_hold_named(hold)) m.demonstrations_hold = *named;
+    else error("/mission/demonstrations_hold", "unknown demonstrations_hold '" + hold + "' (expected: throughout, at-the-end)");
     if (const json* lf = field(*j, "loop_functions", "/mission", false); lf && expect_object(*lf, "/mission/loop_functions")) {
       reject_unknown(*lf, "/mission/loop_functions", {"library", "label"});
       text(*lf, "library", "/mission/loop_functions", m.loop_functions_library);

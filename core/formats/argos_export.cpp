@@ -71,6 +71,8 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
   set(mission, "next_id", std::to_string(arena.next_id));
   if (m.obstacles_after_placement) set(mission, "obstacles_after_placement", "true");
   if (m.placement != Placement::Uniform) set(mission, "placement", std::string(placement_name(m.placement)));
+  if (m.demonstrations_hold != DemonstrationHold::Throughout)
+    set(mission, "demonstrations_hold", std::string(demonstration_hold_name(m.demonstrations_hold)));
 
   const ArenaShape& s = arena.shape;
   auto shape = lf.append_child("arena_shape");

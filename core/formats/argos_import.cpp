@@ -280,6 +280,10 @@ class ArgosReader {
         if (const auto named = placement_named(placement)) m.placement = *named;
         else error(mission, std::string("attribute 'placement' of <mission> must be uniform or reference-grid, not '") + placement + "'");
       }
+      if (const char* hold = attr_text(mission, "demonstrations_hold", false)) {
+        if (const auto named = demonstration_hold_named(hold)) m.demonstrations_hold = *named;
+        else error(mission, std::string("attribute 'demonstrations_hold' of <mission> must be throughout or at-the-end, not '") + hold + "'");
+      }
       if (const char* objective = attr_text(mission, "objective", false)) m.objective = objective;
       if (auto v = integer(mission, "next_id", false); v && *v > 0 && *v < (1LL << 31)) arena.next_id = static_cast<ElementId>(*v);
     } else {

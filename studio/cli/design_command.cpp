@@ -337,7 +337,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
   conclude(o, report, write_design_json(result, context), stopped, summary, exit_code);
 }
 
-void design(const DesignOptions& o, int& exit_code) {
+void design(DesignOptions o, int& exit_code) {
   if (o.output.empty() && !o.json_lines) {
     std::cerr << "studio: design needs -o FILE, or --json-lines to have the result on stdout\n";
     exit_code = kExitBadInput;
@@ -353,6 +353,9 @@ void design(const DesignOptions& o, int& exit_code) {
   if (!o.objective.empty()) arena->mission.objective = o.objective;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
+  if (o.features_over.empty())
+    o.features_over = design::feature_timing_name(
+        design::default_features_over(*design::demo_cho_protocol_named(o.protocol), arena->mission.demonstrations_hold));
   const missions::ObjectiveInfo* info = missions::find_objective(arena->mission.objective);
   const bool demo = o.method == "demo-cho";
   if (!demo && !o.resume.empty()) {
@@ -406,7 +409,8 @@ void add_design(CLI::App& app, int& exit_code) {
                       "or late (their mean over the last " +
                       std::to_string(design::kLateFeatureMoments) +
                       " of those moments: being there from half-way on counts, the way there does not); "
-                      "default: run for --protocol incremental, end for thesis")
+                      "default: for --protocol incremental run, or late when the arena's demonstrations hold at-the-end "
+                      "(mission.demonstrations_hold); end for thesis")
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--test-type", o->test_type,
                   "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
@@ -465,11 +469,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start and "
                   "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
-  cmd->callback([o, &exit_code] {
-    if (o->features_over.empty())
-      o->features_over = design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(o->protocol)));
-    design(*o, exit_code);
-  });
+  cmd->callback([o, &exit_code] { design(*o, exit_code); });
 
   auto* parameters = app.add_subcommand("irace-parameters",
                                         "Print the AutoMoDe-Chocolate design space as an irace R package parameter file");

@@ -261,9 +261,12 @@ std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, c
   return std::nullopt;
 }
 
-void experiment(const ExperimentOptions& o, int& exit_code) {
+void experiment(ExperimentOptions o, int& exit_code) {
   auto arena = mission_arena(o.mission, exit_code);
   if (!arena) return;
+  if (o.features_over.empty())
+    o.settings.incremental_features_over =
+        design::default_features_over(design::DemoChoProtocol::Incremental, arena->mission.demonstrations_hold);
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!valid_or_report(o.mission, *arena, exit_code) || !runnable_or_report(o, *arena, exit_code)) return;
   const ExperimentHeader header{arena->mission.name, arena->mission.objective, text_digest(write_arena_json(*arena))};
@@ -420,7 +423,8 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
                   "both demo-cho methods: end (the final state's features), run (their mean over the run) or late (over its "
-                  "second half; as studio design --features-over); default: run for demo-cho, end for demo-cho-thesis")
+                  "second half; as studio design --features-over); default: end for demo-cho-thesis, and for demo-cho "
+                  "run, or late when the mission's demonstrations hold at-the-end")
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));

@@ -67,6 +67,9 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
   try {
     const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
     exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
+    // As the CLI's and the server's default: the protocol's timing for these demonstrations.
+    const design::FeatureTiming features_over = design::default_features_over(request.protocol, arena.mission.demonstrations_hold);
+    if (request.method == "demo-cho") target.settings.position_samples = design::position_samples(features_over);
     exec::ThreadPoolEvaluator pool(target, 0);
     {
       // Under the lock, so that cancel() never reaches a pool that is gone.
@@ -83,6 +86,7 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
       s.seed = request.seed;
       s.race_test = request.race_test;
       s.protocol = request.protocol;
+      s.features_over = features_over;
       if (info) s.objective_direction = info->direction;
       stopped = design::demonstration_cho(arena, pool, s, &observer).stopped;
     } else {

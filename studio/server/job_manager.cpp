@@ -122,7 +122,11 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
     s.features = it->get<std::string>();
   }
   // Stored jobs made before session 15 took the final state's features.
-  const std::string timing = stored ? "end" : std::string(design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(s.protocol))));
+  // A new job's default is the arena's (create), this one the protocol's for demonstrations that hold throughout.
+  const std::string timing =
+      stored ? "end"
+             : std::string(design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(s.protocol),
+                                                                                     DemonstrationHold::Throughout)));
   s.features_over = named_field(body, "features_over", timing, design::feature_timing_names());
   if (const auto it = body.find("test_type"); it != body.end()) {
     if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
@@ -297,8 +301,12 @@ Json JobManager::create(const Json& body) {
   }
   const auto arena = store_.arena(arena_it->get<std::int64_t>());
   if (!arena) throw ApiError(422, "invalid_job", "there is no arena " + std::to_string(arena_it->get<std::int64_t>()), "/arena_id");
-  const JobSettings settings = parse_settings(method, body);
-  job_arena(arena->json, settings);
+  JobSettings settings = parse_settings(method, body);
+  const Arena checked = job_arena(arena->json, settings);
+  // The incremental protocol's default timing is the demonstrations' own (mission.demonstrations_hold).
+  if (!body.contains("features_over"))
+    settings.features_over = design::feature_timing_name(
+        design::default_features_over(*design::demo_cho_protocol_named(settings.protocol), checked.mission.demonstrations_hold));
   {
     std::lock_guard lock(mutex_);
     if (queue_.size() >= options_.max_queued)

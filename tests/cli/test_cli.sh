@@ -224,6 +224,12 @@ expect_code 0 "demo-cho with features over the run" -- "$studio" design "$aac" -
 expect_text "$work/over.json" '"features_over": "run"' "the result says when its features were taken"
 expect_text "$work/demo-whole.json" '"features_over": "run"' "the incremental protocol's features are over the run by default"
 expect_text "$work/demo-thesis.json" '"features_over": "end"' "the thesis protocol's are at the end by default"
+homing="$src/assets/missions/homing.json"
+expect_code 0 "demo-cho on demonstrations that hold at the end" -- "$studio" design "$homing" --method demo-cho --iterations 1 --budget 100 --length 5 -o "$work/homing.json"
+expect_text "$work/homing.json" '"features_over": "late"' "the incremental protocol's features are over the run's second half when the demonstrations hold at the end"
+expect_code 0 "experiment on demonstrations that hold at the end" -- "$studio" experiment homing --methods demo-cho --designs 1 --iterations 1 --budget 80 --length 5 -o "$work/homing-experiment"
+grep -A3 '"features_over"' "$work/homing-experiment/experiment.json" | tr -d ' \n' | grep -q '"features_over":{"demo-cho":"late","demo-cho-thesis":"end"}' && pass ||
+  fail "an experiment's incremental timing follows the mission's demonstrations"
 [ "$(head -c 8 "$work/over.runs")" = SMSRUNS2 ] && pass || fail "a design with features over the run keeps their moments in its cache"
 expect_code 0 "demo-cho with features over the run's second half" -- "$studio" design "$aac" --method demo-cho --features-over late --iterations 1 --budget 100 --length 5 -o "$work/late.json"
 expect_text "$work/late.json" '"features_over": "late"' "the result says its features were over the run's second half"

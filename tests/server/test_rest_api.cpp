@@ -342,6 +342,23 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(api.get(evo_path + "/reward.png").error()["code"] == "not_demo_cho");
   CHECK(api.post(evo_path + "/cancel", json::object()).status == 202);
   CHECK(api.get("/api/v1/jobs/999/tplot.png").status == 404);
+
+  // Demonstrations that hold at the end: the incremental protocol's default is the run's second
+  // half, the thesis's stays the end; an explicit timing still wins.
+  REQUIRE(api.patch(base, json{{"mission", {{"demonstrations_hold", "at-the-end"}}}}, Api::at(2)).status == 200);
+  CHECK(api.get(base).body["arena"]["mission"]["demonstrations_hold"] == "at-the-end");
+  const auto timing_of = [&](json body) {
+    body.update(json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 1}, {"budget", 100}});
+    const Reply queued = api.post("/api/v1/jobs", body);
+    REQUIRE(queued.status == 202);
+    const std::string queued_path = "/api/v1/jobs/" + std::to_string(queued.body["id"].get<int>());
+    api.post(queued_path + "/cancel", json::object());
+    return queued.body["settings"]["features_over"].get<std::string>();
+  };
+  CHECK(timing_of(json::object()) == "late");
+  CHECK(timing_of(json{{"protocol", "thesis"}}) == "end");
+  CHECK(timing_of(json{{"features_over", "run"}}) == "run");
+  CHECK(api.patch(base, json{{"mission", {{"demonstrations_hold", "sometimes"}}}}, Api::at(3)).error()["path"] == "/mission/demonstrations_hold");
 }
 
 TEST_CASE("Build stores the arena as a named .argos on the server, and arenas carry their wall geometry") {

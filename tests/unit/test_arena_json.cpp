@@ -58,6 +58,8 @@ TEST_CASE("a short hand-written file gets defaults and fresh ids") {
   CHECK(arena.demonstrations[0].id == 2);
   CHECK(arena.demonstrations[0].name == "demo 1");
   CHECK(arena.next_id == 3);
+  CHECK(arena.mission.demonstrations_hold == DemonstrationHold::Throughout);  // not written: as every file before it existed
+  CHECK(write_arena_json(arena).find("demonstrations_hold") == std::string::npos);
 }
 
 TEST_CASE("JSON errors name the path of the bad field") {
@@ -101,6 +103,12 @@ TEST_CASE("JSON errors name the path of the bad field") {
     CHECK_FALSE(r.arena);
     CHECK(has_problem_at(r.problems, "/mission/placement"));
     CHECK(test::all(r.problems).find("unknown placement 'hexagonal' (expected: uniform, reference-grid)") != std::string::npos);
+  }
+  SUBCASE("a demonstrations_hold the studio does not know") {
+    const auto r = read(R"(, "mission": {"demonstrations_hold": "sometimes"})");
+    CHECK_FALSE(r.arena);
+    CHECK(has_problem_at(r.problems, "/mission/demonstrations_hold"));
+    CHECK(test::all(r.problems).find("unknown demonstrations_hold 'sometimes' (expected: throughout, at-the-end)") != std::string::npos);
   }
   SUBCASE("misspelt field") {
     const auto r = read(R"(, "patches": [{"kind": "disk", "center": [0, 0], "diamter": 0.5, "color": "black"}])");

@@ -598,6 +598,17 @@ TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stal
   for (std::size_t i = 1; i < fixed.events.size(); ++i) CHECK(fixed.events[i].simulations <= 300);
 }
 
+TEST_CASE("each protocol's default timing: the thesis's at the end, the incremental one's by when the demonstrations hold") {
+  using design::DemoChoProtocol, design::FeatureTiming;
+  CHECK(design::default_features_over(DemoChoProtocol::Thesis, DemonstrationHold::Throughout) == FeatureTiming::End);
+  CHECK(design::default_features_over(DemoChoProtocol::Thesis, DemonstrationHold::AtTheEnd) == FeatureTiming::End);
+  CHECK(design::default_features_over(DemoChoProtocol::Incremental, DemonstrationHold::Throughout) == FeatureTiming::Run);
+  CHECK(design::default_features_over(DemoChoProtocol::Incremental, DemonstrationHold::AtTheEnd) == FeatureTiming::Late);
+  for (const auto h : {DemonstrationHold::Throughout, DemonstrationHold::AtTheEnd})
+    CHECK(demonstration_hold_named(demonstration_hold_name(h)) == h);
+  CHECK_FALSE(demonstration_hold_named("sometimes"));
+}
+
 TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);

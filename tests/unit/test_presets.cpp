@@ -23,6 +23,25 @@ TEST_CASE("the catalogue holds the seven missions") {
   }
 }
 
+TEST_CASE("a preset's demonstrations hold when its objective looks: throughout for the per-tick ones, at the end for the others") {
+  for (const PresetInfo& info : preset_catalog()) {
+    const Arena arena = *make_preset(info.key);
+    CAPTURE(info.key);
+    const bool end_time = missions::find_objective(arena.mission.objective)->timing == missions::Timing::EndTime;
+    CHECK(arena.mission.demonstrations_hold == (end_time ? DemonstrationHold::AtTheEnd : DemonstrationHold::Throughout));
+  }
+  // The files written before they did still name their arena by its fingerprint.
+  const std::vector<Arena> homing = preset_versions("homing");
+  REQUIRE(homing.size() == 2);
+  CHECK(homing[1].mission.demonstrations_hold == DemonstrationHold::Throughout);
+  const std::vector<Arena> cfa = preset_versions("cfa");
+  REQUIRE(cfa.size() == 3);
+  CHECK(cfa[2].mission.placement == Placement::Uniform);
+  CHECK(cfa[2].mission.demonstrations_hold == DemonstrationHold::Throughout);
+  CHECK(preset_versions("aac").size() == 2);
+  CHECK(preset_versions("sac").size() == 1);
+}
+
 TEST_CASE("preset geometry follows missions.md") {
   const Arena aac = *make_preset("aac");
   CHECK(floor_color_at(aac, {0, 0.6}) == FloorColor::Black);

@@ -177,6 +177,7 @@ test('Build saves the arena as a named .argos file, downloaded and stored on the
   await page.setInputFiles('#open-file', `${sourceDir}assets/missions/cfa.argos`);
   await page.waitForFunction(() => /Opened cfa\.argos/.test(document.querySelector('#toast').textContent));
   assert.equal(await page.inputValue('#arena-name'), 'CFA');
+  assert.equal(await page.inputValue('#arena-demonstrations-hold'), 'at-the-end');  // CFA looks at the final state
   // A file that is not an arena: a clear message, nothing opened.
   await page.setInputFiles('#open-file', { name: 'broken.argos', mimeType: 'application/xml', buffer: Buffer.from('<argos-configuration><arena') });
   await page.waitForSelector('#toast.error');
@@ -297,6 +298,11 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.selectOption('#design-test', 't-test');
   // Each protocol brings its default timing of the features: over the run, at the end for the thesis's.
   assert.equal(await page.inputValue('#design-features-over'), 'run');
+  // ... and the arena's demonstrations: those that hold at the end take the run's second half.
+  await page.click('summary:has-text("Arena")');
+  await page.selectOption('#arena-demonstrations-hold', 'at-the-end');
+  await serverArena(server, id, (a) => a.arena.mission.demonstrations_hold === 'at-the-end');
+  assert.equal(await page.inputValue('#design-features-over'), 'late');
   await page.selectOption('#design-protocol', 'thesis');
   assert.equal(await page.inputValue('#design-features-over'), 'end');
   await page.selectOption('#design-features-over', 'run');

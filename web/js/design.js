@@ -21,8 +21,11 @@ export class DesignPanel {
     this.el.resume.onclick = () => this.resume().catch((e) => notify(e.message, 'error'));
     this.el.simulate.onclick = () => this.simulateBest().catch((e) => notify(e.message, 'error'));
     this.el.axis.onchange = () => this.update();
-    // Each protocol's default timing (the server's too): the incremental one over the run, the thesis's at the end.
-    this.el.protocol.onchange = () => { this.el.featuresOver.value = this.el.protocol.value === 'thesis' ? 'end' : 'run'; };
+    // The timing follows the protocol and the arena's demonstrations (as the server's default)
+    // until the user chooses one; choosing a protocol sets its default again.
+    this.timingChosen = false;
+    this.el.featuresOver.onchange = () => { this.timingChosen = true; };
+    this.el.protocol.onchange = () => { this.timingChosen = false; this.update(); };
     this.el.rewardToggle.onchange = () => this.update();
     this.update();
   }
@@ -80,6 +83,12 @@ export class DesignPanel {
     this.update();
   }
 
+  // The server's default for this protocol and the open arena's demonstrations.
+  defaultTiming() {
+    if (this.el.protocol.value === 'thesis') return 'end';
+    return this.editor.doc?.mission?.demonstrations_hold === 'at-the-end' ? 'late' : 'run';
+  }
+
   update() {
     const job = this.job;
     const running = job && (job.status === 'queued' || job.status === 'running');
@@ -90,6 +99,7 @@ export class DesignPanel {
     this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
     this.el.protocol.disabled = this.el.method.value !== 'demo-cho';
     this.el.featuresOver.disabled = this.el.method.value !== 'demo-cho';
+    if (!this.timingChosen) this.el.featuresOver.value = this.defaultTiming();
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
     this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}${this.cacheText()}` : 'no design yet';

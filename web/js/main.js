@@ -185,6 +185,7 @@ function renderArenaPanel() {
   show('#arena-objective', doc.mission.objective);
   show('#arena-robots', doc.mission.robots);
   show('#arena-length', doc.mission.length_s);
+  show('#arena-demonstrations-hold', doc.mission.demonstrations_hold ?? 'throughout');
   show('#arena-shape', shapeName(doc.shape));
   $('#revision').textContent = `arena ${editor.arenaId}, revision ${editor.revision}`;
   const option = [...$('#arena-list').options].find((o) => Number(o.value) === editor.arenaId);
@@ -203,14 +204,16 @@ function wireArenaPanel(info) {
     const chosen = SHAPES[shape.value];
     editor.changeField('shape', (current) => ({ ...current, ...chosen }));
   };
+  const inputs = { length_s: 'length', demonstrations_hold: 'demonstrations-hold' };
   const mission = (key, parse) => () => {
-    const value = parse($(`#arena-${key === 'length_s' ? 'length' : key}`).value);
+    const value = parse($(`#arena-${inputs[key] ?? key}`).value);
     editor.changeField('mission', (current) => ({ ...current, [key]: value }));
   };
   $('#arena-name').onchange = mission('name', String);
   $('#arena-objective').onchange = mission('objective', String);
   $('#arena-robots').onchange = mission('robots', Number);
   $('#arena-length').onchange = mission('length_s', Number);
+  $('#arena-demonstrations-hold').onchange = mission('demonstrations_hold', String);
 }
 
 function renderDemonstrations() {
