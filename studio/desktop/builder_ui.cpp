@@ -500,7 +500,10 @@ void BuilderUi::arena_settings() {
   // What the demonstrations show: where the swarm should be throughout the run, or at its end
   // (Demonstration-Cho's default features follow it).
   int hold = arena_.mission.demonstrations_hold == DemonstrationHold::AtTheEnd ? 1 : 0;
-  if (ImGui::Combo("demonstrations hold", &hold, "throughout the run\0at the end\0")) {
+  ImGui::TextUnformatted("Demonstrations hold");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::Combo("##demonstrations hold", &hold, "throughout the run\0at the end\0")) {
     const DemonstrationHold chosen = hold == 1 ? DemonstrationHold::AtTheEnd : DemonstrationHold::Throughout;
     change([chosen](Arena& a) { a.mission.demonstrations_hold = chosen; },
            "demonstrations hold " + std::string(demonstration_hold_name(chosen)));
