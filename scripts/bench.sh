@@ -28,7 +28,9 @@
 #           on 2 cores)
 #   hull    where a Demonstration-Cho design's t stopped: per iteration, how many designs of
 #           other runs on the arena score above its support under its w, and the lowest t one
-#           of them gives (hull ARENA TARGET.json OTHER.json...; nothing is simulated)
+#           of them gives (hull [--controllers FILE] ARENA TARGET.json OTHER.json...; nothing
+#           is simulated but FILE's controllers, one --fsm-config a line: their distance to the
+#           demonstrations' features over 10 runs, and the t of everything pooled)
 #   startup how long commands take to start: --help, simulate of one tick and of one 120-s run,
 #           a snapshot, against /bin/true (startup [RUNS], default 50)
 set -euo pipefail

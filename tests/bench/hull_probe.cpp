@@ -3,7 +3,11 @@
 // made (their recorded expected features): how many of them score above the design's support
 // under w (each would have lowered t, section 4 of design-core.md), and the lowest t one of them
 // would give. When other runs' designs would lower t, irace did not find what the grammar holds.
-// Usage: hull_probe ARENA.json TARGET.json [OTHER.json ...]
+// With --controllers FILE (one --fsm-config a line, e.g. Objective-Cho's designs), each of them is
+// also simulated on 10 runs with the target's feature timing, and the probe prints how far its
+// expected features are from the demonstrations' and what t the hull of every design and
+// controller together gives: how low t can go with the controllers known to do the mission well.
+// Usage: hull_probe [--controllers FILE] ARENA.json TARGET.json [OTHER.json ...]
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -17,6 +21,8 @@
 #include "core/design/min_norm_point.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/exec/thread_pool_evaluator.hpp"
+#include "core/sim/run.hpp"
 
 using namespace sms;
 
@@ -50,13 +56,70 @@ struct Candidate {
   Eigen::VectorXd features;
 };
 
+std::vector<std::string> lines_of(const std::string& path) {
+  std::istringstream in(read_text(path));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  return lines;
+}
+
+// Each controller's expected features over 10 runs (seeds 1..10) with the target's timing, and
+// its mean score on the arena's objective over those runs.
+std::vector<std::pair<Candidate, double>> simulated(const Arena& arena, const design::FeatureMap& map, design::FeatureTiming timing,
+                                                    const std::vector<std::string>& controllers) {
+  constexpr int kRuns = 10;
+  exec::SimulationTarget target{arena, arena.mission.objective, sim::settings_for(arena)};
+  target.settings.position_samples = design::position_samples(timing);
+  exec::ThreadPoolEvaluator pool(target, 0);
+  std::vector<exec::Experiment> batch;
+  for (const std::string& c : controllers)
+    for (int r = 1; r <= kRuns; ++r) batch.push_back({exec::ControllerKind::Pfsm, c, static_cast<std::uint64_t>(r)});
+  const std::vector<exec::Outcome> outcomes = pool.evaluate(batch);
+  std::vector<std::pair<Candidate, double>> out;
+  for (std::size_t k = 0; k < controllers.size(); ++k) {
+    std::vector<Eigen::VectorXd> runs;
+    double score = 0;
+    for (int r = 0; r < kRuns; ++r) {
+      const exec::Outcome& o = outcomes[k * kRuns + static_cast<std::size_t>(r)];
+      runs.push_back(design::run_features(map, timing, o.final_positions, o.earlier_positions));
+      score += o.score / kRuns;
+    }
+    out.push_back({{"controller " + std::to_string(k + 1), design::mean_features(runs)}, score});
+  }
+  return out;
+}
+
+// The controllers' distances to the demonstrations' features, in all and per block of n robot
+// values (each patch's, then the neighbours': features.hpp), and the t of everything pooled.
+void report_controllers(const Eigen::VectorXd& expert, std::size_t robots, const std::vector<std::pair<Candidate, double>>& controllers,
+                        std::vector<Eigen::VectorXd> pooled) {
+  const Eigen::Index n = static_cast<Eigen::Index>(robots);
+  std::printf("%14s %12s %12s  per block\n", "controller", "score", "||mu - mu_E||");
+  for (const auto& [c, score] : controllers) {
+    const Eigen::VectorXd gap = c.features - expert;
+    std::printf("%14s %12.1f %12.4f ", c.name.c_str(), score, gap.norm());
+    for (Eigen::Index b = 0; n > 0 && (b + 1) * n <= gap.size(); ++b) std::printf(" %7.4f", gap.segment(b * n, n).norm());
+    std::printf("\n");
+    pooled.push_back(c.features);
+  }
+  std::printf("t of the hull of every design and controller: %.4f (%zu points)\n", design::max_margin(expert, pooled).t, pooled.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
+  std::string controllers_file;
+  if (argc > 2 && std::string(argv[1]) == "--controllers") {
+    controllers_file = argv[2];
+    argv += 2;
+    argc -= 2;
+  }
   if (argc < 3) {
-    std::cerr << "usage: hull_probe ARENA.json TARGET.json [OTHER.json ...]\n";
+    std::cerr << "usage: hull_probe [--controllers FILE] ARENA.json TARGET.json [OTHER.json ...]\n";
     return 2;
   }
+  const std::vector<std::string> controllers = controllers_file.empty() ? std::vector<std::string>{} : lines_of(controllers_file);
   const ArenaReadResult read = read_arena_json(read_text(argv[1]));
   if (!read.arena || read.arena->demonstrations.empty()) throw std::runtime_error(std::string(argv[1]) + ": not an arena with demonstrations");
   const Arena& arena = *read.arena;
@@ -91,6 +154,10 @@ int main(int argc, char** argv) try {
       if (const double t = design::max_margin(expert, grown).t; t < lowest) lowest = t, with = c.name;
     }
     std::printf("%9d %9.4f %14d %10.4f  %s\n", e.iteration, margin.t, better, lowest, with.c_str());
+  }
+  if (!controllers.empty()) {
+    for (const Candidate& c : others) hull.push_back(c.features);
+    report_controllers(expert, arena.demonstrations[0].robots.size(), simulated(arena, map, target.settings.features_over, controllers), hull);
   }
   return 0;
 } catch (const std::exception& e) {
