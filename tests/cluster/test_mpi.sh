@@ -142,11 +142,14 @@ if [ -n "$port" ]; then
     fail "the mpirun job's designs differ from the command line's"
   fi
   curl -s -X POST "$api/jobs" -d '{"method": "chocolate", "arena_id": 1, "budget": 20000, "seed": 2, "length_s": 10}' >/dev/null
-  for _ in $(seq 600); do curl -s "$api/jobs/2" | grep -q '"event_count": *[1-9]' && break; sleep 0.1; done
+  # Its first event (irace's first iteration, about 3 s idle) is slow with three busy-polling
+  # ranks on a loaded machine: up to 180 s, as wait_job.
+  for _ in $(seq 1800); do curl -s "$api/jobs/2" | grep -q '"event_count": *[1-9]' && break; sleep 0.1; done
   curl -s -X POST "$api/jobs/2/cancel" -d '' >/dev/null
   wait_job 2
   [ "$(job_field 2 status)" = cancelled ] && pass || fail "the cancelled mpirun job is $(job_field 2 status)"
-  curl -s "$api/jobs/2/result" | grep -q '"stopped": *true' && pass || fail "the cancelled mpirun job has no partial result"
+  curl -s "$api/jobs/2/result" | grep -q '"stopped": *true' && pass ||
+    fail "the cancelled mpirun job has no partial result: job $(curl -s "$api/jobs/2" | head -c 600); result $(curl -s "$api/jobs/2/result" | head -c 300)"
 else
   fail "the server did not start: $(cat "$work/serve.log")"
 fi
