@@ -59,7 +59,7 @@ code=$?
 # pid_of_rank OUTPUT RANK: the process of that rank in the job writing OUTPUT
 pid_of_rank() {
   for p in $(pgrep -f -- "$1"); do
-    if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then echo "$p"; return; fi
+    if grep -qx "OMPI_COMM_WORLD_RANK=$2" <<<"$(tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null)"; then echo "$p"; return; fi
   done
 }
 # start_long OUTPUT [options]: a design long enough to be interfered with, in the background
@@ -143,12 +143,13 @@ if [ -n "$port" ]; then
   fi
   curl -s -X POST "$api/jobs" -d '{"method": "chocolate", "arena_id": 1, "budget": 20000, "seed": 2, "length_s": 10}' >/dev/null
   # Its first event (irace's first iteration, about 3 s idle) is slow with three busy-polling
-  # ranks on a loaded machine: up to 180 s, as wait_job.
-  for _ in $(seq 1800); do curl -s "$api/jobs/2" | grep -q '"event_count": *[1-9]' && break; sleep 0.1; done
+  # ranks on a loaded machine: up to 180 s, as wait_job. (grep reads whole answers here: under
+  # pipefail, `curl | grep -q` fails when grep quits before curl has written everything.)
+  for _ in $(seq 1800); do grep -q '"event_count": *[1-9]' <<<"$(curl -s "$api/jobs/2")" && break; sleep 0.1; done
   curl -s -X POST "$api/jobs/2/cancel" -d '' >/dev/null
   wait_job 2
   [ "$(job_field 2 status)" = cancelled ] && pass || fail "the cancelled mpirun job is $(job_field 2 status)"
-  curl -s "$api/jobs/2/result" | grep -q '"stopped": *true' && pass ||
+  grep -q '"stopped": *true' <<<"$(curl -s "$api/jobs/2/result")" && pass ||
     fail "the cancelled mpirun job has no partial result: job $(curl -s "$api/jobs/2" | head -c 600); result $(curl -s "$api/jobs/2/result" | head -c 300)"
 else
   fail "the server did not start: $(cat "$work/serve.log")"
