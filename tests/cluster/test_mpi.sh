@@ -142,9 +142,8 @@ if [ -n "$port" ]; then
     fail "the mpirun job's designs differ from the command line's"
   fi
   curl -s -X POST "$api/jobs" -d '{"method": "chocolate", "arena_id": 1, "budget": 20000, "seed": 2, "length_s": 10}' >/dev/null
-  # Its first event (irace's first iteration, about 3 s idle) is slow with three busy-polling
-  # ranks on a loaded machine: up to 180 s, as wait_job. (grep reads whole answers here: under
-  # pipefail, `curl | grep -q` fails when grep quits before curl has written everything.)
+  # Its first event comes about 3 s in when idle; up to 180 s here, as wait_job. grep reads whole
+  # answers: under pipefail, `curl | grep -q` fails when grep quits before curl has written all.
   for _ in $(seq 1800); do grep -q '"event_count": *[1-9]' <<<"$(curl -s "$api/jobs/2")" && break; sleep 0.1; done
   curl -s -X POST "$api/jobs/2/cancel" -d '' >/dev/null
   wait_job 2
