@@ -22,7 +22,7 @@ constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{Demo
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
-    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}};
+    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -456,12 +456,14 @@ class Loop {
     return instances_[k];
   }
 
-  // How the irace after iteration i starts: Restart and Widen are Continue after an iteration
-  // that lowered t; after one that did not, Restart is Elites and Widen itself.
+  // How the irace after iteration i starts: Restart, Widen and Fresh are Continue after an
+  // iteration that lowered t; after one that did not, Restart is Elites, Widen itself and Fresh None.
   WarmStart warm_start_after(int i) const {
-    if (s_.warm_start != WarmStart::Restart && s_.warm_start != WarmStart::Widen) return s_.warm_start;
+    const WarmStart warm = s_.warm_start;
+    if (warm != WarmStart::Restart && warm != WarmStart::Widen && warm != WarmStart::Fresh) return warm;
     if (last_progress_ == i) return WarmStart::Continue;
-    return s_.warm_start == WarmStart::Restart ? WarmStart::Elites : WarmStart::Widen;
+    if (warm == WarmStart::Restart) return WarmStart::Elites;
+    return warm == WarmStart::Widen ? WarmStart::Widen : WarmStart::None;
   }
 
   // What the next irace races first (design-core.md's configurations file), at most half of

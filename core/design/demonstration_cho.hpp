@@ -49,12 +49,14 @@ enum class WarmStart {
             // race with fresh uniform samples and models), since the continued race has stalled
   Widen,    // Continue while t falls; after an iteration that brought no lower t, the same elites
             // go on with irace's initial sampling models (full spreads, even probabilities)
+  Fresh,    // Continue while t falls; after an iteration that brought no lower t, None (a race from
+            // uniform samples alone: the thesis's own iteration), whose elites the next one continues
 };
-// "none", "elites", "archive", "models", "continue", "restart", "widen".
+// "none", "elites", "archive", "models", "continue", "restart", "widen", "fresh".
 std::string_view warm_start_name(WarmStart warm);
 std::optional<WarmStart> warm_start_named(std::string_view name);
 std::vector<std::string> warm_start_names();
-std::string warm_start_choices();  // "none, elites, archive, models, continue, restart or widen"
+std::string warm_start_choices();  // "none, elites, archive, models, continue, restart, widen or fresh"
 
 // Why a design ended.
 enum class DemoChoEnd {

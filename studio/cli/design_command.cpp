@@ -443,7 +443,8 @@ void add_design(CLI::App& app, int& exit_code) {
                   "(the cached controllers best under the new reward, among uniform samples), models (as archive, the last "
                   "elites with their models), restart (as continue while t falls, as elites after an iteration "
                   "that brought no lower t), widen (as continue, the elites going on with irace's initial sampling models "
-                  "after an iteration that brought no lower t) or none")
+                  "after an iteration that brought no lower t), fresh (as continue while t falls, as none after an iteration "
+                  "that brought no lower t) or none")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,

@@ -315,7 +315,8 @@ TEST_CASE("incremental Demonstration-Cho gives the same design with the cache of
 TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design, whatever its warm start") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen}) {
+  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen,
+                          design::WarmStart::Fresh}) {
     CAPTURE(design::warm_start_name(warm));
     design::DemoChoSettings settings = incremental(3);
     settings.budget_per_iteration = 300;
@@ -523,11 +524,11 @@ TEST_CASE("the incremental protocol's warm starts race what earlier iterations f
       for (std::size_t j = 1; j < i; ++j) CHECK(r.events[i].design != r.events[j].design);
 }
 
-TEST_CASE("the restart and widen warm starts go on like continue until an iteration brings no lower t, then search anew") {
+TEST_CASE("the restart, widen and fresh warm starts go on like continue until an iteration brings no lower t, then search anew") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
   std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
-  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen}) {
+  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh}) {
     design::DemoChoSettings settings = incremental(6);
     settings.budget_per_iteration = 300;
     settings.patience = 0;
@@ -540,13 +541,15 @@ TEST_CASE("the restart and widen warm starts go on like continue until an iterat
   while (stall < continued.size() && continued[stall].best_t < continued[stall - 1].best_t) ++stall;
   REQUIRE(stall + 1 < continued.size());  // at this budget the continued race stalls within six iterations
   CAPTURE(stall);
-  for (const auto warm : {design::WarmStart::Restart, design::WarmStart::Widen}) {
+  for (const auto warm : {design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh}) {
     CAPTURE(design::warm_start_name(warm));
     for (std::size_t i = 0; i <= stall; ++i) CHECK(events[warm][i].design == continued[i].design);
     CHECK(events[warm][stall + 1].design != continued[stall + 1].design);
   }
   // Widen's elites go on sampling around themselves (with full spreads): not a new uniform race.
   CHECK(events[design::WarmStart::Widen][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
+  // Fresh races uniform samples alone, without the elites Restart races again.
+  CHECK(events[design::WarmStart::Fresh][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
 }
 
 TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
@@ -613,7 +616,7 @@ TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
   for (const auto w : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models,
-                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen})
+                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh})
     CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
   for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
                        design::DemoChoEnd::Budget, design::DemoChoEnd::Stopped})
