@@ -12,20 +12,21 @@
 
 namespace sms::design {
 
-std::string_view feature_kind_name(FeatureKind kind) {
-  switch (kind) {
-    case FeatureKind::PatchesObstaclesNeighbours: return "final";
-    case FeatureKind::Patches: return "patches";
-    case FeatureKind::Hungarian: return "hungarian";
-  }
-  return "final";
+namespace {
+constexpr std::pair<FeatureKind, std::string_view> kKindNames[] = {{FeatureKind::PatchesObstaclesNeighbours, "final"},
+                                                                   {FeatureKind::Patches, "patches"},
+                                                                   {FeatureKind::Hungarian, "hungarian"},
+                                                                   {FeatureKind::PatchesInsideObstaclesNeighbours, "final-inside"}};
+// The kinds whose patch features see obstacles, and that end with the neighbour features.
+bool with_obstacles_and_neighbours(FeatureKind kind) {
+  return kind == FeatureKind::PatchesObstaclesNeighbours || kind == FeatureKind::PatchesInsideObstaclesNeighbours;
 }
+}  // namespace
 
-std::optional<FeatureKind> feature_kind_named(std::string_view name) {
-  for (FeatureKind k : {FeatureKind::PatchesObstaclesNeighbours, FeatureKind::Patches, FeatureKind::Hungarian})
-    if (feature_kind_name(k) == name) return k;
-  return std::nullopt;
-}
+std::string_view feature_kind_name(FeatureKind kind) { return name_in(kKindNames, kind); }
+std::optional<FeatureKind> feature_kind_named(std::string_view name) { return value_named(kKindNames, name); }
+std::vector<std::string> feature_kind_names() { return names_in(kKindNames); }
+std::string feature_kind_choices() { return choice_list(feature_kind_names()); }
 
 namespace {
 constexpr std::pair<FeatureTiming, std::string_view> kTimingNames[] = {
@@ -74,6 +75,11 @@ Eigen::VectorXd FeatureMap::features(const std::vector<Vec2>& positions) const {
       patch_features(positions, true, out);
       neighbour_features(positions, out);
       break;
+    case FeatureKind::PatchesInsideObstaclesNeighbours:
+      patch_features(positions, true, out);
+      inside_features(positions, out);
+      neighbour_features(positions, out);
+      break;
     case FeatureKind::Patches: patch_features(positions, false, out); break;
     case FeatureKind::Hungarian: hungarian_features(positions, out); break;
   }
@@ -100,7 +106,7 @@ void FeatureMap::patch_features(const std::vector<Vec2>& positions, bool with_ob
 FeatureMap::Prepared FeatureMap::prepare(const std::vector<Vec2>& positions) const {
   Prepared out{positions, {}};
   if (kind_ == FeatureKind::Hungarian) return out;
-  const bool with_obstacles = kind_ == FeatureKind::PatchesObstaclesNeighbours;
+  const bool with_obstacles = with_obstacles_and_neighbours(kind_);
   for (const FloorPatch& patch : arena_.patches) {
     auto& entries = out.patch_entries.emplace_back();
     for (const Vec2& p : positions) {
@@ -115,7 +121,7 @@ Eigen::VectorXd FeatureMap::features_moved(const Prepared& prepared, std::size_t
   std::vector<Vec2> moved = prepared.positions;
   moved.at(k) = p;
   if (kind_ == FeatureKind::Hungarian) return features(moved);
-  const bool with_obstacles = kind_ == FeatureKind::PatchesObstaclesNeighbours;
+  const bool with_obstacles = with_obstacles_and_neighbours(kind_);
   std::vector<double> out;
   std::vector<std::pair<std::pair<double, std::size_t>, double>> order;  // ((distance, robot), value): features()' sort key
   for (std::size_t a = 0; a < arena_.patches.size(); ++a) {
@@ -132,8 +138,18 @@ Eigen::VectorXd FeatureMap::features_moved(const Prepared& prepared, std::size_t
     std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
     for (const auto& entry : order) out.push_back(entry.second);
   }
+  if (kind_ == FeatureKind::PatchesInsideObstaclesNeighbours) inside_features(moved, out);
   if (with_obstacles) neighbour_features(moved, out);
   return Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+// Per patch, robots in the patch features' order (inside ones first, at distance 0): 1 on it.
+void FeatureMap::inside_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {
+  for (const FloorPatch& patch : arena_.patches) {
+    const auto on = std::count_if(positions.begin(), positions.end(), [&](const Vec2& p) { return contains(patch.area, p); });
+    out.insert(out.end(), static_cast<std::size_t>(on), 1.0);
+    out.insert(out.end(), positions.size() - static_cast<std::size_t>(on), 0.0);
+  }
 }
 
 void FeatureMap::neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {

@@ -399,8 +399,10 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"chocolate", "evostick", "demo-cho"}))
       ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "demo-cho: iterations N")->check(CLI::Range(1, 10000))->capture_default_str();
-  cmd->add_option("--features", o->features, "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3) or hungarian (6.1)")
-      ->check(CLI::IsMember({"final", "patches", "hungarian"}))
+  cmd->add_option("--features", o->features,
+                  "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3), hungarian (6.1) or final-inside (final, and per "
+                  "patch which robots are on it: tells a robot on a patch from one beside it; not the thesis's)")
+      ->check(CLI::IsMember(design::feature_kind_names()))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
                   "demo-cho: end (a run's features are those of its final state, as the thesis), run (their mean over " +

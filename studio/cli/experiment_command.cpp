@@ -32,7 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "continue", features_over;  // features_over empty: each protocol's
+  std::string test_type = "F-test", warm_start = "continue", features = "final", features_over;  // features_over empty: each protocol's
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
@@ -421,6 +421,9 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--warm-start", o->warm_start, "demo-cho: what each irace races first (as studio design --warm-start)")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
+  cmd->add_option("--features", o->features, "both demo-cho methods: the feature kind (as studio design --features)")
+      ->check(CLI::IsMember(design::feature_kind_names()))
+      ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
                   "both demo-cho methods: end (the final state's features), run (their mean over the run) or late (over its "
                   "second half; as studio design --features-over); default: end for demo-cho-thesis, and for demo-cho "
@@ -446,6 +449,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.warm_start = *design::warm_start_named(o->warm_start);
+    o->settings.features = *design::feature_kind_named(o->features);
     if (!o->features_over.empty())
       o->settings.incremental_features_over = o->settings.thesis_features_over = *design::feature_timing_named(o->features_over);
     if (const std::string why = design::experiment_methods_problem(o->methods); !why.empty()) {

@@ -118,7 +118,7 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
   if (const auto it = body.find("features"); it != body.end()) {
     if (!it->is_string() || !design::feature_kind_named(it->get<std::string>()))
-      throw ApiError(422, "invalid_job", "features must be \"final\", \"patches\" or \"hungarian\"", "/features");
+      throw ApiError(422, "invalid_job", "features must be " + design::feature_kind_choices(), "/features");
     s.features = it->get<std::string>();
   }
   // Stored jobs made before session 15 took the final state's features.

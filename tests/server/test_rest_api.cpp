@@ -220,12 +220,15 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
                                                                                 {"epsilon", -0.5},
                                                                                 {"epsilon", "small"},
                                                                                 {"features_over", "final"},
-                                                                                {"features_over", 1}}) {
+                                                                                {"features_over", 1},
+                                                                                {"features", "inside"}}) {
     CAPTURE(field);
     const Reply bad = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {field, value}});
     expect(bad, 422, "invalid_job");
     CHECK(bad.error()["path"] == "/" + field);
   }
+  const Reply unknown_kind = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {"features", "inside"}});
+  CHECK(unknown_kind.error()["message"].get<std::string>().find("final-inside") != std::string::npos);
   // A held-out score needs an objective, which Demonstration-Cho itself does not.
   const Reply unscored = api.post("/api/v1/arenas", json{{"preset", "aac"}});
   const std::string unscored_path = "/api/v1/arenas/" + std::to_string(unscored.body["id"].get<int>());
