@@ -23,6 +23,7 @@ constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{Demo
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
     {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"}};
+constexpr std::pair<ProgressTest, std::string_view> kProgressNames[] = {{ProgressTest::Lower, "lower"}, {ProgressTest::Epsilon, "epsilon"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -43,6 +44,9 @@ std::vector<std::string> warm_start_names() { return names_in(kWarmStartNames); 
 std::string warm_start_choices() { return choice_list(warm_start_names()); }
 std::string_view warm_start_name(WarmStart warm) { return name_in(kWarmStartNames, warm); }
 std::optional<WarmStart> warm_start_named(std::string_view name) { return value_named(kWarmStartNames, name); }
+std::string_view progress_test_name(ProgressTest test) { return name_in(kProgressNames, test); }
+std::optional<ProgressTest> progress_test_named(std::string_view name) { return value_named(kProgressNames, name); }
+std::vector<std::string> progress_test_names() { return names_in(kProgressNames); }
 std::string_view demo_cho_end_name(DemoChoEnd end) { return name_in(kEndNames, end); }
 std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name) { return value_named(kEndNames, name); }
 
@@ -117,6 +121,15 @@ constexpr int kEvaluationsPerSimulation = 10;
 
 // t fell: by more than the max-margin solver's rounding.
 bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
+
+// Whether t is progress under the design's test, against `since`, the t of the last iteration
+// that made progress (t never rises, so under Lower that is the lowest so far; under Epsilon
+// small steps add up until they pass epsilon). The thesis's loop, which neither stops nor
+// changes its races, has only Lower.
+bool progressed(const DemoChoSettings& s, double epsilon, double t, double since) {
+  const bool beyond_epsilon = s.protocol == DemoChoProtocol::Incremental && s.progress == ProgressTest::Epsilon;
+  return lower(beyond_epsilon ? t + epsilon : t, since);
+}
 
 // The loop's stopping rule after iteration i with t, the last iteration that lowered t being
 // last_progress and `spent` the simulations of the iterations so far.
@@ -235,7 +248,7 @@ class Loop {
     event.t = margin.t;
     event.w_norm = margin.w.norm();
     event.design = design;
-    if (result.best_design.empty() || lower(margin.t, result.best_t)) last_progress_ = i;
+    note_progress(i, margin.t, result.best_design.empty());
     if (result.best_design.empty() || margin.t < result.best_t) {
       result.best_design = design;
       result.best_t = margin.t;
@@ -346,7 +359,7 @@ class Loop {
     if (std::abs(margin.t - e.t) > 1e-9 * std::max(1.0, std::abs(e.t)))
       refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
              std::to_string(margin.t) + "): it was made on another arena or with other features");
-    if (result.best_design.empty() || lower(margin.t, result.best_t)) last_progress_ = static_cast<int>(k);
+    note_progress(static_cast<int>(k), margin.t, result.best_design.empty());
     if (result.best_design.empty() || margin.t < result.best_t) {
       result.best_design = e.design;
       result.best_t = margin.t;
@@ -355,6 +368,13 @@ class Loop {
     if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
     result.events.push_back(e);
     return margin;
+  }
+
+  // Iteration i's t: progress when it is the first, or passes the design's progress test.
+  void note_progress(int i, double t, bool first) {
+    if (!first && !progressed(s_, epsilon_, t, progress_t_)) return;
+    last_progress_ = i;
+    progress_t_ = t;
   }
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
@@ -561,7 +581,8 @@ class Loop {
   std::vector<std::string> generated_designs_;
   int used_ = 0;
   int planned_ = 0;
-  int last_progress_ = 0;  // the last iteration whose t was lower than every earlier one
+  int last_progress_ = 0;  // the last iteration that made progress (ProgressTest), and its t
+  double progress_t_ = 0;
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.
@@ -589,13 +610,12 @@ DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, 
 
 std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const DemoChoSettings& settings, double epsilon) {
   if (result.events.empty()) return std::nullopt;
-  // As the loop tracks them: t's best so far, and the last iteration that lowered it.
-  double best = result.events.front().t;
+  // As the loop tracks them: the last iteration that made progress, and its t.
+  double progress_t = result.events.front().t;
   int last_progress = result.events.front().iteration;
   long spent = 0;
   for (const DemoChoEvent& e : result.events) {
-    if (lower(e.t, best)) last_progress = e.iteration;
-    best = std::min(best, e.t);
+    if (progressed(settings, epsilon, e.t, progress_t)) last_progress = e.iteration, progress_t = e.t;
     spent += e.simulations;
   }
   const DemoChoEvent& last = result.events.back();

@@ -58,12 +58,23 @@ std::optional<WarmStart> warm_start_named(std::string_view name);
 std::vector<std::string> warm_start_names();
 std::string warm_start_choices();  // "none, elites, archive, models, continue, restart, widen or fresh"
 
+// What an iteration must do to t to count as progress: for --patience, for --stall-growth, and
+// for the warm starts that change after an iteration with no progress (restart, widen, fresh).
+enum class ProgressTest {
+  Lower,    // any lower t (beyond the max-margin solver's rounding)
+  Epsilon,  // t lower by more than epsilon: a step within the demonstrations' own uncertainty is a stall
+};
+// "lower", "epsilon".
+std::string_view progress_test_name(ProgressTest test);
+std::optional<ProgressTest> progress_test_named(std::string_view name);
+std::vector<std::string> progress_test_names();
+
 // Why a design ended.
 enum class DemoChoEnd {
   Iterations,  // it ran the N iterations asked for
   Matched,     // t = 0: the demonstrations' features are in the hull of the designs'
   Converged,   // t <= epsilon (Abbeel and Ng's criterion)
-  NoProgress,  // `patience` iterations in a row brought no lower t
+  NoProgress,  // `patience` iterations in a row brought no progress (ProgressTest)
   Budget,      // its N x B simulations are spent (a budget that grows after stalls uses them sooner)
   Stopped,     // a stop was requested; the design can be resumed
 };
@@ -92,7 +103,8 @@ struct DemoChoSettings {
   // End when t <= epsilon; unset, epsilon is the demonstrations' own standard error (the
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;
-  int patience = 3;  // end after this many iterations in a row with no lower t (0: never)
+  int patience = 3;  // end after this many iterations in a row with no progress (0: never)
+  ProgressTest progress = ProgressTest::Lower;
   // After s iterations in a row that brought no lower t, the next iteration's budget is
   // B * stall_growth^s (B again once t falls), within the design's N x B simulations (and the
   // first design's feature runs): a race that stalled searches longer rather than stops (1:

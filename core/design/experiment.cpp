@@ -138,6 +138,7 @@ class Protocol {
     demo.warm_start = s_.warm_start;
     demo.epsilon = s_.epsilon;
     demo.patience = s_.patience;
+    demo.progress = s_.progress;
     demo.stall_growth = s_.stall_growth;
     return demo;
   }

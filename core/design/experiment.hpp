@@ -34,6 +34,7 @@ struct ExperimentSettings {
   WarmStart warm_start = WarmStart::Continue;
   std::optional<double> epsilon;
   int patience = 3;
+  ProgressTest progress = DemoChoSettings{}.progress;
   double stall_growth = DemoChoSettings{}.stall_growth;
   // The methods to run, in any order (they run in kExperimentMethods' order): all four unless
   // a comparison needs fewer, e.g. one Demonstration-Cho variant beside an earlier experiment.

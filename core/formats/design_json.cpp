@@ -149,6 +149,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
     out["epsilon"] = r.epsilon;
     out["epsilon_default"] = !s.epsilon.has_value();
     out["patience"] = s.patience;
+    out["progress"] = std::string(design::progress_test_name(s.progress));
     out["stall_growth"] = s.stall_growth;
   }
   int evaluations = 0, hits = 0;
@@ -222,7 +223,10 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
     bool epsilon_default = true;
     if (!field(doc, "", "epsilon", &json::is_number, "a number", file.result.epsilon, error) ||
         !field(doc, "", "epsilon_default", &json::is_boolean, "true or false", epsilon_default, error) ||
-        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
+        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error) ||
+        // Written before session 21: any lower t was progress.
+        !json_fields::named_setting(doc, "progress", "lower", design::progress_test_named,
+                                    "a progress test (" + design::choice_list(design::progress_test_names()) + ")", s.progress, error))
       return std::nullopt;
     // Written before session 13: every iteration had the budget B.
     s.stall_growth = 1;

@@ -80,6 +80,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"warm_start", std::string(design::warm_start_name(s.warm_start))},
                              {"epsilon", s.epsilon ? nlohmann::ordered_json(*s.epsilon) : nlohmann::ordered_json("demonstrations")},
                              {"patience", s.patience},
+                             {"progress", std::string(design::progress_test_name(s.progress))},
                              {"stall_growth", s.stall_growth},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
@@ -269,7 +270,10 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (version >= 2) {
     if (!named_setting(doc, "warm_start", std::string(design::warm_start_name(design::ExperimentSettings{}.warm_start)), design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
                        s.warm_start, error) ||
-        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
+        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error) ||
+        // Written before session 21: any lower t was progress.
+        !named_setting(doc, "progress", "lower", design::progress_test_named,
+                       "a progress test (" + design::choice_list(design::progress_test_names()) + ")", s.progress, error))
       return std::nullopt;
     // Written before session 13: every iteration had the budget B.
     s.stall_growth = 1;

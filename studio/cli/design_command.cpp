@@ -46,6 +46,7 @@ struct DesignOptions {
   std::string protocol = "incremental", warm_start = "continue";
   std::optional<double> epsilon;
   int patience = 3;
+  std::string progress = "lower";
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;
   std::string cache;  // the run cache file (default: beside -o)
@@ -156,6 +157,9 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
   if (s.protocol == design::DemoChoProtocol::Incremental && was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)),
                            std::string(design::warm_start_name(s.warm_start)));
+  if (s.protocol == design::DemoChoProtocol::Incremental && was.progress != s.progress)
+    return setting_differs("--progress", std::string(design::progress_test_name(was.progress)),
+                           std::string(design::progress_test_name(s.progress)));
   if (s.protocol == design::DemoChoProtocol::Incremental && was.stall_growth != s.stall_growth)
     return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
@@ -247,6 +251,7 @@ design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& a
   settings.warm_start = *design::warm_start_named(o.warm_start);
   settings.epsilon = o.epsilon;
   settings.patience = o.patience;
+  settings.progress = *design::progress_test_named(o.progress);
   settings.stall_growth = o.stall_growth;
   settings.serve_cached_runs = !o.no_cache;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
@@ -453,8 +458,14 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error, the "
                   "uncertainty of their mean features)")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
+  cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no progress (0: never)")
       ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--progress", o->progress,
+                  "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen "
+                  "and fresh warm starts: lower (any lower t) or epsilon (t lower by more than epsilon since the last "
+                  "progress: a step within the demonstrations' own uncertainty is a stall)")
+      ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();
   cmd->add_option("--stall-growth", o->stall_growth,
                   "demo-cho incremental: after s iterations in a row with no lower t, the next irace gets B x this^s "

@@ -32,7 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "continue", features = "final", features_over;  // features_over empty: each protocol's
+  std::string test_type = "F-test", warm_start = "continue", features = "final", progress = "lower", features_over;  // features_over empty: each protocol's
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
@@ -71,6 +71,8 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)), std::string(design::warm_start_name(s.warm_start)));
   if (was.patience != s.patience) return setting_differs("--patience", std::to_string(was.patience), std::to_string(s.patience));
+  if (was.progress != s.progress)
+    return setting_differs("--progress", std::string(design::progress_test_name(was.progress)), std::string(design::progress_test_name(s.progress)));
   if (was.stall_growth != s.stall_growth)
     return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.epsilon != s.epsilon) return setting_differs("--epsilon", epsilon_text(was.epsilon), epsilon_text(s.epsilon));
@@ -434,6 +436,9 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower or epsilon (as studio design --progress)")
+      ->check(CLI::IsMember(design::progress_test_names()))
+      ->capture_default_str();
   cmd->add_option("--stall-growth", o->settings.stall_growth,
                   "demo-cho: the budget growth after iterations with no lower t (as studio design --stall-growth)")
       ->check(CLI::Range(1.0, design::kMaxStallGrowth))
@@ -450,6 +455,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.warm_start = *design::warm_start_named(o->warm_start);
     o->settings.features = *design::feature_kind_named(o->features);
+    o->settings.progress = *design::progress_test_named(o->progress);
     if (!o->features_over.empty())
       o->settings.incremental_features_over = o->settings.thesis_features_over = *design::feature_timing_named(o->features_over);
     if (const std::string why = design::experiment_methods_problem(o->methods); !why.empty()) {

@@ -38,7 +38,7 @@ struct JobSettings {
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
-  std::string protocol = "incremental", warm_start = "continue";
+  std::string protocol = "incremental", warm_start = "continue", progress = "lower";
   int patience = 3;
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
@@ -53,6 +53,7 @@ struct JobSettings {
       if (protocol == "incremental") {
         out["warm_start"] = warm_start;
         out["patience"] = patience;
+        out["progress"] = progress;
         out["stall_growth"] = stall_growth;
         if (epsilon) out["epsilon"] = *epsilon;
       }
@@ -106,6 +107,7 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
   s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
+  s.progress = named_field(body, "progress", s.progress, design::progress_test_names());
   // Stored jobs made before session 13 gave every iteration the budget B.
   s.stall_growth = number_field(body, "stall_growth", stored ? 1.0 : s.stall_growth, 1, design::kMaxStallGrowth);
   if (const auto it = body.find("epsilon"); it != body.end()) {
@@ -295,7 +297,7 @@ Json JobManager::create(const Json& body) {
   for (const auto& [key, value] : body.items()) {
     static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
                                                    "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
-                                                   "patience", "epsilon",  "stall_growth", "features_over"};
+                                                   "patience", "epsilon",  "stall_growth", "features_over", "progress"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -473,6 +475,7 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   d.protocol = *design::demo_cho_protocol_named(s.protocol);
   d.warm_start = *design::warm_start_named(s.warm_start);
   d.patience = s.patience;
+  d.progress = *design::progress_test_named(s.progress);
   d.stall_growth = s.stall_growth;
   d.epsilon = s.epsilon;
   if (const auto* info = missions::find_objective(arena.mission.objective)) d.objective_direction = info->direction;
@@ -534,7 +537,7 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
       argv.push_back(word);
     if (s.protocol == "incremental") {
       for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience),
-                                      std::string("--stall-growth"), format_number(s.stall_growth)})
+                                      std::string("--progress"), s.progress, std::string("--stall-growth"), format_number(s.stall_growth)})
         argv.push_back(word);
       if (s.epsilon) {
         argv.push_back("--epsilon");

@@ -221,7 +221,9 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
                                                                                 {"epsilon", "small"},
                                                                                 {"features_over", "final"},
                                                                                 {"features_over", 1},
-                                                                                {"features", "inside"}}) {
+                                                                                {"features", "inside"},
+                                                                                {"progress", "faster"},
+                                                                                {"progress", 1}}) {
     CAPTURE(field);
     const Reply bad = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {field, value}});
     expect(bad, 422, "invalid_job");
@@ -288,7 +290,7 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(api.get(base + "/snapshot.png?revision=7").status == 404);
 
   REQUIRE(api.patch(base, json{{"mission", {{"length_s", 6.0}}}}, Api::at(1)).status == 200);
-  const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 2}, {"budget", 100}});
+  const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 2}, {"budget", 100}, {"progress", "epsilon"}});
   const std::string path = "/api/v1/jobs/" + std::to_string(job.body["id"].get<int>());
   for (int k = 0; k < 600 && api.get(path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(api.get(path).body["status"] == "finished");
@@ -307,6 +309,8 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
   CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
+  CHECK(api.get(path).body["settings"]["progress"] == "epsilon");
+  CHECK(json::parse(api.get(path + "/result").text)["progress"] == "epsilon");
   // The incremental protocol's features are over the run unless asked otherwise.
   CHECK(api.get(path).body["settings"]["features_over"] == "run");
   // Features at the end: recorded, and measured so (the same first design, other features).

@@ -469,6 +469,65 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
   }
 }
 
+TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they add up to more than it") {
+  design::DemoChoResult r;
+  const auto add = [&r](double t) {
+    design::DemoChoEvent e;
+    e.iteration = static_cast<int>(r.events.size());
+    e.t = t;
+    r.events.push_back(e);
+  };
+  design::DemoChoSettings s;
+  s.iterations = 10;
+  s.patience = 2;
+  for (const double t : {3.0, 2.0, 1.95, 1.9}) add(t);
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());  // every lower t is progress
+  s.progress = design::ProgressTest::Epsilon;
+  // 1.95 and 1.9 are within 0.1 of 2.0, the last progress: two stalls.
+  CHECK(design::demo_cho_end_after(r, s, 0.1) == design::DemoChoEnd::NoProgress);
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.04).has_value());  // with a smaller epsilon both count
+  s.patience = 3;
+  add(1.89);  // 0.11 below 2.0: the small steps add up to progress
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
+  for (const double t : {1.85, 1.82}) add(t);
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
+  add(1.80);  // three stalls since 1.89
+  CHECK(design::demo_cho_end_after(r, s, 0.1) == design::DemoChoEnd::NoProgress);
+  // The thesis's loop has no progress test but any lower t.
+  s.protocol = design::DemoChoProtocol::Thesis;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
+  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon})
+    CHECK(design::progress_test_named(design::progress_test_name(p)) == p);
+  CHECK_FALSE(design::progress_test_named("faster"));
+}
+
+TEST_CASE("under continue, the epsilon progress test changes only when the design stops") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(6);
+  settings.budget_per_iteration = 300;
+  settings.epsilon = 0.2;
+  const auto every = design::demonstration_cho(target.arena, pool, settings, nullptr);  // patience 0: all six iterations
+  REQUIRE(every.events.size() == 7);
+  settings.patience = 2;
+  settings.progress = design::ProgressTest::Epsilon;
+  // Where the rule ends the design, judged on the uninterrupted one's events.
+  design::DemoChoResult prefix;
+  std::size_t ends_after = 0;
+  for (; ends_after < every.events.size(); ++ends_after) {
+    design::add_event(prefix, every.events[ends_after]);
+    if (design::demo_cho_end_after(prefix, settings, 0.2)) break;
+  }
+  REQUIRE(ends_after + 1 < every.events.size());  // at this budget t has steps within 0.2
+  const auto beyond = design::demonstration_cho(target.arena, pool, settings, nullptr);
+  CHECK(beyond.end == design::DemoChoEnd::NoProgress);
+  REQUIRE(beyond.events.size() == ends_after + 1);
+  for (std::size_t i = 0; i < beyond.events.size(); ++i) CHECK(beyond.events[i].design == every.events[i].design);
+  // Under Lower the same steps are progress, and the design goes on past them.
+  settings.progress = design::ProgressTest::Lower;
+  CHECK(design::demonstration_cho(target.arena, pool, settings, nullptr).events.size() > beyond.events.size());
+}
+
 TEST_CASE("a saved design's end is judged under the settings it would go on with") {
   design::DemoChoResult r;
   const auto add = [&r](double t) {

@@ -126,6 +126,31 @@ TEST_CASE("an incremental result keeps its budget growth, and one written before
   }
 }
 
+TEST_CASE("an incremental result keeps its progress test, and one written before the test existed reads lower") {
+  design::DemoChoSettings s;
+  s.protocol = design::DemoChoProtocol::Incremental;
+  s.progress = design::ProgressTest::Epsilon;
+  s.warm_start = design::WarmStart::Fresh;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  const std::string text = write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"});
+  std::string error;
+  auto file = read_demo_cho_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.progress == design::ProgressTest::Epsilon);
+  CHECK(file->settings.warm_start == design::WarmStart::Fresh);
+  auto doc = nlohmann::json::parse(text);
+  doc.erase("progress");
+  file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.progress == design::ProgressTest::Lower);
+  doc["progress"] = "faster";
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error.find("/progress") != std::string::npos);
+  CHECK(error.find("lower or epsilon") != std::string::npos);
+}
+
 TEST_CASE("what is not a Demonstration-Cho result is refused with the field that is wrong") {
   const auto refused = [](const std::string& text) {
     std::string error;

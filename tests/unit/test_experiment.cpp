@@ -242,6 +242,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
   s.stall_growth = 2;
+  s.progress = design::ProgressTest::Epsilon;
   s.epsilon = 0.125;
   s.methods = {"evostick", "demo-cho-thesis", "demo-cho"};
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
@@ -261,6 +262,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);
   CHECK(file->settings.stall_growth == 2);
+  CHECK(file->settings.progress == design::ProgressTest::Epsilon);
   CHECK(file->settings.epsilon == 0.125);
   CHECK(file->settings.methods == std::vector<std::string>{"evostick", "demo-cho-thesis", "demo-cho"});
   CHECK(file->result.stopped);
