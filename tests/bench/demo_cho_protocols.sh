@@ -7,7 +7,7 @@
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
 # Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
 #        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--stall-growth G]
-#        [--progress lower|epsilon] [--threads T] [--features-over end|run]
+#        [--progress lower|epsilon] [--features KIND] [--threads T] [--features-over end|run]
 #        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
 studio=$1
@@ -15,7 +15,7 @@ dir=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
-iterations=10 budget=2000 evaluate=100 patience="" stall_growth="" progress="" threads="" features_over="" summary_only=0
+iterations=10 budget=2000 evaluate=100 patience="" stall_growth="" progress="" features="" threads="" features_over="" summary_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --summary) summary_only=1; shift; continue ;;
@@ -28,6 +28,7 @@ while [ $# -gt 0 ]; do
     --patience) patience=$2 ;;
     --stall-growth) stall_growth=$2 ;;
     --progress) progress=$2 ;;
+    --features) features=$2 ;;
     --threads) threads=$2 ;;
     --features-over) features_over=$2 ;;
     *) echo "demo_cho_protocols.sh: unknown option $1" >&2; exit 2 ;;
@@ -41,7 +42,7 @@ top() { sed -n "s/^ \"$2\": \\([-0-9.e+]*\\),\\{0,1\\}$/\\1/p" "$1" | head -1; }
 held_out_mean() { awk '/^ "held_out": \{/ {inside = 1} inside && /"mean":/ {gsub(/[",]/, "", $2); print $2; exit}' "$1"; }
 complete() { [ -f "$1" ] && grep -q '^ "stopped": false' "$1" && grep -q '^ "held_out"' "$1"; }
 
-echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${progress:+, progress $progress}; $(nproc) cores"
+echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${progress:+, progress $progress}${features:+, features $features}; $(nproc) cores"
 for seed in $seeds; do
   [ "$summary_only" = 1 ] && break
   for variant in $variants; do
@@ -54,6 +55,7 @@ for seed in $seeds; do
     [ -n "$progress" ] && [ "$variant" != thesis ] && args+=(--progress "$progress")
     [ -n "$threads" ] && args+=(--threads "$threads")
     [ -n "$features_over" ] && args+=(--features-over "$features_over")
+    [ -n "$features" ] && args+=(--features "$features")
     [ -f "$out" ] && args+=(--resume "$out")
     "$studio" "${args[@]}" >"$dir/$variant-$seed.out" 2>"$dir/$variant-$seed.log" || true
   done
