@@ -1371,15 +1371,16 @@ components:
         budget: {type: integer, minimum: 10, maximum: 10000000, description: 'Simulation runs (Demonstration-Cho: per iteration).'}
         seed: {type: integer, minimum: 0}
         iterations: {type: integer, minimum: 1, maximum: 10000, default: 10, description: Demonstration-Cho's N.}
-        features: {type: string, enum: [final, patches, hungarian], default: final}
+        features: {type: string, enum: [final, patches, hungarian, final-inside], default: final}
         features_over: {type: string, enum: [end, run, late], description: "Demonstration-Cho: a run's features are its final state's (end), their mean over 10 moments of the run (run) or over the last 5 of them (late, the run's second half). Default: end for the thesis protocol; for the incremental one run, or late when the arena's mission.demonstrations_hold is at-the-end."}
         test_type: {type: string, enum: [F-test, t-test, t-test-bonferroni, t-test-holm], default: F-test}
         length_s: {type: number, description: "The run length (absent or 0, the arena's)."}
         evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}
         evaluate_seed: {type: integer, minimum: 0, default: 100000}
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
-        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, none], default: continue}
+        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, fresh, none], default: continue}
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
+        progress: {type: string, enum: [lower, epsilon], default: lower, description: "What counts as progress for patience, stall_growth and the warm starts that change after a stall: any lower t, or t lower by more than epsilon since the last progress."}
         epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
         stall_growth: {type: number, minimum: 1, maximum: 16, description: The budget growth after iterations with no lower t.}
     JobSettings:
@@ -1397,6 +1398,7 @@ components:
         protocol: {type: string}
         warm_start: {type: string}
         patience: {type: integer}
+        progress: {type: string}
         stall_growth: {type: number}
         epsilon: {type: number}
         test_type: {type: string}
