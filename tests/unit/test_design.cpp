@@ -254,6 +254,14 @@ exec::RunCache cache_after(const exec::RunCache& cache, const design::DemoChoEve
   return std::move(*read.cache);
 }
 
+// A saved design's next event, with only its t: what the end rule reads.
+void add_iteration(design::DemoChoResult& r, double t) {
+  design::DemoChoEvent e;
+  e.iteration = static_cast<int>(r.events.size());
+  e.t = t;
+  r.events.push_back(e);
+}
+
 design::DemoChoSettings incremental(int iterations) {
   design::DemoChoSettings s = small_demo_cho(iterations, DemoChoProtocol::Incremental);
   s.patience = 0;  // run every iteration: the tests compare designs iteration by iteration
@@ -471,12 +479,7 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
 
 TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they add up to more than it") {
   design::DemoChoResult r;
-  const auto add = [&r](double t) {
-    design::DemoChoEvent e;
-    e.iteration = static_cast<int>(r.events.size());
-    e.t = t;
-    r.events.push_back(e);
-  };
+  const auto add = [&r](double t) { add_iteration(r, t); };
   design::DemoChoSettings s;
   s.iterations = 10;
   s.patience = 2;
@@ -530,12 +533,7 @@ TEST_CASE("under continue, the epsilon progress test changes only when the desig
 
 TEST_CASE("a saved design's end is judged under the settings it would go on with") {
   design::DemoChoResult r;
-  const auto add = [&r](double t) {
-    design::DemoChoEvent e;
-    e.iteration = static_cast<int>(r.events.size());
-    e.t = t;
-    r.events.push_back(e);
-  };
+  const auto add = [&r](double t) { add_iteration(r, t); };
   for (const double t : {3.0, 1.0, 1.0, 1.0}) add(t);
   design::DemoChoSettings s;
   s.iterations = 10;
