@@ -1378,7 +1378,7 @@ components:
         evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}
         evaluate_seed: {type: integer, minimum: 0, default: 100000}
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
-        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, fresh, none], default: continue}
+        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, fresh, alternate, none], default: continue}
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
         progress: {type: string, enum: [lower, epsilon], default: lower, description: "What counts as progress for patience, stall_growth and the warm starts that change after a stall: any lower t, or t lower by more than epsilon since the last progress."}
         epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}

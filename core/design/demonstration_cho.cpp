@@ -22,7 +22,8 @@ constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{Demo
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
 constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
-    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"}};
+    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"},
+    {WarmStart::Alternate, "alternate"}};
 constexpr std::pair<ProgressTest, std::string_view> kProgressNames[] = {{ProgressTest::Lower, "lower"}, {ProgressTest::Epsilon, "epsilon"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
@@ -423,6 +424,7 @@ class Loop {
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
       const WarmStart warm = warm_start_after(iteration);
+      if (s_.warm_start == WarmStart::Alternate) pause_or_resume(warm, iteration);
       irace.start = warm_start(warm, w, irace);
       if ((warm == WarmStart::Continue || warm == WarmStart::Widen) && !irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
@@ -476,14 +478,34 @@ class Loop {
     return instances_[k];
   }
 
-  // How the irace after iteration i starts: Restart, Widen and Fresh are Continue after an
-  // iteration that lowered t; after one that did not, Restart is Elites, Widen itself and Fresh None.
+  // How the irace after iteration i starts: Restart, Widen, Fresh and Alternate are Continue after
+  // an iteration that made progress; after one that did not, Restart is Elites, Widen itself and
+  // Fresh None. Alternate is None after a continued race and Continue (the paused race) after a
+  // fresh one.
   WarmStart warm_start_after(int i) const {
     const WarmStart warm = s_.warm_start;
-    if (warm != WarmStart::Restart && warm != WarmStart::Widen && warm != WarmStart::Fresh) return warm;
+    if (warm != WarmStart::Restart && warm != WarmStart::Widen && warm != WarmStart::Fresh && warm != WarmStart::Alternate) return warm;
     if (last_progress_ == i) return WarmStart::Continue;
     if (warm == WarmStart::Restart) return WarmStart::Elites;
+    if (warm == WarmStart::Alternate) return paused_elites_ ? WarmStart::Continue : WarmStart::None;
     return warm == WarmStart::Widen ? WarmStart::Widen : WarmStart::None;
+  }
+
+  // Alternate's bookkeeping before a race: a fresh race pauses the continued race's elites and
+  // models; the race after a fresh one that made no progress takes them back. After a fresh race
+  // that made progress, the paused race is dropped: the fresh race's elites are the ones to go on.
+  void pause_or_resume(WarmStart next, int i) {
+    if (next == WarmStart::None) {
+      paused_elites_ = last_elites_;
+      paused_models_ = last_models_;
+      return;
+    }
+    if (paused_elites_ && last_progress_ != i) {
+      last_elites_ = std::move(*paused_elites_);
+      last_models_ = std::move(paused_models_);
+    }
+    paused_elites_.reset();
+    paused_models_.clear();
   }
 
   // What the next irace races first (design-core.md's configurations file), at most half of
@@ -596,6 +618,8 @@ class Loop {
   std::unordered_set<std::uint64_t> instance_set_;
   std::vector<std::string> last_elites_;  // the last irace's final elites, best first, and their models
   std::vector<SamplingModel> last_models_;
+  std::optional<std::vector<std::string>> paused_elites_;  // Alternate: the continued race a fresh race paused
+  std::vector<SamplingModel> paused_models_;
   const DemoChoResult* replay_ = nullptr;  // the saved design being made again, until its last event
 };
 

@@ -51,15 +51,18 @@ enum class WarmStart {
             // go on with irace's initial sampling models (full spreads, even probabilities)
   Fresh,    // Continue while t falls; after an iteration that brought no lower t, None (a race from
             // uniform samples alone: the thesis's own iteration), whose elites the next one continues
+  Alternate,// as Fresh, but the stalled continued race is paused, not dropped: after a fresh race that
+            // brings no progress it goes on from its own elites and models (a pause, not an end)
 };
-// "none", "elites", "archive", "models", "continue", "restart", "widen", "fresh".
+// "none", "elites", "archive", "models", "continue", "restart", "widen", "fresh", "alternate".
 std::string_view warm_start_name(WarmStart warm);
 std::optional<WarmStart> warm_start_named(std::string_view name);
 std::vector<std::string> warm_start_names();
-std::string warm_start_choices();  // "none, elites, archive, models, continue, restart, widen or fresh"
+std::string warm_start_choices();  // "none, elites, archive, models, continue, restart, widen, fresh or alternate"
 
 // What an iteration must do to t to count as progress: for --patience, for --stall-growth, and
-// for the warm starts that change after an iteration with no progress (restart, widen, fresh).
+// for the warm starts that change after an iteration with no progress (restart, widen, fresh,
+// alternate).
 enum class ProgressTest {
   Lower,    // any lower t (beyond the max-margin solver's rounding)
   Epsilon,  // t lower by more than epsilon: a step within the demonstrations' own uncertainty is a stall

@@ -451,7 +451,8 @@ void add_design(CLI::App& app, int& exit_code) {
                   "elites with their models), restart (as continue while t falls, as elites after an iteration "
                   "that brought no lower t), widen (as continue, the elites going on with irace's initial sampling models "
                   "after an iteration that brought no lower t), fresh (as continue while t falls, as none after an iteration "
-                  "that brought no lower t) or none")
+                  "that brought no lower t), alternate (as fresh, except that after a fresh race with no progress the "
+                  "paused continued race goes on from its own elites and models) or none")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
@@ -462,8 +463,8 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--progress", o->progress,
-                  "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen "
-                  "and fresh warm starts: lower (any lower t) or epsilon (t lower by more than epsilon since the last "
+                  "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen, "
+                  "fresh and alternate warm starts: lower (any lower t) or epsilon (t lower by more than epsilon since the last "
                   "progress: a step within the demonstrations' own uncertainty is a stall)")
       ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();

@@ -324,7 +324,7 @@ TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to t
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
   for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen,
-                          design::WarmStart::Fresh}) {
+                          design::WarmStart::Fresh, design::WarmStart::Alternate}) {
     CAPTURE(design::warm_start_name(warm));
     design::DemoChoSettings settings = incremental(3);
     settings.budget_per_iteration = 300;
@@ -609,6 +609,32 @@ TEST_CASE("the restart, widen and fresh warm starts go on like continue until an
   CHECK(events[design::WarmStart::Fresh][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
 }
 
+TEST_CASE("alternate pauses a stalled continued race for one fresh race, and goes on with it when the fresh race brings no progress") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
+  for (const auto warm : {design::WarmStart::Fresh, design::WarmStart::Alternate}) {
+    design::DemoChoSettings settings = incremental(9);
+    settings.budget_per_iteration = 300;
+    settings.warm_start = warm;
+    events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
+    REQUIRE(events[warm].size() == 10);
+  }
+  const auto& fresh = events[design::WarmStart::Fresh];
+  const auto& alternate = events[design::WarmStart::Alternate];
+  // Under fresh, iteration i races anew when iteration i - 1 made no progress. The two make the
+  // same races until one follows a fresh race with no progress: fresh goes on from that race's
+  // elites, alternate from those of the race it paused.
+  const auto progress = [&](std::size_t i) { return fresh[i].best_t < fresh[i - 1].best_t; };
+  const auto fresh_race = [&](std::size_t i) { return i >= 2 && !progress(i - 1); };
+  std::size_t i = 2;
+  while (i < fresh.size() && !(fresh_race(i - 1) && !progress(i - 1))) ++i;
+  REQUIRE(i < fresh.size());  // at this budget a fresh race comes and brings no progress
+  CAPTURE(i);
+  for (std::size_t k = 0; k < i; ++k) CHECK(alternate[k].design == fresh[k].design);
+  CHECK(alternate[i].design != fresh[i].design);
+}
+
 TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
@@ -673,7 +699,8 @@ TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
   for (const auto w : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models,
-                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh})
+                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh,
+                       design::WarmStart::Alternate})
     CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
   for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
                        design::DemoChoEnd::Budget, design::DemoChoEnd::Stopped})
