@@ -24,7 +24,8 @@ constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
     {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
     {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"},
     {WarmStart::Alternate, "alternate"}};
-constexpr std::pair<ProgressTest, std::string_view> kProgressNames[] = {{ProgressTest::Lower, "lower"}, {ProgressTest::Epsilon, "epsilon"}};
+constexpr std::pair<ProgressTest, std::string_view> kProgressNames[] = {
+    {ProgressTest::Lower, "lower"}, {ProgressTest::Epsilon, "epsilon"}, {ProgressTest::EpsilonRaces, "epsilon-races"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -123,12 +124,17 @@ constexpr int kEvaluationsPerSimulation = 10;
 // t fell: by more than the max-margin solver's rounding.
 bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
 
-// Whether t is progress under the design's test, against `since`, the t of the last iteration
-// that made progress (t never rises, so under Lower that is the lowest so far; under Epsilon
-// small steps add up until they pass epsilon). The thesis's loop, which neither stops nor
-// changes its races, has only Lower.
-bool progressed(const DemoChoSettings& s, double epsilon, double t, double since) {
-  const bool beyond_epsilon = s.protocol == DemoChoProtocol::Incremental && s.progress == ProgressTest::Epsilon;
+// What a progress test decides: the stop and --stall-growth, or the warm starts that change
+// after a stall.
+enum class ProgressUse { Stop, Races };
+
+// Whether t is progress under the design's test for this use, against `since`, the t of the
+// last iteration that made progress for it (t never rises, so under Lower that is the lowest so
+// far; under Epsilon small steps add up until they pass epsilon). The thesis's loop, which
+// neither stops nor changes its races, has only Lower.
+bool progressed(const DemoChoSettings& s, double epsilon, double t, double since, ProgressUse use) {
+  const bool beyond_epsilon = s.protocol == DemoChoProtocol::Incremental &&
+                              (s.progress == ProgressTest::Epsilon || (s.progress == ProgressTest::EpsilonRaces && use == ProgressUse::Races));
   return lower(beyond_epsilon ? t + epsilon : t, since);
 }
 
@@ -373,9 +379,8 @@ class Loop {
 
   // Iteration i's t: progress when it is the first, or passes the design's progress test.
   void note_progress(int i, double t, bool first) {
-    if (!first && !progressed(s_, epsilon_, t, progress_t_)) return;
-    last_progress_ = i;
-    progress_t_ = t;
+    if (first || progressed(s_, epsilon_, t, progress_t_, ProgressUse::Stop)) last_progress_ = i, progress_t_ = t;
+    if (first || progressed(s_, epsilon_, t, race_progress_t_, ProgressUse::Races)) last_race_progress_ = i, race_progress_t_ = t;
   }
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
@@ -485,7 +490,7 @@ class Loop {
   WarmStart warm_start_after(int i) const {
     const WarmStart warm = s_.warm_start;
     if (warm != WarmStart::Restart && warm != WarmStart::Widen && warm != WarmStart::Fresh && warm != WarmStart::Alternate) return warm;
-    if (last_progress_ == i) return WarmStart::Continue;
+    if (last_race_progress_ == i) return WarmStart::Continue;
     if (warm == WarmStart::Restart) return WarmStart::Elites;
     if (warm == WarmStart::Alternate) return paused_elites_ ? WarmStart::Continue : WarmStart::None;
     return warm == WarmStart::Widen ? WarmStart::Widen : WarmStart::None;
@@ -500,7 +505,7 @@ class Loop {
       paused_models_ = last_models_;
       return;
     }
-    if (paused_elites_ && last_progress_ != i) {
+    if (paused_elites_ && last_race_progress_ != i) {
       last_elites_ = std::move(*paused_elites_);
       last_models_ = std::move(paused_models_);
     }
@@ -603,8 +608,10 @@ class Loop {
   std::vector<std::string> generated_designs_;
   int used_ = 0;
   int planned_ = 0;
-  int last_progress_ = 0;  // the last iteration that made progress (ProgressTest), and its t
+  int last_progress_ = 0;  // the last iteration that made progress for the stop (ProgressTest), and its t
   double progress_t_ = 0;
+  int last_race_progress_ = 0;  // the same for the warm starts that change after a stall
+  double race_progress_t_ = 0;
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.
@@ -639,7 +646,7 @@ std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const 
   int last_progress = result.events.front().iteration;
   long spent = 0;
   for (const DemoChoEvent& e : result.events) {
-    if (progressed(settings, epsilon, e.t, progress_t)) last_progress = e.iteration, progress_t = e.t;
+    if (progressed(settings, epsilon, e.t, progress_t, ProgressUse::Stop)) last_progress = e.iteration, progress_t = e.t;
     spent += e.simulations;
   }
   const DemoChoEvent& last = result.events.back();

@@ -64,10 +64,12 @@ std::string warm_start_choices();  // "none, elites, archive, models, continue, 
 // for the warm starts that change after an iteration with no progress (restart, widen, fresh,
 // alternate).
 enum class ProgressTest {
-  Lower,    // any lower t (beyond the max-margin solver's rounding)
-  Epsilon,  // t lower by more than epsilon: a step within the demonstrations' own uncertainty is a stall
+  Lower,         // any lower t (beyond the max-margin solver's rounding)
+  Epsilon,       // t lower by more than epsilon: a step within the demonstrations' own uncertainty is a stall
+  EpsilonRaces,  // Epsilon for the warm starts, Lower for --patience and --stall-growth: a race that only
+                 // creeps gets a fresh race beside it, and the design goes on while t falls at all
 };
-// "lower", "epsilon".
+// "lower", "epsilon", "epsilon-races".
 std::string_view progress_test_name(ProgressTest test);
 std::optional<ProgressTest> progress_test_named(std::string_view name);
 std::vector<std::string> progress_test_names();

@@ -464,8 +464,9 @@ void add_design(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--progress", o->progress,
                   "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen, "
-                  "fresh and alternate warm starts: lower (any lower t) or epsilon (t lower by more than epsilon since the last "
-                  "progress: a step within the demonstrations' own uncertainty is a stall)")
+                  "fresh and alternate warm starts: lower (any lower t), epsilon (t lower by more than epsilon since the last "
+                  "progress: a step within the demonstrations' own uncertainty is a stall) or epsilon-races (epsilon for "
+                  "the warm starts, lower for --patience and --stall-growth)")
       ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();
   cmd->add_option("--stall-growth", o->stall_growth,

@@ -436,7 +436,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
-  cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower or epsilon (as studio design --progress)")
+  cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower, epsilon or epsilon-races (as studio design --progress)")
       ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();
   cmd->add_option("--stall-growth", o->settings.stall_growth,

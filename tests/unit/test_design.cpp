@@ -496,10 +496,14 @@ TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
   add(1.80);  // three stalls since 1.89
   CHECK(design::demo_cho_end_after(r, s, 0.1) == design::DemoChoEnd::NoProgress);
+  // epsilon-races keeps epsilon for the warm starts only: the stop counts every lower t.
+  s.progress = design::ProgressTest::EpsilonRaces;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
+  s.progress = design::ProgressTest::Epsilon;
   // The thesis's loop has no progress test but any lower t.
   s.protocol = design::DemoChoProtocol::Thesis;
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
-  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon})
+  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon, design::ProgressTest::EpsilonRaces})
     CHECK(design::progress_test_named(design::progress_test_name(p)) == p);
   CHECK_FALSE(design::progress_test_named("faster"));
 }
@@ -529,6 +533,31 @@ TEST_CASE("under continue, the epsilon progress test changes only when the desig
   // Under Lower the same steps are progress, and the design goes on past them.
   settings.progress = design::ProgressTest::Lower;
   CHECK(design::demonstration_cho(target.arena, pool, settings, nullptr).events.size() > beyond.events.size());
+}
+
+TEST_CASE("epsilon-races: fresh races where epsilon starts them, and no end while t falls at all") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(6);
+  settings.budget_per_iteration = 300;
+  settings.epsilon = 0.2;
+  settings.patience = 2;
+  settings.warm_start = design::WarmStart::Fresh;
+  std::map<design::ProgressTest, std::vector<design::DemoChoEvent>> events;
+  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon, design::ProgressTest::EpsilonRaces}) {
+    settings.progress = p;
+    events[p] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
+  }
+  const auto& epsilon = events[design::ProgressTest::Epsilon];
+  const auto& split = events[design::ProgressTest::EpsilonRaces];
+  const auto& lower = events[design::ProgressTest::Lower];
+  // The same races as under epsilon until epsilon's stop, and more iterations after it.
+  REQUIRE(split.size() > epsilon.size());  // at this budget t falls by steps within 0.2
+  for (std::size_t i = 0; i < epsilon.size(); ++i) CHECK(split[i].design == epsilon[i].design);
+  // Under lower those steps start no fresh race: its races differ where epsilon's first one comes.
+  std::size_t same = 0;
+  while (same < std::min(split.size(), lower.size()) && split[same].design == lower[same].design) ++same;
+  CHECK(same < std::min(split.size(), lower.size()));
 }
 
 TEST_CASE("a saved design's end is judged under the settings it would go on with") {

@@ -148,7 +148,7 @@ TEST_CASE("an incremental result keeps its progress test, and one written before
   doc["progress"] = "faster";
   CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
   CHECK(error.find("/progress") != std::string::npos);
-  CHECK(error.find("lower or epsilon") != std::string::npos);
+  CHECK(error.find("lower, epsilon or epsilon-races") != std::string::npos);
 }
 
 TEST_CASE("what is not a Demonstration-Cho result is refused with the field that is wrong") {
