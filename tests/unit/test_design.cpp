@@ -268,6 +268,14 @@ design::DemoChoSettings incremental(int iterations) {
   return s;
 }
 
+// The same with B = 300: at that budget t stalls within a few iterations, which the tests of
+// what happens after a stall need.
+design::DemoChoSettings incremental(int iterations, int budget) {
+  design::DemoChoSettings s = incremental(iterations);
+  s.budget_per_iteration = budget;
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("incremental Demonstration-Cho: the run cache serves later iterations, within each irace's budget in simulations") {
@@ -326,8 +334,7 @@ TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to t
   for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen,
                           design::WarmStart::Fresh, design::WarmStart::Alternate}) {
     CAPTURE(design::warm_start_name(warm));
-    design::DemoChoSettings settings = incremental(3);
-    settings.budget_per_iteration = 300;
+    design::DemoChoSettings settings = incremental(3, 300);
     settings.warm_start = warm;
     exec::RunCache whole_cache;
     const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
@@ -511,8 +518,7 @@ TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they
 TEST_CASE("under continue, the epsilon progress test changes only when the design stops") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6);
-  settings.budget_per_iteration = 300;
+  design::DemoChoSettings settings = incremental(6, 300);
   settings.epsilon = 0.2;
   const auto every = design::demonstration_cho(target.arena, pool, settings, nullptr);  // patience 0: all six iterations
   REQUIRE(every.events.size() == 7);
@@ -538,8 +544,7 @@ TEST_CASE("under continue, the epsilon progress test changes only when the desig
 TEST_CASE("epsilon-races: fresh races where epsilon starts them, and no end while t falls at all") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6);
-  settings.budget_per_iteration = 300;
+  design::DemoChoSettings settings = incremental(6, 300);
   settings.epsilon = 0.2;
   settings.patience = 2;
   settings.warm_start = design::WarmStart::Fresh;
@@ -615,8 +620,7 @@ TEST_CASE("the restart, widen and fresh warm starts go on like continue until an
   exec::ThreadPoolEvaluator pool(target, 2);
   std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
   for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh}) {
-    design::DemoChoSettings settings = incremental(6);
-    settings.budget_per_iteration = 300;
+    design::DemoChoSettings settings = incremental(6, 300);
     settings.patience = 0;
     settings.warm_start = warm;
     events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
@@ -643,8 +647,7 @@ TEST_CASE("alternate pauses a stalled continued race for one fresh race, and goe
   exec::ThreadPoolEvaluator pool(target, 2);
   std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
   for (const auto warm : {design::WarmStart::Fresh, design::WarmStart::Alternate}) {
-    design::DemoChoSettings settings = incremental(9);
-    settings.budget_per_iteration = 300;
+    design::DemoChoSettings settings = incremental(9, 300);
     settings.warm_start = warm;
     events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
     REQUIRE(events[warm].size() == 10);
@@ -667,8 +670,7 @@ TEST_CASE("alternate pauses a stalled continued race for one fresh race, and goe
 TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6);
-  settings.budget_per_iteration = 300;
+  design::DemoChoSettings settings = incremental(6, 300);
   settings.stall_growth = 2;
   exec::RunCache whole_cache;
   const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
