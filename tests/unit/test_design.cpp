@@ -268,8 +268,8 @@ design::DemoChoSettings incremental(int iterations) {
   return s;
 }
 
-// The same with B = 300: at that budget t stalls within a few iterations, which the tests of
-// what happens after a stall need.
+// The same with B simulations per iteration: at a small one (300) t stalls within a few
+// iterations, which the tests of what happens after a stall need.
 design::DemoChoSettings incremental(int iterations, int budget) {
   design::DemoChoSettings s = incremental(iterations);
   s.budget_per_iteration = budget;
