@@ -104,7 +104,9 @@ struct DemoChoSettings {
   std::optional<missions::Direction> objective_direction;
   DemoChoProtocol protocol = DemoChoProtocol::Incremental;
   // Incremental only:
-  WarmStart warm_start = WarmStart::Continue;  // the best measured (docs/benchmarks.md)
+  // The defaults: of the measured settings, none is ahead on every mission (docs/benchmarks.md,
+  // session 23), and these are ahead on most.
+  WarmStart warm_start = WarmStart::Continue;
   // End when t <= epsilon; unset, epsilon is the demonstrations' own standard error (the
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;

@@ -31,7 +31,7 @@ struct ExperimentSettings {
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
-  WarmStart warm_start = WarmStart::Continue;
+  WarmStart warm_start = DemoChoSettings{}.warm_start;
   std::optional<double> epsilon;
   int patience = 3;
   ProgressTest progress = DemoChoSettings{}.progress;

@@ -43,10 +43,10 @@ struct DesignOptions {
   bool json_lines = false;
   std::string resume;  // demo-cho: the result file of the design to go on with
   // demo-cho's protocol, and the incremental protocol's settings.
-  std::string protocol = "incremental", warm_start = "continue";
+  std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start));
   std::optional<double> epsilon;
   int patience = 3;
-  std::string progress = "lower";
+  std::string progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;
   std::string cache;  // the run cache file (default: beside -o)

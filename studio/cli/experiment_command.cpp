@@ -32,7 +32,8 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = "continue", features = "final", progress = "lower", features_over;  // features_over empty: each protocol's
+  std::string test_type = "F-test", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)), features = "final",
+              progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress)), features_over;  // features_over empty: each protocol's
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;

@@ -38,7 +38,8 @@ struct JobSettings {
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
-  std::string protocol = "incremental", warm_start = "continue", progress = "lower";
+  std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)),
+              progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
   int patience = 3;
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
@@ -107,7 +108,8 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
   s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
-  s.progress = named_field(body, "progress", s.progress, design::progress_test_names());
+  // Stored jobs made before session 21 took any lower t as progress.
+  s.progress = named_field(body, "progress", stored ? "lower" : s.progress, design::progress_test_names());
   // Stored jobs made before session 13 gave every iteration the budget B.
   s.stall_growth = number_field(body, "stall_growth", stored ? 1.0 : s.stall_growth, 1, design::kMaxStallGrowth);
   if (const auto it = body.find("epsilon"); it != body.end()) {

@@ -320,6 +320,9 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   for (int k = 0; k < 600 && api.get(end_path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(api.get(end_path).body["status"] == "finished");
   CHECK(api.get(end_path).body["settings"]["features_over"] == "end");
+  // A job that names no warm start or progress test runs, and records, the core's defaults.
+  CHECK(api.get(end_path).body["settings"]["warm_start"] == std::string(sms::design::warm_start_name(sms::design::DemoChoSettings{}.warm_start)));
+  CHECK(api.get(end_path).body["settings"]["progress"] == std::string(sms::design::progress_test_name(sms::design::DemoChoSettings{}.progress)));
   const json over_result = json::parse(api.get(path + "/result").text), end_result = json::parse(api.get(end_path + "/result").text);
   CHECK(over_result["features_over"] == "run");
   CHECK(end_result["features_over"] == "end");

@@ -443,6 +443,7 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
   settings.epsilon.reset();
   CHECK(design::demo_cho_epsilon(target.arena, settings) > 0);  // the five demonstrations' standard error
   settings.patience = 1;
+  settings.progress = design::ProgressTest::Lower;  // any lower t is progress; epsilon's stop is tested below
   exec::RunCache cache;
   const auto patient = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
   // It ends at the first iteration whose t is not lower than the best before it, or at the cap.
@@ -490,6 +491,7 @@ TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they
   design::DemoChoSettings s;
   s.iterations = 10;
   s.patience = 2;
+  s.progress = design::ProgressTest::Lower;
   for (const double t : {3.0, 2.0, 1.95, 1.9}) add(t);
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());  // every lower t is progress
   s.progress = design::ProgressTest::Epsilon;
@@ -649,6 +651,7 @@ TEST_CASE("alternate pauses a stalled continued race for one fresh race, and goe
   for (const auto warm : {design::WarmStart::Fresh, design::WarmStart::Alternate}) {
     design::DemoChoSettings settings = incremental(9, 300);
     settings.warm_start = warm;
+    settings.progress = design::ProgressTest::Lower;  // progress below is any lower t
     events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
     REQUIRE(events[warm].size() == 10);
   }
@@ -672,6 +675,7 @@ TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stal
   exec::ThreadPoolEvaluator pool(target, 2);
   design::DemoChoSettings settings = incremental(6, 300);
   settings.stall_growth = 2;
+  settings.progress = design::ProgressTest::Lower;  // a stall below is an iteration with no lower t
   exec::RunCache whole_cache;
   const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
   const auto& events = whole.events;

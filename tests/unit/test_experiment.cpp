@@ -381,7 +381,8 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   text.erase(timings, text.find('\n', text.find('}', timings)) + 1 - timings);
   replace_all("\"version\": 2", "\"version\": 1");
   replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
-  for (const std::string field : {" \"warm_start\": \"continue\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
+  const std::string warm_start(design::warm_start_name(design::ExperimentSettings{}.warm_start));
+  for (const std::string& field : std::vector<std::string>{" \"warm_start\": \"" + warm_start + "\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
     text.erase(text.find(field), field.size());
   std::string error;
   const auto file = read_experiment_json(text, error);
