@@ -449,9 +449,9 @@ void add_design(CLI::App& app, int& exit_code) {
                   "their sampling models), elites (races the last elites and the designs among uniform samples), archive "
                   "(the cached controllers best under the new reward, among uniform samples), models (as archive, the last "
                   "elites with their models), restart (as continue while t falls, as elites after an iteration "
-                  "that brought no lower t), widen (as continue, the elites going on with irace's initial sampling models "
-                  "after an iteration that brought no lower t), fresh (as continue while t falls, as none after an iteration "
-                  "that brought no lower t), alternate (as fresh, except that after a fresh race with no progress the "
+                  "that brought no progress), widen (as continue, the elites going on with irace's initial sampling models "
+                  "after an iteration that brought no progress), fresh (as continue while t falls, as none after an iteration "
+                  "that brought no progress), alternate (as fresh, except that after a fresh race with no progress the "
                   "paused continued race goes on from its own elites and models) or none")
       ->check(CLI::IsMember(design::warm_start_names()))
       ->capture_default_str();
@@ -470,7 +470,7 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();
   cmd->add_option("--stall-growth", o->stall_growth,
-                  "demo-cho incremental: after s iterations in a row with no lower t, the next irace gets B x this^s "
+                  "demo-cho incremental: after s iterations in a row with no progress, the next irace gets B x this^s "
                   "simulations (B again once t falls), within the design's --iterations x --budget (1: B every time)")
       ->check(CLI::Range(1.0, design::kMaxStallGrowth))
       ->capture_default_str();
@@ -482,7 +482,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
                   "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations or --patience, or a smaller --epsilon, extends it), "
-                  "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start and "
+                  "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start, --progress and "
                   "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });

@@ -434,14 +434,14 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
+  cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no progress (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower, epsilon or epsilon-races (as studio design --progress)")
       ->check(CLI::IsMember(design::progress_test_names()))
       ->capture_default_str();
   cmd->add_option("--stall-growth", o->settings.stall_growth,
-                  "demo-cho: the budget growth after iterations with no lower t (as studio design --stall-growth)")
+                  "demo-cho: the budget growth after iterations with no progress (as studio design --stall-growth)")
       ->check(CLI::Range(1.0, design::kMaxStallGrowth))
       ->capture_default_str();
   add_evaluator_options(*cmd, o->evaluation);

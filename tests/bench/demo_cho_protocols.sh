@@ -7,7 +7,7 @@
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
 # Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
 #        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--stall-growth G]
-#        [--progress lower|epsilon] [--features KIND] [--threads T] [--features-over end|run]
+#        [--progress lower|epsilon|epsilon-races (default: the studio's)] [--features KIND] [--threads T] [--features-over end|run]
 #        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
 studio=$1
