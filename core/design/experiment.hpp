@@ -33,7 +33,7 @@ struct ExperimentSettings {
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
   WarmStart warm_start = DemoChoSettings{}.warm_start;
   std::optional<double> epsilon;
-  int patience = 3;
+  int patience = DemoChoSettings{}.patience;
   ProgressTest progress = DemoChoSettings{}.progress;
   double stall_growth = DemoChoSettings{}.stall_growth;
   // The methods to run, in any order (they run in kExperimentMethods' order): all four unless

@@ -45,7 +45,7 @@ struct DesignOptions {
   // demo-cho's protocol, and the incremental protocol's settings.
   std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start));
   std::optional<double> epsilon;
-  int patience = 3;
+  int patience = design::DemoChoSettings{}.patience;
   std::string progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;

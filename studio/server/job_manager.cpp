@@ -40,7 +40,7 @@ struct JobSettings {
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
   std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)),
               progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
-  int patience = 3;
+  int patience = design::DemoChoSettings{}.patience;
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
 
