@@ -152,6 +152,19 @@ std::optional<DemoChoEnd> end_rule(const DemoChoSettings& s, double epsilon, int
   return std::nullopt;
 }
 
+// end_rule, with the design's restarts: where it would end for no progress and restarts are
+// left, the design starts a new line instead (its patience counted again from iteration i), and
+// only the iteration cap or the budget can end it. Returns the end, and through `restarts_made`
+// and `last_progress` the bookkeeping the loop and demo_cho_end_after both keep.
+std::optional<DemoChoEnd> end_or_restart(const DemoChoSettings& s, double epsilon, int i, double t, int& last_progress, int& restarts_made,
+                                         long spent) {
+  const std::optional<DemoChoEnd> end = end_rule(s, epsilon, i, t, last_progress, spent);
+  if (end != DemoChoEnd::NoProgress || s.protocol != DemoChoProtocol::Incremental || restarts_made >= s.restarts) return end;
+  last_progress = i;
+  ++restarts_made;
+  return end_rule(s, epsilon, i, t, last_progress, spent);
+}
+
 std::optional<Configuration> configuration_of(const std::string& fsm_config) {
   const FsmConfigParse parse = parse_fsm_config(fsm_config);
   if (!parse.pfsm) return std::nullopt;
@@ -243,7 +256,13 @@ class Loop {
   }
 
   // Why the design ends after iteration i with this margin, or nothing while it goes on.
-  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) const { return end_rule(s_, epsilon_, i, margin.t, last_progress_, spent_); }
+  // A restart makes the next race a fresh one (restart_next_).
+  std::optional<DemoChoEnd> ending(int i, const MaxMargin& margin) {
+    const int made = restarts_made_;
+    const std::optional<DemoChoEnd> end = end_or_restart(s_, epsilon_, i, margin.t, last_progress_, restarts_made_, spent_);
+    restart_next_ = !end && restarts_made_ > made;
+    return end;
+  }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
   MaxMargin add_design(int i, const std::string& design, DemoChoResult& result) {
@@ -428,8 +447,10 @@ class Loop {
       irace.budget = irace_budget(iteration);
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
-      const WarmStart warm = warm_start_after(iteration);
-      if (s_.warm_start == WarmStart::Alternate) pause_or_resume(warm, iteration);
+      const WarmStart warm = restart_next_ ? WarmStart::None : warm_start_after(iteration);
+      if (restart_next_) drop_paused_race();
+      else if (s_.warm_start == WarmStart::Alternate) pause_or_resume(warm, iteration);
+      restart_next_ = false;
       irace.start = warm_start(warm, w, irace);
       if ((warm == WarmStart::Continue || warm == WarmStart::Widen) && !irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
@@ -509,6 +530,11 @@ class Loop {
       last_elites_ = std::move(*paused_elites_);
       last_models_ = std::move(paused_models_);
     }
+    drop_paused_race();
+  }
+
+  // A new line (a restart) leaves every earlier race behind, a paused one too.
+  void drop_paused_race() {
     paused_elites_.reset();
     paused_models_.clear();
   }
@@ -612,6 +638,8 @@ class Loop {
   double progress_t_ = 0;
   int last_race_progress_ = 0;  // the same for the warm starts that change after a stall
   double race_progress_t_ = 0;
+  int restarts_made_ = 0;      // the new lines started so far (DemoChoSettings::restarts)
+  bool restart_next_ = false;  // the next race starts a new line: uniform samples alone
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.
@@ -644,13 +672,15 @@ std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const 
   // As the loop tracks them: the last iteration that made progress, and its t.
   double progress_t = result.events.front().t;
   int last_progress = result.events.front().iteration;
+  int restarts_made = 0;
   long spent = 0;
+  std::optional<DemoChoEnd> end;
   for (const DemoChoEvent& e : result.events) {
     if (progressed(settings, epsilon, e.t, progress_t, ProgressUse::Stop)) last_progress = e.iteration, progress_t = e.t;
     spent += e.simulations;
+    end = end_or_restart(settings, epsilon, e.iteration, e.t, last_progress, restarts_made, spent);
   }
-  const DemoChoEvent& last = result.events.back();
-  return end_rule(settings, epsilon, last.iteration, last.t, last_progress, spent);
+  return end;
 }
 
 void add_event(DemoChoResult& result, const DemoChoEvent& event) {

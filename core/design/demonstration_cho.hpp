@@ -111,6 +111,11 @@ struct DemoChoSettings {
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;
   int patience = 3;  // end after this many iterations in a row with no progress (0: never)
+  // Where patience would end the design, start a new line this many times instead: a race from
+  // uniform samples alone (the thesis's own iteration), which the next iterations continue, with
+  // the design's hull, best design and run cache kept and the patience counted again. The
+  // iterations before a restart are those of a design without restarts.
+  int restarts = 0;
   ProgressTest progress = ProgressTest::Lower;
   // After s iterations in a row that brought no lower t, the next iteration's budget is
   // B * stall_growth^s (B again once t falls), within the design's N x B simulations (and the

@@ -84,7 +84,7 @@ class Protocol {
   DesignOutcome run(const Task& task, ExperimentResult& result, const DesignInProgress* in_progress, exec::RunCache* in_progress_runs,
                     int& runs) {
     const std::uint64_t seed = experiment_design_seed(s_.seed, task.design);
-    DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}, {}, 0};
+    DesignOutcome outcome{task.method, task.design, seed, {}, 0, {}, {}, 0, {}};
     exec::ControllerKind kind = exec::ControllerKind::Pfsm;
     if (is_demo_cho_method(task.method)) {
       const DemoChoSettings demo = demo_cho_settings(task.method, seed);
@@ -105,6 +105,7 @@ class Protocol {
       for (const auto& e : d.events) {
         outcome.t_curve.push_back(e.t);
         outcome.simulations.push_back(e.runs_used);
+        outcome.iteration_designs.push_back(e.design);
       }
       outcome.runs = d.runs_used;
       runs = d.runs_used - (resumed ? in_progress->so_far.runs_used : 0);
@@ -138,6 +139,7 @@ class Protocol {
     demo.warm_start = s_.warm_start;
     demo.epsilon = s_.epsilon;
     demo.patience = s_.patience;
+    demo.restarts = s_.restarts;
     demo.progress = s_.progress;
     demo.stall_growth = s_.stall_growth;
     return demo;

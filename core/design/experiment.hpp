@@ -34,6 +34,7 @@ struct ExperimentSettings {
   WarmStart warm_start = DemoChoSettings{}.warm_start;
   std::optional<double> epsilon;
   int patience = DemoChoSettings{}.patience;
+  int restarts = DemoChoSettings{}.restarts;
   ProgressTest progress = DemoChoSettings{}.progress;
   double stall_growth = DemoChoSettings{}.stall_growth;
   // The methods to run, in any order (they run in kExperimentMethods' order): all four unless
@@ -50,6 +51,9 @@ struct DesignOutcome {
   std::vector<double> t_curve;  // Demonstration-Cho: t_i per iteration
   std::vector<int> simulations;  // Demonstration-Cho: the simulations run by the end of each iteration
   int runs = 0;                  // the simulations the design used (its final scoring not counted)
+  // Demonstration-Cho: each iteration's design PFSM_i, so that a design's other iterations can
+  // be scored afterwards (empty in files written before session 24).
+  std::vector<std::string> iteration_designs;
 };
 
 // The Demonstration-Cho design an experiment is in the middle of, as far as it got: what a

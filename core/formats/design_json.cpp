@@ -151,6 +151,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
     out["patience"] = s.patience;
     out["progress"] = std::string(design::progress_test_name(s.progress));
     out["stall_growth"] = s.stall_growth;
+    out["restarts"] = s.restarts;
   }
   int evaluations = 0, hits = 0;
   for (const auto& e : r.events) evaluations += e.evaluations(), hits += e.cache_hits;
@@ -231,6 +232,9 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
     // Written before session 13: every iteration had the budget B.
     s.stall_growth = 1;
     if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
+    // Written before session 24: no restarts.
+    s.restarts = 0;
+    if (doc.contains("restarts") && !field(doc, "", "restarts", &json::is_number_unsigned, "a count", s.restarts, error)) return std::nullopt;
     if (!epsilon_default) s.epsilon = file.result.epsilon;
   }
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;

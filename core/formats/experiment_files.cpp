@@ -82,6 +82,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"patience", s.patience},
                              {"progress", std::string(design::progress_test_name(s.progress))},
                              {"stall_growth", s.stall_growth},
+                             {"restarts", s.restarts},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
   for (const auto& d : result.designs) {
@@ -89,6 +90,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                                 {"controller", d.controller}, {"runs", d.runs}};
     if (!d.t_curve.empty()) item["t_curve"] = d.t_curve;
     if (!d.simulations.empty()) item["simulations"] = d.simulations;
+    if (!d.iteration_designs.empty()) item["iteration_designs"] = d.iteration_designs;
     designs.push_back(item);
   }
   out["designs"] = designs;
@@ -215,6 +217,13 @@ bool read_design(const json& d, const std::string& where, int version, design::D
     }
     out.simulations = sims->get<std::vector<int>>();
   }
+  if (const auto designs = d.find("iteration_designs"); designs != d.end()) {
+    if (!designs->is_array() || !std::all_of(designs->begin(), designs->end(), [](const json& v) { return v.is_string(); })) {
+      error = where + "/iteration_designs: expected an array of fsm-config strings";
+      return false;
+    }
+    out.iteration_designs = designs->get<std::vector<std::string>>();
+  }
   if (const auto curve = d.find("t_curve"); curve != d.end()) {
     if (!curve->is_array()) {
       error = where + "/t_curve: expected an array of numbers";
@@ -278,6 +287,9 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
     // Written before session 13: every iteration had the budget B.
     s.stall_growth = 1;
     if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
+    // Written before session 24: no restarts.
+    s.restarts = 0;
+    if (doc.contains("restarts") && !field(doc, "", "restarts", &json::is_number_unsigned, "a count", s.restarts, error)) return std::nullopt;
     const auto epsilon = doc.find("epsilon");
     if (epsilon != doc.end() && epsilon->is_number()) {
       s.epsilon = epsilon->get<double>();

@@ -46,6 +46,7 @@ struct DesignOptions {
   std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start));
   std::optional<double> epsilon;
   int patience = design::DemoChoSettings{}.patience;
+  int restarts = design::DemoChoSettings{}.restarts;
   std::string progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;
@@ -135,7 +136,7 @@ std::string end_text(const design::DemoChoResult& r) {
     case design::DemoChoEnd::Iterations: return "ran the iterations asked for";
     case design::DemoChoEnd::Matched: return "matched the demonstrations (t = 0)";
     case design::DemoChoEnd::Converged: return "converged (t <= epsilon = " + format_rounded(r.epsilon, 4) + ")";
-    case design::DemoChoEnd::NoProgress: return "ended: t fell no further for --patience iterations";
+    case design::DemoChoEnd::NoProgress: return "ended: t fell no further for --patience iterations (after its --restarts)";
     case design::DemoChoEnd::Budget: return "spent its --iterations x --budget simulations";
     case design::DemoChoEnd::Stopped: return "was stopped";
   }
@@ -192,7 +193,7 @@ std::string complete_reason(design::DemoChoEnd end) {
   switch (end) {
     case design::DemoChoEnd::Matched: return " (t = 0: its designs match the demonstrations)";
     case design::DemoChoEnd::Converged: return " (t is within --epsilon of the demonstrations; a smaller --epsilon goes on)";
-    case design::DemoChoEnd::NoProgress: return " (t fell no further for --patience iterations; a larger --patience goes on)";
+    case design::DemoChoEnd::NoProgress: return " (t fell no further for --patience iterations; a larger --patience or --restarts goes on)";
     case design::DemoChoEnd::Budget: return " (its --iterations x --budget simulations are spent; a larger --iterations goes on)";
     default: return "; a larger --iterations extends it";
   }
@@ -251,6 +252,7 @@ design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& a
   settings.warm_start = *design::warm_start_named(o.warm_start);
   settings.epsilon = o.epsilon;
   settings.patience = o.patience;
+  settings.restarts = o.restarts;
   settings.progress = *design::progress_test_named(o.progress);
   settings.stall_growth = o.stall_growth;
   settings.serve_cached_runs = !o.no_cache;
@@ -462,6 +464,12 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no progress (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  cmd->add_option("--restarts", o->restarts,
+                  "demo-cho incremental: where --patience would end the design, start over this many times with a race "
+                  "from uniform samples alone, which later iterations continue (the designs so far, the best one and the "
+                  "run cache kept; --patience counted again), within --iterations and the budget")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   cmd->add_option("--progress", o->progress,
                   "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen, "
                   "fresh and alternate warm starts: lower (any lower t), epsilon (t lower by more than epsilon since the last "
@@ -481,7 +489,7 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho incremental: the run cache file, saved after every iteration and read by --resume "
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
-                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations or --patience, or a smaller --epsilon, extends it), "
+                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations, --patience or --restarts, or a smaller --epsilon, extends it), "
                   "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start, --progress and "
                   "--stall-growth too, and its run cache, see --cache); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);

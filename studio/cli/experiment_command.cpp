@@ -72,6 +72,7 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.warm_start != s.warm_start)
     return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)), std::string(design::warm_start_name(s.warm_start)));
   if (was.patience != s.patience) return setting_differs("--patience", std::to_string(was.patience), std::to_string(s.patience));
+  if (was.restarts != s.restarts) return setting_differs("--restarts", std::to_string(was.restarts), std::to_string(s.restarts));
   if (was.progress != s.progress)
     return setting_differs("--progress", std::string(design::progress_test_name(was.progress)), std::string(design::progress_test_name(s.progress)));
   if (was.stall_growth != s.stall_growth)
@@ -435,6 +436,11 @@ void add_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no progress (0: never)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--restarts", o->settings.restarts,
+                  "demo-cho: where --patience would end a design, start over this many times with a fresh race (as "
+                  "studio design --restarts)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower, epsilon or epsilon-races (as studio design --progress)")

@@ -41,6 +41,7 @@ struct JobSettings {
   std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)),
               progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
   int patience = design::DemoChoSettings{}.patience;
+  int restarts = design::DemoChoSettings{}.restarts;
   double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
 
@@ -54,6 +55,7 @@ struct JobSettings {
       if (protocol == "incremental") {
         out["warm_start"] = warm_start;
         out["patience"] = patience;
+        out["restarts"] = restarts;
         out["progress"] = progress;
         out["stall_growth"] = stall_growth;
         if (epsilon) out["epsilon"] = *epsilon;
@@ -108,6 +110,8 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
   s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
+  // Stored jobs made before session 24 had no restarts.
+  s.restarts = static_cast<int>(integer_field(body, "restarts", stored ? 0 : s.restarts, 0, 10'000));
   // Stored jobs made before session 21 took any lower t as progress.
   s.progress = named_field(body, "progress", stored ? "lower" : s.progress, design::progress_test_names());
   // Stored jobs made before session 13 gave every iteration the budget B.
@@ -299,7 +303,7 @@ Json JobManager::create(const Json& body) {
   for (const auto& [key, value] : body.items()) {
     static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
                                                    "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
-                                                   "patience", "epsilon",  "stall_growth", "features_over", "progress"};
+                                                   "patience", "epsilon",  "stall_growth", "features_over", "progress", "restarts"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -477,6 +481,7 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   d.protocol = *design::demo_cho_protocol_named(s.protocol);
   d.warm_start = *design::warm_start_named(s.warm_start);
   d.patience = s.patience;
+  d.restarts = s.restarts;
   d.progress = *design::progress_test_named(s.progress);
   d.stall_growth = s.stall_growth;
   d.epsilon = s.epsilon;
@@ -539,6 +544,7 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
       argv.push_back(word);
     if (s.protocol == "incremental") {
       for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience),
+                                      std::string("--restarts"), std::to_string(s.restarts),
                                       std::string("--progress"), s.progress, std::string("--stall-growth"), format_number(s.stall_growth)})
         argv.push_back(word);
       if (s.epsilon) {

@@ -6,7 +6,7 @@
 # iterations and how it ended, its simulations, the share of evaluations the run cache served
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
 # Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
-#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--stall-growth G]
+#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--restarts R] [--stall-growth G]
 #        [--progress lower|epsilon|epsilon-races (default: the studio's)] [--features KIND] [--threads T] [--features-over end|run]
 #        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
@@ -15,7 +15,7 @@ dir=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
-iterations=10 budget=2000 evaluate=100 patience="" stall_growth="" progress="" features="" threads="" features_over="" summary_only=0
+iterations=10 budget=2000 evaluate=100 patience="" restarts="" stall_growth="" progress="" features="" threads="" features_over="" summary_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --summary) summary_only=1; shift; continue ;;
@@ -27,6 +27,7 @@ while [ $# -gt 0 ]; do
     --evaluate) evaluate=$2 ;;
     --patience) patience=$2 ;;
     --stall-growth) stall_growth=$2 ;;
+    --restarts) restarts=$2 ;;
     --progress) progress=$2 ;;
     --features) features=$2 ;;
     --threads) threads=$2 ;;
@@ -42,7 +43,7 @@ top() { sed -n "s/^ \"$2\": \\([-0-9.e+]*\\),\\{0,1\\}$/\\1/p" "$1" | head -1; }
 held_out_mean() { awk '/^ "held_out": \{/ {inside = 1} inside && /"mean":/ {gsub(/[",]/, "", $2); print $2; exit}' "$1"; }
 complete() { [ -f "$1" ] && grep -q '^ "stopped": false' "$1" && grep -q '^ "held_out"' "$1"; }
 
-echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${progress:+, progress $progress}${features:+, features $features}; $(nproc) cores"
+echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${progress:+, progress $progress}${restarts:+, restarts $restarts}${features:+, features $features}; $(nproc) cores"
 for seed in $seeds; do
   [ "$summary_only" = 1 ] && break
   for variant in $variants; do
@@ -52,6 +53,7 @@ for seed in $seeds; do
     if [ "$variant" = thesis ]; then args+=(--protocol thesis); else args+=(--warm-start "$variant"); fi
     [ -n "$patience" ] && [ "$variant" != thesis ] && args+=(--patience "$patience")
     [ -n "$stall_growth" ] && [ "$variant" != thesis ] && args+=(--stall-growth "$stall_growth")
+    [ -n "$restarts" ] && [ "$variant" != thesis ] && args+=(--restarts "$restarts")
     [ -n "$progress" ] && [ "$variant" != thesis ] && args+=(--progress "$progress")
     [ -n "$threads" ] && args+=(--threads "$threads")
     [ -n "$features_over" ] && args+=(--features-over "$features_over")

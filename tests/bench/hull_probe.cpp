@@ -7,6 +7,8 @@
 // also simulated on 10 runs with the target's feature timing, and the probe prints how far its
 // expected features are from the demonstrations' and what t the hull of every design and
 // controller together gives: how low t can go with the controllers known to do the mission well.
+// Each iteration's line also gives its own design's distance to the demonstrations'
+// features, ||mu_i - mu_E||, beside the hull's t.
 // Usage: hull_probe [--controllers FILE] ARENA.json TARGET.json [OTHER.json ...]
 #include <algorithm>
 #include <cstdio>
@@ -135,8 +137,8 @@ int main(int argc, char** argv) try {
       if (e.iteration > 0 && e.features.size() == static_cast<std::size_t>(expert.size()))
         others.push_back({std::string(argv[k]) + ":" + std::to_string(e.iteration), features_of(e)});
 
-  std::printf("%s: %zu designs of %d other runs\n%9s %9s %14s %10s  %s\n", argv[2], others.size(), argc - 3, "iteration", "t",
-              "better under w", "lowest t", "with");
+  std::printf("%s: %zu designs of %d other runs\n%9s %9s %14s %14s %10s  %s\n", argv[2], others.size(), argc - 3, "iteration", "t",
+              "||mu_i - mu_E||", "better under w", "lowest t", "with");
   std::vector<Eigen::VectorXd> hull;
   for (const design::DemoChoEvent& e : target.result.events) {
     if (e.features.size() != static_cast<std::size_t>(expert.size())) throw std::runtime_error(std::string(argv[2]) + " records no features (an older file)");
@@ -153,7 +155,7 @@ int main(int argc, char** argv) try {
       grown.push_back(c.features);
       if (const double t = design::max_margin(expert, grown).t; t < lowest) lowest = t, with = c.name;
     }
-    std::printf("%9d %9.4f %14d %10.4f  %s\n", e.iteration, margin.t, better, lowest, with.c_str());
+    std::printf("%9d %9.4f %14.4f %14d %10.4f  %s\n", e.iteration, margin.t, (hull.back() - expert).norm(), better, lowest, with.c_str());
   }
   if (!controllers.empty()) {
     for (const Candidate& c : others) hull.push_back(c.features);

@@ -215,6 +215,8 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
                                                                                 {"warm_start", "hot"},
                                                                                 {"patience", -1},
                                                                                 {"patience", "3"},
+                                                                                {"restarts", -1},
+                                                                                {"restarts", 1.5},
                                                                                 {"stall_growth", 0.5},
                                                                                 {"stall_growth", "2"},
                                                                                 {"epsilon", -0.5},
@@ -309,6 +311,8 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
   CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
+  CHECK(api.get(path).body["settings"]["restarts"] == sms::design::DemoChoSettings{}.restarts);
+  CHECK(json::parse(api.get(path + "/result").text)["restarts"] == sms::design::DemoChoSettings{}.restarts);
   CHECK(api.get(path).body["settings"]["progress"] == "epsilon");
   CHECK(json::parse(api.get(path + "/result").text)["progress"] == "epsilon");
   // The incremental protocol's features are over the run unless asked otherwise.

@@ -592,6 +592,79 @@ TEST_CASE("a saved design's end is judged under the settings it would go on with
   CHECK(*design::demo_cho_end_after(r, s, 0) == design::DemoChoEnd::Matched);
 }
 
+TEST_CASE("restarts: where patience would end the design a new line starts, until the restarts are spent") {
+  design::DemoChoResult r;
+  const auto add = [&r](double t) { add_iteration(r, t); };
+  for (const double t : {3.0, 1.0, 1.0, 1.0}) add(t);
+  design::DemoChoSettings s;
+  s.iterations = 10;
+  s.patience = 2;
+  s.progress = design::ProgressTest::Lower;
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);
+  s.restarts = 1;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());  // iteration 3 starts a new line
+  add(1.0);
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());  // its patience counts from iteration 3
+  add(1.0);
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);  // and the one restart is spent
+  s.restarts = 2;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+  add(0.9);  // a lower t: the patience of the line counts from here
+  add(0.9);
+  s.restarts = 1;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+  add(0.9);
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);
+  // The iteration cap ends a design with restarts left; the thesis's loop has neither.
+  s.restarts = 5;
+  s.iterations = static_cast<int>(r.events.size()) - 1;
+  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::Iterations);
+  s.protocol = design::DemoChoProtocol::Thesis;
+  s.restarts = 0;
+  s.iterations = 10;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+}
+
+TEST_CASE("a restart makes the design without restarts, then goes on with a fresh race, and a resume with more restarts extends it") {
+  auto target = short_aac(10);
+  exec::ThreadPoolEvaluator pool(target, 2);
+  design::DemoChoSettings settings = incremental(8, 300);
+  settings.patience = 1;
+  settings.progress = design::ProgressTest::Lower;
+  exec::RunCache cache;
+  const auto ended = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
+  REQUIRE(ended.end == design::DemoChoEnd::NoProgress);  // at this budget a race brings no lower t within eight iterations
+  const std::size_t stop = ended.events.size() - 1;
+  settings.restarts = 1;
+  exec::RunCache restarted_cache;
+  const auto restarted = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &restarted_cache);
+  REQUIRE(restarted.events.size() > stop + 1);
+  for (std::size_t i = 0; i <= stop; ++i) CHECK(restarted.events[i].design == ended.events[i].design);
+  CHECK(restarted.best_t <= ended.best_t);
+  CHECK(design::demo_cho_end_after(restarted, settings, restarted.epsilon) == restarted.end);
+  // The race after the stop is the fresh race of the fresh warm start, which with more patience
+  // comes to the same iteration with the same designs and cache.
+  design::DemoChoSettings fresh = settings;
+  fresh.restarts = 0;
+  fresh.patience = 2;
+  fresh.warm_start = design::WarmStart::Fresh;
+  const auto fresh_race = design::demonstration_cho(target.arena, pool, fresh, nullptr);
+  REQUIRE(fresh_race.events.size() > stop + 1);
+  CHECK(fresh_race.events[stop + 1].design == restarted.events[stop + 1].design);
+  // The ended design, resumed with a restart, comes to the restarted one.
+  exec::RunCache saved = cache_after(cache, ended.events.back());
+  const auto extended = design::demonstration_cho(target.arena, pool, settings, nullptr, &ended, &saved);
+  check_same_events(extended.events, restarted.events);
+  CHECK(extended.runs_used == restarted.runs_used);
+  // Resuming the restarted design without restarts is refused: it would have ended at the stop.
+  design::DemoChoSettings none = settings;
+  none.restarts = 0;
+  exec::RunCache restarted_saved = cache_after(restarted_cache, restarted.events.back());
+  const std::string sooner = "would have ended after iteration " + std::to_string(stop);
+  CHECK_THROWS_WITH_AS(design::check_resumable(target.arena, pool, none, restarted, &restarted_saved), doctest::Contains(sooner.c_str()),
+                       design::CannotResume);
+}
+
 TEST_CASE("the incremental protocol's warm starts race what earlier iterations found") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);

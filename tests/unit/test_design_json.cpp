@@ -126,6 +126,29 @@ TEST_CASE("an incremental result keeps its budget growth, and one written before
   }
 }
 
+TEST_CASE("an incremental result keeps its restarts, and one written before they existed reads 0") {
+  design::DemoChoSettings s;
+  s.protocol = design::DemoChoProtocol::Incremental;
+  s.restarts = 2;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  r.end = design::DemoChoEnd::NoProgress;
+  const std::string text = write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"});
+  std::string error;
+  auto file = read_demo_cho_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.restarts == 2);
+  auto doc = nlohmann::json::parse(text);
+  doc.erase("restarts");
+  file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->settings.restarts == 0);
+  doc["restarts"] = -1;
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error == "/restarts: expected a count");
+}
+
 TEST_CASE("an incremental result keeps its progress test, and one written before the test existed reads lower") {
   design::DemoChoSettings s;
   s.protocol = design::DemoChoProtocol::Incremental;

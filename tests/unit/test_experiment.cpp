@@ -59,6 +59,7 @@ void check_same(const design::ExperimentResult& a, const design::ExperimentResul
     CHECK(a.designs[i].t_curve == b.designs[i].t_curve);
     CHECK(a.designs[i].simulations == b.designs[i].simulations);
     CHECK(a.designs[i].runs == b.designs[i].runs);
+    CHECK(a.designs[i].iteration_designs == b.designs[i].iteration_designs);
   }
 }
 
@@ -231,9 +232,10 @@ TEST_CASE("an experiment scored again gives every design its mean over the same 
 TEST_CASE("experiment.json reads back to what was written") {
   design::ExperimentResult result;
   result.stopped = true;
-  result.designs.push_back({"demo-cho", 1, 7001, "--nstates 1 --s0 0 --rwm0 10", 123.456789012345678, {1.5, 0.25, 0.1}, {20, 2040, 4070}, 4070});
-  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {20, 2030}, 2030});
-  result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}, {}, 60});
+  result.designs.push_back({"demo-cho", 1, 7001, "--nstates 1 --s0 0 --rwm0 10", 123.456789012345678, {1.5, 0.25, 0.1}, {20, 2040, 4070}, 4070,
+                            {"--nstates 1 --s0 1", "--nstates 1 --s0 0 --rwm0 10", "--nstates 1 --s0 3"}});
+  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {20, 2030}, 2030, {}});
+  result.designs.push_back({"evostick", 1, 7001, "0.5 -1 2", -0.1, {}, {}, 60, {}});
   design::ExperimentSettings s = tiny();
   s.features = design::FeatureKind::Hungarian;
   s.incremental_features_over = design::FeatureTiming::End;
@@ -241,6 +243,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   s.race_test = design::RaceTest::TTestHolm;
   s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
+  s.restarts = 2;
   s.stall_growth = 2;
   s.progress = design::ProgressTest::Epsilon;
   s.epsilon = 0.125;
@@ -261,6 +264,7 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
   CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);
+  CHECK(file->settings.restarts == 2);
   CHECK(file->settings.stall_growth == 2);
   CHECK(file->settings.progress == design::ProgressTest::Epsilon);
   CHECK(file->settings.epsilon == 0.125);
@@ -269,6 +273,10 @@ TEST_CASE("experiment.json reads back to what was written") {
   check_same(result, file->result);
   CHECK(write_experiment_json(file->result, file->settings, file->header) == text);  // a resumed run rewrites it identically
   CHECK_FALSE(file->result.in_progress);
+  std::string bad_designs = text;
+  bad_designs.replace(bad_designs.find("\"iteration_designs\": ["), 22, "\"iteration_designs\": [1, ");
+  CHECK_FALSE(read_experiment_json(bad_designs, error));
+  CHECK(error == "/designs/0/iteration_designs: expected an array of fsm-config strings");
 
   // With a Demonstration-Cho design in progress.
   design::DesignInProgress running{2, 7002, {}, "demo-cho-thesis"};
@@ -310,7 +318,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   CHECK(error_of("[]").find("not a JSON object") != std::string::npos);
   CHECK(error_of(R"({"format": "swarm-mission-studio/design"})").find("not an experiment") != std::string::npos);
   design::ExperimentResult one;
-  one.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 60});
+  one.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 60, {}});
   const std::string good = write_experiment_json(one, tiny(), {"AAC", "AAC", "0123456789abcdef"});
   const auto damaged = [&](const std::string& from, const std::string& to) {
     std::string text = good;
@@ -319,6 +327,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
     return error_of(text.replace(at, from.size(), to));
   };
   CHECK(damaged("\"budget\": 80", "\"budget\": \"80\"") == "/budget: expected an integer");
+  CHECK(damaged("\"restarts\": 0", "\"restarts\": -1") == "/restarts: expected a count");
   CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
   CHECK(damaged("\"test_type\": \"F-test\"", "\"test_type\": \"z-test\"").find("/test_type: 'z-test'") != std::string::npos);
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
@@ -366,8 +375,8 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
 
 TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the thesis's loop, which they ran") {
   design::ExperimentResult result;
-  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {}, 0});
-  result.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 0});
+  result.designs.push_back({"demo-cho-thesis", 1, 7001, "--nstates 1 --s0 2", 99, {1.5, 0.2}, {}, 0, {}});
+  result.designs.push_back({"chocolate", 1, 7001, "--nstates 1 --s0 0", 5, {}, {}, 0, {}});
   design::DesignInProgress running{2, 7002, {}, "demo-cho-thesis"};
   result.in_progress = running;
   std::string text = write_experiment_json(result, tiny(), {"AAC", "AAC", "0123456789abcdef"});
@@ -402,16 +411,17 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
       test::read_file(test::source_dir() / "docs/results/reduced-experiment-protocols/aac/experiment.json"), error);
   REQUIRE_MESSAGE(protocols, error);
   CHECK(protocols->settings.stall_growth == 1);
+  CHECK(protocols->settings.restarts == 0);
 }
 
 TEST_CASE("summary.csv has each method's box-plot numbers as R's boxplot.stats gives them, and no median of runs it does not know") {
   design::ExperimentResult result;
   const double scores[] = {1, 2, 3, 4, 100};
   for (int k = 0; k < 5; ++k) {
-    result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}, {}, 100 + k});
-    result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}, {7}, 7});
+    result.designs.push_back({"chocolate", k + 1, 0, "", scores[k], {}, {}, 100 + k, {}});
+    result.designs.push_back({"demo-cho", k + 1, 0, "", 10.0 * (k + 1), {0.5}, {7}, 7, {}});
     // As read from an experiment file of version 1, which kept no simulation counts.
-    result.designs.push_back({"evostick", k + 1, 0, "", 1, {}, {}, 0});
+    result.designs.push_back({"evostick", k + 1, 0, "", 1, {}, {}, 0, {}});
   }
   // R: boxplot.stats(c(1, 2, 3, 4, 100)): hinges 2 and 4, conf 3 -+ 1.58 * 2 / sqrt(5).
   const std::string csv = write_experiment_summary_csv(result);
