@@ -567,7 +567,7 @@ TEST_CASE("epsilon-races: fresh races where epsilon starts them, and no end whil
   CHECK(same < std::min(split.size(), lower.size()));
 }
 
-TEST_CASE("a saved design's end is judged under the settings it would go on with") {
+TEST_CASE("a saved design's end is judged under the settings it would go on with, its restarts too") {
   design::DemoChoResult r;
   const auto add = [&r](double t) { add_iteration(r, t); };
   for (const double t : {3.0, 1.0, 1.0, 1.0}) add(t);
@@ -582,25 +582,9 @@ TEST_CASE("a saved design's end is judged under the settings it would go on with
   CHECK(design::demo_cho_end_after(r, s, 1.0) == design::DemoChoEnd::Converged);
   s.iterations = 3;
   CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::Iterations);
-  // The thesis's loop knows neither stop.
-  s.protocol = design::DemoChoProtocol::Thesis;
   s.iterations = 10;
-  s.patience = 1;
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 2.0).has_value());
-  add(0);
-  CHECK(design::demo_cho_end_after(r, s, 0).has_value());
-  CHECK(*design::demo_cho_end_after(r, s, 0) == design::DemoChoEnd::Matched);
-}
-
-TEST_CASE("restarts: where patience would end the design a new line starts, until the restarts are spent") {
-  design::DemoChoResult r;
-  const auto add = [&r](double t) { add_iteration(r, t); };
-  for (const double t : {3.0, 1.0, 1.0, 1.0}) add(t);
-  design::DemoChoSettings s;
-  s.iterations = 10;
+  // Restarts: where patience would end the design a new line starts, until they are spent.
   s.patience = 2;
-  s.progress = design::ProgressTest::Lower;
-  CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);
   s.restarts = 1;
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());  // iteration 3 starts a new line
   add(1.0);
@@ -615,14 +599,19 @@ TEST_CASE("restarts: where patience would end the design a new line starts, unti
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
   add(0.9);
   CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);
-  // The iteration cap ends a design with restarts left; the thesis's loop has neither.
-  s.restarts = 5;
+  s.restarts = 5;  // the iteration cap ends a design with restarts left
   s.iterations = static_cast<int>(r.events.size()) - 1;
   CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::Iterations);
-  s.protocol = design::DemoChoProtocol::Thesis;
   s.restarts = 0;
+  r.events.resize(4);
+  // The thesis's loop knows neither stop.
+  s.protocol = design::DemoChoProtocol::Thesis;
   s.iterations = 10;
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
+  s.patience = 1;
+  CHECK_FALSE(design::demo_cho_end_after(r, s, 2.0).has_value());
+  add(0);
+  CHECK(design::demo_cho_end_after(r, s, 0).has_value());
+  CHECK(*design::demo_cho_end_after(r, s, 0) == design::DemoChoEnd::Matched);
 }
 
 TEST_CASE("a restart makes the design without restarts, then goes on with a fresh race, and a resume with more restarts extends it") {

@@ -100,10 +100,11 @@ TEST_CASE("a Demonstration-Cho result written before the features were recorded 
   CHECK(error.find("/features_over") != std::string::npos);
 }
 
-TEST_CASE("an incremental result keeps its budget growth, and one written before the growth existed reads 1") {
+TEST_CASE("an incremental result keeps its budget growth and restarts, and one written before they existed reads 1 and 0") {
   design::DemoChoSettings s;
   s.protocol = design::DemoChoProtocol::Incremental;
   s.stall_growth = 1.5;
+  s.restarts = 2;
   design::DemoChoResult r;
   r.events = {event(0, 0.5, std::nullopt, {0.25})};
   r.best_design = r.events[0].best_design;
@@ -113,40 +114,24 @@ TEST_CASE("an incremental result keeps its budget growth, and one written before
   auto file = read_demo_cho_json(text, error);
   REQUIRE_MESSAGE(file, error);
   CHECK(file->settings.stall_growth == 1.5);
+  CHECK(file->settings.restarts == 2);
   CHECK(file->result.end == design::DemoChoEnd::Budget);
   auto doc = nlohmann::json::parse(text);
   doc.erase("stall_growth");
+  doc.erase("restarts");
   file = read_demo_cho_json(doc.dump(), error);
   REQUIRE_MESSAGE(file, error);
   CHECK(file->settings.stall_growth == 1);
+  CHECK(file->settings.restarts == 0);
+  doc["restarts"] = -1;
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error == "/restarts: expected a count");
+  doc.erase("restarts");
   for (const nlohmann::json& bad : {nlohmann::json(0.5), nlohmann::json(17), nlohmann::json("2")}) {
     doc["stall_growth"] = bad;
     CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
     CHECK(error == "/stall_growth: expected a number from 1.0 to 16.0");
   }
-}
-
-TEST_CASE("an incremental result keeps its restarts, and one written before they existed reads 0") {
-  design::DemoChoSettings s;
-  s.protocol = design::DemoChoProtocol::Incremental;
-  s.restarts = 2;
-  design::DemoChoResult r;
-  r.events = {event(0, 0.5, std::nullopt, {0.25})};
-  r.best_design = r.events[0].best_design;
-  r.end = design::DemoChoEnd::NoProgress;
-  const std::string text = write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"});
-  std::string error;
-  auto file = read_demo_cho_json(text, error);
-  REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.restarts == 2);
-  auto doc = nlohmann::json::parse(text);
-  doc.erase("restarts");
-  file = read_demo_cho_json(doc.dump(), error);
-  REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.restarts == 0);
-  doc["restarts"] = -1;
-  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
-  CHECK(error == "/restarts: expected a count");
 }
 
 TEST_CASE("an incremental result keeps its progress test, and one written before the test existed reads lower") {
