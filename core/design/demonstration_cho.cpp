@@ -261,7 +261,20 @@ class Loop {
     const int made = restarts_made_;
     const std::optional<DemoChoEnd> end = end_or_restart(s_, epsilon_, i, margin.t, last_progress_, restarts_made_, spent_);
     restart_next_ = !end && restarts_made_ > made;
+    if (restart_next_) line_start_ = i;
     return end;
+  }
+
+  // Whether PFSM_i with this t becomes the best design: a lower t, and, for a design of a new
+  // line against an earlier line's best, one lower by more than epsilon. A fresh race's design
+  // that is only within the demonstrations' uncertainty of a best design a long race refined
+  // is not told from it by t (a CFA design at 0.2316 against 0.2403 scored 62.9 against 226.2,
+  // docs/benchmarks.md, session 24).
+  bool takes_over(int i, double t, const DemoChoResult& result) const {
+    if (result.best_design.empty()) return true;
+    if (!(t < result.best_t)) return false;
+    const bool across_lines = restarts_made_ > 0 && i > line_start_ && best_iteration_ <= line_start_;
+    return !across_lines || t < result.best_t - epsilon_;
   }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
@@ -275,7 +288,8 @@ class Loop {
     event.w_norm = margin.w.norm();
     event.design = design;
     note_progress(i, margin.t, result.best_design.empty());
-    if (result.best_design.empty() || margin.t < result.best_t) {
+    if (takes_over(i, margin.t, result)) {
+      best_iteration_ = i;
       result.best_design = design;
       result.best_t = margin.t;
       if (s_.objective_direction) result.best_true_score = true_score(design);
@@ -640,6 +654,8 @@ class Loop {
   double race_progress_t_ = 0;
   int restarts_made_ = 0;      // the new lines started so far (DemoChoSettings::restarts)
   bool restart_next_ = false;  // the next race starts a new line: uniform samples alone
+  int line_start_ = 0;         // the last iteration before the latest restart's line
+  int best_iteration_ = 0;     // the iteration of the best design so far
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.

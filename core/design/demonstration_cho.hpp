@@ -114,7 +114,8 @@ struct DemoChoSettings {
   // Where patience would end the design, start a new line this many times instead: a race from
   // uniform samples alone (the thesis's own iteration), which the next iterations continue, with
   // the design's hull, best design and run cache kept and the patience counted again. The
-  // iterations before a restart are those of a design without restarts.
+  // iterations before a restart are those of a design without restarts; a design of a new line
+  // becomes the best only with t lower by more than epsilon than an earlier line's best.
   int restarts = 0;
   ProgressTest progress = ProgressTest::Lower;
   // After s iterations in a row that brought no lower t, the next iteration's budget is

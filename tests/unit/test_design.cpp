@@ -631,6 +631,23 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   for (std::size_t i = 0; i <= stop; ++i) CHECK(restarted.events[i].design == ended.events[i].design);
   CHECK(restarted.best_t <= ended.best_t);
   CHECK(design::demo_cho_end_after(restarted, settings, restarted.epsilon) == restarted.end);
+  // The new line's designs join the hull, but one becomes the best design only with t lower by
+  // more than epsilon than the stopped line's best: here the new line lowers t by less than the
+  // demonstrations' standard error, and the stopped line's best stays; with epsilon 0 the same
+  // races make the new line's lowest t the best.
+  double lowest_after_stop = ended.best_t;
+  for (std::size_t i = stop + 1; i < restarted.events.size(); ++i) lowest_after_stop = std::min(lowest_after_stop, restarted.events[i].t);
+  REQUIRE(lowest_after_stop < ended.best_t);  // at this budget the new line lowers t,
+  REQUIRE(lowest_after_stop > ended.best_t - restarted.epsilon);  // by less than epsilon
+  CHECK(restarted.best_design == ended.best_design);
+  CHECK(restarted.best_t == ended.best_t);
+  design::DemoChoSettings exact = settings;
+  exact.epsilon = 0;
+  const auto any_lower = design::demonstration_cho(target.arena, pool, exact, nullptr);
+  REQUIRE(any_lower.events.size() == restarted.events.size());
+  for (std::size_t i = 0; i < any_lower.events.size(); ++i) CHECK(any_lower.events[i].design == restarted.events[i].design);
+  CHECK(any_lower.best_t == lowest_after_stop);
+  CHECK(design::best_iteration(any_lower.events, any_lower.best_design) > stop);
   // The race after the stop is the fresh race of the fresh warm start, which with more patience
   // comes to the same iteration with the same designs and cache.
   design::DemoChoSettings fresh = settings;
