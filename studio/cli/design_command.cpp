@@ -467,7 +467,8 @@ void add_design(CLI::App& app, int& exit_code) {
   cmd->add_option("--restarts", o->restarts,
                   "demo-cho incremental: where --patience would end the design, start over this many times with a race "
                   "from uniform samples alone, which later iterations continue (the designs so far, the best one and the "
-                  "run cache kept; --patience counted again), within --iterations and the budget")
+                  "run cache kept; a new line's design becomes the best only with t lower by more than epsilon; --patience "
+                  "counted again), within --iterations and the budget")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--progress", o->progress,
