@@ -1380,7 +1380,7 @@ components:
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
         warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, fresh, alternate, none], default: continue}
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
-        restarts: {type: integer, minimum: 0, maximum: 10000, default: 0, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
+        restarts: {type: integer, minimum: 0, maximum: 10000, default: 1, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
         progress: {type: string, enum: [lower, epsilon, epsilon-races], default: lower, description: "What counts as progress for patience, stall_growth and the warm starts that change after a stall: any lower t, t lower by more than epsilon since the last progress, or epsilon for the warm starts and any lower t for patience and stall_growth."}
         epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
         stall_growth: {type: number, minimum: 1, maximum: 16, description: The budget growth after iterations with no progress.}

@@ -116,7 +116,9 @@ struct DemoChoSettings {
   // the design's hull, best design and run cache kept and the patience counted again. The
   // iterations before a restart are those of a design without restarts; a design of a new line
   // becomes the best only with t lower by more than epsilon than an earlier line's best.
-  int restarts = 0;
+  // One, the default: on the four missions' reduced experiment it changed only designs it
+  // improved (docs/benchmarks.md, session 25).
+  int restarts = 1;
   ProgressTest progress = ProgressTest::Lower;
   // After s iterations in a row that brought no lower t, the next iteration's budget is
   // B * stall_growth^s (B again once t falls), within the design's N x B simulations (and the

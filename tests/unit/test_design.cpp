@@ -443,6 +443,7 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
   settings.epsilon.reset();
   CHECK(design::demo_cho_epsilon(target.arena, settings) > 0);  // the five demonstrations' standard error
   settings.patience = 1;
+  settings.restarts = 0;  // the stop ends the design; restarts are tested below
   settings.progress = design::ProgressTest::Lower;  // any lower t is progress; epsilon's stop is tested below
   exec::RunCache cache;
   const auto patient = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
@@ -491,6 +492,7 @@ TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they
   design::DemoChoSettings s;
   s.iterations = 10;
   s.patience = 2;
+  s.restarts = 0;  // the stop ends the design
   s.progress = design::ProgressTest::Lower;
   for (const double t : {3.0, 2.0, 1.95, 1.9}) add(t);
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());  // every lower t is progress
@@ -525,6 +527,7 @@ TEST_CASE("under continue, the epsilon progress test changes only when the desig
   const auto every = design::demonstration_cho(target.arena, pool, settings, nullptr);  // patience 0: all six iterations
   REQUIRE(every.events.size() == 7);
   settings.patience = 2;
+  settings.restarts = 0;  // where the stop ends the design
   settings.progress = design::ProgressTest::Epsilon;
   // Where the rule ends the design, judged on the uninterrupted one's events.
   design::DemoChoResult prefix;
@@ -574,6 +577,7 @@ TEST_CASE("a saved design's end is judged under the settings it would go on with
   design::DemoChoSettings s;
   s.iterations = 10;
   s.patience = 2;
+  s.restarts = 0;
   CHECK(design::demo_cho_end_after(r, s, 0.5) == design::DemoChoEnd::NoProgress);  // iterations 2 and 3 lowered nothing
   s.patience = 3;
   CHECK_FALSE(design::demo_cho_end_after(r, s, 0.5).has_value());
@@ -619,6 +623,7 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   exec::ThreadPoolEvaluator pool(target, 2);
   design::DemoChoSettings settings = incremental(8, 300);
   settings.patience = 1;
+  settings.restarts = 0;
   settings.progress = design::ProgressTest::Lower;
   exec::RunCache cache;
   const auto ended = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);

@@ -327,7 +327,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
     return error_of(text.replace(at, from.size(), to));
   };
   CHECK(damaged("\"budget\": 80", "\"budget\": \"80\"") == "/budget: expected an integer");
-  CHECK(damaged("\"restarts\": 0", "\"restarts\": -1") == "/restarts: expected a count");
+  CHECK(damaged("\"restarts\": " + std::to_string(tiny().restarts), "\"restarts\": -1") == "/restarts: expected a count");
   CHECK(damaged("\"features\": \"final\"", "\"features\": \"colours\"").find("/features: 'colours'") != std::string::npos);
   CHECK(damaged("\"test_type\": \"F-test\"", "\"test_type\": \"z-test\"").find("/test_type: 'z-test'") != std::string::npos);
   CHECK(damaged("\"method\": \"chocolate\"", "\"method\": \"annealing\"").find("/designs/0/method: 'annealing'") != std::string::npos);
