@@ -20,6 +20,7 @@ add_library(sms_core STATIC
   control/fsm_config.cpp
   formats/run_json.cpp
   formats/design_json.cpp
+  formats/retired_settings_json.cpp
   formats/irace_parameters.cpp
   formats/experiment_files.cpp
   formats/chart_data.cpp
@@ -63,6 +64,7 @@ add_library(sms_core STATIC
   design/features.cpp
   design/reward_map.cpp
   design/demonstration_cho.cpp
+  design/retired_settings.cpp
   design/experiment.cpp
   design/held_out.cpp
 )

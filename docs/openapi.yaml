@@ -1371,19 +1371,16 @@ components:
         budget: {type: integer, minimum: 10, maximum: 10000000, description: 'Simulation runs (Demonstration-Cho: per iteration).'}
         seed: {type: integer, minimum: 0}
         iterations: {type: integer, minimum: 1, maximum: 10000, default: 10, description: Demonstration-Cho's N.}
-        features: {type: string, enum: [final, patches, hungarian, final-inside], default: final}
+        features: {type: string, enum: [final, patches, hungarian], default: final}
         features_over: {type: string, enum: [end, run, late], description: "Demonstration-Cho: a run's features are its final state's (end), their mean over 10 moments of the run (run) or over the last 5 of them (late, the run's second half). Default: end for the thesis protocol; for the incremental one run, or late when the arena's mission.demonstrations_hold is at-the-end."}
         test_type: {type: string, enum: [F-test, t-test, t-test-bonferroni, t-test-holm], default: F-test}
         length_s: {type: number, description: "The run length (absent or 0, the arena's)."}
         evaluate: {type: integer, minimum: 0, maximum: 100000, default: 0, description: Held-out runs scoring the final controller.}
         evaluate_seed: {type: integer, minimum: 0, default: 100000}
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
-        warm_start: {type: string, enum: [continue, elites, archive, models, restart, widen, fresh, alternate, none], default: continue}
-        patience: {type: integer, minimum: 0, maximum: 10000, default: 3}
+        patience: {type: integer, minimum: 0, maximum: 10000, default: 3, description: "The incremental protocol ends after this many iterations in a row with no lower t (0: never)."}
         restarts: {type: integer, minimum: 0, maximum: 10000, default: 1, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
-        progress: {type: string, enum: [lower, epsilon, epsilon-races], default: lower, description: "What counts as progress for patience, stall_growth and the warm starts that change after a stall: any lower t, t lower by more than epsilon since the last progress, or epsilon for the warm starts and any lower t for patience and stall_growth."}
         epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
-        stall_growth: {type: number, minimum: 1, maximum: 16, description: The budget growth after iterations with no progress.}
     JobSettings:
       type: object
       description: The settings the job runs with (those of its method).
@@ -1397,11 +1394,11 @@ components:
         features: {type: string}
         features_over: {type: string}
         protocol: {type: string}
-        warm_start: {type: string}
         patience: {type: integer}
         restarts: {type: integer}
-        progress: {type: string}
-        stall_growth: {type: number}
+        warm_start: {type: string, deprecated: true, description: "Recorded by jobs of a studio up to commit 78dcf73; a job made with any but continue shows and renders, and does not restart."}
+        progress: {type: string, deprecated: true, description: "As warm_start: any but lower was retired."}
+        stall_growth: {type: number, deprecated: true, description: "As warm_start: any but 1 was retired."}
         epsilon: {type: number}
         test_type: {type: string}
         evaluate: {type: integer}
@@ -1517,9 +1514,10 @@ components:
       required: [format, version, method, arena, objective, seed, stopped, seconds]
       properties:
         format: {const: swarm-mission-studio/design}
-        version: {type: integer}
+        version: {type: integer, description: "2 since the result carries its arena; 1 before."}
         method: {type: string, enum: [demo-cho, chocolate, evostick]}
-        arena: {type: string}
+        arena: {type: string, description: The mission's name.}
+        arena_as_designed: {$ref: '#/components/schemas/Arena', description: "The arena as the design ran on it, its length_s override included (version 2)."}
         objective: {type: string}
         seed: {type: integer}
         stopped: {type: boolean}

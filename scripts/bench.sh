@@ -23,9 +23,9 @@
 #           seed and variant, `studio design --method demo-cho ... --iterations 10 --budget 2000
 #           --evaluate 100`, then per variant the median held-out score, and per design its best
 #           t, iterations, simulations, cache share and wall time (protocols [DIR] [--seeds "1 2
-#           3 4 5"] [--variants "thesis archive"]: thesis or a --warm-start; [--features-over
-#           run] [--progress epsilon] [--features final-inside]; DIR defaults to protocols/; running it again resumes; 10-25 minutes a design
-#           on 2 cores)
+#           3 4 5"] [--variants "thesis incremental"] [--iterations N] [--budget B] [--length S]
+#           [--features-over run]; DIR defaults to protocols/; running it again resumes; 10-25
+#           minutes a design at 10 x 2,000 on 2 cores)
 #   hull    where a Demonstration-Cho design's t stopped: per iteration, how many designs of
 #           other runs on the arena score above its support under its w, and the lowest t one
 #           of them gives (hull [--controllers FILE] ARENA TARGET.json OTHER.json...; nothing

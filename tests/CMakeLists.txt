@@ -64,7 +64,7 @@ endif()
 add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)
 set_tests_properties(sim.calibration PROPERTIES COST 30)
-# Where the robots start and end against the reference's poses (issue 23): AAC and SCA, whose
+# Where the robots start and end against the reference's poses: AAC and SCA, whose
 # presets place robots as the reference does (docs/fidelity.md).
 add_test(NAME sim.poses
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv

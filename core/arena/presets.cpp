@@ -174,13 +174,13 @@ std::vector<Arena> preset_versions(std::string_view key) {
   auto preset = make_preset(key);
   if (!preset) return versions;
   versions.push_back(*preset);
-  // Before session 19 every preset's demonstrations held throughout (the end-time missions'
+  // Before 2026-12-22 every preset's demonstrations held throughout (the end-time missions'
   // now hold at the end).
   if (preset->mission.demonstrations_hold != DemonstrationHold::Throughout) {
     preset->mission.demonstrations_hold = DemonstrationHold::Throughout;
     versions.push_back(*preset);
   }
-  // Before session 17 AAC and CFA drew their robots uniformly (SCA before session 16, when it
+  // Before 2026-12-21 AAC and CFA drew their robots uniformly (SCA before 2026-12-18, when it
   // had no demonstrations, so no design result names it).
   if (key == "aac" || key == "cfa") {
     preset->mission.placement = Placement::Uniform;

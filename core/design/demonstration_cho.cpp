@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/irace.hpp"
@@ -20,12 +19,6 @@ namespace {
 
 constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{DemoChoProtocol::Incremental, "incremental"},
                                                                            {DemoChoProtocol::Thesis, "thesis"}};
-constexpr std::pair<WarmStart, std::string_view> kWarmStartNames[] = {
-    {WarmStart::None, "none"}, {WarmStart::Elites, "elites"}, {WarmStart::Archive, "archive"}, {WarmStart::Models, "models"},
-    {WarmStart::Continue, "continue"}, {WarmStart::Restart, "restart"}, {WarmStart::Widen, "widen"}, {WarmStart::Fresh, "fresh"},
-    {WarmStart::Alternate, "alternate"}};
-constexpr std::pair<ProgressTest, std::string_view> kProgressNames[] = {
-    {ProgressTest::Lower, "lower"}, {ProgressTest::Epsilon, "epsilon"}, {ProgressTest::EpsilonRaces, "epsilon-races"}};
 constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
                                                                   {DemoChoEnd::Matched, "matched"},
                                                                   {DemoChoEnd::Converged, "converged"},
@@ -42,13 +35,6 @@ FeatureTiming default_features_over(DemoChoProtocol protocol, DemonstrationHold 
   if (protocol == DemoChoProtocol::Thesis) return FeatureTiming::End;
   return hold == DemonstrationHold::AtTheEnd ? FeatureTiming::Late : FeatureTiming::Run;
 }
-std::vector<std::string> warm_start_names() { return names_in(kWarmStartNames); }
-std::string warm_start_choices() { return choice_list(warm_start_names()); }
-std::string_view warm_start_name(WarmStart warm) { return name_in(kWarmStartNames, warm); }
-std::optional<WarmStart> warm_start_named(std::string_view name) { return value_named(kWarmStartNames, name); }
-std::string_view progress_test_name(ProgressTest test) { return name_in(kProgressNames, test); }
-std::optional<ProgressTest> progress_test_named(std::string_view name) { return value_named(kProgressNames, name); }
-std::vector<std::string> progress_test_names() { return names_in(kProgressNames); }
 std::string_view demo_cho_end_name(DemoChoEnd end) { return name_in(kEndNames, end); }
 std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name) { return value_named(kEndNames, name); }
 
@@ -123,20 +109,6 @@ constexpr int kEvaluationsPerSimulation = 10;
 
 // t fell: by more than the max-margin solver's rounding.
 bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
-
-// What a progress test decides: the stop and --stall-growth, or the warm starts that change
-// after a stall.
-enum class ProgressUse { Stop, Races };
-
-// Whether t is progress under the design's test for this use, against `since`, the t of the
-// last iteration that made progress for it (t never rises, so under Lower that is the lowest so
-// far; under Epsilon small steps add up until they pass epsilon). The thesis's loop, which
-// neither stops nor changes its races, has only Lower.
-bool progressed(const DemoChoSettings& s, double epsilon, double t, double since, ProgressUse use) {
-  const bool beyond_epsilon = s.protocol == DemoChoProtocol::Incremental &&
-                              (s.progress == ProgressTest::Epsilon || (s.progress == ProgressTest::EpsilonRaces && use == ProgressUse::Races));
-  return lower(beyond_epsilon ? t + epsilon : t, since);
-}
 
 // The loop's stopping rule after iteration i with t, the last iteration that lowered t being
 // last_progress and `spent` the simulations of the iterations so far.
@@ -269,7 +241,7 @@ class Loop {
   // line against an earlier line's best, one lower by more than epsilon. A fresh race's design
   // that is only within the demonstrations' uncertainty of a best design a long race refined
   // is not told from it by t (a CFA design at 0.2316 against 0.2403 scored 62.9 against 226.2,
-  // docs/benchmarks.md, session 24).
+  // docs/design.md, "Restarts").
   bool takes_over(int i, double t, const DemoChoResult& result) const {
     if (result.best_design.empty()) return true;
     if (!(t < result.best_t)) return false;
@@ -410,10 +382,9 @@ class Loop {
     return margin;
   }
 
-  // Iteration i's t: progress when it is the first, or passes the design's progress test.
+  // Iteration i's t: progress when it is the first, or lower than the last progress's.
   void note_progress(int i, double t, bool first) {
-    if (first || progressed(s_, epsilon_, t, progress_t_, ProgressUse::Stop)) last_progress_ = i, progress_t_ = t;
-    if (first || progressed(s_, epsilon_, t, race_progress_t_, ProgressUse::Races)) last_race_progress_ = i, race_progress_t_ = t;
+    if (first || lower(t, progress_t_)) last_progress_ = i, progress_t_ = t;
   }
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
@@ -458,22 +429,20 @@ class Loop {
     irace.seed = s_.seed * 1000003ULL + static_cast<std::uint64_t>(iteration) + 1;
     irace.test = s_.race_test;
     if (incremental()) {
-      irace.budget = irace_budget(iteration);
+      irace.budget = irace_budget();
       irace.price = [this](const std::vector<CostQuery>& queries) { return caching_->price(experiments(queries)); };
       irace.instance_seed = [this](std::size_t k) { return instance_seed(k); };
-      const WarmStart warm = restart_next_ ? WarmStart::None : warm_start_after(iteration);
-      if (restart_next_) drop_paused_race();
-      else if (s_.warm_start == WarmStart::Alternate) pause_or_resume(warm, iteration);
+      // A new line's race samples uniformly alone; every other race goes on from the last one.
+      if (!restart_next_) irace.start = continued_race();
       restart_next_ = false;
-      irace.start = warm_start(warm, w, irace);
-      if ((warm == WarmStart::Continue || warm == WarmStart::Widen) && !irace.start.empty()) irace.first_iteration = 2;
+      if (!irace.start.empty()) irace.first_iteration = 2;
       irace.evaluation_limit = kEvaluationsPerSimulation * irace.budget;
     }
     const IraceResult r = run_irace(chocolate_space(), cost, irace, nullptr);
     if (r.stopped) throw exec::Cancelled();
     if (r.best.configuration.empty())
       throw std::invalid_argument("a budget of " + std::to_string(s_.budget_per_iteration) + " runs per iteration is too small for irace over the Chocolate grammar" +
-                                  (incremental() ? " (the incremental protocol keeps " + std::to_string(iteration_budget(iteration) - irace.budget) +
+                                  (incremental() ? " (the incremental protocol keeps " + std::to_string(iteration_budget() - irace.budget) +
                                                        " of them for the design's feature runs and scoring)"
                                                  : ""));
     if (!incremental()) return to_fsm_config(r.best.configuration);
@@ -488,17 +457,15 @@ class Loop {
 
   // ---------------------------------------------------------------- the incremental protocol
 
-  // The simulations of the incremental iteration after iteration i: B, grown after stalls
-  // (stall_growth), and never more than the design has left.
-  int iteration_budget(int i) const {
-    const double grown = s_.budget_per_iteration * std::pow(s_.stall_growth, i - last_progress_);
-    return static_cast<int>(std::min(grown, static_cast<double>(demo_cho_design_budget(s_) - spent_)));
+  // The simulations of an incremental iteration: B, and never more than the design has left.
+  int iteration_budget() const {
+    return static_cast<int>(std::min<long>(s_.budget_per_iteration, demo_cho_design_budget(s_) - spent_));
   }
 
   // An incremental iteration's simulations stay within its budget: irace gets what the new
   // design's feature runs and, with an objective, the scoring of a new best design leave.
-  int irace_budget(int i) const {
-    return iteration_budget(i) - s_.feature_runs - (s_.objective_direction ? s_.evaluation_runs : 0);
+  int irace_budget() const {
+    return iteration_budget() - s_.feature_runs - (s_.objective_direction ? s_.evaluation_runs : 0);
   }
 
   // A design made before is a point of the hull already, and cannot lower t: irace's best elite
@@ -511,110 +478,17 @@ class Loop {
 
   // The k-th instance of every irace of the design.
   std::uint64_t instance_seed(std::size_t k) {
-    while (instances_.size() <= k) {
-      instances_.push_back(instance_rng_.next() >> 1);
-      instance_set_.insert(instances_.back());
-    }
+    while (instances_.size() <= k) instances_.push_back(instance_rng_.next() >> 1);
     return instances_[k];
   }
 
-  // How the irace after iteration i starts: Restart, Widen, Fresh and Alternate are Continue after
-  // an iteration that made progress; after one that did not, Restart is Elites, Widen itself and
-  // Fresh None. Alternate is None after a continued race and Continue (the paused race) after a
-  // fresh one.
-  WarmStart warm_start_after(int i) const {
-    const WarmStart warm = s_.warm_start;
-    if (warm != WarmStart::Restart && warm != WarmStart::Widen && warm != WarmStart::Fresh && warm != WarmStart::Alternate) return warm;
-    if (last_race_progress_ == i) return WarmStart::Continue;
-    if (warm == WarmStart::Restart) return WarmStart::Elites;
-    if (warm == WarmStart::Alternate) return paused_elites_ ? WarmStart::Continue : WarmStart::None;
-    return warm == WarmStart::Widen ? WarmStart::Widen : WarmStart::None;
-  }
-
-  // Alternate's bookkeeping before a race: a fresh race pauses the continued race's elites and
-  // models; the race after a fresh one that made no progress takes them back. After a fresh race
-  // that made progress, the paused race is dropped: the fresh race's elites are the ones to go on.
-  void pause_or_resume(WarmStart next, int i) {
-    if (next == WarmStart::None) {
-      paused_elites_ = last_elites_;
-      paused_models_ = last_models_;
-      return;
-    }
-    if (paused_elites_ && last_race_progress_ != i) {
-      last_elites_ = std::move(*paused_elites_);
-      last_models_ = std::move(paused_models_);
-    }
-    drop_paused_race();
-  }
-
-  // A new line (a restart) leaves every earlier race behind, a paused one too.
-  void drop_paused_race() {
-    paused_elites_.reset();
-    paused_models_.clear();
-  }
-
-  // What the next irace races first (design-core.md's configurations file), at most half of
-  // irace's first iteration, so that uniform samples keep the rest exploring:
-  // - Elites: the last irace's elites, then the designs PFSM_1.. so far, newest first;
-  // - Archive: the cached controllers that do best under the new w, the designs left out: each
-  //   is a point of the hull w was fitted against, so none of them can lower t (section 4);
-  // - Models: as Archive, the last elites among them bringing their sampling models.
-  std::vector<StartConfiguration> warm_start(WarmStart warm, const Eigen::VectorXd& w, const IraceSettings& irace) {
+  // The last irace's elites with their sampling models, as irace's own iteration 2 would take
+  // them: one search whose reward is re-fitted after every race.
+  std::vector<StartConfiguration> continued_race() const {
     std::vector<StartConfiguration> start;
-    if (warm == WarmStart::None) return start;
-    if (warm == WarmStart::Continue || warm == WarmStart::Widen) {
-      // Widen: the elites' models have shrunk around them while t stalled; they start over.
-      for (std::size_t k = 0; k < last_elites_.size(); ++k)
-        if (auto c = configuration_of(last_elites_[k]))
-          start.push_back({std::move(*c), warm == WarmStart::Widen ? std::nullopt : std::optional(last_models_[k])});
-      return start;
-    }
-    const int planned = irace_iterations(chocolate_space().size());
-    const std::size_t room = static_cast<std::size_t>(irace_configurations(1, irace.budget / planned, irace, 0, 0) / 2);
-    std::unordered_set<std::string> taken;
-    const auto take = [&](const std::string& text, std::optional<SamplingModel> model) {
-      if (start.size() >= room || !taken.insert(text).second) return;
-      if (auto c = configuration_of(text)) start.push_back({std::move(*c), std::move(model)});
-    };
-    if (warm == WarmStart::Elites) {
-      for (const std::string& elite : last_elites_) take(elite, std::nullopt);
-      // PFSM_0 is a random draw, not a design: it is not raced again.
-      for (std::size_t k = generated_designs_.size(); k-- > 1;) take(generated_designs_[k], std::nullopt);
-      return start;
-    }
-    taken.insert(generated_designs_.begin(), generated_designs_.end());
-    const bool models = warm == WarmStart::Models;
-    for (std::uint32_t id : best_cached(w, irace.first_test, room + taken.size())) {
-      const std::string& text = cache_->controllers()[id];
-      const auto elite = std::find(last_elites_.begin(), last_elites_.end(), text);
-      const bool with_model = models && elite != last_elites_.end();
-      take(text, with_model ? std::optional(last_models_[static_cast<std::size_t>(elite - last_elites_.begin())]) : std::nullopt);
-    }
+    for (std::size_t k = 0; k < last_elites_.size(); ++k)
+      if (auto c = configuration_of(last_elites_[k])) start.push_back({std::move(*c), last_models_[k]});
     return start;
-  }
-
-  // The cached controllers with runs on at least `instances` of irace's instances, best first
-  // by their mean reward under w over those runs; at most `count`.
-  std::vector<std::uint32_t> best_cached(const Eigen::VectorXd& w, int instances, std::size_t count) {
-    instance_seed(static_cast<std::size_t>(s_.budget_per_iteration));  // no race uses more instances than runs
-    std::vector<std::pair<double, std::uint32_t>> scored;
-    for (std::uint32_t id = 0; id < cache_->controllers().size(); ++id) {
-      double sum = 0;
-      int n = 0;
-      for (std::size_t e : cache_->runs_of(id)) {
-        if (e >= cache_->horizon()) break;  // a replay sees only the runs made by then
-        const exec::RunCache::Entry& entry = cache_->entry(e);
-        if (!instance_set_.count(entry.seed)) continue;
-        sum += w.dot(features_of(entry.outcome));
-        ++n;
-      }
-      if (n >= instances) scored.emplace_back(-sum / n, id);
-    }
-    const std::size_t keep = std::min(count, scored.size());
-    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep), scored.end());
-    std::vector<std::uint32_t> best;
-    for (std::size_t k = 0; k < keep; ++k) best.push_back(scored[k].second);
-    return best;
   }
 
   // ---------------------------------------------------------------- runs
@@ -648,10 +522,8 @@ class Loop {
   std::vector<std::string> generated_designs_;
   int used_ = 0;
   int planned_ = 0;
-  int last_progress_ = 0;  // the last iteration that made progress for the stop (ProgressTest), and its t
+  int last_progress_ = 0;  // the last iteration that lowered t, and that t
   double progress_t_ = 0;
-  int last_race_progress_ = 0;  // the same for the warm starts that change after a stall
-  double race_progress_t_ = 0;
   int restarts_made_ = 0;      // the new lines started so far (DemoChoSettings::restarts)
   bool restart_next_ = false;  // the next race starts a new line: uniform samples alone
   int line_start_ = 0;         // the last iteration before the latest restart's line
@@ -666,11 +538,8 @@ class Loop {
   std::vector<std::uint64_t> feature_seeds_;
   Rng instance_rng_{0};
   std::vector<std::uint64_t> instances_;
-  std::unordered_set<std::uint64_t> instance_set_;
   std::vector<std::string> last_elites_;  // the last irace's final elites, best first, and their models
   std::vector<SamplingModel> last_models_;
-  std::optional<std::vector<std::string>> paused_elites_;  // Alternate: the continued race a fresh race paused
-  std::vector<SamplingModel> paused_models_;
   const DemoChoResult* replay_ = nullptr;  // the saved design being made again, until its last event
 };
 
@@ -692,7 +561,7 @@ std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const 
   long spent = 0;
   std::optional<DemoChoEnd> end;
   for (const DemoChoEvent& e : result.events) {
-    if (progressed(settings, epsilon, e.t, progress_t, ProgressUse::Stop)) last_progress = e.iteration, progress_t = e.t;
+    if (lower(e.t, progress_t)) last_progress = e.iteration, progress_t = e.t;
     spent += e.simulations;
     end = end_or_restart(settings, epsilon, e.iteration, e.t, last_progress, restarts_made, spent);
   }

@@ -22,8 +22,8 @@ namespace sms::design {
 // How the loop spends its simulations (docs/design.md):
 // - Incremental (the default): one run cache for the whole design, so a controller run on a
 //   seed before is scored under a new reward without simulating; irace's instances are the
-//   same list in every iteration and its budget counts simulations; each irace starts from
-//   what earlier ones found (WarmStart); the design ends once t stops falling.
+//   same list in every iteration and its budget counts simulations; each irace goes on from the
+//   last one's elites and their sampling models; the design ends once t stops falling.
 // - Thesis: the thesis's loop as it is written (6.3): every iteration an irace from nothing,
 //   with fresh instances and feature runs, for all N iterations.
 enum class DemoChoProtocol { Incremental, Thesis };
@@ -38,57 +38,18 @@ std::vector<std::string> demo_cho_protocol_names();
 // to End.
 FeatureTiming default_features_over(DemoChoProtocol protocol, DemonstrationHold hold);
 
-// What each incremental iteration's irace starts from (docs/design.md; Continue measured best).
-enum class WarmStart {
-  None,     // nothing: uniform sampling, as the thesis
-  Elites,   // the last irace's elites and every design so far
-  Archive,  // those, and the cached controllers that score best under the new reward
-  Models,   // as Archive, the last elites bringing their sampling models
-  Continue, // no new start: each irace goes on from the last one's elites and their models
-  Restart,  // Continue while t falls; after an iteration that brought no lower t, Elites (a new
-            // race with fresh uniform samples and models), since the continued race has stalled
-  Widen,    // Continue while t falls; after an iteration that brought no lower t, the same elites
-            // go on with irace's initial sampling models (full spreads, even probabilities)
-  Fresh,    // Continue while t falls; after an iteration that brought no lower t, None (a race from
-            // uniform samples alone: the thesis's own iteration), whose elites the next one continues
-  Alternate,// as Fresh, but the stalled continued race is paused, not dropped: after a fresh race that
-            // brings no progress it goes on from its own elites and models (a pause, not an end)
-};
-// "none", "elites", "archive", "models", "continue", "restart", "widen", "fresh", "alternate".
-std::string_view warm_start_name(WarmStart warm);
-std::optional<WarmStart> warm_start_named(std::string_view name);
-std::vector<std::string> warm_start_names();
-std::string warm_start_choices();  // "none, elites, archive, models, continue, restart, widen, fresh or alternate"
-
-// What an iteration must do to t to count as progress: for --patience, for --stall-growth, and
-// for the warm starts that change after an iteration with no progress (restart, widen, fresh,
-// alternate).
-enum class ProgressTest {
-  Lower,         // any lower t (beyond the max-margin solver's rounding)
-  Epsilon,       // t lower by more than epsilon: a step within the demonstrations' own uncertainty is a stall
-  EpsilonRaces,  // Epsilon for the warm starts, Lower for --patience and --stall-growth: a race that only
-                 // creeps gets a fresh race beside it, and the design goes on while t falls at all
-};
-// "lower", "epsilon", "epsilon-races".
-std::string_view progress_test_name(ProgressTest test);
-std::optional<ProgressTest> progress_test_named(std::string_view name);
-std::vector<std::string> progress_test_names();
-
 // Why a design ended.
 enum class DemoChoEnd {
   Iterations,  // it ran the N iterations asked for
   Matched,     // t = 0: the demonstrations' features are in the hull of the designs'
   Converged,   // t <= epsilon (Abbeel and Ng's criterion)
-  NoProgress,  // `patience` iterations in a row brought no progress (ProgressTest)
-  Budget,      // its N x B simulations are spent (a budget that grows after stalls uses them sooner)
+  NoProgress,  // `patience` iterations in a row brought no lower t, and its restarts are spent
+  Budget,      // its N x B simulations are spent
   Stopped,     // a stop was requested; the design can be resumed
 };
 // "iterations", "matched", "converged", "no-progress", "budget", "stopped".
 std::string_view demo_cho_end_name(DemoChoEnd end);
 std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name);
-
-// The largest stall_growth the studio takes (16^3 B would outgrow any sensible design budget).
-inline constexpr double kMaxStallGrowth = 16;
 
 struct DemoChoSettings {
   int iterations = 50;             // N
@@ -103,28 +64,17 @@ struct DemoChoSettings {
   // Set when the mission has an explicit objective: the best design is scored on it.
   std::optional<missions::Direction> objective_direction;
   DemoChoProtocol protocol = DemoChoProtocol::Incremental;
-  // Incremental only:
-  // The defaults: of the measured settings, none is ahead on every mission (docs/benchmarks.md,
-  // session 23), and these are ahead on most.
-  WarmStart warm_start = WarmStart::Continue;
+  // Incremental only (docs/design.md, "Two protocols", says what measured each default):
   // End when t <= epsilon; unset, epsilon is the demonstrations' own standard error (the
   // uncertainty of their mean feature vector; 0 with one demonstration).
   std::optional<double> epsilon;
-  int patience = 3;  // end after this many iterations in a row with no progress (0: never)
+  int patience = 3;  // end after this many iterations in a row with no lower t (0: never)
   // Where patience would end the design, start a new line this many times instead: a race from
   // uniform samples alone (the thesis's own iteration), which the next iterations continue, with
   // the design's hull, best design and run cache kept and the patience counted again. The
   // iterations before a restart are those of a design without restarts; a design of a new line
   // becomes the best only with t lower by more than epsilon than an earlier line's best.
-  // One, the default: on the four missions' reduced experiment it changed only designs it
-  // improved (docs/benchmarks.md, session 25).
   int restarts = 1;
-  ProgressTest progress = ProgressTest::Lower;
-  // After s iterations in a row that brought no lower t, the next iteration's budget is
-  // B * stall_growth^s (B again once t falls), within the design's N x B simulations (and the
-  // first design's feature runs): a race that stalled searches longer rather than stops (1:
-  // every iteration gets B, as the thesis's loop).
-  double stall_growth = 1;
   // False (--no-cache, for tests): every run is simulated, and the counts are what the cache
   // would have given, so the design comes out the same.
   bool serve_cached_runs = true;

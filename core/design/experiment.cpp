@@ -136,12 +136,9 @@ class Protocol {
     demo.race_test = s_.race_test;
     demo.seed = seed;
     demo.protocol = method == "demo-cho-thesis" ? DemoChoProtocol::Thesis : DemoChoProtocol::Incremental;
-    demo.warm_start = s_.warm_start;
     demo.epsilon = s_.epsilon;
     demo.patience = s_.patience;
     demo.restarts = s_.restarts;
-    demo.progress = s_.progress;
-    demo.stall_growth = s_.stall_growth;
     return demo;
   }
 

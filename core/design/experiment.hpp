@@ -31,12 +31,9 @@ struct ExperimentSettings {
   RaceTest race_test = RaceTest::Friedman;  // irace's test in Objective-Cho and Demonstration-Cho
   std::uint64_t seed = 0;
   // The incremental Demonstration-Cho's own settings (DemoChoSettings has their meaning).
-  WarmStart warm_start = DemoChoSettings{}.warm_start;
   std::optional<double> epsilon;
   int patience = DemoChoSettings{}.patience;
   int restarts = DemoChoSettings{}.restarts;
-  ProgressTest progress = DemoChoSettings{}.progress;
-  double stall_growth = DemoChoSettings{}.stall_growth;
   // The methods to run, in any order (they run in kExperimentMethods' order): all four unless
   // a comparison needs fewer, e.g. one Demonstration-Cho variant beside an earlier experiment.
   std::vector<std::string> methods = all_experiment_methods();
@@ -52,7 +49,7 @@ struct DesignOutcome {
   std::vector<int> simulations;  // Demonstration-Cho: the simulations run by the end of each iteration
   int runs = 0;                  // the simulations the design used (its final scoring not counted)
   // Demonstration-Cho: each iteration's design PFSM_i, so that a design's other iterations can
-  // be scored afterwards (empty in files written before session 24).
+  // be scored afterwards (empty in files written before 2026-12-22).
   std::vector<std::string> iteration_designs;
 };
 

@@ -15,11 +15,10 @@ namespace sms::design {
 namespace {
 constexpr std::pair<FeatureKind, std::string_view> kKindNames[] = {{FeatureKind::PatchesObstaclesNeighbours, "final"},
                                                                    {FeatureKind::Patches, "patches"},
-                                                                   {FeatureKind::Hungarian, "hungarian"},
-                                                                   {FeatureKind::PatchesInsideObstaclesNeighbours, "final-inside"}};
+                                                                   {FeatureKind::Hungarian, "hungarian"}};
 // The kinds whose patch features see obstacles, and that end with the neighbour features.
 bool with_obstacles_and_neighbours(FeatureKind kind) {
-  return kind == FeatureKind::PatchesObstaclesNeighbours || kind == FeatureKind::PatchesInsideObstaclesNeighbours;
+  return kind == FeatureKind::PatchesObstaclesNeighbours;
 }
 }  // namespace
 
@@ -73,11 +72,6 @@ Eigen::VectorXd FeatureMap::features(const std::vector<Vec2>& positions) const {
   switch (kind_) {
     case FeatureKind::PatchesObstaclesNeighbours:
       patch_features(positions, true, out);
-      neighbour_features(positions, out);
-      break;
-    case FeatureKind::PatchesInsideObstaclesNeighbours:
-      patch_features(positions, true, out);
-      inside_features(positions, out);
       neighbour_features(positions, out);
       break;
     case FeatureKind::Patches: patch_features(positions, false, out); break;
@@ -138,18 +132,8 @@ Eigen::VectorXd FeatureMap::features_moved(const Prepared& prepared, std::size_t
     std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
     for (const auto& entry : order) out.push_back(entry.second);
   }
-  if (kind_ == FeatureKind::PatchesInsideObstaclesNeighbours) inside_features(moved, out);
   if (with_obstacles) neighbour_features(moved, out);
   return Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
-}
-
-// Per patch, robots in the patch features' order (inside ones first, at distance 0): 1 on it.
-void FeatureMap::inside_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {
-  for (const FloorPatch& patch : arena_.patches) {
-    const auto on = std::count_if(positions.begin(), positions.end(), [&](const Vec2& p) { return contains(patch.area, p); });
-    out.insert(out.end(), static_cast<std::size_t>(on), 1.0);
-    out.insert(out.end(), positions.size() - static_cast<std::size_t>(on), 0.0);
-  }
 }
 
 void FeatureMap::neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const {

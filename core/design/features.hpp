@@ -16,19 +16,14 @@ enum class FeatureKind {
   PatchesObstaclesNeighbours,  // the thesis's final features, eq. 6.4-6.6 (the default)
   Patches,                     // eq. 6.2-6.3: patch features without obstacles or neighbours
   Hungarian,                   // eq. 6.1: distances to an assigned demonstration robot
-  // The final features with, after the patch features, one more block per patch: for each robot
-  // in the same order, 1 when it is on the patch and 0 when it is not -- so that a robot beside a
-  // patch, which f scores nearly as one on it (0.69 at 0.2 m in a 2.5 m arena), is told apart
-  // (docs/design.md, "Features that tell on from near"; a departure from the thesis).
-  PatchesInsideObstaclesNeighbours,
 };
 
 // The names the command line, the REST API and result files use: "final", "patches",
-// "hungarian", "final-inside". An unknown name gives nullopt.
+// "hungarian". An unknown name gives nullopt.
 std::string_view feature_kind_name(FeatureKind kind);
 std::optional<FeatureKind> feature_kind_named(std::string_view name);
 std::vector<std::string> feature_kind_names();
-std::string feature_kind_choices();  // "final, patches, hungarian or final-inside"
+std::string feature_kind_choices();  // "final, patches or hungarian"
 
 // When a run's features are taken (docs/design.md, "Features over the run"):
 enum class FeatureTiming {
@@ -56,8 +51,7 @@ class FeatureMap {
   FeatureMap(const Arena& arena, FeatureKind kind, std::vector<Vec2> reference = {});
 
   // The feature vector of final positions: n(k + 1) values for n robots and k patches (n(k)
-  // without neighbours, n(2k + 1) with the on-patch blocks, n for the Hungarian kind, which
-  // needs as many robots as the reference).
+  // without neighbours, n for the Hungarian kind, which needs as many robots as the reference).
   Eigen::VectorXd features(const std::vector<Vec2>& positions) const;
   FeatureKind kind() const { return kind_; }
 
@@ -76,7 +70,6 @@ class FeatureMap {
   double patch_value(const FloorPatch& patch, const Vec2& p, double distance, bool with_obstacles) const;
   void patch_features(const std::vector<Vec2>& positions, bool with_obstacles, std::vector<double>& out) const;
   void neighbour_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
-  void inside_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
   void hungarian_features(const std::vector<Vec2>& positions, std::vector<double>& out) const;
 
   const Arena& arena_;

@@ -60,9 +60,8 @@ std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, con
   const auto sum = [&](Eigen::Index from, Eigen::Index count) { return w.segment(from, count).sum(); };
   if (kind == FeatureKind::Hungarian) return {{"assigned distances", w.sum()}};
   const auto patches = static_cast<Eigen::Index>(arena.patches.size());
-  const bool inside = kind == FeatureKind::PatchesInsideObstaclesNeighbours;
-  const bool neighbours = inside || kind == FeatureKind::PatchesObstaclesNeighbours;
-  const Eigen::Index groups_count = patches * (inside ? 2 : 1) + (neighbours ? 1 : 0);
+  const bool neighbours = kind == FeatureKind::PatchesObstaclesNeighbours;
+  const Eigen::Index groups_count = patches + (neighbours ? 1 : 0);
   if (groups_count == 0 || w.size() % groups_count != 0)
     throw std::invalid_argument("the reward's " + std::to_string(w.size()) + " weights do not split into this arena's feature groups");
   const Eigen::Index n = w.size() / groups_count;
@@ -70,8 +69,6 @@ std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, con
     return "patch " + std::to_string(k + 1) + " (" + std::string(to_string(arena.patches[static_cast<std::size_t>(k)].color)) + ")";
   };
   for (Eigen::Index k = 0; k < patches; ++k) groups.push_back({patch_name(k), sum(k * n, n)});
-  if (inside)
-    for (Eigen::Index k = 0; k < patches; ++k) groups.push_back({"on " + patch_name(k), sum((patches + k) * n, n)});
   if (neighbours) groups.push_back({"neighbours", sum((groups_count - 1) * n, n)});
   return groups;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Where a learned reward wants one more robot (issue 21, view 1): over a grid on the arena's
+// Where a learned reward wants one more robot: over a grid on the arena's
 // floor, H(p) = mean over the demonstrations D and their robots k of R(D with robot k moved to
 // p) - R(D), R = w . phi(positions) under the design's feature map. Positive where moving a
 // demonstration's robot there raises the reward, negative where it lowers it.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/formats/json_fields.hpp"
+#include "core/formats/retired_settings_json.hpp"
 
 namespace sms {
 
@@ -25,10 +26,19 @@ bool numbers(const json& array, std::vector<double>& out) {
   return true;
 }
 
+// "AAC", "AAC (homing)", and for a file made with settings this studio no longer runs
+// "AAC (retired: fresh, epsilon)", short enough for a chart's title.
 std::string title_of(const json& doc) {
   const std::string arena = json_fields::string_or(doc, "arena");
   const std::string objective = json_fields::string_or(doc, "objective");
-  return objective.empty() || objective == arena ? arena : arena + " (" + objective + ")";
+  std::string title = objective.empty() || objective == arena ? arena : arena + " (" + objective + ")";
+  std::vector<design::RetiredSetting> retired;
+  std::string unread;
+  if (!read_retired_settings(doc, retired, unread) || retired.empty()) return title;
+  title += " (retired:";
+  for (std::size_t k = 0; k < retired.size(); ++k)
+    title += std::string(k ? ", " : " ") + (retired[k].option == "--stall-growth" ? "growth " : std::string()) + retired[k].value;
+  return title + ")";
 }
 
 // Version 1 of experiment.json had one Demonstration-Cho, the thesis's loop, named demo-cho.

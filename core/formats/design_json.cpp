@@ -1,11 +1,16 @@
 #include "core/formats/design_json.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
+
+#include "core/arena/presets.hpp"
+#include "core/formats/text_digest.hpp"
 
 #include "core/formats/demo_cho_event_json.hpp"
 #include "core/design/name_table.hpp"
 #include "core/formats/json_fields.hpp"
+#include "core/formats/retired_settings_json.hpp"
 
 namespace sms {
 
@@ -25,6 +30,10 @@ ordered_json iteration_json(const design::DesignIteration& it, exec::ControllerK
 
 void add_simplified(ordered_json& out, const DesignContext& context) {
   if (context.simplified_best && out["best"].is_object()) out["best"]["simplified_fsm_config"] = *context.simplified_best;
+}
+
+void add_designed_arena(ordered_json& out, const DesignContext& context) {
+  if (!context.arena_json.empty()) out["arena_as_designed"] = ordered_json::parse(context.arena_json);
 }
 
 void add_held_out(ordered_json& out, const DesignContext& context) {
@@ -82,7 +91,7 @@ bool demo_cho_event_from_json(const json& e, const std::string& where, design::D
       !field(e, where, "runs_used", &json::is_number_integer, "an integer", out.runs_used, error) ||
       !read_numbers(e, where, "features", out.features, error))
     return false;
-  // Written since the incremental protocol (session 10); older events read as the thesis's.
+  // Written since the incremental protocol (2026-12-16); older events read as the thesis's.
   const auto optional_count = [&](const char* key, int& value) {
     return !e.contains(key) || field(e, where, key, &json::is_number_unsigned, "a count", value, error);
   };
@@ -109,7 +118,7 @@ std::string write_demo_cho_event_json(const design::DemoChoEvent& event) { retur
 
 std::string write_design_json(const design::DesignResult& r, const DesignContext& context) {
   ordered_json out{{"format", "swarm-mission-studio/design"},
-                   {"version", 1},
+                   {"version", kDesignFormatVersion},
                    {"method", r.method},
                    {"arena", context.arena},
                    {"objective", context.objective},
@@ -125,13 +134,14 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
   ordered_json history = ordered_json::array();
   for (const design::DesignIteration& it : r.history) history.push_back(iteration_json(it, r.kind));
   out["history"] = history;
+  add_designed_arena(out, context);
   return out.dump(1) + "\n";
 }
 
 
 std::string write_demo_cho_json(const design::DemoChoResult& r, const design::DemoChoSettings& s, const DesignContext& context) {
   ordered_json out{{"format", "swarm-mission-studio/design"},
-                   {"version", 1},
+                   {"version", kDesignFormatVersion},
                    {"method", "demo-cho"},
                    {"arena", context.arena},
                    {"objective", context.objective},
@@ -145,12 +155,9 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                    {"evaluation_runs", s.evaluation_runs},
                    {"protocol", std::string(design::demo_cho_protocol_name(s.protocol))}};
   if (s.protocol == design::DemoChoProtocol::Incremental) {
-    out["warm_start"] = std::string(design::warm_start_name(s.warm_start));
     out["epsilon"] = r.epsilon;
     out["epsilon_default"] = !s.epsilon.has_value();
     out["patience"] = s.patience;
-    out["progress"] = std::string(design::progress_test_name(s.progress));
-    out["stall_growth"] = s.stall_growth;
     out["restarts"] = s.restarts;
   }
   int evaluations = 0, hits = 0;
@@ -169,7 +176,59 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
   ordered_json curve = ordered_json::array();
   for (const auto& e : r.events) curve.push_back(demo_cho_event_to_json(e));
   out["t_curve"] = curve;
+  add_designed_arena(out, context);
   return out.dump(1) + "\n";
+}
+
+std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest) {
+  std::string key = mission;
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (Arena& preset : preset_versions(key))
+    if (text_digest(write_arena_json(preset)) == arena_digest) return std::move(preset);
+  return std::nullopt;
+}
+
+bool is_design_result(std::string_view text) {
+  std::string error;
+  const auto doc = json_fields::parse_object(text, error);
+  return doc && json_fields::string_or(*doc, "format") == "swarm-mission-studio/design";
+}
+
+std::optional<RecordedController> best_controller_of(std::string_view result_text) {
+  std::string error;
+  const auto doc = json_fields::parse_object(result_text, error);
+  if (!doc || json_fields::string_or(*doc, "format") != "swarm-mission-studio/design") return std::nullopt;
+  const auto best = doc->find("best");
+  if (best == doc->end() || !best->is_object()) return std::nullopt;
+  if (const std::string pfsm = json_fields::string_or(*best, "fsm_config"); !pfsm.empty()) return RecordedController{exec::ControllerKind::Pfsm, pfsm};
+  if (const std::string weights = json_fields::string_or(*best, "weights"); !weights.empty())
+    return RecordedController{exec::ControllerKind::Evostick, weights};
+  return std::nullopt;
+}
+
+ArenaReadResult read_designed_arena(std::string_view result_text) {
+  std::string error;
+  const auto doc = json_fields::parse_object(result_text, error);
+  ArenaReadResult none;
+  if (!doc) {
+    none.problems.push_back({"", error});
+    return none;
+  }
+  const auto it = doc->find("arena_as_designed");
+  if (it == doc->end()) {
+    const std::string mission = json_fields::string_or(*doc, "arena");
+    if (auto preset = preset_as_recorded(mission, json_fields::string_or(*doc, "arena_digest"))) {
+      none.arena = std::move(preset);
+      return none;
+    }
+    none.problems.push_back({"", "the design result records no arena (a studio before version " + std::to_string(kDesignFormatVersion) +
+                                     " of the format wrote it), and it ran on the arena '" + mission +
+                                     "', which is no preset as it was then: give the arena file"});
+    return none;
+  }
+  ArenaReadResult read = read_arena_json(it->dump());
+  for (Problem& p : read.problems) p.path = "/arena_as_designed" + p.path;
+  return read;
 }
 
 std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error) {
@@ -200,13 +259,15 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       !field(doc, "", "stopped", &json::is_boolean, "true or false", file.result.stopped, error))
     return std::nullopt;
   s.seed = c.seed;
-  // Written before session 9: no fingerprint, and the feature and evaluation runs were 10.
+  // Written before 2026-12-15: no fingerprint, and the feature and evaluation runs were 10.
   if ((doc.contains("arena_digest") && !field(doc, "", "arena_digest", &json::is_string, "a string", c.arena_digest, error)) ||
       (doc.contains("feature_runs") && !field(doc, "", "feature_runs", &json::is_number_integer, "an integer", s.feature_runs, error)) ||
       (doc.contains("evaluation_runs") &&
        !field(doc, "", "evaluation_runs", &json::is_number_integer, "an integer", s.evaluation_runs, error)) ||
-      !json_fields::named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
-      // Written before session 15: the features were those of the final state.
+      !read_retired_settings(doc, file.retired, error) ||
+      (!records_retired_features(doc) &&
+       !json_fields::named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error)) ||
+      // Written before 2026-12-17: the features were those of the final state.
       !json_fields::named_setting(doc, "features_over", "end", design::feature_timing_named,
                                   "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")",
                                   s.features_over, error) ||
@@ -215,8 +276,6 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
       // Files written before the incremental protocol ran the thesis's loop.
       !json_fields::named_setting(doc, "protocol", "thesis", design::demo_cho_protocol_named, "a Demonstration-Cho protocol (" + design::choice_list(design::demo_cho_protocol_names()) + ")",
                                   s.protocol, error) ||
-      !json_fields::named_setting(doc, "warm_start", std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)), design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
-                                  s.warm_start, error) ||
       !json_fields::named_setting(doc, "end", file.result.stopped ? "stopped" : "iterations", design::demo_cho_end_named,
                                   "a way a design ends", file.result.end, error))
     return std::nullopt;
@@ -224,20 +283,22 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
     bool epsilon_default = true;
     if (!field(doc, "", "epsilon", &json::is_number, "a number", file.result.epsilon, error) ||
         !field(doc, "", "epsilon_default", &json::is_boolean, "true or false", epsilon_default, error) ||
-        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error) ||
-        // Written before session 21: any lower t was progress.
-        !json_fields::named_setting(doc, "progress", "lower", design::progress_test_named,
-                                    "a progress test (" + design::choice_list(design::progress_test_names()) + ")", s.progress, error))
+        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error))
       return std::nullopt;
-    // Written before session 13: every iteration had the budget B.
-    s.stall_growth = 1;
-    if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
-    // Written before session 24: no restarts.
+    // Written before restarts existed (2026-12-22): none.
     s.restarts = 0;
     if (doc.contains("restarts") && !field(doc, "", "restarts", &json::is_number_unsigned, "a count", s.restarts, error)) return std::nullopt;
     if (!epsilon_default) s.epsilon = file.result.epsilon;
   }
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;
+  if (doc.contains("arena_as_designed")) {
+    ArenaReadResult arena = read_designed_arena(text);
+    if (!arena.arena) {
+      error = "/arena_as_designed: " + (arena.problems.empty() ? std::string("not an arena") : arena.problems.front().message);
+      return std::nullopt;
+    }
+    file.designed_arena = std::move(arena.arena);
+  }
   if (!file.result.events.empty()) {
     const design::DemoChoEvent& last = file.result.events.back();
     file.result.best_design = last.best_design;

@@ -8,6 +8,8 @@
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/held_out.hpp"
 #include "core/design/objective_design.hpp"
+#include "core/design/retired_settings.hpp"
+#include "core/formats/arena_json.hpp"
 
 namespace sms {
 
@@ -21,6 +23,9 @@ struct DesignContext {
   // The best PFSM as studio simplify leaves it for the arena, when that removes something:
   // written beside it as best.simplified_fsm_config (the design itself is kept as it was raced).
   std::optional<std::string> simplified_best{};
+  // write_arena_json of the arena as the design ran it, its --length or --robots override
+  // included: written as "arena_as_designed" when not empty (version 2 on).
+  std::string arena_json{};
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);
@@ -29,14 +34,43 @@ std::string write_design_json(const design::DesignResult& result, const DesignCo
 std::string write_demo_cho_json(const design::DemoChoResult& result, const design::DemoChoSettings& settings,
                                 const DesignContext& context);
 
+// The version of the design result format this studio writes: 2 carries the arena as designed
+// and none of the retired Demonstration-Cho settings (version 1 may record them).
+inline constexpr int kDesignFormatVersion = 2;
+
 // A Demonstration-Cho result read back: what `studio design --resume` goes on from.
 struct DemoChoFile {
-  DesignContext context;             // held_out is not read back
+  DesignContext context;             // held_out and arena_json are not read back
   design::DemoChoSettings settings;  // objective_direction is not stored: it follows from the arena
   design::DemoChoResult result;      // events without "features" (older files) have none
+  std::optional<Arena> designed_arena;  // "arena_as_designed" (results of version 1 lack it)
+  // Settings this studio no longer runs that the design was made with (version 1 files): it
+  // opens and renders, and cannot be resumed here. With final-inside features, `settings.features`
+  // is the final features, which the design did not use.
+  std::vector<design::RetiredSetting> retired;
 };
 // Nullopt, with `error` naming the field (a JSON pointer), for anything else.
 std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string& error);
+
+// The preset a result recorded as run on: the version of the preset named `mission` (a
+// mission name, any case) whose JSON fingerprint is `arena_digest` (preset_versions keeps every
+// earlier version); none when no version has it.
+std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest);
+
+// Whether `text` is a design result of the studio (any method): "format" says so.
+bool is_design_result(std::string_view text);
+// The arena a design result (any method) records as designed, read as an arena file is (for a
+// result of version 1, which records none, the preset it ran on: preset_as_recorded); an
+// ArenaReadResult with no arena and an error problem for a result with neither.
+ArenaReadResult read_designed_arena(std::string_view result_text);
+
+// The best controller a design result (any method) records as "best"; nullopt when it holds
+// none (a design stopped before any controller was assessed) or `text` is no design result.
+struct RecordedController {
+  exec::ControllerKind kind = exec::ControllerKind::Pfsm;
+  std::string text;  // the --fsm-config or --weights
+};
+std::optional<RecordedController> best_controller_of(std::string_view result_text);
 
 // One t-curve event read back (a server job's stored event), or nullopt with `error`.
 std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error);

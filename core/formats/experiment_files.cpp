@@ -7,6 +7,7 @@
 #include "core/design/name_table.hpp"
 #include "core/formats/demo_cho_event_json.hpp"
 #include "core/formats/json_fields.hpp"
+#include "core/formats/retired_settings_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/stats/box_stats.hpp"
 #include "core/stats/summary.hpp"
@@ -77,11 +78,8 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                                                 {"demo-cho-thesis", std::string(design::feature_timing_name(s.thesis_features_over))}}},
                              {"test_type", std::string(design::race_test_name(s.race_test))},
                              {"seed", s.seed},
-                             {"warm_start", std::string(design::warm_start_name(s.warm_start))},
                              {"epsilon", s.epsilon ? nlohmann::ordered_json(*s.epsilon) : nlohmann::ordered_json("demonstrations")},
                              {"patience", s.patience},
-                             {"progress", std::string(design::progress_test_name(s.progress))},
-                             {"stall_growth", s.stall_growth},
                              {"restarts", s.restarts},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
@@ -112,7 +110,7 @@ using json_fields::named_setting;
 // Version 1 had one Demonstration-Cho, the thesis's loop, named "demo-cho".
 std::string method_of(std::string method, int version) { return version < 2 && method == "demo-cho" ? "demo-cho-thesis" : method; }
 
-// The methods the experiment runs: all four in files written before session 16.
+// The methods the experiment runs: all four in files written before 2026-12-18.
 bool read_methods(const json& doc, std::vector<std::string>& out, std::string& error) {
   const auto it = doc.find("methods");
   if (it == doc.end()) return true;
@@ -129,7 +127,7 @@ bool read_methods(const json& doc, std::vector<std::string>& out, std::string& e
 }
 
 // When each Demonstration-Cho method took a run's features: {"demo-cho": T, "demo-cho-thesis": T};
-// written before session 17 as one name for both (absent before session 15: "end").
+// written before 2026-12-21 as one name for both (absent before 2026-12-17: "end").
 bool read_features_over(const json& doc, design::ExperimentSettings& s, std::string& error) {
   const std::string what = "when a run's features are taken (" + design::choice_list(design::feature_timing_names()) + ")";
   const auto it = doc.find("features_over");
@@ -265,29 +263,22 @@ std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::s
   if (doc.contains("arena_digest") &&
       !field(doc, "", "arena_digest", &json::is_string, "a string", file.header.arena_digest, error))
     return std::nullopt;
-  // Written before 2026-12-15: the features were the final ones; before session 8 the only
+  // Written before 2026-12-15: the features were the final ones; before 2026-12-15 the only
   // race test was the F-test.
-  // Written before session 15: the features were those of the final state.
-  if (!named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error) ||
+  // Written before 2026-12-17: the features were those of the final state.
+  if (!read_retired_settings(doc, file.retired, error) ||
+      (!records_retired_features(doc) &&
+       !named_setting(doc, "features", "final", design::feature_kind_named, "a feature kind of the studio", s.features, error)) ||
       !read_features_over(doc, s, error) ||
       !named_setting(doc, "test_type", "F-test", design::race_test_named, "irace's " + design::race_test_choices(), s.race_test, error))
     return std::nullopt;
-  // Version 1 (before session 10): no incremental Demonstration-Cho, so none of its settings.
+  // Version 1 (before 2026-12-16): no incremental Demonstration-Cho, so none of its settings.
   int version = 1;
   if (doc.contains("version") && !field(doc, "", "version", &json::is_number_unsigned, "a version number", version, error))
     return std::nullopt;
   if (version >= 2) {
-    if (!named_setting(doc, "warm_start", std::string(design::warm_start_name(design::ExperimentSettings{}.warm_start)), design::warm_start_named, "a warm start (" + design::warm_start_choices() + ")",
-                       s.warm_start, error) ||
-        !field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error) ||
-        // Written before session 21: any lower t was progress.
-        !named_setting(doc, "progress", "lower", design::progress_test_named,
-                       "a progress test (" + design::choice_list(design::progress_test_names()) + ")", s.progress, error))
-      return std::nullopt;
-    // Written before session 13: every iteration had the budget B.
-    s.stall_growth = 1;
-    if (doc.contains("stall_growth") && !json_fields::bounded_number(doc, "stall_growth", 1, design::kMaxStallGrowth, s.stall_growth, error)) return std::nullopt;
-    // Written before session 24: no restarts.
+    if (!field(doc, "", "patience", &json::is_number_unsigned, "a count", s.patience, error)) return std::nullopt;
+    // Written before restarts existed (2026-12-22): none.
     s.restarts = 0;
     if (doc.contains("restarts") && !field(doc, "", "restarts", &json::is_number_unsigned, "a count", s.restarts, error)) return std::nullopt;
     const auto epsilon = doc.find("epsilon");

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/design/experiment.hpp"
+#include "core/design/retired_settings.hpp"
 
 namespace sms {
 
@@ -32,6 +33,10 @@ struct ExperimentFile {
   ExperimentHeader header;
   design::ExperimentSettings settings;
   design::ExperimentResult result;
+  // Settings this studio no longer runs that the experiment was made with: it opens, renders
+  // and rescores (but with final-inside features, `settings.features` is not what it used), and
+  // cannot be resumed here.
+  std::vector<design::RetiredSetting> retired;
 };
 // Reads back what write_experiment_json wrote; nullopt with `error` saying what and where.
 std::optional<ExperimentFile> read_experiment_json(std::string_view json, std::string& error);

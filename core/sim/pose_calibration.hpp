@@ -1,6 +1,6 @@
 #pragma once
-// Where the robots start and end, against the reference stack (calibration/argos-poses.tsv,
-// issue 23): per-run counts of robots in SCA's shelter, on AAC's black disc and in rings
+// Where the robots start and end, against the reference stack (calibration/argos-poses.tsv):
+// per-run counts of robots in SCA's shelter, on AAC's black disc and in rings
 // around the centre, at the start and at the end of the four controllers' runs, and the
 // distribution of the robots' distances from the centre at the end.
 #include <map>

@@ -1,6 +1,5 @@
 #include "studio/cli/arena_files.hpp"
 
-#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -9,9 +8,8 @@
 
 #include "core/formats/arena_argos.hpp"
 #include "core/arena/validation.hpp"
-#include "core/arena/presets.hpp"
 #include "core/formats/arena_json.hpp"
-#include "core/formats/text_digest.hpp"
+#include "core/formats/design_json.hpp"
 #include "studio/cli/commands.hpp"
 
 namespace sms::cli {
@@ -77,6 +75,10 @@ LoadedArena load_arena(const fs::path& path) {
   if (!content) return loaded;
   if (kind_of(path, *content) == FileKind::Argos) {
     auto result = read_arena_argos(*content);
+    loaded.arena = std::move(result.arena);
+    loaded.problems = std::move(result.problems);
+  } else if (is_design_result(*content)) {
+    auto result = read_designed_arena(*content);
     loaded.arena = std::move(result.arena);
     loaded.problems = std::move(result.problems);
   } else {
@@ -154,14 +156,6 @@ bool valid_or_report(const fs::path& input, const Arena& arena, int& exit_code) 
   std::cerr << "studio: " << input.string() << " has errors (see above); fix them before simulating\n";
   exit_code = kExitBadInput;
   return false;
-}
-
-std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest) {
-  std::string key = mission;
-  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (Arena& preset : preset_versions(key))
-    if (text_digest(write_arena_json(preset)) == arena_digest) return std::move(preset);
-  return std::nullopt;
 }
 
 }  // namespace sms::cli

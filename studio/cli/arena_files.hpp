@@ -1,12 +1,14 @@
 #pragma once
 // Reading and writing arena files for the command line: JSON or .argos, chosen by extension
-// (or by content when the extension says neither), written atomically.
+// (or by content when the extension says neither), written atomically. A design result reads
+// as the arena it records.
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "core/arena/arena.hpp"
 #include "core/arena/problem.hpp"
+#include "core/formats/design_json.hpp"  // preset_as_recorded
 
 namespace sms::cli {
 
@@ -34,10 +36,6 @@ std::optional<Arena> load_or_report(const std::filesystem::path& input, int& exi
 // Validates an arena about to be simulated; prints every problem and returns false (setting
 // `exit_code` to 1) when there is an error.
 bool valid_or_report(const std::filesystem::path& input, const Arena& arena, int& exit_code);
-// The preset a result recorded as run on: the version of the preset named `mission` (a
-// mission's name, "AAC", or a key) whose JSON has `arena_digest`, as it is or as it was
-// (preset_versions); none when no version has it.
-std::optional<Arena> preset_as_recorded(const std::string& mission, const std::string& arena_digest);
 // Writes atomically; on failure prints why and sets `exit_code` to 3.
 bool write_or_report(const std::filesystem::path& output, const std::string& content, int& exit_code);
 

@@ -40,15 +40,14 @@ struct DesignOptions {
   std::uint64_t evaluate_seed = 100000;
   EvaluatorOptions evaluation;
   double length_s = 0;
+  int robots = 0;  // 0: the arena's
   bool json_lines = false;
   std::string resume;  // demo-cho: the result file of the design to go on with
   // demo-cho's protocol, and the incremental protocol's settings.
-  std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start));
+  std::string protocol = "incremental";
   std::optional<double> epsilon;
   int patience = design::DemoChoSettings{}.patience;
   int restarts = design::DemoChoSettings{}.restarts;
-  std::string progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
-  double stall_growth = design::DemoChoSettings{}.stall_growth;
   bool no_cache = false;
   std::string cache;  // the run cache file (default: beside -o)
 };
@@ -146,6 +145,7 @@ std::string end_text(const design::DemoChoResult& r) {
 // Why the Demonstration-Cho design in `file` cannot go on under these settings; empty if it can.
 std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const std::string& arena_digest) {
   const design::DemoChoSettings& was = file.settings;
+  if (!file.retired.empty()) return design::resume_refusal(file.retired);
   const auto resumable = [](const design::DemoChoSettings& d, const std::string& digest) {
     return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.features_over, d.race_test};
   };
@@ -155,14 +155,6 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
                            std::string(design::demo_cho_protocol_name(s.protocol)));
   if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
     return why;
-  if (s.protocol == design::DemoChoProtocol::Incremental && was.warm_start != s.warm_start)
-    return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)),
-                           std::string(design::warm_start_name(s.warm_start)));
-  if (s.protocol == design::DemoChoProtocol::Incremental && was.progress != s.progress)
-    return setting_differs("--progress", std::string(design::progress_test_name(was.progress)),
-                           std::string(design::progress_test_name(s.progress)));
-  if (s.protocol == design::DemoChoProtocol::Incremental && was.stall_growth != s.stall_growth)
-    return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
     return "it averaged " + std::to_string(was.feature_runs) + " runs into a design's features and scored the best on " +
            std::to_string(was.evaluation_runs) + ", not " + std::to_string(s.feature_runs) + " and " + std::to_string(s.evaluation_runs);
@@ -249,12 +241,9 @@ design::DemoChoSettings demo_cho_settings(const DesignOptions& o, const Arena& a
   settings.seed = o.seed;
   settings.race_test = *design::race_test_named(o.test_type);
   settings.protocol = *design::demo_cho_protocol_named(o.protocol);
-  settings.warm_start = *design::warm_start_named(o.warm_start);
   settings.epsilon = o.epsilon;
   settings.patience = o.patience;
   settings.restarts = o.restarts;
-  settings.progress = *design::progress_test_named(o.progress);
-  settings.stall_growth = o.stall_growth;
   settings.serve_cached_runs = !o.no_cache;
   if (const auto* info = missions::find_objective(arena.mission.objective)) settings.objective_direction = info->direction;
   return settings;
@@ -280,7 +269,9 @@ std::optional<store::RunCacheFile> cache_file_or_report(const DesignOptions& o, 
 
 void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
   const design::DemoChoSettings settings = demo_cho_settings(o, arena);
-  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(write_arena_json(arena))};
+  const std::string arena_json = write_arena_json(arena);
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(arena_json)};
+  context.arena_json = arena_json;
   exec::RunCache cache({context.arena_digest, arena.mission.length_s, arena.mission.robots, design::position_samples(settings.features_over)});
   std::optional<DemoChoFile> earlier;
   if (!o.resume.empty()) {
@@ -329,7 +320,9 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
       }))
     return;
   const double seconds = seconds_since(start);
-  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt, text_digest(write_arena_json(arena))};
+  const std::string arena_json = write_arena_json(arena);
+  DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt, text_digest(arena_json)};
+  context.arena_json = arena_json;
   std::string summary;
   if (result.best.controller.empty())
     std::cerr << "studio: stopped before any controller was assessed; the result holds no design\n";
@@ -355,10 +348,18 @@ void design(DesignOptions o, int& exit_code) {
     exit_code = kExitUsage;
     return;
   }
+  // A resumed design's result carries the arena it ran on.
+  if (o.arena.empty()) o.arena = o.resume;
+  if (o.arena.empty()) {
+    std::cerr << "studio: design needs an ARENA (or --resume RESULT, which records its arena)\n";
+    exit_code = kExitUsage;
+    return;
+  }
   auto arena = load_or_report(o.arena, exit_code);
   if (!arena) return;
   if (!o.objective.empty()) arena->mission.objective = o.objective;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
+  if (o.robots > 0) arena->mission.robots = o.robots;
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
   if (o.features_over.empty())
     o.features_over = design::feature_timing_name(
@@ -401,14 +402,15 @@ void add_design(CLI::App& app, int& exit_code) {
                                  "Design a controller: for the arena's objective (AutoMoDe-Chocolate, EvoStick) "
                                  "or from its demonstrations (Demonstration-Cho)");
   auto o = std::make_shared<DesignOptions>();
-  cmd->add_option("ARENA", o->arena, "The arena (.json or .argos; - reads it from stdin)")->required();
+  cmd->add_option("ARENA", o->arena,
+                  "The arena (.json or .argos; - reads it from stdin; a design result stands for the arena it records; with "
+                  "--resume, default: the arena the resumed result records)");
   cmd->add_option("--method", o->method, "chocolate (Objective-Cho), evostick (Objective-Evo) or demo-cho (Demonstration-Cho)")
       ->check(CLI::IsMember({"chocolate", "evostick", "demo-cho"}))
       ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "demo-cho: iterations N")->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--features", o->features,
-                  "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3), hungarian (6.1) or final-inside (final, and per "
-                  "patch which robots are on it: tells a robot on a patch from one beside it; not the thesis's)")
+                  "demo-cho: final (thesis eq. 6.4-6.6), patches (6.2-6.3) or hungarian (6.1)")
       ->check(CLI::IsMember(design::feature_kind_names()))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
@@ -433,6 +435,7 @@ void add_design(CLI::App& app, int& exit_code) {
                 "Write progress, each iteration's event and finally the result to stdout, one JSON object per line");
   cmd->add_option("--objective", o->objective, "The objective (default: the arena's)");
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
+  cmd->add_option("--robots", o->robots, "Number of robots (default: the arena's; demo-cho: the demonstrations' count)")->check(CLI::Range(1, 1000));
   cmd->add_option("--evaluate", o->evaluate,
                   "Score the final controller on N runs the design never saw (irace's own estimate is optimistic)")
       ->check(CLI::Range(0, 100000))
@@ -446,22 +449,11 @@ void add_design(CLI::App& app, int& exit_code) {
                   "every iteration from nothing)")
       ->check(CLI::IsMember(design::demo_cho_protocol_names()))
       ->capture_default_str();
-  cmd->add_option("--warm-start", o->warm_start,
-                  "demo-cho incremental: what each irace starts from: continue (it goes on from the last one's elites and "
-                  "their sampling models), elites (races the last elites and the designs among uniform samples), archive "
-                  "(the cached controllers best under the new reward, among uniform samples), models (as archive, the last "
-                  "elites with their models), restart (as continue while t falls, as elites after an iteration "
-                  "that brought no progress), widen (as continue, the elites going on with irace's initial sampling models "
-                  "after an iteration that brought no progress), fresh (as continue while t falls, as none after an iteration "
-                  "that brought no progress), alternate (as fresh, except that after a fresh race with no progress the "
-                  "paused continued race goes on from its own elites and models) or none")
-      ->check(CLI::IsMember(design::warm_start_names()))
-      ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
                   "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error, the "
                   "uncertainty of their mean features)")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no progress (0: never)")
+  cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--restarts", o->restarts,
@@ -471,18 +463,6 @@ void add_design(CLI::App& app, int& exit_code) {
                   "counted again), within --iterations and the budget")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
-  cmd->add_option("--progress", o->progress,
-                  "demo-cho incremental: what counts as progress for --patience, --stall-growth and the restart, widen, "
-                  "fresh and alternate warm starts: lower (any lower t), epsilon (t lower by more than epsilon since the last "
-                  "progress: a step within the demonstrations' own uncertainty is a stall) or epsilon-races (epsilon for "
-                  "the warm starts, lower for --patience and --stall-growth)")
-      ->check(CLI::IsMember(design::progress_test_names()))
-      ->capture_default_str();
-  cmd->add_option("--stall-growth", o->stall_growth,
-                  "demo-cho incremental: after s iterations in a row with no progress, the next irace gets B x this^s "
-                  "simulations (B again once t falls), within the design's --iterations x --budget (1: B every time)")
-      ->check(CLI::Range(1.0, design::kMaxStallGrowth))
-      ->capture_default_str();
   cmd->add_flag("--no-cache", o->no_cache,
                 "demo-cho incremental, for tests: simulate every run the cache would answer (and check it is the same); "
                 "the design is the same, only slower");
@@ -491,8 +471,8 @@ void add_design(CLI::App& app, int& exit_code) {
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
                   "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations, --patience or --restarts, or a smaller --epsilon, extends it), "
-                  "with the same arena, --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: --warm-start, --progress and "
-                  "--stall-growth too, and its run cache, see --cache); -o may name the same file");
+                  "with the same --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: and its run cache, "
+                  "see --cache), on the arena it records (or ARENA, the same arena); -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

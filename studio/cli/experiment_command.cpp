@@ -32,8 +32,7 @@ struct ExperimentOptions {
   std::string mission, output;
   design::ExperimentSettings settings;
   EvaluatorOptions evaluation;
-  std::string test_type = "F-test", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)), features = "final",
-              progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress)), features_over;  // features_over empty: each protocol's
+  std::string test_type = "F-test", features = "final", features_over;  // features_over empty: each protocol's
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
@@ -58,6 +57,7 @@ std::optional<Arena> mission_arena(const std::string& mission, int& exit_code) {
 // Why the experiment saved in `file` cannot be continued with these settings; empty if it can.
 std::string experiment_mismatch(const ExperimentFile& file, const design::ExperimentSettings& s, const ExperimentHeader& header) {
   const design::ExperimentSettings& was = file.settings;
+  if (!file.retired.empty()) return design::resume_refusal(file.retired);
   const auto resumable = [](const design::ExperimentSettings& e, const std::string& digest) {
     return ResumableSettings{digest, e.budget, e.seed, e.features, e.incremental_features_over, e.race_test};
   };
@@ -69,14 +69,8 @@ std::string experiment_mismatch(const ExperimentFile& file, const design::Experi
   if (was.iterations != s.iterations) return setting_differs("--iterations", std::to_string(was.iterations), std::to_string(s.iterations));
   if (was.evaluation_runs != s.evaluation_runs)
     return setting_differs("--evaluation-runs", std::to_string(was.evaluation_runs), std::to_string(s.evaluation_runs));
-  if (was.warm_start != s.warm_start)
-    return setting_differs("--warm-start", std::string(design::warm_start_name(was.warm_start)), std::string(design::warm_start_name(s.warm_start)));
   if (was.patience != s.patience) return setting_differs("--patience", std::to_string(was.patience), std::to_string(s.patience));
   if (was.restarts != s.restarts) return setting_differs("--restarts", std::to_string(was.restarts), std::to_string(s.restarts));
-  if (was.progress != s.progress)
-    return setting_differs("--progress", std::string(design::progress_test_name(was.progress)), std::string(design::progress_test_name(s.progress)));
-  if (was.stall_growth != s.stall_growth)
-    return setting_differs("--stall-growth", format_rounded(was.stall_growth, 6), format_rounded(s.stall_growth, 6));
   if (was.epsilon != s.epsilon) return setting_differs("--epsilon", epsilon_text(was.epsilon), epsilon_text(s.epsilon));
   for (const auto& d : file.result.designs)
     if (std::find(s.methods.begin(), s.methods.end(), d.method) == s.methods.end())
@@ -422,9 +416,6 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
   cmd->add_option("--length", o->length_s, "Run length in seconds (default: the mission's)")->check(CLI::Range(0.1, 86400.0));
-  cmd->add_option("--warm-start", o->warm_start, "demo-cho: what each irace races first (as studio design --warm-start)")
-      ->check(CLI::IsMember(design::warm_start_names()))
-      ->capture_default_str();
   cmd->add_option("--features", o->features, "both demo-cho methods: the feature kind (as studio design --features)")
       ->check(CLI::IsMember(design::feature_kind_names()))
       ->capture_default_str();
@@ -435,20 +426,13 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--epsilon", o->settings.epsilon, "demo-cho: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
-  cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no progress (0: never)")
+  cmd->add_option("--patience", o->settings.patience, "demo-cho: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--restarts", o->settings.restarts,
                   "demo-cho: where --patience would end a design, start over this many times with a fresh race (as "
                   "studio design --restarts)")
       ->check(CLI::Range(0, 10000))
-      ->capture_default_str();
-  cmd->add_option("--progress", o->progress, "demo-cho: what counts as progress: lower, epsilon or epsilon-races (as studio design --progress)")
-      ->check(CLI::IsMember(design::progress_test_names()))
-      ->capture_default_str();
-  cmd->add_option("--stall-growth", o->settings.stall_growth,
-                  "demo-cho: the budget growth after iterations with no progress (as studio design --stall-growth)")
-      ->check(CLI::Range(1.0, design::kMaxStallGrowth))
       ->capture_default_str();
   add_evaluator_options(*cmd, o->evaluation);
   cmd->add_option("-o,--output", o->output,
@@ -460,9 +444,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
                 "the result equals an uninterrupted run's)");
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
-    o->settings.warm_start = *design::warm_start_named(o->warm_start);
     o->settings.features = *design::feature_kind_named(o->features);
-    o->settings.progress = *design::progress_test_named(o->progress);
     if (!o->features_over.empty())
       o->settings.incremental_features_over = o->settings.thesis_features_over = *design::feature_timing_named(o->features_over);
     if (const std::string why = design::experiment_methods_problem(o->methods); !why.empty()) {

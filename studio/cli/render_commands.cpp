@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -147,7 +148,24 @@ void render_chart(const ChartOptions& o, bool box, int& exit_code) {
   }
 }
 
-void render_fsm(const ChartOptions& o, int& exit_code) {
+// Without --fsm-config, the best PFSM of a design result given as --usage or --arena.
+void take_result_pfsm(ChartOptions& o) {
+  for (const std::string& path : {o.usage_arena, o.arena}) {
+    if (!o.fsm_config.empty() || path.empty() || path == "-") continue;
+    std::string error;
+    const auto text = read_text_file(path, error);
+    const auto best = text ? best_controller_of(*text) : std::nullopt;
+    if (best && best->kind == exec::ControllerKind::Pfsm) o.fsm_config = best->text;
+  }
+}
+
+void render_fsm(ChartOptions o, int& exit_code) {
+  take_result_pfsm(o);
+  if (o.fsm_config.empty()) {
+    std::cerr << "studio render-fsm: give --fsm-config (or a Demonstration-Cho or Chocolate result as --usage or --arena)\n";
+    exit_code = kExitUsage;
+    return;
+  }
   const auto parsed = parse_fsm_config(o.fsm_config);
   if (parsed.error) {
     std::cerr << "studio: --fsm-config: " << describe(*parsed.error) << "\n";
@@ -193,10 +211,12 @@ struct RewardOptions {
   Size size{900, 700};
 };
 
-// The arena a result ran on: --arena, or the preset of its name when the result's digest is
-// that preset's; nullopt after saying why there is none.
+// The arena a result ran on: --arena, the one it records, or (a result of version 1) the
+// preset of its name when the result's digest is that preset's; nullopt after saying why there
+// is none.
 std::optional<Arena> result_arena(const RewardOptions& o, const DemoChoFile& file, int& exit_code) {
   if (!o.arena.empty()) return load_or_report(o.arena, exit_code);
+  if (file.designed_arena) return file.designed_arena;
   if (auto preset = preset_as_recorded(file.context.arena, file.context.arena_digest)) return preset;
   std::cerr << "studio: " << o.input << ": it ran on the arena '" << file.context.arena
             << "', which is no preset as it was then: give the arena file with --arena\n";
@@ -211,6 +231,12 @@ void render_reward(const RewardOptions& o, int& exit_code) {
   const auto file = read_demo_cho_json(*text, error);
   if (!file) {
     std::cerr << "studio: " << o.input << ": " << error << "\n";
+    exit_code = kExitBadInput;
+    return;
+  }
+  if (std::any_of(file->retired.begin(), file->retired.end(), [](const design::RetiredSetting& r) { return r.option == "--features"; })) {
+    std::cerr << "studio: " << o.input << ": it was made with " << design::describe(file->retired)
+              << ", features this studio no longer computes (the studio at commit " << design::kRetiredSettingsCommit << " draws its reward)\n";
     exit_code = kExitBadInput;
     return;
   }
@@ -321,13 +347,17 @@ void add_render_commands(CLI::App& app, int& exit_code) {
 
   auto* fsm = app.add_subcommand("render-fsm", "Draw an AutoMoDe PFSM: behaviours as circles, conditions as diamonds");
   auto f = std::make_shared<ChartOptions>();
-  fsm->add_option("--fsm-config", f->fsm_config, "The PFSM, e.g. \"--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1\"")->required();
+  fsm->add_option("--fsm-config", f->fsm_config,
+                  "The PFSM, e.g. \"--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1\" (default: the best "
+                  "design of a result given as --usage or --arena)");
   fsm->add_option("-o,--output", f->output, "The PNG file to write (required unless --json)");
   fsm->add_option("--title", f->title, "The picture's title");
   fsm->add_option("--arena", f->arena,
-                  "Draw the PFSM simplified for this arena (studio simplify): without the states and transitions that cannot play a part there");
+                  "Draw the PFSM simplified for this arena (studio simplify): without the states and transitions that cannot play a part there "
+                  "(a design result stands for the arena it records)");
   fsm->add_option("--usage", f->usage_arena,
-                  "Run the PFSM in this arena and draw how it is used: a state's fill by its share of the robot-ticks, a transition's width by its firings");
+                  "Run the PFSM in this arena and draw how it is used: a state's fill by its share of the robot-ticks, a transition's width by its firings "
+                  "(a design result stands for the arena it records)");
   fsm->add_option("--runs", f->usage_runs, "--usage: runs on seeds SEED ..")->check(CLI::Range(1, 10000))->capture_default_str();
   fsm->add_option("--seed", f->usage_seed, "--usage: the first seed")->capture_default_str();
   fsm->add_flag("--json", f->usage_json, "--usage: print the figures as JSON (states' robot-ticks and shares, transitions' firings)");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/exec/controller_text.hpp"
+#include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/run_json.hpp"
 #include "core/sim/run.hpp"
@@ -27,6 +28,16 @@ struct SimulateOptions {
   bool json = false;
 };
 
+// Without --fsm-config or --weights, a design result given as ARENA brings its best controller.
+void take_result_controller(SimulateOptions& o) {
+  if (!o.fsm_config.empty() || !o.weights.empty()) return;
+  std::string error;
+  const auto text = read_text_file(o.arena, error);
+  const auto best = text ? best_controller_of(*text) : std::nullopt;
+  if (!best) return;
+  (best->kind == exec::ControllerKind::Pfsm ? o.fsm_config : o.weights) = best->text;
+}
+
 std::unique_ptr<control::ControllerFactory> make_controllers(const SimulateOptions& o, int& exit_code) {
   if (o.fsm_config.empty() == o.weights.empty()) {
     std::cerr << "studio: give exactly one controller: --fsm-config \"...\" (AutoMoDe) or --weights \"...\" (EvoStick)\n";
@@ -42,7 +53,8 @@ std::unique_ptr<control::ControllerFactory> make_controllers(const SimulateOptio
   return std::move(parsed.factory);
 }
 
-void simulate(const SimulateOptions& o, int& exit_code) {
+void simulate(SimulateOptions o, int& exit_code) {
+  if (o.arena != "-") take_result_controller(o);
   auto controllers = make_controllers(o, exit_code);
   if (!controllers) return;
   auto arena = load_or_report(o.arena, exit_code);
@@ -90,7 +102,10 @@ void simulate(const SimulateOptions& o, int& exit_code) {
 void add_simulate(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("simulate", "Run a controller in an arena and print its score (\"Score X\", as automode_main)");
   auto o = std::make_shared<SimulateOptions>();
-  cmd->add_option("ARENA", o->arena, "The arena (.json or .argos)")->required();
+  cmd->add_option("ARENA", o->arena,
+                  "The arena (.json or .argos), or a design result (studio design -o): the arena it was designed on, and "
+                  "without --fsm-config or --weights its best controller")
+      ->required();
   cmd->add_option("--fsm-config", o->fsm_config, "An AutoMoDe PFSM, e.g. \"--nstates 1 --s0 0 --rwm0 50\"");
   cmd->add_option("--weights", o->weights, "An EvoStick perceptron: 50 weights in [-5, 5], left wheel first");
   cmd->add_option("--seed", o->seed, "The seed of the (first) run")->capture_default_str();

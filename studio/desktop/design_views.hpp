@@ -1,5 +1,5 @@
 #pragma once
-// The views of a design that take seconds to compute (issue 21), for the desktop's Design
+// The views of a design that take seconds to compute, for the desktop's Design
 // panel: the reward map of a Demonstration-Cho iteration, and how runs use the best PFSM's
 // states and transitions. Each is computed on a worker thread, so frames go on; the panel
 // polls snapshot() once a frame and draws what is ready.

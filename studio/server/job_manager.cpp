@@ -13,6 +13,7 @@
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
+#include "core/formats/retired_settings_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/server/launched_design.hpp"
@@ -38,12 +39,12 @@ struct JobSettings {
   int evaluate = 0;     // held-out runs of the final controller (studio design --evaluate)
   std::uint64_t evaluate_seed = 100000;
   // demo-cho: the protocol, and the incremental protocol's settings (studio design has their meaning).
-  std::string protocol = "incremental", warm_start = std::string(design::warm_start_name(design::DemoChoSettings{}.warm_start)),
-              progress = std::string(design::progress_test_name(design::DemoChoSettings{}.progress));
+  std::string protocol = "incremental";
   int patience = design::DemoChoSettings{}.patience;
   int restarts = design::DemoChoSettings{}.restarts;
-  double stall_growth = design::DemoChoSettings{}.stall_growth;
   std::optional<double> epsilon;
+  // A stored job's settings that this studio no longer runs: its views work, a restart is refused.
+  std::vector<design::RetiredSetting> retired;
 
   Json to_json() const {
     Json out{{"budget", budget}, {"seed", seed}, {"length_s", length_s}};
@@ -53,11 +54,8 @@ struct JobSettings {
       out["features_over"] = features_over;
       out["protocol"] = protocol;
       if (protocol == "incremental") {
-        out["warm_start"] = warm_start;
         out["patience"] = patience;
         out["restarts"] = restarts;
-        out["progress"] = progress;
-        out["stall_growth"] = stall_growth;
         if (epsilon) out["epsilon"] = *epsilon;
       }
     }
@@ -83,15 +81,6 @@ std::int64_t integer_field(const Json& body, const char* name, std::int64_t fall
   return v;
 }
 
-double number_field(const Json& body, const char* name, double fallback, double low, double high) {
-  const auto it = body.find(name);
-  if (it == body.end()) return fallback;
-  if (!it->is_number() || !(it->get<double>() >= low && it->get<double>() <= high))
-    throw ApiError(422, "invalid_job", std::string(name) + " must be a number in " + format_number(low) + " .. " + format_number(high),
-                   std::string("/") + name);
-  return it->get<double>();
-}
-
 // A string setting that must be one of `names`.
 std::string named_field(const Json& body, const char* name, const std::string& fallback, const std::vector<std::string>& names) {
   const auto it = body.find(name);
@@ -102,20 +91,35 @@ std::string named_field(const Json& body, const char* name, const std::string& f
   throw ApiError(422, "invalid_job", std::string(name) + " must be " + choices, std::string("/") + name);
 }
 
+// The retired settings a stored job records into s.retired; a new job that names one is refused,
+// saying what the studio runs instead.
+void read_retired(const Json& body, bool stored, JobSettings& s) {
+  if (!stored) {
+    for (const char* key : {"warm_start", "progress", "stall_growth"})
+      if (body.contains(key))
+        throw ApiError(422, "invalid_job",
+                       std::string(key) + " is no longer a job setting: every incremental design continues the last race, counts any lower t "
+                                          "as progress and gives each iteration its budget (the studio at commit " +
+                           std::string(design::kRetiredSettingsCommit) + " ran the others)",
+                       std::string("/") + key);
+    if (records_retired_features(body))
+      throw ApiError(422, "invalid_job", "features must be " + design::feature_kind_choices() + " (final-inside was retired)", "/features");
+    return;
+  }
+  std::string error;
+  if (!read_retired_settings(body, s.retired, error)) throw ApiError(500, "internal_error", "a stored job's settings do not read: " + error);
+}
+
 // A job's settings from its request, or from the store (`stored`: a Demonstration-Cho job
 // stored without a protocol was made before there was another than the thesis's).
 JobSettings parse_settings(const std::string& method, const Json& body, bool stored = false) {
   JobSettings s;
   s.method = method;
   s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
-  s.warm_start = named_field(body, "warm_start", s.warm_start, design::warm_start_names());
+  read_retired(body, stored, s);
   s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
-  // Stored jobs made before session 24 had no restarts.
+  // Stored jobs made before restarts existed (2026-12-22) had none.
   s.restarts = static_cast<int>(integer_field(body, "restarts", stored ? 0 : s.restarts, 0, 10'000));
-  // Stored jobs made before session 21 took any lower t as progress.
-  s.progress = named_field(body, "progress", stored ? "lower" : s.progress, design::progress_test_names());
-  // Stored jobs made before session 13 gave every iteration the budget B.
-  s.stall_growth = number_field(body, "stall_growth", stored ? 1.0 : s.stall_growth, 1, design::kMaxStallGrowth);
   if (const auto it = body.find("epsilon"); it != body.end()) {
     if (!it->is_number() || it->get<double>() < 0 || !std::isfinite(it->get<double>()))
       throw ApiError(422, "invalid_job", "epsilon must be a number >= 0 (absent: the demonstrations' standard error)", "/epsilon");
@@ -124,12 +128,12 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
   s.budget = static_cast<int>(integer_field(body, "budget", s.budget, 10, 10'000'000));
   s.iterations = static_cast<int>(integer_field(body, "iterations", s.iterations, 1, 10'000));
   s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
-  if (const auto it = body.find("features"); it != body.end()) {
+  if (const auto it = body.find("features"); it != body.end() && !records_retired_features(body)) {
     if (!it->is_string() || !design::feature_kind_named(it->get<std::string>()))
       throw ApiError(422, "invalid_job", "features must be " + design::feature_kind_choices(), "/features");
     s.features = it->get<std::string>();
   }
-  // Stored jobs made before session 15 took the final state's features.
+  // Stored jobs made before features over the run existed (2026-12-17) took the final state's.
   // A new job's default is the arena's (create), this one the protocol's for demonstrations that hold throughout.
   const std::string timing =
       stored ? "end"
@@ -301,9 +305,11 @@ Json JobManager::create(const Json& body) {
   if (arena_it == body.end() || !arena_it->is_number_integer())
     throw ApiError(422, "invalid_job", "arena_id must name a stored arena", "/arena_id");
   for (const auto& [key, value] : body.items()) {
-    static const std::vector<std::string> known = {"method",   "arena_id", "budget",        "iterations", "seed",       "features",
-                                                   "length_s", "evaluate", "evaluate_seed", "test_type",  "protocol",   "warm_start",
-                                                   "patience", "epsilon",  "stall_growth", "features_over", "progress", "restarts"};
+    // The retired warm_start, progress and stall_growth get parse_settings' word on what replaced them.
+    static const std::vector<std::string> known = {"method",   "arena_id",   "budget",        "iterations",   "seed",
+                                                   "features", "length_s",   "evaluate",      "evaluate_seed", "test_type",
+                                                   "protocol", "patience",   "epsilon",       "features_over", "restarts",
+                                                   "warm_start", "progress", "stall_growth"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
   }
@@ -339,6 +345,8 @@ Json JobManager::restart(std::int64_t id) {
   if (!old) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
   if (old->status == "queued" || old->status == "running" || old->status == "finished")
     throw ApiError(409, "not_restartable", "job " + std::to_string(id) + " is " + old->status + "; only an interrupted, cancelled or failed job restarts");
+  if (const JobSettings s = parse_settings(old->spec.method, Json::parse(old->spec.settings_json), true); !s.retired.empty())
+    throw ApiError(409, "not_restartable", "job " + std::to_string(id) + ": " + design::resume_refusal(s.retired));
   store::JobSpec spec = old->spec;
   spec.restarted_from = id;
   return enqueue(store_.create_job(spec));
@@ -398,6 +406,11 @@ JobManager::DemoChoView JobManager::demo_cho_view(std::int64_t id) {
   if (record->spec.method != "demo-cho")
     throw ApiError(422, "not_demo_cho", "job " + std::to_string(id) + " designs for an objective; only Demonstration-Cho learns a reward");
   const JobSettings s = parse_settings(record->spec.method, Json::parse(record->spec.settings_json), true);
+  for (const design::RetiredSetting& r : s.retired)
+    if (r.option == "--features")
+      throw ApiError(409, "retired_features", "job " + std::to_string(id) + " was made with " + design::describe(s.retired) +
+                                                  ", features this studio no longer computes (the studio at commit " +
+                                                  std::string(design::kRetiredSettingsCommit) + " draws its reward)");
   DemoChoView view{job_arena(record->spec.arena_json, s), *design::feature_kind_named(s.features), {}, {}};
   for (const store::JobEvent& stored : store_.job_events(id)) {
     std::string error;
@@ -461,13 +474,15 @@ namespace {
 // design ran to its end. A stop during the scoring leaves the result without it.
 DesignContext finish_context(const Arena& arena, const JobSettings& s, double seconds, exec::Evaluator& pool, exec::ControllerKind kind,
                              const std::string& controller, bool& stopped) {
+  const std::string arena_json = write_arena_json(arena);
   return {arena.mission.name,
           arena.mission.objective,
           s.seed,
           seconds,
           design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped),
-          text_digest(write_arena_json(arena)),
-          kind == exec::ControllerKind::Pfsm ? control::simplified_fsm_config(controller, arena) : std::nullopt};
+          text_digest(arena_json),
+          kind == exec::ControllerKind::Pfsm ? control::simplified_fsm_config(controller, arena) : std::nullopt,
+          arena_json};
 }
 
 design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings& s) {
@@ -479,11 +494,8 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   d.seed = s.seed;
   d.race_test = *design::race_test_named(s.test_type);
   d.protocol = *design::demo_cho_protocol_named(s.protocol);
-  d.warm_start = *design::warm_start_named(s.warm_start);
   d.patience = s.patience;
   d.restarts = s.restarts;
-  d.progress = *design::progress_test_named(s.progress);
-  d.stall_growth = s.stall_growth;
   d.epsilon = s.epsilon;
   if (const auto* info = missions::find_objective(arena.mission.objective)) d.objective_direction = info->direction;
   return d;
@@ -543,9 +555,7 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
                                     std::string("--features-over"), s.features_over, std::string("--protocol"), s.protocol})
       argv.push_back(word);
     if (s.protocol == "incremental") {
-      for (const std::string& word : {std::string("--warm-start"), s.warm_start, std::string("--patience"), std::to_string(s.patience),
-                                      std::string("--restarts"), std::to_string(s.restarts),
-                                      std::string("--progress"), s.progress, std::string("--stall-growth"), format_number(s.stall_growth)})
+      for (const std::string& word : {std::string("--patience"), std::to_string(s.patience), std::string("--restarts"), std::to_string(s.restarts)})
         argv.push_back(word);
       if (s.epsilon) {
         argv.push_back("--epsilon");

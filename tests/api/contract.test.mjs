@@ -221,9 +221,9 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('POST', '/simulate', { raw: '{"arena_id": 1,', expect: 400 });
 
   await server.call('POST', '/jobs', { body: { method: 'magic', arena_id: id }, expect: 422 });
-  await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, stall_growth: 0.5 }, expect: 422 });
+  await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, warm_start: 'fresh' }, expect: 422 });
   await server.call('GET', '/jobs/999999', { expect: 404 });
-  const demo = await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, iterations: 2, budget: 120, evaluate: 2, stall_growth: 2 }, expect: 202 });
+  const demo = await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, iterations: 2, budget: 120, evaluate: 2, restarts: 2 }, expect: 202 });
   const jobId = demo.body.id;
   let job = demo;
   for (let k = 0; k < 600 && !['finished', 'failed'].includes(job.body.status); k += 1) {
@@ -231,7 +231,7 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
     job = await server.call('GET', `/jobs/${jobId}`, { expect: 200 });
   }
   assert.equal(job.body.status, 'finished', JSON.stringify(job.body).slice(0, 400));
-  assert.equal(job.body.settings.stall_growth, 2);
+  assert.equal(job.body.settings.restarts, 2);
   await server.call('GET', '/jobs', { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/result`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=simulations&width=300&height=200`, { expect: 200 });

@@ -1,21 +1,20 @@
 #!/usr/bin/env bash
-# Demonstration-Cho's two protocols side by side (issue 20): for every seed and variant, the
-# design `studio design --method demo-cho ARENA --iterations N --budget B --seed S --evaluate R`
-# (variant "thesis": --protocol thesis; any other variant names the incremental protocol's
-# --warm-start), then per variant the median held-out score and per design its best t, its
+# Demonstration-Cho's two protocols side by side: for every seed and variant, the design
+# `studio design --method demo-cho ARENA --iterations N --budget B --seed S --evaluate R`
+# (variant "thesis": --protocol thesis; "incremental": the default protocol), then per variant the median held-out score and per design its best t, its
 # iterations and how it ended, its simulations, the share of evaluations the run cache served
 # and the wall time. Designs already in DIR are not run again (a stopped one is resumed).
-# Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis archive"]
-#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--patience K] [--restarts R] [--stall-growth G]
-#        [--progress lower|epsilon|epsilon-races (default: the studio's)] [--features KIND] [--threads T] [--features-over end|run]
+# Usage: demo_cho_protocols.sh STUDIO DIR [--seeds "1 2 3 4 5"] [--variants "thesis incremental"]
+#        [--arena FILE] [--iterations N] [--budget B] [--evaluate R] [--length S] [--patience K] [--restarts R]
+#        [--features KIND] [--threads T] [--features-over end|run|late]
 #        [--summary] (only the tables, of the designs DIR holds: nothing is run)
 set -euo pipefail
 studio=$1
 dir=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
-seeds="1 2 3 4 5" variants="thesis archive" arena="$root/assets/missions/aac.json"
-iterations=10 budget=2000 evaluate=100 patience="" restarts="" stall_growth="" progress="" features="" threads="" features_over="" summary_only=0
+seeds="1 2 3 4 5" variants="thesis incremental" arena="$root/assets/missions/aac.json"
+iterations=10 budget=2000 evaluate=100 length="" patience="" restarts="" features="" threads="" features_over="" summary_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --summary) summary_only=1; shift; continue ;;
@@ -26,9 +25,8 @@ while [ $# -gt 0 ]; do
     --budget) budget=$2 ;;
     --evaluate) evaluate=$2 ;;
     --patience) patience=$2 ;;
-    --stall-growth) stall_growth=$2 ;;
+    --length) length=$2 ;;
     --restarts) restarts=$2 ;;
-    --progress) progress=$2 ;;
     --features) features=$2 ;;
     --threads) threads=$2 ;;
     --features-over) features_over=$2 ;;
@@ -43,18 +41,21 @@ top() { sed -n "s/^ \"$2\": \\([-0-9.e+]*\\),\\{0,1\\}$/\\1/p" "$1" | head -1; }
 held_out_mean() { awk '/^ "held_out": \{/ {inside = 1} inside && /"mean":/ {gsub(/[",]/, "", $2); print $2; exit}' "$1"; }
 complete() { [ -f "$1" ] && grep -q '^ "stopped": false' "$1" && grep -q '^ "held_out"' "$1"; }
 
-echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${progress:+, progress $progress}${restarts:+, restarts $restarts}${features:+, features $features}; $(nproc) cores"
+echo "$(basename "$arena"), N = $iterations iterations, B = $budget, held-out runs $evaluate, seeds $seeds${features_over:+, features over the $features_over}${length:+, runs of $length s}${restarts:+, restarts $restarts}${features:+, features $features}; $(nproc) cores"
 for seed in $seeds; do
   [ "$summary_only" = 1 ] && break
   for variant in $variants; do
     out="$dir/$variant-$seed.json"
     complete "$out" && continue
     args=(design --method demo-cho "$arena" --iterations "$iterations" --budget "$budget" --seed "$seed" --evaluate "$evaluate" -o "$out")
-    if [ "$variant" = thesis ]; then args+=(--protocol thesis); else args+=(--warm-start "$variant"); fi
+    case "$variant" in
+      thesis) args+=(--protocol thesis) ;;
+      incremental) ;;
+      *) echo "demo_cho_protocols.sh: unknown variant $variant (thesis or incremental)" >&2; exit 2 ;;
+    esac
+    [ -n "$length" ] && args+=(--length "$length")
     [ -n "$patience" ] && [ "$variant" != thesis ] && args+=(--patience "$patience")
-    [ -n "$stall_growth" ] && [ "$variant" != thesis ] && args+=(--stall-growth "$stall_growth")
     [ -n "$restarts" ] && [ "$variant" != thesis ] && args+=(--restarts "$restarts")
-    [ -n "$progress" ] && [ "$variant" != thesis ] && args+=(--progress "$progress")
     [ -n "$threads" ] && args+=(--threads "$threads")
     [ -n "$features_over" ] && args+=(--features-over "$features_over")
     [ -n "$features" ] && args+=(--features "$features")

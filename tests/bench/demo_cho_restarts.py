@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What Demonstration-Cho's restarts gave an experiment's designs (issue 20, session 24).
+"""What Demonstration-Cho's restarts gave an experiment's designs.
 
 For each demo-cho design of an experiment run with --restarts (studio experiment ... --restarts
 R -o DIR), finds the iteration where --patience first ended its line, which is where the same
@@ -7,11 +7,11 @@ design without restarts ends (up to there the two are the same design), and scor
 mission's objective, on the same held-out runs as `studio summary DIR --rescore` (RUNS runs
 from seed SEED), the best design at that iteration and the design the experiment kept at the
 end. With --epsilon E (the design's epsilon: the demonstrations' standard error, which
-experiment.json does not hold), also the design the rule of session 24 keeps, where a design
+experiment.json does not hold), also the design the epsilon rule keeps, where a design
 of a new line takes over from an earlier line's best only with t lower by more than E (an
 experiment made before that rule kept the lowest t). Prints per design the stop, the best t,
 scores and simulations, then the medians. Needs experiment.json's iteration_designs (written
-since session 24) and the progress test `lower`.
+since 2026-12-22) and the progress test `lower`.
 Usage: demo_cho_restarts.py STUDIO DIR [--arena FILE] [--runs 100] [--seed 100000] [--epsilon E]
 """
 import argparse
@@ -78,7 +78,7 @@ def main():
             continue
         curve, designs, sims = d.get("t_curve", []), d.get("iteration_designs", []), d.get("simulations", [])
         if not curve or len(designs) != len(curve):
-            print(f"{a.dir}: design {d['design']} has no iteration_designs (an experiment.json written before session 24)", file=sys.stderr)
+            print(f"{a.dir}: design {d['design']} has no iteration_designs (an experiment.json written before 2026-12-22)", file=sys.stderr)
             return 1
         stop = first_stop(curve, e["patience"])
         last = len(curve) - 1

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Which of a Demonstration-Cho design's iterations to keep (issue 20, session 23).
+"""Which of a Demonstration-Cho design's iterations to keep.
 
 For each result file (studio design --method demo-cho -o FILE), scores on the mission's
 objective the design each selection rule picks among the iterations' designs, on the same

@@ -1,4 +1,4 @@
-// Design benchmark (issue 4): Objective-Cho on AAC and SCA (20 robots, 120 s as the reference
+// Design benchmark: Objective-Cho on AAC and SCA (20 robots, 120 s as the reference
 // calibration) with a budget of runs: wall time, runs per second, how busy the cores were
 // inside simulations, and the designed controller's mean score on 100 held-out seeds against
 // random search with the same budget and against the best hand-written controller of the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The thesis's chapter-7 experiment at a reduced scale (issue 5): `studio experiment` on each
+# The thesis's chapter-7 experiment at a reduced scale: `studio experiment` on each
 # mission preset, then its scores per method (median and notch: `studio summary`), the notched
 # box plots and the t-plot. The experiments are resumable: run the same command again to go on
 # with the missions not finished (DIR keeps them).

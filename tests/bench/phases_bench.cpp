@@ -1,4 +1,4 @@
-// Where a run's time goes (issues 4 and 5): the tick loop of sim::run with a clock around each
+// Where a run's time goes: the tick loop of sim::run with a clock around each
 // phase -- sensing, controllers, physics (Box2D and reading the poses back), objective -- on
 // the controllers irace starts from (uniform points of the Chocolate grammar) and on the
 // hand-written ones. The physics share bounds how fast a design can be with this physics:
@@ -160,9 +160,9 @@ int main(int argc, char** argv) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const double physics_s = uniform.ms[kPhysics] / 1000;
   std::printf("\nWith this physics, on %u cores, even if sensing, controllers and the optimiser cost nothing:\n", cores);
-  std::printf("  a 10,000-run design (issue 4's goal: 60 s) takes at least %.0f s\n", 10'000 * physics_s / cores);
+  std::printf("  a 10,000-run design (the goal: 60 s) takes at least %.0f s\n", 10'000 * physics_s / cores);
   constexpr double kThesisRunLength = 180.0 / 120.0;  // the presets' 180-s runs against these 120-s ones
-  std::printf("  the thesis's protocol for one design, 50 x 10,000 runs of 180 s (issue 5's goal: 1,800 s),\n"
+  std::printf("  the thesis's protocol for one design, 50 x 10,000 runs of 180 s (the goal: 1,800 s),\n"
               "  takes at least %.0f s\n", 500'000 * physics_s * kThesisRunLength / cores);
   return EXIT_SUCCESS;
 }

@@ -1,7 +1,7 @@
 // The off-screen renderer's speed: the first frame (OSMesa context, font atlas, llvmpipe's
 // shader compilation) and warm 800 x 800 snapshots of AAC with 20 robots, with and without
 // PNG encoding, as milliseconds and as ratios to the baseline workload timed here too.
-// Goal (issue 7): a warm snapshot including PNG under 20 ms.
+// Goal: a warm snapshot including PNG under 20 ms.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Simulator benchmark (issue 3): milliseconds per AAC run of 120 s on one core, runs per
+// Simulator benchmark: milliseconds per AAC run of 120 s on one core, runs per
 // second on all cores, and the scaling with the robot count. Every figure is also given as a
 // ratio to a fixed baseline workload timed in the same process, since the machines are shared
 // and noisy: compare ratios between commits, not milliseconds.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# How long a studio command takes to start (issue 22): mean wall milliseconds per process over
+# How long a studio command takes to start: mean wall milliseconds per process over
 # RUNS runs each of an empty process (/bin/true, the baseline), `studio --help`, `studio simulate`
 # of one tick, one 120-s AAC run (what R irace's target runner does per experiment), and one
 # arena snapshot (the only one here that loads OSMesa); then start-up as a share of the 120-s run.

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/retired_settings.hpp"
 #include "studio/render/png_codec.hpp"
 #include "tests/server/api_client.hpp"
 #include "tests/server/server_process.hpp"
@@ -212,27 +213,30 @@ TEST_CASE("bad requests get JSON errors with the right status, never a 500, and 
   // Demonstration-Cho's protocol and the incremental protocol's settings.
   for (const auto& [field, value] : std::vector<std::pair<std::string, json>>{{"protocol", "warm"},
                                                                                 {"protocol", 2},
-                                                                                {"warm_start", "hot"},
+                                                                                {"warm_start", "continue"},
                                                                                 {"patience", -1},
                                                                                 {"patience", "3"},
                                                                                 {"restarts", -1},
                                                                                 {"restarts", 1.5},
-                                                                                {"stall_growth", 0.5},
-                                                                                {"stall_growth", "2"},
+                                                                                {"stall_growth", 1},
                                                                                 {"epsilon", -0.5},
                                                                                 {"epsilon", "small"},
                                                                                 {"features_over", "final"},
                                                                                 {"features_over", 1},
                                                                                 {"features", "inside"},
-                                                                                {"progress", "faster"},
-                                                                                {"progress", 1}}) {
+                                                                                {"features", "final-inside"},
+                                                                                {"progress", "lower"}}) {
     CAPTURE(field);
     const Reply bad = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {field, value}});
     expect(bad, 422, "invalid_job");
     CHECK(bad.error()["path"] == "/" + field);
   }
   const Reply unknown_kind = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {"features", "inside"}});
-  CHECK(unknown_kind.error()["message"].get<std::string>().find("final-inside") != std::string::npos);
+  CHECK(unknown_kind.error()["message"].get<std::string>().find("hungarian") != std::string::npos);
+  // A retired setting says what replaced it and which studio ran it.
+  const Reply retired = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", 1}, {"warm_start", "fresh"}});
+  CHECK(retired.error()["message"].get<std::string>().find("no longer a job setting") != std::string::npos);
+  CHECK(retired.error()["message"].get<std::string>().find(std::string(sms::design::kRetiredSettingsCommit)) != std::string::npos);
   // A held-out score needs an objective, which Demonstration-Cho itself does not.
   const Reply unscored = api.post("/api/v1/arenas", json{{"preset", "aac"}});
   const std::string unscored_path = "/api/v1/arenas/" + std::to_string(unscored.body["id"].get<int>());
@@ -292,7 +296,7 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   CHECK(api.get(base + "/snapshot.png?revision=7").status == 404);
 
   REQUIRE(api.patch(base, json{{"mission", {{"length_s", 6.0}}}}, Api::at(1)).status == 200);
-  const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 2}, {"budget", 100}, {"progress", "epsilon"}});
+  const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", created.body["id"]}, {"iterations", 2}, {"budget", 100}});
   const std::string path = "/api/v1/jobs/" + std::to_string(job.body["id"].get<int>());
   for (int k = 0; k < 600 && api.get(path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(api.get(path).body["status"] == "finished");
@@ -309,12 +313,11 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   // The default protocol is recorded with the job, and its result says it.
   CHECK(api.get(path).body["settings"]["protocol"] == "incremental");
   CHECK(json::parse(api.get(path + "/result").text)["protocol"] == "incremental");
-  CHECK(api.get(path).body["settings"]["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
-  CHECK(json::parse(api.get(path + "/result").text)["stall_growth"] == sms::design::DemoChoSettings{}.stall_growth);
   CHECK(api.get(path).body["settings"]["restarts"] == sms::design::DemoChoSettings{}.restarts);
   CHECK(json::parse(api.get(path + "/result").text)["restarts"] == sms::design::DemoChoSettings{}.restarts);
-  CHECK(api.get(path).body["settings"]["progress"] == "epsilon");
-  CHECK(json::parse(api.get(path + "/result").text)["progress"] == "epsilon");
+  // The result carries the arena as the job designed on it, its 6-s runs included.
+  CHECK(json::parse(api.get(path + "/result").text)["arena_as_designed"]["mission"]["length_s"] == 6.0);
+  CHECK_FALSE(api.get(path).body["settings"].contains("warm_start"));
   // The incremental protocol's features are over the run unless asked otherwise.
   CHECK(api.get(path).body["settings"]["features_over"] == "run");
   // Features at the end: recorded, and measured so (the same first design, other features).
@@ -324,9 +327,6 @@ TEST_CASE("pictures over REST: an arena snapshot with a demonstration, a job's t
   for (int k = 0; k < 600 && api.get(end_path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(api.get(end_path).body["status"] == "finished");
   CHECK(api.get(end_path).body["settings"]["features_over"] == "end");
-  // A job that names no warm start or progress test runs, and records, the core's defaults.
-  CHECK(api.get(end_path).body["settings"]["warm_start"] == std::string(sms::design::warm_start_name(sms::design::DemoChoSettings{}.warm_start)));
-  CHECK(api.get(end_path).body["settings"]["progress"] == std::string(sms::design::progress_test_name(sms::design::DemoChoSettings{}.progress)));
   const json over_result = json::parse(api.get(path + "/result").text), end_result = json::parse(api.get(end_path + "/result").text);
   CHECK(over_result["features_over"] == "run");
   CHECK(end_result["features_over"] == "end");

@@ -328,14 +328,13 @@ TEST_CASE("incremental Demonstration-Cho gives the same design with the cache of
   CHECK(simulated.best_design == served.best_design);
 }
 
-TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design, whatever its warm start") {
+TEST_CASE("incremental Demonstration-Cho resumed from its saved cache comes to the uninterrupted design, with or without a restart") {
   auto target = short_aac(10);
   exec::ThreadPoolEvaluator pool(target, 2);
-  for (const auto warm : {design::WarmStart::Archive, design::WarmStart::Models, design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen,
-                          design::WarmStart::Fresh, design::WarmStart::Alternate}) {
-    CAPTURE(design::warm_start_name(warm));
+  for (const int patience : {3, 1}) {
+    CAPTURE(patience);
     design::DemoChoSettings settings = incremental(3, 300);
-    settings.warm_start = warm;
+    settings.patience = patience;  // 1: at this budget the design restarts within three iterations
     exec::RunCache whole_cache;
     const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
     REQUIRE(whole.events.size() == 4);
@@ -444,7 +443,6 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
   CHECK(design::demo_cho_epsilon(target.arena, settings) > 0);  // the five demonstrations' standard error
   settings.patience = 1;
   settings.restarts = 0;  // the stop ends the design; restarts are tested below
-  settings.progress = design::ProgressTest::Lower;  // any lower t is progress; epsilon's stop is tested below
   exec::RunCache cache;
   const auto patient = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
   // It ends at the first iteration whose t is not lower than the best before it, or at the cap.
@@ -484,90 +482,6 @@ TEST_CASE("incremental Demonstration-Cho ends when t falls no further, or reache
     CHECK(extended.events[events.size() - 1].design == events.back().design);
     CHECK(extended.end != design::DemoChoEnd::NoProgress);
   }
-}
-
-TEST_CASE("the epsilon progress test: steps within epsilon are stalls until they add up to more than it") {
-  design::DemoChoResult r;
-  const auto add = [&r](double t) { add_iteration(r, t); };
-  design::DemoChoSettings s;
-  s.iterations = 10;
-  s.patience = 2;
-  s.restarts = 0;  // the stop ends the design
-  s.progress = design::ProgressTest::Lower;
-  for (const double t : {3.0, 2.0, 1.95, 1.9}) add(t);
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());  // every lower t is progress
-  s.progress = design::ProgressTest::Epsilon;
-  // 1.95 and 1.9 are within 0.1 of 2.0, the last progress: two stalls.
-  CHECK(design::demo_cho_end_after(r, s, 0.1) == design::DemoChoEnd::NoProgress);
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.04).has_value());  // with a smaller epsilon both count
-  s.patience = 3;
-  add(1.89);  // 0.11 below 2.0: the small steps add up to progress
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
-  for (const double t : {1.85, 1.82}) add(t);
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
-  add(1.80);  // three stalls since 1.89
-  CHECK(design::demo_cho_end_after(r, s, 0.1) == design::DemoChoEnd::NoProgress);
-  // epsilon-races keeps epsilon for the warm starts only: the stop counts every lower t.
-  s.progress = design::ProgressTest::EpsilonRaces;
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
-  s.progress = design::ProgressTest::Epsilon;
-  // The thesis's loop has no progress test but any lower t.
-  s.protocol = design::DemoChoProtocol::Thesis;
-  CHECK_FALSE(design::demo_cho_end_after(r, s, 0.1).has_value());
-  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon, design::ProgressTest::EpsilonRaces})
-    CHECK(design::progress_test_named(design::progress_test_name(p)) == p);
-  CHECK_FALSE(design::progress_test_named("faster"));
-}
-
-TEST_CASE("under continue, the epsilon progress test changes only when the design stops") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6, 300);
-  settings.epsilon = 0.2;
-  const auto every = design::demonstration_cho(target.arena, pool, settings, nullptr);  // patience 0: all six iterations
-  REQUIRE(every.events.size() == 7);
-  settings.patience = 2;
-  settings.restarts = 0;  // where the stop ends the design
-  settings.progress = design::ProgressTest::Epsilon;
-  // Where the rule ends the design, judged on the uninterrupted one's events.
-  design::DemoChoResult prefix;
-  std::size_t ends_after = 0;
-  for (; ends_after < every.events.size(); ++ends_after) {
-    design::add_event(prefix, every.events[ends_after]);
-    if (design::demo_cho_end_after(prefix, settings, 0.2)) break;
-  }
-  REQUIRE(ends_after + 1 < every.events.size());  // at this budget t has steps within 0.2
-  const auto beyond = design::demonstration_cho(target.arena, pool, settings, nullptr);
-  CHECK(beyond.end == design::DemoChoEnd::NoProgress);
-  REQUIRE(beyond.events.size() == ends_after + 1);
-  for (std::size_t i = 0; i < beyond.events.size(); ++i) CHECK(beyond.events[i].design == every.events[i].design);
-  // Under Lower the same steps are progress, and the design goes on past them.
-  settings.progress = design::ProgressTest::Lower;
-  CHECK(design::demonstration_cho(target.arena, pool, settings, nullptr).events.size() > beyond.events.size());
-}
-
-TEST_CASE("epsilon-races: fresh races where epsilon starts them, and no end while t falls at all") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6, 300);
-  settings.epsilon = 0.2;
-  settings.patience = 2;
-  settings.warm_start = design::WarmStart::Fresh;
-  std::map<design::ProgressTest, std::vector<design::DemoChoEvent>> events;
-  for (const auto p : {design::ProgressTest::Lower, design::ProgressTest::Epsilon, design::ProgressTest::EpsilonRaces}) {
-    settings.progress = p;
-    events[p] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
-  }
-  const auto& epsilon = events[design::ProgressTest::Epsilon];
-  const auto& split = events[design::ProgressTest::EpsilonRaces];
-  const auto& lower = events[design::ProgressTest::Lower];
-  // The same races as under epsilon until epsilon's stop, and more iterations after it.
-  REQUIRE(split.size() > epsilon.size());  // at this budget t falls by steps within 0.2
-  for (std::size_t i = 0; i < epsilon.size(); ++i) CHECK(split[i].design == epsilon[i].design);
-  // Under lower those steps start no fresh race: its races differ where epsilon's first one comes.
-  std::size_t same = 0;
-  while (same < std::min(split.size(), lower.size()) && split[same].design == lower[same].design) ++same;
-  CHECK(same < std::min(split.size(), lower.size()));
 }
 
 TEST_CASE("a saved design's end is judged under the settings it would go on with, its restarts too") {
@@ -624,7 +538,6 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   design::DemoChoSettings settings = incremental(8, 300);
   settings.patience = 1;
   settings.restarts = 0;
-  settings.progress = design::ProgressTest::Lower;
   exec::RunCache cache;
   const auto ended = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &cache);
   REQUIRE(ended.end == design::DemoChoEnd::NoProgress);  // at this budget a race brings no lower t within eight iterations
@@ -653,15 +566,15 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   for (std::size_t i = 0; i < any_lower.events.size(); ++i) CHECK(any_lower.events[i].design == restarted.events[i].design);
   CHECK(any_lower.best_t == lowest_after_stop);
   CHECK(design::best_iteration(any_lower.events, any_lower.best_design) > stop);
-  // The race after the stop is the fresh race of the fresh warm start, which with more patience
-  // comes to the same iteration with the same designs and cache.
-  design::DemoChoSettings fresh = settings;
-  fresh.restarts = 0;
-  fresh.patience = 2;
-  fresh.warm_start = design::WarmStart::Fresh;
-  const auto fresh_race = design::demonstration_cho(target.arena, pool, fresh, nullptr);
-  REQUIRE(fresh_race.events.size() > stop + 1);
-  CHECK(fresh_race.events[stop + 1].design == restarted.events[stop + 1].design);
+  // The race after the stop samples uniformly alone: it is not the race that a design with more
+  // patience continues there.
+  design::DemoChoSettings patient = settings;
+  patient.restarts = 0;
+  patient.patience = 2;
+  const auto continued = design::demonstration_cho(target.arena, pool, patient, nullptr);
+  REQUIRE(continued.events.size() > stop + 1);
+  CHECK(continued.events[stop].design == restarted.events[stop].design);
+  CHECK(continued.events[stop + 1].design != restarted.events[stop + 1].design);
   // The ended design, resumed with a restart, comes to the restarted one.
   exec::RunCache saved = cache_after(cache, ended.events.back());
   const auto extended = design::demonstration_cho(target.arena, pool, settings, nullptr, &ended, &saved);
@@ -676,133 +589,6 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
                        design::CannotResume);
 }
 
-TEST_CASE("the incremental protocol's warm starts race what earlier iterations found") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  std::map<design::WarmStart, design::DemoChoResult> results;
-  for (design::WarmStart warm : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models}) {
-    design::DemoChoSettings settings = incremental(2);
-    settings.budget_per_iteration = 400;  // room in irace's first iteration for warm starts
-    settings.warm_start = warm;
-    results[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr);
-  }
-  // Iteration 1 has nothing to start from: the same for all; iteration 2 is not.
-  for (const auto& [warm, r] : results) {
-    CAPTURE(design::warm_start_name(warm));
-    REQUIRE(r.events.size() == 3);
-    CHECK(r.events[1].design == results[design::WarmStart::None].events[1].design);
-  }
-  // Started from what the cache holds, iteration 2 finds those runs in it.
-  for (const auto warm : {design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models})
-    CHECK(results[warm].events[2].cache_hits > results[design::WarmStart::None].events[2].cache_hits);
-  // A design already in the hull cannot lower t: the incremental protocol never makes one again.
-  for (const auto& [warm, r] : results)
-    for (std::size_t i = 2; i < r.events.size(); ++i)
-      for (std::size_t j = 1; j < i; ++j) CHECK(r.events[i].design != r.events[j].design);
-}
-
-TEST_CASE("the restart, widen and fresh warm starts go on like continue until an iteration brings no lower t, then search anew") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
-  for (const auto warm : {design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh}) {
-    design::DemoChoSettings settings = incremental(6, 300);
-    settings.patience = 0;
-    settings.warm_start = warm;
-    events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
-    REQUIRE(events[warm].size() == 7);
-  }
-  const auto& continued = events[design::WarmStart::Continue];
-  std::size_t stall = 1;
-  while (stall < continued.size() && continued[stall].best_t < continued[stall - 1].best_t) ++stall;
-  REQUIRE(stall + 1 < continued.size());  // at this budget the continued race stalls within six iterations
-  CAPTURE(stall);
-  for (const auto warm : {design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh}) {
-    CAPTURE(design::warm_start_name(warm));
-    for (std::size_t i = 0; i <= stall; ++i) CHECK(events[warm][i].design == continued[i].design);
-    CHECK(events[warm][stall + 1].design != continued[stall + 1].design);
-  }
-  // Widen's elites go on sampling around themselves (with full spreads): not a new uniform race.
-  CHECK(events[design::WarmStart::Widen][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
-  // Fresh races uniform samples alone, without the elites Restart races again.
-  CHECK(events[design::WarmStart::Fresh][stall + 1].design != events[design::WarmStart::Restart][stall + 1].design);
-}
-
-TEST_CASE("alternate pauses a stalled continued race for one fresh race, and goes on with it when the fresh race brings no progress") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  std::map<design::WarmStart, std::vector<design::DemoChoEvent>> events;
-  for (const auto warm : {design::WarmStart::Fresh, design::WarmStart::Alternate}) {
-    design::DemoChoSettings settings = incremental(9, 300);
-    settings.warm_start = warm;
-    settings.progress = design::ProgressTest::Lower;  // progress below is any lower t
-    events[warm] = design::demonstration_cho(target.arena, pool, settings, nullptr).events;
-    REQUIRE(events[warm].size() == 10);
-  }
-  const auto& fresh = events[design::WarmStart::Fresh];
-  const auto& alternate = events[design::WarmStart::Alternate];
-  // Under fresh, iteration i races anew when iteration i - 1 made no progress. The two make the
-  // same races until one follows a fresh race with no progress: fresh goes on from that race's
-  // elites, alternate from those of the race it paused.
-  const auto progress = [&](std::size_t i) { return fresh[i].best_t < fresh[i - 1].best_t; };
-  const auto fresh_race = [&](std::size_t i) { return i >= 2 && !progress(i - 1); };
-  std::size_t i = 2;
-  while (i < fresh.size() && !(fresh_race(i - 1) && !progress(i - 1))) ++i;
-  REQUIRE(i < fresh.size());  // at this budget a fresh race comes and brings no progress
-  CAPTURE(i);
-  for (std::size_t k = 0; k < i; ++k) CHECK(alternate[k].design == fresh[k].design);
-  CHECK(alternate[i].design != fresh[i].design);
-}
-
-TEST_CASE("a budget that grows after stalls: B while t falls, B g^s after s stalls, never past the design's N x B") {
-  auto target = short_aac(10);
-  exec::ThreadPoolEvaluator pool(target, 2);
-  design::DemoChoSettings settings = incremental(6, 300);
-  settings.stall_growth = 2;
-  settings.progress = design::ProgressTest::Lower;  // a stall below is an iteration with no lower t
-  exec::RunCache whole_cache;
-  const auto whole = design::demonstration_cho(target.arena, pool, settings, nullptr, nullptr, &whole_cache);
-  const auto& events = whole.events;
-  long spent = events[0].simulations;
-  int last_progress = 0, grown = 0;
-  for (std::size_t i = 1; i < events.size(); ++i) {
-    CAPTURE(i);
-    const int stalls = static_cast<int>(i) - 1 - last_progress;
-    const long allowed = std::min<long>(300L << stalls, design::demo_cho_design_budget(settings) - spent);
-    CHECK(events[i].simulations <= allowed);
-    if (stalls > 0 && events[i].simulations > 300) ++grown;
-    spent += events[i].simulations;
-    if (events[i].best_t < events[i - 1].best_t) last_progress = static_cast<int>(i);
-  }
-  CHECK(grown > 0);  // at this budget t stalls within six iterations, and the next race is longer
-  CHECK(spent == whole.runs_used);
-  CHECK(spent <= design::demo_cho_design_budget(settings));
-  // The grown iterations spend the design's simulations sooner: it ends by its budget.
-  REQUIRE(whole.end == design::DemoChoEnd::Budget);
-  CHECK(events.size() < 7);
-  CHECK(design::demo_cho_design_budget(settings) - spent < settings.budget_per_iteration);
-  CHECK(design::demo_cho_end_after(whole, settings, whole.epsilon) == design::DemoChoEnd::Budget);
-  // Resumed after an iteration, it grows the budgets as the uninterrupted design did.
-  design::DemoChoResult cut;
-  for (std::size_t k = 0; k <= 2; ++k) design::add_event(cut, events[k]);
-  cut.runs_used += 23;  // runs of the irace that was cut short, lost with it
-  cut.stopped = true;
-  exec::RunCache cache = cache_after(whole_cache, events[2]);
-  const auto resumed = design::demonstration_cho(target.arena, pool, settings, nullptr, &cut, &cache);
-  check_same_events(resumed.events, events);
-  CHECK(resumed.end == design::DemoChoEnd::Budget);
-  // More iterations give the design more simulations to go on with.
-  design::DemoChoSettings more = settings;
-  more.iterations = 9;
-  CHECK_FALSE(design::demo_cho_end_after(whole, more, whole.epsilon).has_value());
-  // A growth of 1 is the fixed budget: B every iteration, and the iterations asked for.
-  settings.stall_growth = 1;
-  const auto fixed = design::demonstration_cho(target.arena, pool, settings, nullptr);
-  CHECK(fixed.end == design::DemoChoEnd::Iterations);
-  CHECK(fixed.events.size() == 7);
-  for (std::size_t i = 1; i < fixed.events.size(); ++i) CHECK(fixed.events[i].simulations <= 300);
-}
-
 TEST_CASE("each protocol's default timing: the thesis's at the end, the incremental one's by when the demonstrations hold") {
   using design::DemoChoProtocol, design::FeatureTiming;
   CHECK(design::default_features_over(DemoChoProtocol::Thesis, DemonstrationHold::Throughout) == FeatureTiming::End);
@@ -814,13 +600,9 @@ TEST_CASE("each protocol's default timing: the thesis's at the end, the incremen
   CHECK_FALSE(demonstration_hold_named("sometimes"));
 }
 
-TEST_CASE("Demonstration-Cho's protocol, warm start and end names read back") {
+TEST_CASE("Demonstration-Cho's protocol and end names read back") {
   for (const auto p : {design::DemoChoProtocol::Incremental, design::DemoChoProtocol::Thesis})
     CHECK(design::demo_cho_protocol_named(design::demo_cho_protocol_name(p)) == p);
-  for (const auto w : {design::WarmStart::None, design::WarmStart::Elites, design::WarmStart::Archive, design::WarmStart::Models,
-                       design::WarmStart::Continue, design::WarmStart::Restart, design::WarmStart::Widen, design::WarmStart::Fresh,
-                       design::WarmStart::Alternate})
-    CHECK(design::warm_start_named(design::warm_start_name(w)) == w);
   for (const auto e : {design::DemoChoEnd::Iterations, design::DemoChoEnd::Matched, design::DemoChoEnd::Converged, design::DemoChoEnd::NoProgress,
                        design::DemoChoEnd::Budget, design::DemoChoEnd::Stopped})
     CHECK(design::demo_cho_end_named(design::demo_cho_end_name(e)) == e);

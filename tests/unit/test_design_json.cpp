@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/arena/presets.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/formats/text_digest.hpp"
 #include "test_support.hpp"
 
 using namespace sms;
@@ -100,10 +102,9 @@ TEST_CASE("a Demonstration-Cho result written before the features were recorded 
   CHECK(error.find("/features_over") != std::string::npos);
 }
 
-TEST_CASE("an incremental result keeps its budget growth and restarts, and one written before they existed reads 1 and 0") {
+TEST_CASE("an incremental result keeps its restarts, and one written before they existed reads 0") {
   design::DemoChoSettings s;
   s.protocol = design::DemoChoProtocol::Incremental;
-  s.stall_growth = 1.5;
   s.restarts = 2;
   design::DemoChoResult r;
   r.events = {event(0, 0.5, std::nullopt, {0.25})};
@@ -113,50 +114,98 @@ TEST_CASE("an incremental result keeps its budget growth and restarts, and one w
   std::string error;
   auto file = read_demo_cho_json(text, error);
   REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.stall_growth == 1.5);
   CHECK(file->settings.restarts == 2);
+  CHECK(file->retired.empty());
   CHECK(file->result.end == design::DemoChoEnd::Budget);
   auto doc = nlohmann::json::parse(text);
-  doc.erase("stall_growth");
+  CHECK(doc["version"] == kDesignFormatVersion);
+  for (const char* retired : {"warm_start", "progress", "stall_growth"}) CHECK_FALSE(doc.contains(retired));
   doc.erase("restarts");
   file = read_demo_cho_json(doc.dump(), error);
   REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.stall_growth == 1);
   CHECK(file->settings.restarts == 0);
   doc["restarts"] = -1;
   CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
   CHECK(error == "/restarts: expected a count");
-  doc.erase("restarts");
-  for (const nlohmann::json& bad : {nlohmann::json(0.5), nlohmann::json(17), nlohmann::json("2")}) {
-    doc["stall_growth"] = bad;
-    CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
-    CHECK(error == "/stall_growth: expected a number from 1.0 to 16.0");
-  }
 }
 
-TEST_CASE("an incremental result keeps its progress test, and one written before the test existed reads lower") {
+TEST_CASE("a result made with a retired setting reads, names it, and says which studio resumes it") {
   design::DemoChoSettings s;
   s.protocol = design::DemoChoProtocol::Incremental;
-  s.progress = design::ProgressTest::Epsilon;
-  s.warm_start = design::WarmStart::Fresh;
   design::DemoChoResult r;
   r.events = {event(0, 0.5, std::nullopt, {0.25})};
   r.best_design = r.events[0].best_design;
-  const std::string text = write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"});
+  auto doc = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  doc["version"] = 1;
+  // The retired settings at their kept values are no retired setting.
+  doc["warm_start"] = "continue";
+  doc["progress"] = "lower";
+  doc["stall_growth"] = 1;
   std::string error;
-  auto file = read_demo_cho_json(text, error);
+  auto file = read_demo_cho_json(doc.dump(), error);
   REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.progress == design::ProgressTest::Epsilon);
-  CHECK(file->settings.warm_start == design::WarmStart::Fresh);
-  auto doc = nlohmann::json::parse(text);
-  doc.erase("progress");
+  CHECK(file->retired.empty());
+  doc["warm_start"] = "fresh";
+  doc["progress"] = "epsilon";
+  doc["stall_growth"] = 2;
+  doc["features"] = "final-inside";
   file = read_demo_cho_json(doc.dump(), error);
   REQUIRE_MESSAGE(file, error);
-  CHECK(file->settings.progress == design::ProgressTest::Lower);
-  doc["progress"] = "faster";
+  CHECK(design::describe(file->retired) == "--features final-inside, --warm-start fresh, --progress epsilon and --stall-growth 2.0");
+  CHECK(file->result.events.size() == 1);
+  const std::string refusal = design::resume_refusal(file->retired);
+  CHECK(refusal.find("no longer runs") != std::string::npos);
+  CHECK(refusal.find(std::string(design::kRetiredSettingsCommit)) != std::string::npos);
+  // A value that no studio wrote is an error, as before.
+  doc["warm_start"] = "hot";
   CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
-  CHECK(error.find("/progress") != std::string::npos);
-  CHECK(error.find("lower, epsilon or epsilon-races") != std::string::npos);
+  CHECK(error.find("/warm_start") == 0);
+  doc["warm_start"] = "fresh";
+  doc["stall_growth"] = 17;
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error == "/stall_growth: expected a number from 1.0 to 16.0");
+}
+
+TEST_CASE("a result carries the arena it was designed on, overrides included, and reads it back") {
+  Arena arena = make_preset("aac").value();
+  arena.mission.length_s = 30;
+  design::DemoChoSettings s;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  DesignContext context{"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"};
+  context.arena_json = write_arena_json(arena);
+  const std::string text = write_demo_cho_json(r, s, context);
+  CHECK(is_design_result(text));
+  std::string error;
+  const auto file = read_demo_cho_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  REQUIRE(file->designed_arena);
+  CHECK(file->designed_arena->mission.length_s == 30);
+  CHECK(write_arena_json(*file->designed_arena) == context.arena_json);
+  const ArenaReadResult read = read_designed_arena(text);
+  REQUIRE(read.arena);
+  CHECK(write_arena_json(*read.arena) == context.arena_json);
+  REQUIRE(best_controller_of(text));
+  CHECK(best_controller_of(text)->text == r.best_design);
+  // A result without one (version 1) reads the preset of its fingerprint, or says what to give.
+  auto doc = nlohmann::json::parse(text);
+  doc.erase("arena_as_designed");
+  const ArenaReadResult unknown = read_designed_arena(doc.dump());
+  CHECK_FALSE(unknown.arena);
+  REQUIRE(unknown.problems.size() == 1);
+  CHECK(unknown.problems[0].message.find("give the arena file") != std::string::npos);
+  const Arena preset = make_preset("aac").value();
+  doc["arena_digest"] = text_digest(write_arena_json(preset));
+  const ArenaReadResult found = read_designed_arena(doc.dump());
+  REQUIRE(found.arena);
+  CHECK(write_arena_json(*found.arena) == write_arena_json(preset));
+  // A damaged arena inside a result names where.
+  doc = nlohmann::json::parse(text);
+  doc["arena_as_designed"]["mission"]["robots"] = "many";
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error.find("/arena_as_designed") == 0);
+  CHECK_FALSE(is_design_result(R"({"format": "swarm-mission-studio/arena"})"));
 }
 
 TEST_CASE("what is not a Demonstration-Cho result is refused with the field that is wrong") {

@@ -241,11 +241,8 @@ TEST_CASE("experiment.json reads back to what was written") {
   s.incremental_features_over = design::FeatureTiming::End;
   s.thesis_features_over = design::FeatureTiming::Run;
   s.race_test = design::RaceTest::TTestHolm;
-  s.warm_start = design::WarmStart::Elites;
   s.patience = 5;
   s.restarts = 2;
-  s.stall_growth = 2;
-  s.progress = design::ProgressTest::Epsilon;
   s.epsilon = 0.125;
   s.methods = {"evostick", "demo-cho-thesis", "demo-cho"};
   const ExperimentHeader header{"AAC", "AAC", "00ff00ff00ff00ff"};
@@ -262,11 +259,9 @@ TEST_CASE("experiment.json reads back to what was written") {
   CHECK(file->settings.incremental_features_over == design::FeatureTiming::End);
   CHECK(file->settings.thesis_features_over == design::FeatureTiming::Run);
   CHECK(file->settings.race_test == design::RaceTest::TTestHolm);
-  CHECK(file->settings.warm_start == design::WarmStart::Elites);
   CHECK(file->settings.patience == 5);
   CHECK(file->settings.restarts == 2);
-  CHECK(file->settings.stall_growth == 2);
-  CHECK(file->settings.progress == design::ProgressTest::Epsilon);
+  CHECK(file->retired.empty());
   CHECK(file->settings.epsilon == 0.125);
   CHECK(file->settings.methods == std::vector<std::string>{"evostick", "demo-cho-thesis", "demo-cho"});
   CHECK(file->result.stopped);
@@ -363,7 +358,7 @@ TEST_CASE("a damaged experiment.json is refused with where it is wrong") {
   const auto without = read_experiment_json(all_methods, error);
   REQUIRE_MESSAGE(without, error);
   CHECK(without->settings.methods == design::all_experiment_methods());
-  // Written before session 17: one timing for both Demonstration-Cho methods.
+  // Written before 2026-12-21: one timing for both Demonstration-Cho methods.
   std::string one_timing = good;
   const auto timing = one_timing.find("\"features_over\": {");
   one_timing.replace(timing, one_timing.find('}', timing) + 1 - timing, "\"features_over\": \"run\"");
@@ -380,7 +375,7 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   design::DesignInProgress running{2, 7002, {}, "demo-cho-thesis"};
   result.in_progress = running;
   std::string text = write_experiment_json(result, tiny(), {"AAC", "AAC", "0123456789abcdef"});
-  // What session 9 wrote: version 1, "demo-cho", none of the incremental protocol's settings.
+  // What a studio of 2026-12-15 wrote: version 1, "demo-cho", none of the incremental protocol's settings.
   const auto replace_all = [&](const std::string& from, const std::string& to) {
     for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
   };
@@ -390,8 +385,7 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   text.erase(timings, text.find('\n', text.find('}', timings)) + 1 - timings);
   replace_all("\"version\": 2", "\"version\": 1");
   replace_all("\"demo-cho-thesis\"", "\"demo-cho\"");
-  const std::string warm_start(design::warm_start_name(design::ExperimentSettings{}.warm_start));
-  for (const std::string& field : std::vector<std::string>{" \"warm_start\": \"" + warm_start + "\",\n", " \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
+  for (const std::string& field : std::vector<std::string>{" \"epsilon\": \"demonstrations\",\n", " \"patience\": 3,\n"})
     text.erase(text.find(field), field.size());
   std::string error;
   const auto file = read_experiment_json(text, error);
@@ -400,7 +394,7 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   CHECK(file->result.designs[1].method == "chocolate");
   REQUIRE(file->result.in_progress);
   CHECK(file->result.in_progress->method == "demo-cho-thesis");
-  // The reduced-scale experiment of session 7, kept in docs/results, reads the same way.
+  // The reduced-scale experiment of 2026-12-15, kept in docs/results, reads the same way.
   const auto kept = read_experiment_json(test::read_file(test::source_dir() / "docs/results/reduced-experiment/aac/experiment.json"), error);
   REQUIRE_MESSAGE(kept, error);
   int thesis = 0;
@@ -410,7 +404,7 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   const auto protocols = read_experiment_json(
       test::read_file(test::source_dir() / "docs/results/reduced-experiment-protocols/aac/experiment.json"), error);
   REQUIRE_MESSAGE(protocols, error);
-  CHECK(protocols->settings.stall_growth == 1);
+  CHECK(protocols->retired.empty());
   CHECK(protocols->settings.restarts == 0);
 }
 

@@ -63,31 +63,10 @@ TEST_CASE("final features of an AAC demonstration: 1 on the black disc, f(distan
   CHECK(FeatureMap(aac, FeatureKind::Patches).features(positions).size() == 40);
 }
 
-TEST_CASE("final-inside features: the final ones with, per patch, 1 for each robot on it, so beside a patch is not on it") {
-  const Arena aac = *make_preset("aac");
-  const FeatureMap final_map(aac, FeatureKind::PatchesObstaclesNeighbours), inside_map(aac, FeatureKind::PatchesInsideObstaclesNeighbours);
-  std::vector<Vec2> on;
-  for (const auto& r : aac.demonstrations[0].robots) on.push_back(r.position);
-  const Eigen::VectorXd f = final_map.features(on), g = inside_map.features(on);
-  REQUIRE(g.size() == 20 * 5);
-  CHECK(g.head(40) == f.head(40));  // the patch features
-  CHECK(g.tail(20) == f.tail(20));  // the neighbour features
-  CHECK(g.segment(40, 20) == Eigen::VectorXd::Ones(20));   // every robot on the black disc
-  CHECK(g.segment(60, 20) == Eigen::VectorXd::Zero(20));   // none on the white one
-  // One robot moved 0.2 m beyond the black disc's edge, straight out from its centre.
-  const auto& black = std::find_if(aac.patches.begin(), aac.patches.end(), [](const FloorPatch& p) { return p.color == FloorColor::Black; })->area;
-  const Vec2 centre = std::get<Disk>(black).center;
-  const double radius = std::get<Disk>(black).diameter / 2;
-  std::vector<Vec2> beside = on;
-  const Vec2 out = (on[0] - centre).norm() > 1e-9 ? Vec2((on[0] - centre).normalized()) : Vec2(1, 0);
-  beside[0] = centre + out * (radius + 0.2);
-  const Eigen::VectorXd b = inside_map.features(beside);
-  CHECK(b(19) == Approx(feature_decay(0.2, inner_circle_diameter(aac.shape))));  // the patch feature scores it 0.69 of one on the disc
-  CHECK(b(19) > 0.65);
-  CHECK(b.segment(40, 19) == Eigen::VectorXd::Ones(19));
-  CHECK(b(59) == 0);  // the on-patch block does not count it
-  CHECK(feature_kind_named("final-inside") == FeatureKind::PatchesInsideObstaclesNeighbours);
+TEST_CASE("the feature kinds' names read back, and the retired final-inside is none of them") {
   for (const std::string& name : feature_kind_names()) CHECK(feature_kind_name(*feature_kind_named(name)) == name);
+  CHECK(feature_kind_names().size() == 3);
+  CHECK_FALSE(feature_kind_named("final-inside"));
   CHECK_FALSE(feature_kind_named("inside"));
 }
 
@@ -179,7 +158,7 @@ TEST_CASE("features with one robot moved, from a prepared swarm, are the feature
     for (int i = 0; i < 12; ++i) swarm.emplace_back(rng.uniform(-1, 1), rng.uniform(-1, 1));
     swarm.push_back(swarm[3]);  // a tie in every distance
     for (const auto kind :
-         {FeatureKind::PatchesObstaclesNeighbours, FeatureKind::Patches, FeatureKind::Hungarian, FeatureKind::PatchesInsideObstaclesNeighbours}) {
+         {FeatureKind::PatchesObstaclesNeighbours, FeatureKind::Patches, FeatureKind::Hungarian}) {
       const FeatureMap map(arena, kind, swarm);
       const FeatureMap::Prepared prepared = map.prepare(swarm);
       for (std::size_t k : {std::size_t{0}, std::size_t{3}, swarm.size() - 1})

@@ -1,4 +1,4 @@
-// The reward map (issue 21, view 1): H at chosen cells against R computed directly, a symmetric
+// The reward map: H at chosen cells against R computed directly, a symmetric
 // map for a symmetric arena and demonstration, a zero reward drawn as zero.
 #include <doctest/doctest.h>
 
@@ -102,15 +102,6 @@ TEST_CASE("the weights sum per patch and for the neighbours, and a design's rewa
   CHECK(groups[1].label == "neighbours");
   CHECK(groups[1].sum == -1);
   CHECK(weight_groups(arena, FeatureKind::Patches, w.head(4)).size() == 1);
-  Eigen::VectorXd v(9);
-  v << 1, 2, 3, 1, 1, 1, 0, 0, -1;
-  const auto inside = weight_groups(arena, FeatureKind::PatchesInsideObstaclesNeighbours, v);
-  REQUIRE(inside.size() == 3);
-  CHECK(inside[0].sum == 6);
-  CHECK(inside[1].label == "on patch 1 (black)");
-  CHECK(inside[1].sum == 3);
-  CHECK(inside[2].label == "neighbours");
-  CHECK(inside[2].sum == -1);
   CHECK_THROWS_AS(weight_groups(arena, FeatureKind::PatchesObstaclesNeighbours, w.head(3)), std::invalid_argument);
 
   const FeatureMap map = feature_map(arena, FeatureKind::PatchesObstaclesNeighbours);

@@ -1,5 +1,5 @@
 #pragma once
-// The reward map (issue 21, view 1): the arena with H(p) over its floor in a diverging colour
+// The reward map: the arena with H(p) over its floor in a diverging colour
 // map centred on 0, the patches outlined on top, a demonstration's robots, a colour bar in
 // reward units and the weights summed per feature group.
 #include <string>
