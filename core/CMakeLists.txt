@@ -64,6 +64,10 @@ add_library(sms_core STATIC
   design/features.cpp
   design/reward_map.cpp
   design/demonstration_cho.cpp
+  design/demo_cho_features.cpp
+  design/demo_cho_result.cpp
+  design/demo_cho_settings.cpp
+  design/demo_cho_stop.cpp
   design/retired_settings.cpp
   design/experiment.cpp
   design/held_out.cpp

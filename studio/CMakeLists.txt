@@ -46,7 +46,10 @@ add_library(sms_server STATIC
   store/studio_store.cpp
   server/access_policy.cpp
   server/arena_service.cpp
+  server/job_events.cpp
   server/job_manager.cpp
+  server/job_runs.cpp
+  server/job_settings.cpp
   server/simulate_service.cpp
   server/ws_hub.cpp
   server/http_api.cpp
@@ -59,7 +62,7 @@ target_link_libraries(sms_server PUBLIC sms_core sms_run_files sms_render nlohma
 
 # The desktop builder's UI (Dear ImGui windows over the core's Arena), shared by the window
 # and `studio render-ui`.
-add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp desktop/design_runner.cpp desktop/design_views.cpp)
+add_library(sms_desktop_ui STATIC desktop/builder_ui.cpp desktop/builder_design_panel.cpp desktop/design_runner.cpp desktop/design_views.cpp)
 target_include_directories(sms_desktop_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_desktop_ui PUBLIC sms_scene)
 

@@ -1,102 +1,18 @@
+// Demonstration-Cho's loop (demonstration_cho.hpp): the iterations of irace on the learned
+// reward, the max-margin step after each, and the replay of a saved design a resume goes on from.
 #include "core/design/demonstration_cho.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/irace.hpp"
-#include "core/design/min_norm_point.hpp"
-#include "core/design/name_table.hpp"
-#include "core/exec/caching_evaluator.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/exec/caching_evaluator.hpp"
 #include "core/random/rng.hpp"
 
 namespace sms::design {
-
-namespace {
-
-constexpr std::pair<DemoChoProtocol, std::string_view> kProtocolNames[] = {{DemoChoProtocol::Incremental, "incremental"},
-                                                                           {DemoChoProtocol::Thesis, "thesis"}};
-constexpr std::pair<DemoChoEnd, std::string_view> kEndNames[] = {{DemoChoEnd::Iterations, "iterations"},
-                                                                  {DemoChoEnd::Matched, "matched"},
-                                                                  {DemoChoEnd::Converged, "converged"},
-                                                                  {DemoChoEnd::NoProgress, "no-progress"},
-                                                                  {DemoChoEnd::Budget, "budget"},
-                                                                  {DemoChoEnd::Stopped, "stopped"}};
-
-}  // namespace
-
-std::string_view demo_cho_protocol_name(DemoChoProtocol protocol) { return name_in(kProtocolNames, protocol); }
-std::optional<DemoChoProtocol> demo_cho_protocol_named(std::string_view name) { return value_named(kProtocolNames, name); }
-std::vector<std::string> demo_cho_protocol_names() { return names_in(kProtocolNames); }
-FeatureTiming default_features_over(DemoChoProtocol protocol, DemonstrationHold hold) {
-  if (protocol == DemoChoProtocol::Thesis) return FeatureTiming::End;
-  return hold == DemonstrationHold::AtTheEnd ? FeatureTiming::Late : FeatureTiming::Run;
-}
-std::string_view demo_cho_end_name(DemoChoEnd end) { return name_in(kEndNames, end); }
-std::optional<DemoChoEnd> demo_cho_end_named(std::string_view name) { return value_named(kEndNames, name); }
-
-double demonstration_standard_error(const std::vector<Eigen::VectorXd>& demonstrations) {
-  const std::size_t m = demonstrations.size();
-  if (m < 2) return 0;
-  const Eigen::VectorXd mean = mean_features(demonstrations);
-  double squares = 0;
-  for (const Eigen::VectorXd& d : demonstrations) squares += (d - mean).squaredNorm();
-  return std::sqrt(squares / static_cast<double>(m * (m - 1)));
-}
-
-std::vector<Vec2> positions_of(const Demonstration& d) {
-  std::vector<Vec2> p;
-  for (const RobotPose& r : d.robots) p.push_back(r.position);
-  return p;
-}
-
-std::vector<Eigen::VectorXd> demonstration_features(const FeatureMap& map, const Arena& arena) {
-  std::vector<Eigen::VectorXd> demos;
-  for (const auto& d : arena.demonstrations) demos.push_back(map.features(positions_of(d)));
-  return demos;
-}
-
-FeatureMap feature_map(const Arena& arena, FeatureKind kind) {
-  return FeatureMap(arena, kind, arena.demonstrations.empty() ? std::vector<Vec2>{} : positions_of(arena.demonstrations[0]));
-}
-
-std::size_t best_iteration(const std::vector<DemoChoEvent>& events, const std::string& best_design) {
-  for (std::size_t k = 0; k < events.size(); ++k)
-    if (events[k].design == best_design) return k;
-  return events.empty() ? 0 : events.size() - 1;
-}
-
-MaxMargin margin_after(const Arena& arena, FeatureKind kind, const std::vector<DemoChoEvent>& events, std::size_t iteration) {
-  if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration");
-  if (iteration >= events.size())
-    throw std::invalid_argument(events.empty() ? std::string("the design has no iteration yet")
-                                               : "there is no iteration " + std::to_string(iteration) + ": the design's last is " +
-                                                     std::to_string(events.size() - 1));
-  const Eigen::VectorXd expert = mean_features(demonstration_features(feature_map(arena, kind), arena));
-  std::vector<Eigen::VectorXd> generated;
-  for (std::size_t k = 0; k <= iteration; ++k) {
-    const auto& f = events[k].features;
-    if (f.size() != static_cast<std::size_t>(expert.size()))
-      throw std::invalid_argument("iteration " + std::to_string(k) + " records " + std::to_string(f.size()) + " features where this arena's demonstrations have " +
-                                  std::to_string(expert.size()) + " (another arena, feature kind, or a file of an older studio)");
-    generated.push_back(Eigen::Map<const Eigen::VectorXd>(f.data(), expert.size()));
-  }
-  return max_margin(expert, generated);
-}
-
-long demo_cho_design_budget(const DemoChoSettings& settings) {
-  const int first_design = settings.feature_runs + (settings.objective_direction ? settings.evaluation_runs : 0);
-  return static_cast<long>(settings.iterations) * settings.budget_per_iteration + first_design;
-}
-
-double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings) {
-  if (settings.protocol != DemoChoProtocol::Incremental) return 0;
-  if (settings.epsilon) return *settings.epsilon;
-  return demonstration_standard_error(demonstration_features(feature_map(arena, settings.features), arena));
-}
 
 namespace {
 
@@ -106,36 +22,6 @@ constexpr std::uint64_t kFeatureStream = 0xfea70e5eedULL;
 // The incremental irace may find experiments that cost nothing; it also ends after this many
 // evaluations per simulation of its budget.
 constexpr int kEvaluationsPerSimulation = 10;
-
-// t fell: by more than the max-margin solver's rounding.
-bool lower(double t, double best) { return t < best - 1e-9 * std::max(1.0, best); }
-
-// The loop's stopping rule after iteration i with t, the last iteration that lowered t being
-// last_progress and `spent` the simulations of the iterations so far.
-std::optional<DemoChoEnd> end_rule(const DemoChoSettings& s, double epsilon, int i, double t, int last_progress, long spent) {
-  const bool incremental = s.protocol == DemoChoProtocol::Incremental;
-  if (t == 0) return DemoChoEnd::Matched;  // the expert is matched, w undefined
-  if (incremental && t <= epsilon) return DemoChoEnd::Converged;
-  if (incremental && s.patience > 0 && i - last_progress >= s.patience) return DemoChoEnd::NoProgress;
-  if (i >= s.iterations) return DemoChoEnd::Iterations;
-  // With B per iteration this never comes before the N iterations end; what is left is too
-  // little for an iteration once earlier ones took more.
-  if (incremental && demo_cho_design_budget(s) - spent < s.budget_per_iteration) return DemoChoEnd::Budget;
-  return std::nullopt;
-}
-
-// end_rule, with the design's restarts: where it would end for no progress and restarts are
-// left, the design starts a new line instead (its patience counted again from iteration i), and
-// only the iteration cap or the budget can end it. Returns the end, and through `restarts_made`
-// and `last_progress` the bookkeeping the loop and demo_cho_end_after both keep.
-std::optional<DemoChoEnd> end_or_restart(const DemoChoSettings& s, double epsilon, int i, double t, int& last_progress, int& restarts_made,
-                                         long spent) {
-  const std::optional<DemoChoEnd> end = end_rule(s, epsilon, i, t, last_progress, spent);
-  if (end != DemoChoEnd::NoProgress || s.protocol != DemoChoProtocol::Incremental || restarts_made >= s.restarts) return end;
-  last_progress = i;
-  ++restarts_made;
-  return end_rule(s, epsilon, i, t, last_progress, spent);
-}
 
 std::optional<Configuration> configuration_of(const std::string& fsm_config) {
   const FsmConfigParse parse = parse_fsm_config(fsm_config);
@@ -384,7 +270,7 @@ class Loop {
 
   // Iteration i's t: progress when it is the first, or lower than the last progress's.
   void note_progress(int i, double t, bool first) {
-    if (first || lower(t, progress_t_)) last_progress_ = i, progress_t_ = t;
+    if (first || lower_t(t, progress_t_)) last_progress_ = i, progress_t_ = t;
   }
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
@@ -550,30 +436,6 @@ DemoChoResult demonstration_cho(const Arena& arena, exec::Evaluator& evaluator, 
   if (!earlier && cache && cache->size() > 0)
     throw std::invalid_argument("a new design starts with an empty run cache (this one holds " + std::to_string(cache->size()) + " runs)");
   return Loop(arena, evaluator, settings, observer, cache).run(earlier);
-}
-
-std::optional<DemoChoEnd> demo_cho_end_after(const DemoChoResult& result, const DemoChoSettings& settings, double epsilon) {
-  if (result.events.empty()) return std::nullopt;
-  // As the loop tracks them: the last iteration that made progress, and its t.
-  double progress_t = result.events.front().t;
-  int last_progress = result.events.front().iteration;
-  int restarts_made = 0;
-  long spent = 0;
-  std::optional<DemoChoEnd> end;
-  for (const DemoChoEvent& e : result.events) {
-    if (lower(e.t, progress_t)) last_progress = e.iteration, progress_t = e.t;
-    spent += e.simulations;
-    end = end_or_restart(settings, epsilon, e.iteration, e.t, last_progress, restarts_made, spent);
-  }
-  return end;
-}
-
-void add_event(DemoChoResult& result, const DemoChoEvent& event) {
-  result.events.push_back(event);
-  result.best_design = event.best_design;
-  result.best_t = event.best_t;
-  result.best_true_score = event.best_true_score;
-  result.runs_used = event.runs_used;
 }
 
 void check_resumable(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, const DemoChoResult& earlier,

@@ -1,0 +1,158 @@
+// A design job's settings (job_settings.hpp).
+#include "studio/server/job_settings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/arena/validation.hpp"
+#include "core/formats/arena_json.hpp"
+#include "core/formats/number_text.hpp"
+#include "core/formats/retired_settings_json.hpp"
+#include "core/formats/text_digest.hpp"
+#include "core/missions/catalog.hpp"
+
+namespace sms::server {
+
+namespace {
+
+std::int64_t integer_field(const Json& body, const char* name, std::int64_t fallback, std::int64_t low, std::int64_t high) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  const std::string path = std::string("/") + name;
+  if (!it->is_number_integer()) throw ApiError(422, "invalid_job", std::string(name) + " must be an integer", path);
+  const std::int64_t v = it->get<std::int64_t>();
+  if (v < low || v > high)
+    throw ApiError(422, "invalid_job", std::string(name) + " must be in " + std::to_string(low) + " .. " + std::to_string(high), path);
+  return v;
+}
+
+// A string setting that must be one of `names`.
+std::string named_field(const Json& body, const char* name, const std::string& fallback, const std::vector<std::string>& names) {
+  const auto it = body.find(name);
+  if (it == body.end()) return fallback;
+  if (it->is_string() && std::find(names.begin(), names.end(), it->get<std::string>()) != names.end()) return it->get<std::string>();
+  std::string choices;
+  for (std::size_t k = 0; k < names.size(); ++k) choices += (k ? k + 1 == names.size() ? " or \"" : ", \"" : "\"") + names[k] + "\"";
+  throw ApiError(422, "invalid_job", std::string(name) + " must be " + choices, std::string("/") + name);
+}
+
+// The retired settings a stored job records into s.retired; a new job that names one is refused,
+// saying what the studio runs instead.
+void read_retired(const Json& body, bool stored, JobSettings& s) {
+  if (!stored) {
+    for (const char* key : {"warm_start", "progress", "stall_growth"})
+      if (body.contains(key))
+        throw ApiError(422, "invalid_job",
+                       std::string(key) + " is no longer a job setting: every incremental design continues the last race, counts any lower t "
+                                          "as progress and gives each iteration its budget (the studio at commit " +
+                           std::string(design::kRetiredSettingsCommit) + " ran the others)",
+                       std::string("/") + key);
+    if (records_retired_features(body))
+      throw ApiError(422, "invalid_job", "features must be " + design::feature_kind_choices() + " (final-inside was retired)", "/features");
+    return;
+  }
+  std::string error;
+  if (!read_retired_settings(body, s.retired, error)) throw ApiError(500, "internal_error", "a stored job's settings do not read: " + error);
+}
+
+}  // namespace
+
+JobSettings parse_settings(const std::string& method, const Json& body, bool stored) {
+  JobSettings s;
+  s.method = method;
+  s.protocol = named_field(body, "protocol", stored ? "thesis" : "incremental", design::demo_cho_protocol_names());
+  read_retired(body, stored, s);
+  s.patience = static_cast<int>(integer_field(body, "patience", s.patience, 0, 10'000));
+  // Stored jobs made before restarts existed (2026-12-22) had none.
+  s.restarts = static_cast<int>(integer_field(body, "restarts", stored ? 0 : s.restarts, 0, 10'000));
+  if (const auto it = body.find("epsilon"); it != body.end()) {
+    if (!it->is_number() || it->get<double>() < 0 || !std::isfinite(it->get<double>()))
+      throw ApiError(422, "invalid_job", "epsilon must be a number >= 0 (absent: the demonstrations' standard error)", "/epsilon");
+    s.epsilon = it->get<double>();
+  }
+  s.budget = static_cast<int>(integer_field(body, "budget", s.budget, 10, 10'000'000));
+  s.iterations = static_cast<int>(integer_field(body, "iterations", s.iterations, 1, 10'000));
+  s.seed = static_cast<std::uint64_t>(integer_field(body, "seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  if (const auto it = body.find("features"); it != body.end() && !records_retired_features(body)) {
+    if (!it->is_string() || !design::feature_kind_named(it->get<std::string>()))
+      throw ApiError(422, "invalid_job", "features must be " + design::feature_kind_choices(), "/features");
+    s.features = it->get<std::string>();
+  }
+  // Stored jobs made before features over the run existed (2026-12-17) took the final state's.
+  // A new job's default is the arena's (create), this one the protocol's for demonstrations that hold throughout.
+  const std::string timing =
+      stored ? "end"
+             : std::string(design::feature_timing_name(design::default_features_over(*design::demo_cho_protocol_named(s.protocol),
+                                                                                     DemonstrationHold::Throughout)));
+  s.features_over = named_field(body, "features_over", timing, design::feature_timing_names());
+  if (const auto it = body.find("test_type"); it != body.end()) {
+    if (!it->is_string() || !design::race_test_named(it->get<std::string>()))
+      throw ApiError(422, "invalid_job", "test_type must be one of " + design::race_test_choices(), "/test_type");
+    s.test_type = it->get<std::string>();
+  }
+  if (const auto it = body.find("length_s"); it != body.end()) {
+    if (!it->is_number() || it->get<double>() < 0 || it->get<double>() > 3600)
+      throw ApiError(422, "invalid_job", "length_s must be a number of seconds in 0 .. 3600 (0: the arena's)", "/length_s");
+    s.length_s = it->get<double>();
+  }
+  s.evaluate = static_cast<int>(integer_field(body, "evaluate", 0, 0, 100'000));
+  s.evaluate_seed = static_cast<std::uint64_t>(
+      integer_field(body, "evaluate_seed", static_cast<std::int64_t>(s.evaluate_seed), 0, std::numeric_limits<std::int64_t>::max() - 100'000));
+  return s;
+}
+
+Arena job_arena(const std::string& arena_json, const JobSettings& s) {
+  ArenaReadResult read = read_arena_json(arena_json);
+  if (!read.arena) throw ApiError(422, "invalid_arena", "the stored arena does not read", "/arena_id");
+  Arena arena = *read.arena;
+  if (s.length_s > 0) arena.mission.length_s = s.length_s;
+  for (const Problem& p : validate(arena))
+    if (p.severity == Severity::Error) throw ApiError(422, "invalid_arena", "the arena is invalid: " + p.message, p.path);
+  if (s.method == "demo-cho") {
+    if (arena.demonstrations.empty())
+      throw ApiError(422, "invalid_job", "the arena has no demonstration; Demonstration-Cho learns from them", "/arena_id");
+    for (std::size_t k = 0; k < arena.demonstrations.size(); ++k)
+      if (static_cast<int>(arena.demonstrations[k].robots.size()) != arena.mission.robots)
+        throw ApiError(422, "invalid_job",
+                       "demonstration '" + arena.demonstrations[k].name + "' places " + std::to_string(arena.demonstrations[k].robots.size()) +
+                           " robots but the mission has " + std::to_string(arena.mission.robots),
+                       "/demonstrations/" + std::to_string(k));
+  } else if (!missions::find_objective(arena.mission.objective)) {
+    throw ApiError(422, "invalid_job",
+                   arena.mission.objective.empty() ? "the arena names no objective: " + s.method + " designs for one"
+                                                   : "unknown objective '" + arena.mission.objective + "'",
+                   "/mission/objective");
+  }
+  if (s.evaluate > 0 && !missions::find_objective(arena.mission.objective)) {
+    throw ApiError(422, "invalid_job", "evaluate scores the design on the arena's objective, and the arena has none it knows",
+                   "/evaluate");
+  }
+  return arena;
+}
+
+design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings& s) {
+  design::DemoChoSettings d;
+  d.iterations = s.iterations;
+  d.budget_per_iteration = s.budget;
+  d.features = *design::feature_kind_named(s.features);  // parse_settings checked the names
+  d.features_over = *design::feature_timing_named(s.features_over);
+  d.seed = s.seed;
+  d.race_test = *design::race_test_named(s.test_type);
+  d.protocol = *design::demo_cho_protocol_named(s.protocol);
+  d.patience = s.patience;
+  d.restarts = s.restarts;
+  d.epsilon = s.epsilon;
+  if (const auto* info = missions::find_objective(arena.mission.objective)) d.objective_direction = info->direction;
+  return d;
+}
+
+int position_samples(const JobSettings& s) {
+  return s.method == "demo-cho" ? design::position_samples(*design::feature_timing_named(s.features_over)) : 1;
+}
+
+exec::RunScope run_scope(const Arena& arena, const JobSettings& s) {
+  return {text_digest(write_arena_json(arena)), arena.mission.length_s, arena.mission.robots, position_samples(s)};
+}
+
+}  // namespace sms::server
