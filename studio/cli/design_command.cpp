@@ -403,8 +403,8 @@ void add_design(CLI::App& app, int& exit_code) {
                                  "or from its demonstrations (Demonstration-Cho)");
   auto o = std::make_shared<DesignOptions>();
   cmd->add_option("ARENA", o->arena,
-                  "The arena (.json or .argos; - reads it from stdin; a design result stands for the arena it records; with "
-                  "--resume, default: the arena the resumed result records)");
+                  "The arena (.json, .argos, - for stdin, or a design result: the arena it records); with --resume, "
+                  "default: the resumed result's");
   cmd->add_option("--method", o->method, "chocolate (Objective-Cho), evostick (Objective-Evo) or demo-cho (Demonstration-Cho)")
       ->check(CLI::IsMember({"chocolate", "evostick", "demo-cho"}))
       ->capture_default_str();
@@ -414,18 +414,12 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::feature_kind_names()))
       ->capture_default_str();
   cmd->add_option("--features-over", o->features_over,
-                  "demo-cho: end (a run's features are those of its final state, as the thesis), run (their mean over " +
-                      std::to_string(design::kRunFeatureMoments) +
-                      " moments spread over the run: reaching the demonstrated configuration early and staying in it counts) "
-                      "or late (their mean over the last " +
-                      std::to_string(design::kLateFeatureMoments) +
-                      " of those moments: being there from half-way on counts, the way there does not); "
-                      "default: for --protocol incremental run, or late when the arena's demonstrations hold at-the-end "
-                      "(mission.demonstrations_hold); end for thesis")
+                  "demo-cho: a run's features are its final state's (end, the thesis's), their mean over the run (run) or over "
+                  "its second half (late); default: end for --protocol thesis; for incremental, run, or late when the "
+                  "arena's demonstrations hold at-the-end")
       ->check(CLI::IsMember(design::feature_timing_names()));
   cmd->add_option("--test-type", o->test_type,
-                  "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe; keeps what wins on most instances), "
-                  "t-test, t-test-bonferroni or t-test-holm (keep what is best on average)")
+                  "chocolate, demo-cho: irace's race test: F-test (F-race, as AutoMoDe) or a t-test (what is best on average)")
       ->check(CLI::IsMember(design::race_test_names()))
       ->capture_default_str();
   cmd->add_option("--budget", o->budget, "Simulation runs the design may use (demo-cho: per iteration; incremental: runs the cache answers cost none)")->check(CLI::Range(10, 10000000))->capture_default_str();
@@ -441,38 +435,33 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--evaluate-seed", o->evaluate_seed,
-                  "The first of --evaluate's seeds; they are consecutive, as studio simulate --seed S --runs N takes them")
+                  "The first of --evaluate's consecutive seeds (as studio simulate --seed S --runs N)")
       ->capture_default_str();
   cmd->add_option("--protocol", o->protocol,
-                  "demo-cho: incremental (one run cache for the whole design, the same instances in every iteration, irace "
-                  "started from what earlier iterations found, an end once t stops falling) or thesis (the thesis's loop: "
-                  "every iteration from nothing)")
+                  "demo-cho: incremental (one run cache, one search over the iterations, an end once t stops falling) or "
+                  "thesis (the thesis's loop: every iteration from nothing); docs/design.md, \"Two protocols\"")
       ->check(CLI::IsMember(design::demo_cho_protocol_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
-                  "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error, the "
-                  "uncertainty of their mean features)")
+                  "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_option("--restarts", o->restarts,
-                  "demo-cho incremental: where --patience would end the design, start over this many times with a race "
-                  "from uniform samples alone, which later iterations continue (the designs so far, the best one and the "
-                  "run cache kept; a new line's design becomes the best only with t lower by more than epsilon; --patience "
-                  "counted again), within --iterations and the budget")
+                  "demo-cho incremental: where --patience would end the design, start a new line this many times: a race "
+                  "from uniform samples, which later iterations continue (docs/design.md, \"Restarts\")")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
   cmd->add_flag("--no-cache", o->no_cache,
-                "demo-cho incremental, for tests: simulate every run the cache would answer (and check it is the same); "
-                "the design is the same, only slower");
+                "demo-cho incremental, for tests: simulate every run the cache would answer, and check it is the same");
   cmd->add_option("--cache", o->cache,
                   "demo-cho incremental: the run cache file, saved after every iteration and read by --resume "
                   "(default: the result file with the extension .runs)");
   cmd->add_option("--resume", o->resume,
-                  "demo-cho: go on with the design in this result file (stopped, or finished: a larger --iterations, --patience or --restarts, or a smaller --epsilon, extends it), "
-                  "with the same --budget, --seed, --features, --features-over, --test-type and --protocol (incremental: and its run cache, "
-                  "see --cache), on the arena it records (or ARENA, the same arena); -o may name the same file");
+                  "demo-cho: go on with the design in this result file, on the arena it records, with the same --budget, "
+                  "--seed, --features, --features-over, --test-type and --protocol (and its run cache, --cache); a larger "
+                  "--iterations, --patience or --restarts extends a finished one; -o may name the same file");
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] { design(*o, exit_code); });
 

@@ -410,6 +410,25 @@ is_png "$work/fsm.png" && pass || fail "render-fsm writes a PNG"
 expect_code 1 "render-fsm of a bad PFSM" -- "$studio" render-fsm --fsm-config "--nstates 2 --s0 9" -o "$work/none.png"
 expect_text "$work/err" "--fsm-config" "render-fsm names the option"
 
+# A result carries the arena it was designed on, --length and all: render-reward, render-fsm
+# --usage, simulate and --resume need nothing else.
+expect_code 0 "a short design with --length" -- "$studio" design --method demo-cho "$aac" --iterations 1 --budget 120 --length 5 --seed 2 --threads 1 -o "$work/short.json"
+expect_text "$work/short.json" '"arena_as_designed"' "the result carries its arena"
+expect_code 0 "render-reward from the result alone" -- "$studio" render-reward "$work/short.json" --cell 0.2 --width 300 --height 240 -o "$work/short-reward.png"
+expect_code 0 "render-fsm --usage of the result's best design" -- "$studio" render-fsm --usage "$work/short.json" --runs 1 --json
+expect_text "$work/out" '"states"' "render-fsm --usage RESULT measures the best design"
+expect_code 0 "simulate the result's best design on its arena" -- "$studio" simulate "$work/short.json" --runs 2
+expect_text "$work/out" "Mean " "simulate RESULT runs its best controller"
+expect_code 0 "resume from the result alone" -- "$studio" design --method demo-cho --resume "$work/short.json" --iterations 2 --budget 120 --seed 2 --threads 1 -o "$work/short.json"
+expect_text "$work/err" "resuming $work/short.json after iteration 1" "the resume needs no ARENA"
+# A result made with a retired setting opens and renders, and is not resumed.
+sed 's/^ "patience": 3,$/ "patience": 3,\n "warm_start": "fresh",/' "$work/short.json" >"$work/retired.json"
+expect_code 0 "render-tplot of a retired setting's result" -- "$studio" render-tplot "$work/retired.json" -o "$work/retired.png"
+expect_code 1 "resume of a retired setting's result" -- "$studio" design --method demo-cho --resume "$work/retired.json" --iterations 3 --budget 120 --seed 2 -o "$work/retired.json"
+expect_text "$work/err" "it was made with --warm-start fresh, which this studio no longer runs (the studio at commit" "the refusal names the setting and the studio that resumes it"
+expect_code 1 "an old result without its arena, on no preset" -- "$studio" simulate "$src/tests/data/missing-arena-result.json"
+expect_text "$work/err" "give the arena file" "an old result's missing arena is named"
+
 # simplify, and render-fsm's views of what a PFSM uses (docs/design.md, "The pruned PFSM").
 unreachable="--nstates 2 --s0 0 --rwm0 50 --s1 2 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.3"
 expect_code 0 "simplify" -- "$studio" simplify "$aac" --fsm-config "$unreachable"
