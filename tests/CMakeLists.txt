@@ -60,6 +60,11 @@ if(NOT SMS_SANITIZE)
   set_tests_properties(cli.simplify_results PROPERTIES TIMEOUT 1200 COST 160)
 endif()
 
+# Every result in docs/results opens and renders (tests/cli/results_render.sh): about 10 s.
+add_test(NAME cli.results_render
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/results_render.sh $<TARGET_FILE:studio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.results_render PROPERTIES TIMEOUT 900 COST 20)
+
 # The simulator against the reference ARGoS3 + AutoMoDe scores (docs/fidelity.md).
 add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)

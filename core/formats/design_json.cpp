@@ -127,6 +127,7 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
                    {"budget_used", r.budget_used},
                    {"stopped", r.stopped},
                    {"seconds", context.seconds}};
+  if (!context.arena_digest.empty()) out["arena_digest"] = context.arena_digest;
   if (r.race_test) out["test_type"] = std::string(design::race_test_name(*r.race_test));
   out["best"] = r.best.controller.empty() ? ordered_json(nullptr) : controller_json(r.best, r.kind);
   add_simplified(out, context);
@@ -217,13 +218,16 @@ ArenaReadResult read_designed_arena(std::string_view result_text) {
   const auto it = doc->find("arena_as_designed");
   if (it == doc->end()) {
     const std::string mission = json_fields::string_or(*doc, "arena");
-    if (auto preset = preset_as_recorded(mission, json_fields::string_or(*doc, "arena_digest"))) {
+    const std::string digest = json_fields::string_or(*doc, "arena_digest");
+    if (auto preset = preset_as_recorded(mission, digest)) {
       none.arena = std::move(preset);
       return none;
     }
-    none.problems.push_back({"", "the design result records no arena (a studio before version " + std::to_string(kDesignFormatVersion) +
-                                     " of the format wrote it), and it ran on the arena '" + mission +
-                                     "', which is no preset as it was then: give the arena file"});
+    const std::string older = "the design result records no arena (a studio before version " + std::to_string(kDesignFormatVersion) +
+                              " of the format wrote it)";
+    none.problems.push_back({"", older + (digest.empty() ? ", nor the fingerprint of the arena '" + mission + "' it ran on"
+                                                         : ", and it ran on the arena '" + mission + "', which is no preset as it was then") +
+                                     ": give the arena file"});
     return none;
   }
   ArenaReadResult read = read_arena_json(it->dump());
