@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 
+#include "studio/store/studio_store.hpp"
 #include "tests/server/api_client.hpp"
 #include "tests/server/server_process.hpp"
 #include "tests/server/ws_client.hpp"
@@ -101,4 +102,50 @@ TEST_CASE("a clean stop (SIGTERM) ends running jobs as interrupted with their pa
   const Reply after = api.get("/api/v1/jobs/" + std::to_string(job));
   CHECK(after.body["status"] == "interrupted");
   CHECK(after.body["has_result"] == true);
+}
+
+TEST_CASE("a job stored with a retired setting shows and draws, and its restart is refused naming the setting and the studio") {
+  TempDir data;
+  std::int64_t finished = 0;
+  {
+    ServerProcess server(data.path());
+    Api api(server.http_port());
+    const Reply created = api.post("/api/v1/arenas", json{{"preset", "aac"}});
+    const int arena = created.body["id"].get<int>();
+    REQUIRE(api.patch("/api/v1/arenas/" + std::to_string(arena), json{{"mission", {{"length_s", 5.0}}}}, Api::at(1)).status == 200);
+    const Reply job = api.post("/api/v1/jobs", json{{"method", "demo-cho"}, {"arena_id", arena}, {"iterations", 1}, {"budget", 100}});
+    REQUIRE(job.status == 202);
+    finished = job.body["id"].get<int>();
+    const std::string path = "/api/v1/jobs/" + std::to_string(finished);
+    for (int k = 0; k < 600 && api.get(path).body["status"] != "finished"; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    REQUIRE(api.get(path).body["status"] == "finished");
+  }
+  // What a studio of commit 78dcf73 stored for an interrupted job with its fresh warm start.
+  std::int64_t old_job = 0;
+  {
+    sms::store::StudioStore store(data.path());
+    const auto record = store.job(finished);
+    REQUIRE(record);
+    sms::store::JobSpec spec = record->spec;
+    json settings = json::parse(spec.settings_json);
+    settings["warm_start"] = "fresh";
+    settings["progress"] = "epsilon";
+    spec.settings_json = settings.dump();
+    old_job = store.create_job(spec).id;
+    for (const auto& e : store.job_events(finished)) store.append_job_event(old_job, e.json);
+    store.set_job_status(old_job, "interrupted", "the server stopped during the job");
+  }
+  ServerProcess server(data.path());
+  Api api(server.http_port());
+  const std::string path = "/api/v1/jobs/" + std::to_string(old_job);
+  const Reply shown = api.get(path);
+  REQUIRE(shown.status == 200);
+  CHECK(shown.body["settings"]["warm_start"] == "fresh");
+  CHECK(shown.body["status"] == "interrupted");
+  CHECK(api.get(path + "/tplot.png").status == 200);
+  const Reply restart = api.post(path + "/restart", json::object());
+  CHECK(restart.status == 409);
+  const std::string message = restart.error()["message"].get<std::string>();
+  CHECK(message.find("--warm-start fresh and --progress epsilon") != std::string::npos);
+  CHECK(message.find("78dcf73") != std::string::npos);
 }
