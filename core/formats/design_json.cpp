@@ -207,18 +207,15 @@ std::optional<RecordedController> best_controller_of(std::string_view result_tex
   return std::nullopt;
 }
 
-ArenaReadResult read_designed_arena(std::string_view result_text) {
-  std::string error;
-  const auto doc = json_fields::parse_object(result_text, error);
+namespace {
+
+// The arena a parsed design result records (read_designed_arena).
+ArenaReadResult designed_arena_of(const json& doc) {
   ArenaReadResult none;
-  if (!doc) {
-    none.problems.push_back({"", error});
-    return none;
-  }
-  const auto it = doc->find("arena_as_designed");
-  if (it == doc->end()) {
-    const std::string mission = json_fields::string_or(*doc, "arena");
-    const std::string digest = json_fields::string_or(*doc, "arena_digest");
+  const auto it = doc.find("arena_as_designed");
+  if (it == doc.end()) {
+    const std::string mission = json_fields::string_or(doc, "arena");
+    const std::string digest = json_fields::string_or(doc, "arena_digest");
     if (auto preset = preset_as_recorded(mission, digest)) {
       none.arena = std::move(preset);
       return none;
@@ -233,6 +230,19 @@ ArenaReadResult read_designed_arena(std::string_view result_text) {
   ArenaReadResult read = read_arena_json(it->dump());
   for (Problem& p : read.problems) p.path = "/arena_as_designed" + p.path;
   return read;
+}
+
+}  // namespace
+
+ArenaReadResult read_designed_arena(std::string_view result_text) {
+  std::string error;
+  const auto doc = json_fields::parse_object(result_text, error);
+  if (!doc) {
+    ArenaReadResult none;
+    none.problems.push_back({"", error});
+    return none;
+  }
+  return designed_arena_of(*doc);
 }
 
 std::optional<design::DemoChoEvent> read_demo_cho_event_json(std::string_view text, std::string& error) {
@@ -296,7 +306,7 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
   }
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;
   if (doc.contains("arena_as_designed")) {
-    ArenaReadResult arena = read_designed_arena(text);
+    ArenaReadResult arena = designed_arena_of(doc);
     if (!arena.arena) {
       error = "/arena_as_designed: " + (arena.problems.empty() ? std::string("not an arena") : arena.problems.front().message);
       return std::nullopt;
