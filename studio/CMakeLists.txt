@@ -12,6 +12,7 @@ add_library(sms_scene STATIC
   render/charts/curve_chart.cpp
   render/charts/box_chart.cpp
   render/charts/pfsm_diagram.cpp
+  render/charts/pfsm_layout.cpp
 )
 target_include_directories(sms_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sms_scene PUBLIC sms_core PkgConfig::IMGUI PRIVATE PNG::PNG)

@@ -104,7 +104,7 @@ add_dependencies(server_tests studio studio-serve)
 doctest_discover_tests(server_tests TEST_PREFIX "server." PROPERTIES TIMEOUT 600)
 
 # The off-screen renderer (OSMesa + ImGui): pixels, golden images, limits.
-add_executable(render_tests render/test_render.cpp)
+add_executable(render_tests render/test_render.cpp render/test_pfsm_layout.cpp)
 target_link_libraries(render_tests PRIVATE sms_render sms_test_paths doctest::doctest)
 add_dependencies(render_tests studio)
 doctest_discover_tests(render_tests TEST_PREFIX "render.")

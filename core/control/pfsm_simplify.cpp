@@ -108,6 +108,8 @@ SimplifiedPfsm simplify(const PfsmDescription& pfsm, const FloorColours& floor) 
   }
   remove_unreachable(pfsm, kept, "only transitions that cannot fire led to it", alive, out.removed);
   out.pfsm = renumbered(pfsm, alive, kept);
+  for (std::size_t k = 0; k < alive.size(); ++k)
+    if (alive[k]) out.original_states.push_back(static_cast<int>(k));
   out.same_random_draws = !transition_removed && same_needs(pfsm, out.pfsm);
   return out;
 }

@@ -25,6 +25,7 @@ struct PfsmRemoval {
 
 struct SimplifiedPfsm {
   PfsmDescription pfsm;              // states renumbered, initial state 0 first
+  std::vector<int> original_states;  // each state's number in the original, so pictures name it as runs do
   std::vector<PfsmRemoval> removed;  // in the order the rules removed them
   // True when the simplified controller draws the same random numbers as the original, so its
   // runs are bit for bit the same: only states no run enters went, and the sensors it reads are

@@ -199,6 +199,14 @@ std::optional<double> median_runs(const ExperimentResult& result, const std::str
 
 std::uint64_t experiment_design_seed(std::uint64_t seed, int design) { return seed * 1000 + static_cast<std::uint64_t>(design); }
 
+std::string method_title(const std::string& method) {
+  if (method == "demo-cho") return "Demonstration-Cho";
+  if (method == "demo-cho-thesis") return "Demonstration-Cho (thesis)";
+  if (method == "chocolate") return "Objective-Cho";
+  if (method == "evostick") return "Objective-Evo";
+  return method;
+}
+
 bool is_demo_cho_method(const std::string& method) { return method == "demo-cho" || method == "demo-cho-thesis"; }
 
 FeatureTiming features_over_of(const ExperimentSettings& s, const std::string& method) {

@@ -105,6 +105,9 @@ bool is_demo_cho_method(const std::string& method);
 bool is_experiment_method(const std::string& method);
 // Why `methods` cannot be an experiment's (empty, unknown or repeated names); empty if it can.
 std::string experiment_methods_problem(const std::vector<std::string>& methods);
+// "Demonstration-Cho" for "demo-cho", "Objective-Cho" for "chocolate" and so on: the name the
+// thesis and the studio's pages give a method; other names unchanged.
+std::string method_title(const std::string& method);
 // "demo-cho, chocolate": the methods as a reader would list them.
 std::string method_list(const std::vector<std::string>& methods);
 

@@ -174,6 +174,7 @@ void render_fsm(ChartOptions o, int& exit_code) {
   }
   control::PfsmDescription pfsm = *parsed.pfsm;
   std::string title = o.title.empty() ? "PFSM" : o.title;
+  std::vector<int> numbers;
   if (!o.arena.empty()) {
     auto arena = load_or_report(o.arena, exit_code);
     if (!arena) return;
@@ -183,6 +184,7 @@ void render_fsm(ChartOptions o, int& exit_code) {
       title += " (simplified for " + arena->mission.name + ": " + count(pfsm.states.size() - simplified.pfsm.states.size(), "state") + " and " +
                count(static_cast<std::size_t>(transition_count(pfsm) - transition_count(simplified.pfsm)), "transition") + " removed)";
       pfsm = simplified.pfsm;
+      numbers = simplified.original_states;
     }
   }
   std::optional<control::PfsmUsage> usage;
@@ -200,7 +202,7 @@ void render_fsm(ChartOptions o, int& exit_code) {
     if (o.title.empty()) title += ", as " + std::to_string(o.usage_runs) + " runs in " + arena->mission.name + " use it";
   }
   if (o.output.empty()) return;
-  render_to(o.output, o.size, render::pfsm_picture(pfsm, title, usage), exit_code);
+  render_to(o.output, o.size, render::pfsm_picture(pfsm, title, usage, numbers), exit_code);
 }
 
 struct RewardOptions {

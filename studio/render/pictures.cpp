@@ -1,19 +1,13 @@
 #include "studio/render/pictures.hpp"
 
+#include "core/design/experiment.hpp"
+
 #include "studio/render/charts/box_chart.hpp"
 #include "studio/render/charts/curve_chart.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
 
 namespace sms::render {
-
-std::string method_title(const std::string& method) {
-  if (method == "demo-cho") return "Demonstration-Cho";
-  if (method == "demo-cho-thesis") return "Demonstration-Cho (thesis)";
-  if (method == "chocolate") return "Objective-Cho";
-  if (method == "evostick") return "Objective-Evo";
-  return method;
-}
 
 DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options) {
   ArenaPicture picture;
@@ -50,7 +44,7 @@ DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::st
   chart.y_label = y_label;
   chart.x_label = x_label;
   for (const NamedSeries& s : curves)
-    if (!s.values.empty()) chart.curves.push_back({s.label, s.values, s.x, s.group.empty() ? "" : method_title(s.group)});
+    if (!s.values.empty()) chart.curves.push_back({s.label, s.values, s.x, s.group.empty() ? "" : design::method_title(s.group)});
   if (chart.curves.empty()) throw RenderError("there is no curve to draw: no iteration has been recorded yet");
   return [chart](Canvas& canvas) { draw_curve_chart(canvas, chart); };
 }
@@ -61,16 +55,17 @@ DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::stri
   chart.y_label = y_label;
   bool any = false;
   for (const NamedSeries& g : groups) {
-    chart.groups.push_back({method_title(g.label), g.values});
+    chart.groups.push_back({design::method_title(g.label), g.values});
     any = any || !g.values.empty();
   }
   if (!any) throw RenderError("there are no scores to draw");
   return [chart](Canvas& canvas) { draw_box_chart(canvas, chart); };
 }
 
-DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage) {
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage,
+                          std::vector<int> state_numbers) {
   if (pfsm.states.empty()) throw RenderError("the PFSM has no state");
-  return [pfsm, title, usage](Canvas& canvas) { draw_pfsm_diagram(canvas, pfsm, title, usage ? &*usage : nullptr); };
+  return [pfsm, title, usage, state_numbers](Canvas& canvas) { draw_pfsm_diagram(canvas, pfsm, title, usage ? &*usage : nullptr, state_numbers); };
 }
 
 }  // namespace sms::render

@@ -27,9 +27,8 @@ DrawFunction curve_picture(const std::vector<NamedSeries>& curves, const std::st
                            const std::string& x_label = "iteration");
 // One notched box per series; throws RenderError when every series is empty.
 DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::string& title, const std::string& y_label);
-DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage = std::nullopt);
-
-// "Demonstration-Cho" for "demo-cho" and so on; other names unchanged.
-std::string method_title(const std::string& method);
+// `state_numbers`: each state's number as runs name it (a simplified PFSM's original numbers).
+DrawFunction pfsm_picture(const control::PfsmDescription& pfsm, const std::string& title, std::optional<control::PfsmUsage> usage = std::nullopt,
+                          std::vector<int> state_numbers = {});
 
 }  // namespace sms::render

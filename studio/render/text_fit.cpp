@@ -22,4 +22,32 @@ std::string fit_text(ImFont* font, const std::string& text, float max_width) {
   return "...";
 }
 
+std::vector<std::string> wrap_text(ImFont* font, const std::string& text, float max_width, int max_lines) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t space = text.find(' ', at);
+    const std::string word = text.substr(at, space == std::string::npos ? std::string::npos : space - at);
+    at = space == std::string::npos ? text.size() : space + 1;
+    if (word.empty()) continue;
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (line.empty() || width_of(font, longer) <= max_width) {
+      line = longer;
+      continue;
+    }
+    lines.push_back(line);
+    line = word;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  if (static_cast<int>(lines.size()) > max_lines && max_lines > 0) {
+    std::string rest = lines[static_cast<std::size_t>(max_lines - 1)];
+    for (std::size_t k = static_cast<std::size_t>(max_lines); k < lines.size(); ++k) rest += " " + lines[k];
+    lines.resize(static_cast<std::size_t>(max_lines));
+    lines.back() = rest;
+  }
+  for (std::string& l : lines) l = fit_text(font, l, max_width);
+  return lines;
+}
+
 }  // namespace sms::render

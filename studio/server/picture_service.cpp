@@ -1,5 +1,6 @@
 #include "studio/server/picture_service.hpp"
 
+#include "core/design/experiment.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/control/pfsm_simplify.hpp"
@@ -50,7 +51,7 @@ std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size, 
     if (by_simulations) curve.x.push_back(event.value(demo_cho ? "runs_used" : "budget_used", 0));
   }
   const std::vector<NamedSeries> curves{curve};
-  const std::string title = render::method_title(job["method"].get<std::string>()) + ", job " + std::to_string(id) +
+  const std::string title = design::method_title(job["method"].get<std::string>()) + ", job " + std::to_string(id) +
                             (demo_cho ? ": t-plot" : ": best score per iteration");
   try {
     return png(size, render::curve_picture(curves, title, demo_cho ? "t (margin)" : "estimated score", by_simulations ? "simulations" : "iteration"));
@@ -72,9 +73,11 @@ std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size, bo
   std::string title = "Best design of job " + std::to_string(id);
   if (!simplify && usage_runs == 0) return png(size, render::pfsm_picture(pfsm, title));
   const Arena arena = jobs_.arena_of(id);
+  std::vector<int> numbers;
   if (simplify) {
     const control::SimplifiedPfsm simplified = control::simplify(pfsm, arena);
     if (!simplified.removed.empty()) {
+      numbers = simplified.original_states;
       title += ", simplified for its arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
                std::to_string(transition_count(pfsm) - transition_count(simplified.pfsm)) + " transitions fewer)";
       pfsm = simplified.pfsm;
@@ -89,7 +92,7 @@ std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size, bo
     }
     title += ", as " + std::to_string(usage_runs) + " runs use it";
   }
-  return png(size, render::pfsm_picture(pfsm, title, usage));
+  return png(size, render::pfsm_picture(pfsm, title, usage, numbers));
 }
 
 std::string PictureService::job_reward(std::int64_t id, const PictureSize& size, int iteration, int demo) {

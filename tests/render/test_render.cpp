@@ -17,6 +17,7 @@
 #include "core/formats/chart_data.hpp"
 #include "core/control/fsm_config.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
+#include "studio/render/charts/pfsm_layout.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/pictures.hpp"
@@ -188,10 +189,20 @@ TEST_CASE("PFSM pictures name every state's behaviour and every transition's con
   CHECK(condition_name(parsed.pfsm->states[0].transitions[0].condition) == "black floor");
   CHECK(condition_parameters(parsed.pfsm->states[0].transitions[0]) == "p 1");
   OffscreenRenderer renderer;
-  const Image image = renderer.render(800, 600, pfsm_picture(*parsed.pfsm, "two states"));
-  // Two states on a line through the middle, the left one at x = 400 - 0.30 * 550.
-  CHECK(close_to(image.at(235, 330), {222, 235, 250, 255}, 20));
-  CHECK(close_to(image.at(565, 330), {222, 235, 250, 255}, 20));
+  const Image image = renderer.render(800, 600, pfsm_picture(*parsed.pfsm, "two states", std::nullopt, {1, 3}));
+  // Each state ringed in the colour a playback gives its robots (state K: series(K), web/studio.css).
+  ImGuiContext* context = ImGui::CreateContext();
+  const Fonts fonts = load_fonts(ImGui::GetIO());
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  const PfsmLayout layout = layout_pfsm(fonts, 800, 600, *parsed.pfsm, "two states", nullptr, {1, 3});
+  ImGui::DestroyContext(context);
+  REQUIRE(layout.states.size() == 2);
+  for (const auto& [state, colour] : {std::pair{0, palette::series(1)}, {1, palette::series(3)}}) {
+    const StateLayout& s = layout.states[static_cast<std::size_t>(state)];
+    CHECK(close_to(image.at(static_cast<int>(s.centre.x), static_cast<int>(s.centre.y - s.radius + 1.5f)), colour_of(colour), 30));
+  }
 }
 
 TEST_CASE("a title too long for the picture ends in ... at a character boundary, a short one is kept") {

@@ -30,6 +30,8 @@ TEST_CASE("simplify: states no transition reaches from the initial state go, and
   CHECK(s.removed[0].transition == -1);
   CHECK(s.same_random_draws);  // state 1 read no sensor the others do not
   CHECK(parse_fsm_config(write_fsm_config(s.pfsm)).pfsm);  // valid --fsm-config
+  // Pictures name each state as runs number it: the simplified state 1 is the original 2.
+  CHECK(s.original_states == std::vector<int>{0, 2});
 }
 
 TEST_CASE("simplify: floor conditions for colours the arena never shows go, and grey (the floor between patches) stays") {
