@@ -123,16 +123,31 @@ class Loop {
     return end;
   }
 
-  // Whether PFSM_i with this t becomes the best design: a lower t, and, for a design of a new
-  // line against an earlier line's best, one lower by more than epsilon. A fresh race's design
+  // Whether PFSM_i with this t becomes the lowest-t design: a lower t, and, for a design of a
+  // new line against an earlier line's, one lower by more than epsilon. A fresh race's design
   // that is only within the demonstrations' uncertainty of a best design a long race refined
   // is not told from it by t (a CFA design at 0.2316 against 0.2403 scored 62.9 against 226.2,
   // docs/design.md, "Restarts").
-  bool takes_over(int i, double t, const DemoChoResult& result) const {
-    if (result.best_design.empty()) return true;
-    if (!(t < result.best_t)) return false;
-    const bool across_lines = restarts_made_ > 0 && i > line_start_ && best_iteration_ <= line_start_;
-    return !across_lines || t < result.best_t - epsilon_;
+  bool lowers_t(int i, double t) const {
+    if (lowest_t_ < 0) return true;
+    if (!(t < ts_[static_cast<std::size_t>(lowest_t_)])) return false;
+    const bool across_lines = restarts_made_ > 0 && i > line_start_ && lowest_t_ <= line_start_;
+    return !across_lines || t < ts_[static_cast<std::size_t>(lowest_t_)] - epsilon_;
+  }
+
+  // The best design. The thesis's loop takes the lowest-t one. t is the distance from the
+  // demonstrations to the hull of every design's features, so a design can lower it as a
+  // corner of that hull while its own features lie far off (on SAC at 60 s, a design at t 4.12
+  // and 4.28 from the demonstrations scored 84 where one 4.15 away scored 996; docs/design.md,
+  // "The best design"). The incremental protocol takes the design closest to the
+  // demonstrations on its own instead, when it is closer than the lowest-t one by more than
+  // epsilon, the demonstrations' own uncertainty.
+  int best_index() const {
+    if (!incremental()) return lowest_t_;
+    int closest = lowest_t_;
+    for (std::size_t k = 0; k < distances_.size(); ++k)
+      if (distances_[k] < distances_[static_cast<std::size_t>(closest)]) closest = static_cast<int>(k);
+    return distances_[static_cast<std::size_t>(closest)] < distances_[static_cast<std::size_t>(lowest_t_)] - epsilon_ ? closest : lowest_t_;
   }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
@@ -146,11 +161,15 @@ class Loop {
     event.w_norm = margin.w.norm();
     event.design = design;
     note_progress(i, margin.t, result.best_design.empty());
-    if (takes_over(i, margin.t, result)) {
-      best_iteration_ = i;
-      result.best_design = design;
-      result.best_t = margin.t;
-      if (s_.objective_direction) result.best_true_score = true_score(design);
+    if (lowers_t(i, margin.t)) lowest_t_ = i;
+    ts_.push_back(margin.t);
+    distances_.push_back((expert_ - generated_.back()).norm());
+    const int best = best_index();
+    if (best != best_iteration_) {
+      best_iteration_ = best;
+      result.best_design = generated_designs_[static_cast<std::size_t>(best)];
+      result.best_t = ts_[static_cast<std::size_t>(best)];
+      if (s_.objective_direction) result.best_true_score = true_score(result.best_design);
     }
     event.best_design = result.best_design;
     event.best_t = result.best_t;
@@ -258,7 +277,11 @@ class Loop {
       refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
              std::to_string(margin.t) + "): it was made on another arena or with other features");
     note_progress(static_cast<int>(k), margin.t, result.best_design.empty());
-    if (result.best_design.empty() || margin.t < result.best_t) {
+    if (lowers_t(static_cast<int>(k), margin.t)) lowest_t_ = static_cast<int>(k);
+    ts_.push_back(margin.t);
+    distances_.push_back((expert_ - generated_.back()).norm());
+    if (best_index() != best_iteration_) {
+      best_iteration_ = best_index();
       result.best_design = e.design;
       result.best_t = margin.t;
       result.best_true_score = e.best_true_score;
@@ -413,7 +436,10 @@ class Loop {
   int restarts_made_ = 0;      // the new lines started so far (DemoChoSettings::restarts)
   bool restart_next_ = false;  // the next race starts a new line: uniform samples alone
   int line_start_ = 0;         // the last iteration before the latest restart's line
-  int best_iteration_ = 0;     // the iteration of the best design so far
+  int lowest_t_ = -1;          // the iteration of the lowest-t design so far (lowers_t)
+  int best_iteration_ = -1;    // the iteration of the best design so far (best_index)
+  std::vector<double> ts_;         // each iteration's t
+  std::vector<double> distances_;  // each design's own distance to the demonstrations' features
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.

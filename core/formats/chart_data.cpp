@@ -37,7 +37,8 @@ std::string title_of(const json& doc) {
   if (!read_retired_settings(doc, retired, unread) || retired.empty()) return title;
   title += " (retired:";
   for (std::size_t k = 0; k < retired.size(); ++k)
-    title += std::string(k ? ", " : " ") + (retired[k].option == "--stall-growth" ? "growth " : std::string()) + retired[k].value;
+    title += std::string(k ? ", " : " ") + (retired[k].option == "--stall-growth" ? "growth " : retired[k].option == "the best design" ? "best " : std::string()) +
+             retired[k].value;
   return title + ")";
 }
 

@@ -10,6 +10,7 @@
 #include "core/formats/demo_cho_event_json.hpp"
 #include "core/design/name_table.hpp"
 #include "core/formats/json_fields.hpp"
+#include "core/design/retired_settings.hpp"
 #include "core/formats/retired_settings_json.hpp"
 
 namespace sms {
@@ -160,6 +161,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
     out["epsilon_default"] = !s.epsilon.has_value();
     out["patience"] = s.patience;
     out["restarts"] = s.restarts;
+    out["best_by"] = std::string(design::kBestBy);
   }
   int evaluations = 0, hits = 0;
   for (const auto& e : r.events) evaluations += e.evaluations(), hits += e.cache_hits;

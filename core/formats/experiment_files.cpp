@@ -7,6 +7,7 @@
 #include "core/design/name_table.hpp"
 #include "core/formats/demo_cho_event_json.hpp"
 #include "core/formats/json_fields.hpp"
+#include "core/design/retired_settings.hpp"
 #include "core/formats/retired_settings_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/stats/box_stats.hpp"
@@ -81,6 +82,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"epsilon", s.epsilon ? nlohmann::ordered_json(*s.epsilon) : nlohmann::ordered_json("demonstrations")},
                              {"patience", s.patience},
                              {"restarts", s.restarts},
+                             {"best_by", std::string(design::kBestBy)},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
   for (const auto& d : result.designs) {

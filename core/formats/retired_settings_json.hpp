@@ -1,7 +1,7 @@
 #pragma once
 // The retired Demonstration-Cho settings (core/design/retired_settings.hpp) as result and
-// experiment files recorded them: "warm_start", "progress", "stall_growth", and "features":
-// "final-inside".
+// experiment files recorded them: "warm_start", "progress", "stall_growth", "features":
+// "final-inside", and an incremental design's file without "best_by".
 #include <string>
 #include <vector>
 

@@ -42,6 +42,7 @@ struct JobSettings {
       if (protocol == "incremental") {
         out["patience"] = patience;
         out["restarts"] = restarts;
+        out["best_by"] = std::string(design::kBestBy);
         if (epsilon) out["epsilon"] = *epsilon;
       }
     }

@@ -121,7 +121,7 @@ TEST_CASE("a job stored with a retired setting shows and draws, and its restart 
     REQUIRE(api.get(path).body["status"] == "finished");
   }
   // What a studio of commit 78dcf73 stored for an interrupted job with its fresh warm start.
-  std::int64_t old_job = 0;
+  std::int64_t old_job = 0, t_alone_job = 0;
   {
     sms::store::StudioStore store(data.path());
     const auto record = store.job(finished);
@@ -134,6 +134,12 @@ TEST_CASE("a job stored with a retired setting shows and draws, and its restart 
     old_job = store.create_job(spec).id;
     for (const auto& e : store.job_events(finished)) store.append_job_event(old_job, e.json);
     store.set_job_status(old_job, "interrupted", "the server stopped during the job");
+    // And what a studio of commit dc86a0b stored: an incremental job that took the lowest-t design.
+    settings = json::parse(record->spec.settings_json);
+    settings.erase("best_by");
+    spec.settings_json = settings.dump();
+    t_alone_job = store.create_job(spec).id;
+    store.set_job_status(t_alone_job, "interrupted", "the server stopped during the job");
   }
   ServerProcess server(data.path());
   Api api(server.http_port());
@@ -148,4 +154,8 @@ TEST_CASE("a job stored with a retired setting shows and draws, and its restart 
   const std::string message = restart.error()["message"].get<std::string>();
   CHECK(message.find("--warm-start fresh and --progress epsilon") != std::string::npos);
   CHECK(message.find("78dcf73") != std::string::npos);
+  const Reply t_alone = api.post("/api/v1/jobs/" + std::to_string(t_alone_job) + "/restart", json::object());
+  CHECK(t_alone.status == 409);
+  CHECK(t_alone.error()["message"].get<std::string>().find("the best design by t alone") != std::string::npos);
+  CHECK(t_alone.error()["message"].get<std::string>().find("dc86a0b") != std::string::npos);
 }

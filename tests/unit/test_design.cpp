@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/design/demo_cho_features.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/experiment.hpp"
 #include "core/design/objective_design.hpp"
@@ -564,8 +565,15 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   const auto any_lower = design::demonstration_cho(target.arena, pool, exact, nullptr);
   REQUIRE(any_lower.events.size() == restarted.events.size());
   for (std::size_t i = 0; i < any_lower.events.size(); ++i) CHECK(any_lower.events[i].design == restarted.events[i].design);
-  CHECK(any_lower.best_t == lowest_after_stop);
-  CHECK(design::best_iteration(any_lower.events, any_lower.best_design) > stop);
+  // With epsilon 0 the best design is the one closest to the demonstrations on its own
+  // (docs/design.md, "The best design"), wherever it is; here an early one.
+  const Eigen::VectorXd expert = design::mean_features(design::demonstration_features(design::feature_map(target.arena, exact.features), target.arena));
+  std::size_t closest = 0;
+  const auto distance = [&](std::size_t i) { return (expert - Eigen::Map<const Eigen::VectorXd>(any_lower.events[i].features.data(), expert.size())).norm(); };
+  for (std::size_t i = 1; i < any_lower.events.size(); ++i)
+    if (distance(i) < distance(closest)) closest = i;
+  CHECK(design::best_iteration(any_lower.events, any_lower.best_design) == closest);
+  CHECK(any_lower.best_t == any_lower.events[closest].t);
   // The race after the stop samples uniformly alone: it is not the race that a design with more
   // patience continues there.
   design::DemoChoSettings patient = settings;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/arena/presets.hpp"
+#include "core/design/retired_settings.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "test_support.hpp"
@@ -164,6 +165,39 @@ TEST_CASE("a result made with a retired setting reads, names it, and says which 
   doc["stall_growth"] = 17;
   CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
   CHECK(error == "/stall_growth: expected a number from 1.0 to 16.0");
+}
+
+TEST_CASE("an incremental result without best_by took the lowest-t design: it reads, and its resume names the studio that ran that") {
+  design::DemoChoSettings s;
+  s.protocol = design::DemoChoProtocol::Incremental;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  auto doc = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  CHECK(doc["best_by"] == std::string(design::kBestBy));
+  doc.erase("best_by");
+  std::string error;
+  auto file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(design::describe(file->retired) == "the best design by t alone");
+  const std::string refusal = design::resume_refusal(file->retired);
+  CHECK(refusal.find(std::string(design::kBestByTAloneCommit)) != std::string::npos);
+  // With a setting the older studio retired too, that older studio resumes it.
+  doc["warm_start"] = "fresh";
+  file = read_demo_cho_json(doc.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(design::resume_refusal(file->retired).find(std::string(design::kRetiredSettingsCommit)) != std::string::npos);
+  doc.erase("warm_start");
+  doc["best_by"] = "t";
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error == "/best_by: expected \"t-or-closer\"");
+  // The thesis's loop takes the lowest-t design, as it always did: nothing is retired.
+  s.protocol = design::DemoChoProtocol::Thesis;
+  auto thesis = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  CHECK_FALSE(thesis.contains("best_by"));
+  file = read_demo_cho_json(thesis.dump(), error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->retired.empty());
 }
 
 TEST_CASE("a result carries the arena it was designed on, overrides included, and reads it back") {
