@@ -646,8 +646,15 @@ paths:
     get:
       tags: [jobs]
       operationId: listJobs
-      summary: Every job, newest first
+      summary: Every job, newest first; with arena_id, that arena's jobs only
+      parameters:
+        - name: arena_id
+          in: query
+          required: false
+          description: Only this arena's jobs, each with its best design and why it ended.
+          schema: {type: integer, minimum: 1}
       responses:
+        '422': {$ref: '#/components/responses/Unprocessable'}
         '200':
           description: The jobs, without their events.
           content:
@@ -738,6 +745,23 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
+  /api/v1/jobs/{job_id}/export.argos:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: exportJobArgos
+      summary: The arena as the job designed on it, as an .argos file, every e-puck running its best PFSM
+      responses:
+        '200':
+          description: The .argos file (ARGoS3 + AutoMoDe run it).
+          content:
+            application/xml:
+              schema: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /api/v1/jobs/{job_id}/result:
     parameters:
       - $ref: '#/components/parameters/JobId'
@@ -1396,6 +1420,7 @@ components:
         protocol: {type: string}
         patience: {type: integer}
         restarts: {type: integer}
+        best_by: {type: string, const: t-or-closer, description: "An incremental Demonstration-Cho job's rule for its best design (docs/design.md, \"The best design\"); jobs stored without it took the lowest-t design and do not restart (the studio at commit dc86a0b restarts them)."}
         warm_start: {type: string, deprecated: true, description: "Recorded by jobs of a studio up to commit 78dcf73; a job made with any but continue shows and renders, and does not restart."}
         progress: {type: string, deprecated: true, description: "As warm_start: any but lower was retired."}
         stall_growth: {type: number, deprecated: true, description: "As warm_start: any but 1 was retired."}
@@ -1426,6 +1451,35 @@ components:
             planned: {type: integer}
         event_count: {type: integer}
         restarted_from: {type: [integer, 'null']}
+        queue_position:
+          type: integer
+          minimum: 1
+          description: A queued job's place in the queue (1 runs next); absent otherwise.
+        waits_for:
+          type: array
+          description: A queued job's jobs ahead of it, running first, then those queued before it.
+          items:
+            type: object
+            required: [id, status]
+            additionalProperties: false
+            properties:
+              id: {type: integer}
+              status: {type: string, enum: [running, queued]}
+        best:
+          description: In an arena's list and a job's view, the best design so far (null before there is one).
+        has_result: {type: boolean, description: "In an arena's list and a job's view: whether the job has a result."}
+        ending: {$ref: '#/components/schemas/JobEnding'}
+    JobEnding:
+      description: Why a job with a result ended (null without one).
+      oneOf:
+        - type: 'null'
+        - type: object
+          required: [end]
+          additionalProperties: false
+          properties:
+            end: {type: string, enum: [iterations, matched, converged, no-progress, budget, stopped], description: "Demonstration-Cho's end rule (docs/design.md); an Objective-Cho or -Evo design ends with its budget, or stopped."}
+            iterations: {type: integer, description: The iterations a Demonstration-Cho design made after its first design.}
+            runs_used: {type: integer, description: The simulations it made.}
     JobListItem:
       $ref: '#/components/schemas/JobSummary'
       unevaluatedProperties: false

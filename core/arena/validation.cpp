@@ -179,19 +179,21 @@ class Checker {
 
   void check_robots(const std::vector<RobotPose>& robots, const std::string& path) {
     const StartRegion region(arena_);
+    // Robots are numbered from 1 in messages, as the builders list them; the paths count from 0.
+    const auto robot = [](std::size_t i) { return "robot " + std::to_string(i + 1); };
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const std::string robot_path = path + "/" + std::to_string(i);
       const RobotPose& r = robots[i];
       if (!finite_point(r.position, robot_path + "/position") || !finite_angle(r.heading_deg, robot_path + "/heading_deg")) continue;
       if (!contains(floor_, r.position) || distance_to_boundary(floor_, r.position) < epuck::kRadius - kTolerance) {
-        error(robot_path + "/position", "robot " + std::to_string(i) + " at (" + fmt(r.position.x()) + ", " + fmt(r.position.y()) + ") is not inside the arena");
+        error(robot_path + "/position", robot(i) + " at (" + fmt(r.position.x()) + ", " + fmt(r.position.y()) + ") is not inside the arena");
         continue;
       }
       if (!region.robot_fits(r.position, epuck::kRadius - kTolerance))
-        error(robot_path + "/position", "robot " + std::to_string(i) + " overlaps an obstacle");
+        error(robot_path + "/position", robot(i) + " overlaps an obstacle");
       for (std::size_t j = 0; j < i; ++j) {
         if ((robots[j].position - r.position).norm() < 2 * epuck::kRadius - kTolerance) {
-          error(robot_path + "/position", "robot " + std::to_string(i) + " overlaps robot " + std::to_string(j) + " (centres closer than 0.07 m)");
+          error(robot_path + "/position", robot(i) + " overlaps " + robot(j) + " (centres closer than 0.07 m)");
           break;
         }
       }

@@ -3,11 +3,13 @@
 #include <httplib.h>
 
 #include <charconv>
+#include <limits>
 #include <iostream>
 #include <stdexcept>
 
 #include "core/control/fsm_config.hpp"
 #include "core/arena/presets.hpp"
+#include "core/formats/arena_argos.hpp"
 #include "studio/server/openapi_text.hpp"
 #include "studio/server/simulate_service.hpp"
 #include "studio/store/sqlite.hpp"
@@ -234,12 +236,27 @@ void install_picture_routes(Routes& s, ApiContext& c) {
 
 void install_job_routes(Routes& s, ApiContext& c) {
   const std::string job = "/api/v1/jobs/{job_id}";
-  s.Get("/api/v1/jobs", guarded([&c](const auto&, auto& res) { send_json(res, 200, c.jobs.list()); }));
+  s.Get("/api/v1/jobs", guarded([&c](const auto& req, auto& res) {
+    const int arena = integer_param(req, "arena_id", 0, 1, std::numeric_limits<int>::max());
+    send_json(res, 200, c.jobs.list(arena > 0 ? std::optional<std::int64_t>(arena) : std::nullopt));
+  }));
   s.Post("/api/v1/jobs", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.create(body_of(req))); }));
   s.Get(job, guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.jobs.get(id_in(req, 1))); }));
   s.Post(job + "/cancel", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.cancel(id_in(req, 1))); }));
   s.Post(job + "/restart", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.restart(id_in(req, 1))); }));
   s.Get(job + "/result", guarded([&c](const auto& req, auto& res) { res.set_content(c.jobs.result(id_in(req, 1)), kJson); }));
+  s.Get(job + "/export.argos", guarded([&c](const auto& req, auto& res) {
+    const std::int64_t id = id_in(req, 1);
+    const Json view = c.jobs.get(id);
+    const Json& best = view["best"];
+    if (view["method"] == "evostick") throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick network, which an .argos file does not carry");
+    if (!best.is_object() || !best.contains("fsm_config"))
+      throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
+    ArgosExportOptions options;
+    options.fsm_config = best["fsm_config"].get<std::string>();
+    res.set_header("Content-Disposition", "attachment; filename=\"job-" + std::to_string(id) + ".argos\"");
+    res.set_content(write_arena_argos(c.jobs.arena_of(id), options), "application/xml");
+  }));
 }
 
 void install_misc_routes(Routes& s, ApiContext& c) {

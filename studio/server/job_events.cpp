@@ -12,6 +12,24 @@ Json best_of(const Json& event) {
   return nullptr;
 }
 
+// Why a design ended, from its result: the end rule's name (an objective design's ends with its
+// budget), the iterations a Demonstration-Cho design made and the runs it used.
+Json ending_of(const std::string& result_json) {
+  const Json result = Json::parse(result_json, nullptr, false);
+  if (!result.is_object()) return nullptr;
+  Json ending = Json::object();
+  if (result.contains("end")) {
+    ending["end"] = result["end"];
+    if (result.contains("t_curve") && result["t_curve"].is_array() && !result["t_curve"].empty())
+      ending["iterations"] = static_cast<int>(result["t_curve"].size()) - 1;
+  } else {
+    ending["end"] = result.value("stopped", false) ? "stopped" : "budget";
+  }
+  if (result.contains("runs_used")) ending["runs_used"] = result["runs_used"];
+  else if (result.contains("budget_used")) ending["runs_used"] = result["budget_used"];
+  return ending;
+}
+
 }  // namespace
 
 std::string topic_of(std::int64_t id) { return "job:" + std::to_string(id); }
@@ -36,6 +54,7 @@ Json job_view(const store::JobRecord& r, const std::vector<store::JobEvent>* eve
     view["best"] = events->empty() ? Json(nullptr) : best_of(list.back()["event"]);
     view["events"] = list;
     view["has_result"] = r.result_json.has_value();
+    view["ending"] = r.result_json ? ending_of(*r.result_json) : Json(nullptr);
   }
   return view;
 }

@@ -68,7 +68,8 @@ class JobObserver final : public design::DesignObserver, public design::DemoChoO
   store::RunCacheFile* runs_file_ = nullptr;
 };
 
-// A job as the REST API shows it; with `events`, its history and best design too.
+// A job as the REST API shows it; with `events`, its history, its best design and, once it has a
+// result, why it ended ("ending": the end rule, the iterations made, the runs used) too.
 Json job_view(const store::JobRecord& r, const std::vector<store::JobEvent>* events);
 
 }  // namespace sms::server

@@ -79,7 +79,31 @@ Json JobManager::enqueue(const store::JobRecord& record) {
   wake_.notify_one();
   publish_status(record.id);
   const std::vector<store::JobEvent> none;
-  return job_view(record, &none);
+  return view_of(record, &none);
+}
+
+Json JobManager::view_of(const store::JobRecord& record, const std::vector<store::JobEvent>* events) {
+  Json view = job_view(record, events);
+  if (record.status != "queued") return view;
+  std::lock_guard lock(mutex_);
+  const auto it = std::find(queue_.begin(), queue_.end(), record.id);
+  if (it == queue_.end()) return view;
+  Json ahead = Json::array();
+  for (const auto& [running, unused] : running_) ahead.push_back({{"id", running}, {"status", "running"}});
+  for (auto q = queue_.begin(); q != it; ++q) ahead.push_back({{"id", *q}, {"status", "queued"}});
+  view["queue_position"] = static_cast<int>(it - queue_.begin()) + 1;
+  view["waits_for"] = ahead;
+  return view;
+}
+
+// A job that starts moves every queued one up: their subscribers hear their new place.
+void JobManager::publish_queue() {
+  std::vector<std::int64_t> queued;
+  {
+    std::lock_guard lock(mutex_);
+    queued.assign(queue_.begin(), queue_.end());
+  }
+  for (std::int64_t id : queued) publish_status(id);
 }
 
 Json JobManager::restart(std::int64_t id) {
@@ -94,9 +118,22 @@ Json JobManager::restart(std::int64_t id) {
   return enqueue(store_.create_job(spec));
 }
 
-Json JobManager::list() {
+Json JobManager::list(std::optional<std::int64_t> arena_id) {
   Json items = Json::array();
-  for (const auto& r : store_.jobs()) items.push_back(job_view(r, nullptr));
+  for (const auto& r : store_.jobs()) {
+    if (!arena_id) {
+      items.push_back(view_of(r, nullptr));
+      continue;
+    }
+    if (r.spec.arena_id != *arena_id) continue;
+    // An arena's jobs are few: each is read whole, for why it ended and its best design.
+    const auto record = store_.job(r.id);
+    if (!record) continue;
+    const auto events = store_.job_events(r.id);
+    Json view = view_of(*record, &events);
+    view.erase("events");
+    items.push_back(view);
+  }
   return {{"jobs", items}};
 }
 
@@ -104,7 +141,7 @@ Json JobManager::get(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
   const auto events = store_.job_events(id);
-  return job_view(*record, &events);
+  return view_of(*record, &events);
 }
 
 Json JobManager::cancel(std::int64_t id) {
@@ -124,6 +161,7 @@ Json JobManager::cancel(std::int64_t id) {
   if (was_queued) {
     store_.set_job_status(id, "cancelled", "cancelled before it started");
     publish_status(id);
+    publish_queue();
   }
   return get(id);
 }
@@ -170,7 +208,7 @@ std::optional<JobManager::History> JobManager::history(std::int64_t id) {
   if (!record) return std::nullopt;
   const auto events = store_.job_events(id);
   History h;
-  h.messages.push_back({{"type", "job.status"}, {"topic", topic_of(id)}, {"job", job_view(*record, &events)}});
+  h.messages.push_back({{"type", "job.status"}, {"topic", topic_of(id)}, {"job", view_of(*record, &events)}});
   for (const auto& e : events) {
     h.messages.push_back({{"type", "job.event"}, {"topic", topic_of(id)}, {"seq", e.seq}, {"event", Json::parse(e.json)}});
     h.last_seq = e.seq;
@@ -182,7 +220,7 @@ void JobManager::publish_status(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) return;
   const auto events = store_.job_events(id);
-  Json view = job_view(*record, &events);
+  Json view = view_of(*record, &events);
   view.erase("events");
   publisher_(topic_of(id), {{"type", "job.status"}, {"topic", topic_of(id)}, {"job", view}}, 0);
 }
@@ -198,9 +236,13 @@ void JobManager::work() {
       queue_.pop_front();
       running_[id] = {};
     }
+    publish_queue();
     run_job(id);
-    std::lock_guard lock(mutex_);
-    running_.erase(id);
+    {
+      std::lock_guard lock(mutex_);
+      running_.erase(id);
+    }
+    publish_queue();
   }
 }
 

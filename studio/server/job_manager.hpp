@@ -53,7 +53,8 @@ class JobManager {
   // body: {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s"}.
   Json create(const Json& body);
   Json restart(std::int64_t id);
-  Json list();
+  // Every job, newest first; with an arena, that arena's jobs only, each with why it ended.
+  Json list(std::optional<std::int64_t> arena_id = std::nullopt);
   Json get(std::int64_t id);  // with its events
   Json cancel(std::int64_t id);
   std::string result(std::int64_t id);
@@ -97,6 +98,9 @@ class JobManager {
   DesignEnd run_launched(std::int64_t id, const Arena& arena, const JobSettings& settings, JobObserver& observer);
   Json enqueue(const store::JobRecord& record);
   void publish_status(std::int64_t id);
+  void publish_queue();
+  // job_view, and for a queued job its place in the queue and the jobs it waits for.
+  Json view_of(const store::JobRecord& record, const std::vector<store::JobEvent>* events);
 
   store::StudioStore& store_;
   JobOptions options_;
@@ -108,8 +112,5 @@ class JobManager {
   bool stopping_ = false;
   std::vector<std::thread> workers_;
 };
-
-// The job as the API shows it; with_events adds its stored events.
-Json job_view(const store::JobRecord& record, const std::vector<store::JobEvent>* events);
 
 }  // namespace sms::server

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/arena/validation.hpp"
+#include "core/design/experiment.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/retired_settings_json.hpp"
@@ -120,7 +121,7 @@ Arena job_arena(const std::string& arena_json, const JobSettings& s) {
                        "/demonstrations/" + std::to_string(k));
   } else if (!missions::find_objective(arena.mission.objective)) {
     throw ApiError(422, "invalid_job",
-                   arena.mission.objective.empty() ? "the arena names no objective: " + s.method + " designs for one"
+                   arena.mission.objective.empty() ? "the arena names no objective: " + design::method_title(s.method) + " designs for one"
                                                    : "unknown objective '" + arena.mission.objective + "'",
                    "/mission/objective");
   }

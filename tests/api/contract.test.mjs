@@ -233,6 +233,10 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   assert.equal(job.body.status, 'finished', JSON.stringify(job.body).slice(0, 400));
   assert.equal(job.body.settings.restarts, 2);
   await server.call('GET', '/jobs', { expect: 200 });
+  const listed = await server.call('GET', `/jobs?arena_id=${id}`, { expect: 200 });
+  assert.equal(listed.body.jobs.find((j) => j.id === jobId).ending.end, job.body.ending.end);
+  await server.call('GET', '/jobs?arena_id=0', { expect: 422 });
+  assert.match(await server.call('GET', `/jobs/${jobId}/export.argos`, { expect: 200 }).then((r) => r.body), /<argos-configuration/);
   await server.call('GET', `/jobs/${jobId}/result`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=simulations&width=300&height=200`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=seconds`, { expect: 422 });
@@ -255,6 +259,7 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   for (let k = 0; k < 100 && (await server.call('GET', `/jobs/${evo.body.id}`)).body.status !== 'cancelled'; k += 1)
     await new Promise((done) => setTimeout(done, 100));
   await server.call('GET', `/jobs/${evo.body.id}/fsm.png`, { expect: 422 });
+  await server.call('GET', `/jobs/${evo.body.id}/export.argos`, { expect: 422 });
   await server.call('GET', `/jobs/${evo.body.id}/reward.png`, { expect: 422 });
   const again = await server.call('POST', `/jobs/${evo.body.id}/restart`, { expect: 202 });
   assert.equal(again.body.restarted_from, evo.body.id);

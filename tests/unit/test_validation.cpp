@@ -145,7 +145,7 @@ TEST_CASE("demonstration rules") {
   arena.demonstrations[0].robots[1].position = arena.demonstrations[0].robots[0].position + Vec2{0.05, 0};
   const Problems overlap = validate(arena);
   CHECK(has_problem_at(overlap, "/demonstrations/0/robots/1/position"));
-  CHECK(all(overlap).find("overlaps robot 0") != std::string::npos);
+  CHECK(all(overlap).find("robot 2 overlaps robot 1") != std::string::npos);  // numbered from 1, as the builders list them
 
   arena.demonstrations[0].robots[1].position = {-0.81, 0.5};
   add_obstacle(arena, Obstacle{0, {-0.81, 0.5}, 0.3, 0, 0.01, 0.08});
