@@ -191,8 +191,9 @@ test('an impossible element is refused with the problem shown, and nothing is sa
   await toolButton(page, 'disk').click();
   await clickAt(page, 1.3, 1.2);  // in the view, outside the walls
   await page.waitForSelector('#toast.error');
-  assert.match(await page.textContent('#toast'), /Not saved/);
-  await page.waitForSelector('#problems li.error');
+  // The refusal names the element as the lists do; Problems stays the stored arena's.
+  assert.match(await page.textContent('#toast'), /^Not saved: patch 1: /);
+  await page.waitForFunction(() => document.querySelector('#problems').textContent === 'No problems.');
   const arena = (await server.rest('GET', `/arenas/${id}`)).body;
   assert.equal(arena.revision, 1);
   assert.equal(arena.arena.patches.length, 0);
@@ -309,7 +310,7 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   await page.click('#design-start');
   await page.waitForFunction(() => /finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 120000 });
   // The runs it made against those it planned; no time left once it is done.
-  assert.match(await page.textContent('#design-status'), /^job \d+: finished, \d+\/\d+ runs$/);
+  assert.match(await page.textContent('#design-status'), /^job \d+: finished after 2 of its 2 iterations; it made [\d,]+ runs for a budget of 2 × 60$/);
   // The held-out score the job was asked for, as the stored result has it.
   await page.waitForFunction(() => /held-out score/.test(document.querySelector('#best-score').textContent));
   const jobId = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
@@ -323,12 +324,12 @@ test('the design panel runs Demonstration-Cho, draws its t-plot live, shows the 
   // The reward map: the best design's iteration, then the one whose t-plot point is clicked.
   assert.equal(await page.isHidden('#reward-map'), true);
   await page.check('#reward-toggle');
-  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return !img.hidden && img.complete && img.naturalWidth === 360; }, null, { timeout: 60000 });
+  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return !img.hidden && img.complete && img.naturalWidth === 520; }, null, { timeout: 60000 });
   assert.match(await page.textContent('#reward-iteration'), /best design/);
   await page.locator('#tplot circle').first().dispatchEvent('click');
   assert.match(await page.getAttribute('#reward-map', 'src'), /iteration=0/);
   assert.equal(await page.textContent('#reward-iteration'), '(iteration 0)');
-  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return img.complete && img.naturalWidth === 360; }, null, { timeout: 60000 });
+  await page.waitForFunction(() => { const img = document.querySelector('#reward-map'); return img.complete && img.naturalWidth === 520; }, null, { timeout: 60000 });
   assert.match(await page.textContent('#best-design'), /^--nstates/);
   await page.waitForFunction(() => { const img = document.querySelector('#best-fsm'); return !img.hidden && img.complete && img.naturalWidth === 520; });
   // The PFSM shown is simplified for the arena and filled by its use; the one designed is a link away.

@@ -47,6 +47,7 @@ export const api = {
   exportArgos: async (id) => (await request('GET', `/arenas/${id}/export.argos`, { raw: true })).text(),
   simulate: (body) => request('POST', '/simulate', { body }),
   createJob: (body) => request('POST', '/jobs', { body }),
+  jobs: (arenaId) => request('GET', `/jobs?arena_id=${arenaId}`),
   job: (id) => request('GET', `/jobs/${id}`),
   jobResult: (id) => request('GET', `/jobs/${id}/result`),
   cancelJob: (id) => request('POST', `/jobs/${id}/cancel`, { body: {} }),

@@ -109,11 +109,12 @@ export class ArenaView {
     for (const p of problems) {
       if (!p.at) continue;
       const dot = node('circle', { cx: p.at[0] + 0.06, cy: p.at[1] + 0.06, r: 0.025, class: `problem-dot ${p.severity}` }, w);
-      node('title', {}, dot).textContent = `${p.path}: ${p.message}`;
+      node('title', {}, dot).textContent = `${p.label ?? p.path}: ${p.message}`;
     }
   }
 
-  drawRobots({ pending, preview, playback, selection }) {
+  drawRobots({ pending, preview, playback, selection, problems }) {
+    const flagged = new Set(problems.map((p) => p.element));
     const draw = (robots, className, collection) =>
       robots.forEach((r, k) => {
         const g = node('g', { class: `epuck ${className}` }, this.world);
@@ -121,6 +122,7 @@ export class ArenaView {
           g.dataset.collection = collection;
           g.dataset.id = k;
           if (selection && selection.collection === collection && selection.id === k) g.classList.add('selected');
+          if (flagged.has(`${collection}:${k}`)) g.classList.add('problem');
         }
         if (r.state !== undefined && r.state >= 0) g.classList.add(`state-${r.state % 4}`);
         node('circle', { cx: r.position[0], cy: r.position[1], r: EPUCK_RADIUS }, g);
@@ -138,10 +140,9 @@ export class ArenaView {
       const v = k / 10, major = k % 5 === 0, len = major ? 0.06 : 0.03;
       node('line', { x1: v, y1: -h, x2: v, y2: -h + len }, g);
       node('line', { x1: -h, y1: -v, x2: -h + len, y2: -v }, g);
-      if (major && k !== 0) {
-        node('text', { x: v, y: -h + 0.11, 'text-anchor': 'middle' }, g).textContent = `${v.toFixed(1)}`;
-        node('text', { x: -h + 0.08, y: -v + 0.012 }, g).textContent = `${v.toFixed(1)}`;
-      }
+      // Numbers clear of the corner where the two rulers meet.
+      if (major && k !== 0 && v > -h + 0.25) node('text', { x: v, y: -h + 0.11, 'text-anchor': 'middle' }, g).textContent = `${v.toFixed(1)}`;
+      if (major && k !== 0 && v < h - 0.25) node('text', { x: -h + 0.08, y: -v + 0.012 }, g).textContent = `${v.toFixed(1)}`;
     }
   }
 }

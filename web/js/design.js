@@ -1,10 +1,34 @@
 // The design panel: start a design job on the open arena, watch its t-plot (or its best score)
 // grow over the WebSocket, cancel it and resume it, see the best PFSM as text and picture, and
-// play a run of it back in the arena view.
+// play a run of it back in the arena view. The arena's jobs are listed; opening the arena (or
+// reloading the page) follows its running job again, or shows its latest.
 import { api, withToken } from './api.js';
+import { JobList } from './job_list.js';
+import { jobSummary } from './job_text.js';
 import { RunRate, durationText } from './run_rate.js';
 
+// The form's fields a reload keeps (the browser's local storage).
+const KEPT_FIELDS = ['method', 'budget', 'iterations', 'seed', 'protocol', 'length', 'test', 'evaluate', 'axis'];
+const FORM_KEY = 'studio.design-form';
+
 const SVG = 'http://www.w3.org/2000/svg';
+
+// The behaviour of each state of an --fsm-config ("--s2 0" makes state 2 exploration).
+const BEHAVIOURS = ['exploration', 'stop', 'phototaxis', 'anti-phototaxis', 'attraction', 'repulsion'];
+export function stateNames(fsmConfig = '') {
+  const names = new Map();
+  for (const [, state, behaviour] of fsmConfig.matchAll(/--s(\d+) (\d+)/g)) names.set(Number(state), BEHAVIOURS[Number(behaviour)] ?? `behaviour ${behaviour}`);
+  return names;
+}
+
+// Ticks for an axis from 0 to max: whole numbers, at most about six of them.
+export function xTicks(max) {
+  const step = Math.max(1, [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000].find((s) => max / s <= 6) ?? Math.ceil(max / 6));
+  const ticks = [];
+  for (let x = 0; x <= max; x += step) ticks.push(x);
+  if (ticks.at(-1) !== max) ticks.push(max);
+  return ticks;
+}
 
 export class DesignPanel {
   constructor(elements, editor, live, notify) {
@@ -27,7 +51,57 @@ export class DesignPanel {
     this.el.featuresOver.onchange = () => { this.timingChosen = true; };
     this.el.protocol.onchange = () => { this.timingChosen = false; this.update(); };
     this.el.rewardToggle.onchange = () => this.update();
+    this.el.rewardDemo.onchange = () => this.update();
+    this.el.copy.onclick = () => this.copyDesign();
+    this.jobList = new JobList(this.el.jobs, (job) => this.follow(job));
+    this.restoreForm();
+    for (const name of KEPT_FIELDS) for (const type of ['input', 'change']) this.el[name].addEventListener(type, () => this.keepForm());
     this.update();
+  }
+
+  restoreForm() {
+    let kept = {};
+    try { kept = JSON.parse(localStorage.getItem(FORM_KEY) ?? '{}') ?? {}; } catch { kept = {}; }
+    for (const name of KEPT_FIELDS) if (typeof kept[name] === 'string' && kept[name] !== '') this.el[name].value = kept[name];
+  }
+
+  keepForm() {
+    const kept = Object.fromEntries(KEPT_FIELDS.map((name) => [name, this.el[name].value]));
+    try { localStorage.setItem(FORM_KEY, JSON.stringify(kept)); } catch { /* private mode: the form is not kept */ }
+  }
+
+  // A newly opened arena: its jobs, and the one to show (a running or queued one first, else the latest).
+  async openArena(arenaId) {
+    this.unfollow();
+    const jobs = await this.jobList.load(arenaId);
+    const shown = jobs.find((j) => j.status === 'running' || j.status === 'queued') ?? jobs[0];
+    if (shown) this.follow(shown);
+    else this.update();
+  }
+
+  unfollow() {
+    if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
+    this.job = null;
+    this.points = [];
+    this.best = null;
+    this.heldOut = null;
+    this.jobList.show(null);
+  }
+
+  async copyDesign() {
+    const text = this.el.best.textContent;
+    if (!text) return;
+    try {
+      await navigator.clipboard.writeText(text);
+      this.notify('The controller is on the clipboard.');
+    } catch {
+      // No clipboard (an insecure origin): select the text for Ctrl+C instead.
+      const range = document.createRange();
+      range.selectNodeContents(this.el.best);
+      getSelection().removeAllRanges();
+      getSelection().addRange(range);
+      this.notify('Press Ctrl+C to copy the selected controller.');
+    }
   }
 
   async start() {
@@ -41,13 +115,18 @@ export class DesignPanel {
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
     if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
-    this.follow(await api.createJob(body));
+    const job = await api.createJob(body);
+    this.jobList.update(job);
+    this.follow(job);
   }
 
   // The server queues the job again as a new one; a Demonstration-Cho job's new history starts
   // with the iterations the old one made, which the subscription replays into the t-plot.
   async resume() {
-    if (this.job) this.follow(await api.restartJob(this.job.id));
+    if (!this.job) return;
+    const job = await api.restartJob(this.job.id);
+    this.jobList.update(job);
+    this.follow(job);
   }
 
   follow(job) {
@@ -58,13 +137,16 @@ export class DesignPanel {
     this.heldOut = null;
     this.rewardIteration = null;  // null: the best design's, redrawn as the design goes on
     this.rate = new RunRate();
+    this.jobList.show(job.id);
     this.live.subscribe(`job:${this.job.id}`, (m) => this.onMessage(m));
     this.update();
   }
 
   onMessage(m) {
+    if (m.topic !== `job:${this.job?.id}`) return;
     if (m.type === 'job.status') {
       this.job = { ...this.job, ...m.job };
+      this.jobList.update(this.job);
       if (m.job.best) this.best = m.job.best;
       if (m.job.status === 'finished' && m.job.settings?.evaluate > 0) this.fetchHeldOut(m.job.id).catch((e) => this.notify(e.message, 'error'));
     } else if (m.type === 'job.event') {
@@ -102,33 +184,53 @@ export class DesignPanel {
     if (!this.timingChosen) this.el.featuresOver.value = this.defaultTiming();
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
-    this.el.status.textContent = job ? `job ${job.id}: ${job.status}${job.error ? ` (${job.error})` : ''}${this.progressText(p, running)}${this.cacheText()}` : 'no design yet';
+    this.el.budgetLabel.textContent = this.el.method.value === 'demo-cho' ? 'budget (runs per iteration)' : 'budget (runs)';
+    this.el.status.textContent = this.statusText(job);
     this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
     this.drawChart();
     const best = this.best;
     this.el.best.textContent = best ? (best.fsm_config ?? best.weights ?? '') : '';
     this.el.bestScore.textContent = best ? this.scoreText(best) : '';
     this.el.simulate.disabled = !best?.fsm_config;
+    this.el.copy.disabled = !this.el.best.textContent;
+    this.el.argos.hidden = !(best?.fsm_config && job);
+    if (best?.fsm_config && job) this.el.argos.href = withToken(`/api/v1/jobs/${job.id}/export.argos`);
     if (best?.fsm_config && job) {
       // Simplified for the arena (what can play a part there), and once the job is done filled by
       // how ten runs use it; the PFSM as designed is one click away.
-      const base = `/api/v1/jobs/${job.id}/fsm.png?width=520&height=390&v=${this.points.length}`;
-      const url = withToken(`${base}&simplify=1${job.status === 'finished' ? '&usage=1' : ''}`);
+      // Drawn at 520 x 520 and scaled to the panel; a click shows it twice as large.
+      const path = (size, simplified) => withToken(`/api/v1/jobs/${job.id}/fsm.png?width=${size}&height=${size}&v=${this.points.length}` +
+                                                   (simplified ? `&simplify=1${job.status === 'finished' ? '&usage=1' : ''}` : ''));
+      const url = path(520, true);
       if (this.el.fsm.dataset.src !== url) {
         this.el.fsm.dataset.src = url;
         this.el.fsm.src = url;
       }
-      this.el.fsmOriginal.href = withToken(base);
+      this.el.fsm.dataset.large = path(1040, true);
+      this.el.fsmOriginal.dataset.large = path(1040, false);
+      this.el.fsmOriginal.href = path(1040, false);
       this.el.fsm.hidden = this.el.fsmOriginal.hidden = false;
     } else this.el.fsm.hidden = this.el.fsmOriginal.hidden = true;
     this.updateRewardMap();
   }
 
-  // ", 3100/10000 runs, about 2 min left" (the time left only while it runs and once known).
-  progressText(progress, running) {
-    if (!progress?.planned) return '';
-    const left = running ? this.rate.secondsLeft(progress.planned - progress.used) : null;
-    return `, ${progress.used}/${progress.planned} runs${left !== null && progress.used < progress.planned ? `, about ${durationText(left)} left` : ''}`;
+  // "job 4: running, 3,100 of 10,010 runs planned, about 2 min left"; otherwise the job's
+  // summary: its place in the queue, or why it ended.
+  statusText(job) {
+    if (!job) return this.editor.arenaId ? 'no design yet' : 'open an arena to design for it';
+    if (job.status !== 'running') return `job ${job.id}: ${jobSummary(job)}${this.cacheText()}`;
+    return `job ${job.id}: running${this.progressText(job)}${this.cacheText()}`;
+  }
+
+  // The time left follows the pace of the last minute. The incremental protocol's stop rule may
+  // end a design before its plan, so its time left is an upper bound.
+  progressText(job) {
+    const p = job.progress;
+    if (!p?.planned) return '';
+    const left = this.rate.secondsLeft(p.planned - p.used);
+    const bound = job.method === 'demo-cho' && job.settings?.protocol !== 'thesis' ? 'at most ' : '';
+    const time = left !== null && p.used < p.planned ? `, ${bound}about ${durationText(left)} left` : '';
+    return `, ${p.used.toLocaleString('en-US')} of ${p.planned.toLocaleString('en-US')} runs planned${time}`;
   }
 
   // "; 12% of the evaluations from the run cache" (an incremental Demonstration-Cho design).
@@ -151,14 +253,24 @@ export class DesignPanel {
     const shown = this.el.rewardToggle.checked && job?.method === 'demo-cho' && this.points.length > 0;
     this.el.rewardToggle.disabled = !(job?.method === 'demo-cho');
     this.el.rewardMap.hidden = !shown;
+    this.el.rewardDemo.hidden = !shown;
+    const demos = this.editor.doc?.demonstrations ?? [];
+    if (this.el.rewardDemo.options.length !== demos.length) {
+      const kept = this.el.rewardDemo.value;
+      this.el.rewardDemo.replaceChildren(...demos.map((d, k) => new Option(`over demonstration ${k + 1}${d.name ? ` (${d.name})` : ''}`, String(k + 1))));
+      if (kept && Number(kept) <= demos.length) this.el.rewardDemo.value = kept;
+    }
     this.el.rewardIteration.textContent = shown ? (this.rewardIteration === null ? '(the best design\'s iteration)' : `(iteration ${this.rewardIteration})`) : '';
     if (!shown) return;
     const which = this.rewardIteration === null ? `v=${this.points.length}` : `iteration=${this.rewardIteration}`;
-    const url = withToken(`/api/v1/jobs/${job.id}/reward.png?width=360&height=280&${which}`);
+    const demo = Number(this.el.rewardDemo.value) || 1;
+    const path = (w, h) => withToken(`/api/v1/jobs/${job.id}/reward.png?width=${w}&height=${h}&demo=${demo}&${which}`);
+    const url = path(520, 420);
     if (this.el.rewardMap.dataset.src !== url) {
       this.el.rewardMap.dataset.src = url;
       this.el.rewardMap.src = url;
     }
+    this.el.rewardMap.dataset.large = path(1040, 840);
   }
 
   scoreText(best) {
@@ -193,28 +305,31 @@ export class DesignPanel {
     const minY = Math.min(0, ...pts.map((p) => p.value));
     const sx = (x) => m.l + (x / maxX) * (w - m.l - m.r), sy = (y) => h - m.b - ((y - minY) / (maxY - minY)) * (h - m.t - m.b);
     for (const v of [minY, (minY + maxY) / 2, maxY]) add('text', { x: m.l - 4, y: sy(v) + 4, 'text-anchor': 'end', class: 'tick' }, v.toPrecision(3));
-    add('text', { x: sx(maxX), y: h - m.b + 14, 'text-anchor': 'middle', class: 'tick' }, String(maxX));
+    for (const x of xTicks(maxX)) add('text', { x: sx(x), y: h - m.b + 14, 'text-anchor': 'middle', class: 'tick' }, String(x));
     add('polyline', { points: pts.map((p) => `${sx(p.x)},${sy(p.value)}`).join(' '), class: 'curve' });
     for (const p of pts) {
-      const dot = add('circle', { cx: sx(p.x), cy: sy(p.value), r: 3.5, class: 'dot', 'data-iteration': p.iteration });
+      const chosen = demo && this.rewardIteration === p.iteration;
+      const dot = add('circle', { cx: sx(p.x), cy: sy(p.value), r: chosen ? 6 : 3.5, class: chosen ? 'dot chosen' : 'dot', 'data-iteration': p.iteration });
       if (demo) dot.onclick = () => { this.rewardIteration = p.iteration; this.el.rewardToggle.checked = true; this.update(); };
     }
   }
 
-  // "state 0 (5)" and so on: the robots in each state at this tick, as the playback colours them.
-  stateKey(states = []) {
+  // "● S2 exploration (5)" and so on: the robots in each state at this tick, named and coloured
+  // as the PFSM pictures name and colour the state.
+  stateKey(states = [], names = new Map()) {
     const counts = new Map();
     for (const s of states) if (s >= 0) counts.set(s, (counts.get(s) ?? 0) + 1);
     return [...counts.keys()].sort((a, b) => a - b).flatMap((s) => {
       const key = document.createElement('span');
       key.className = `state-key state-${s % 4}`;
-      return [' ', key, ` ${s} (${counts.get(s)})`];
+      return [' ', key, ` S${s}${names.has(s) ? ` ${names.get(s)}` : ''} (${counts.get(s)})`];
     });
   }
 
   async simulateBest() {
     const result = await api.simulate({ arena_id: this.editor.arenaId, fsm_config: this.best.fsm_config, seed: Number(this.el.seed.value), trace: true });
     const ticks = result.trace.ticks;
+    const names = stateNames(this.best.fsm_config);
     // Each robot with the PFSM state it is in at that tick: playback colours them by it.
     const toRobots = (tick) => tick.poses.map(([x, y, h], r) => ({ position: [x, y], heading_deg: h, state: tick.states?.[r] }));
     const score = result.runs[0].score;
@@ -224,7 +339,7 @@ export class DesignPanel {
       const k = Math.min(ticks.length - 1, Math.floor(((performance.now() - started) / 1000) * speed));
       this.editor.playback = toRobots(ticks[k]);
       this.editor.render();
-      this.el.playback.replaceChildren(`playback ${(k / result.trace.ticks_per_second).toFixed(1)} s, robots by state:`, ...this.stateKey(ticks[k].states));
+      this.el.playback.replaceChildren(`playback ${(k / result.trace.ticks_per_second).toFixed(1)} s, robots by state:`, ...this.stateKey(ticks[k].states, names));
       if (k < ticks.length - 1) requestAnimationFrame(step);
       else this.el.playback.textContent = `played ${(ticks.length / result.trace.ticks_per_second).toFixed(0)} s (the robots stay shown; Escape clears)`;
     };

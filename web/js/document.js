@@ -30,18 +30,32 @@ export const inverse = (edit) => ({ ...edit, before: edit.after, after: edit.bef
 
 export class EditConflict extends Error {}
 
-// The problems of a validation, each tied to the element its JSON pointer names (by id) and
-// given a place to show it.
+// What the user sees an element called: "patch 2", "light 1", "demonstration 2 (at the nest)":
+// its place in its list, counted from 1, never its id.
+export const SINGULAR = { patches: 'patch', spawns: 'spawn area', obstacles: 'obstacle', lights: 'light', demonstrations: 'demonstration' };
+export function elementLabel(doc, collection, id) {
+  const items = doc[collection] ?? [];
+  const k = items.findIndex((e) => e.id === id);
+  if (k < 0) return `${SINGULAR[collection] ?? collection} (new)`;
+  const name = collection === 'demonstrations' && items[k].name ? ` ("${items[k].name}")` : '';
+  return `${SINGULAR[collection] ?? collection} ${k + 1}${name}`;
+}
+
+// The problems of a validation, each tied to the element its JSON pointer names (by id), named
+// as the lists name it, and given a place to show it: a demonstration's robot where it stands.
 export function placeProblems(doc, problems) {
   return problems.map((p) => {
-    const match = /^\/(patches|spawns|obstacles|lights|demonstrations)\/(\d+)/.exec(p.path);
+    const match = /^\/(patches|spawns|obstacles|lights|demonstrations)\/(\d+)(?:\/robots\/(\d+))?/.exec(p.path);
     const out = { ...p };
     if (!match) return out;
-    const element = doc[match[1]]?.[Number(match[2])];
+    const k = Number(match[2]);
+    const element = doc[match[1]]?.[k];
     if (!element) return out;
-    out.element = `${match[1]}:${element.id}`;
-    out.at = element.center ?? element.position ?? element.robots?.[0]?.position ?? null;
-    out.label = `${match[1].replace(/s$/, '')} ${element.id}`;
+    const robot = match[3] === undefined ? null : element.robots?.[Number(match[3])];
+    if (element.id !== undefined) out.element = `${match[1]}:${element.id}`;
+    out.at = robot?.position ?? element.center ?? element.position ?? element.robots?.[0]?.position ?? null;
+    const name = match[1] === 'demonstrations' && element.name ? ` ("${element.name}")` : '';
+    out.label = `${SINGULAR[match[1]]} ${k + 1}${name}`;  // a robot's message names the robot
     return out;
   });
 }

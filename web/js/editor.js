@@ -5,6 +5,30 @@
 import { ApiError, api, clientId } from './api.js';
 import { applyEdit, EditConflict, inverse, placeProblems } from './document.js';
 import { COLLECTIONS, hits, moved, newElement, point, positionOf } from './elements.js';
+import { placementProblems } from './placement.js';
+
+// Placed e-pucks are kept in the browser until Demo saves them, so a reload does not lose them.
+const pendingKey = (arenaId) => `studio.pending.${arenaId}`;
+
+// A refused Demo's problems of its robots, by the placed e-puck each names.
+function refusedRobots(error, demonstrationIndex) {
+  if (!(error instanceof ApiError)) return [];
+  const out = [];
+  for (const p of error.problems) {
+    const m = new RegExp(`^/demonstrations/${demonstrationIndex}/robots/(\\d+)`).exec(p.path);
+    if (m && p.severity === 'error') out.push({ index: Number(m[1]), message: p.message });
+  }
+  return out;
+}
+
+// The server's refusal with its first problems, each named as the user sees the element.
+function describeRefusal(error, doc) {
+  if (!(error instanceof ApiError) || !error.problems.length) return error.message;
+  const errors = placeProblems(doc, error.problems).filter((p) => p.severity === 'error');
+  if (!errors.length) return error.message;
+  const shown = errors.slice(0, 3).map((p) => (p.label ? `${p.label}: ${p.message}` : p.message)).join('; ');
+  return `${shown}${errors.length > 3 ? ` (and ${errors.length - 3} more)` : ''}`;
+}
 
 export class Editor {
   constructor(view, notify) {
@@ -13,7 +37,8 @@ export class Editor {
     this.doc = null;
     this.revision = 0;
     this.geometry = null;
-    this.problems = [];
+    this.problems = [];        // the stored arena's
+    this.refusedDemo = [];     // a refused Demo's problems of the placed e-pucks, until they change
     this.tool = 'select';
     this.selection = null;
     this.pending = [];
@@ -30,6 +55,7 @@ export class Editor {
 
   onchange(listener) { this.listeners.push(listener); }
   changed() {
+    this.keepPending();
     this.render();
     for (const l of this.listeners) l(this);
   }
@@ -37,8 +63,34 @@ export class Editor {
   render() {
     if (!this.doc) return;
     const doc = this.drag?.preview ?? this.doc;
-    this.view.render({ doc, geometry: this.geometry, selection: this.selection, problems: this.problems, pending: this.pending,
+    this.view.render({ doc, geometry: this.geometry, selection: this.selection, problems: this.allProblems(), pending: this.pending,
                        preview: this.preview, playback: this.playback, snap: this.snap });
+  }
+
+  // The stored arena's problems, then those of the e-pucks placed but not yet saved.
+  allProblems() {
+    if (!this.doc) return [];
+    const found = placementProblems(this.doc, this.geometry, this.pending);
+    for (const r of this.refusedDemo) if (!found.some((p) => p.index === r.index)) found.push(r);
+    const placed = found.map((p) => ({ severity: 'error', path: `e-puck ${p.index + 1}`, label: `e-puck ${p.index + 1} (placed, not saved)`,
+                                       message: p.message, element: `pending:${p.index}`, at: this.pending[p.index]?.position ?? null }));
+    return [...this.problems, ...placed];
+  }
+
+  keepPending() {
+    if (!this.arenaId) return;
+    try {
+      if (this.pending.length) localStorage.setItem(pendingKey(this.arenaId), JSON.stringify(this.pending));
+      else localStorage.removeItem(pendingKey(this.arenaId));
+    } catch { /* private mode: placed e-pucks are not kept */ }
+  }
+
+  keptPending(arenaId) {
+    try {
+      const kept = JSON.parse(localStorage.getItem(pendingKey(arenaId)) ?? '[]');
+      return Array.isArray(kept) ? kept.filter((r) => Array.isArray(r?.position) && r.position.length === 2 && r.position.every(Number.isFinite))
+                                     .map((r) => ({ position: point(r.position), heading_deg: Number.isFinite(r.heading_deg) ? r.heading_deg : 0 })) : [];
+    } catch { return []; }
   }
 
   adopt(view) {
@@ -56,7 +108,8 @@ export class Editor {
     const view = await api.arena(id);
     this.undoStack = [];
     this.redoStack = [];
-    this.pending = [];
+    this.pending = this.keptPending(id);
+    this.refusedDemo = [];
     this.preview = null;
     this.playback = null;
     this.selection = null;
@@ -101,10 +154,20 @@ export class Editor {
       if (e instanceof ApiError && e.status === 409) return this.merge(edit);
       this.doc = base;
       if (this.selection?.pendingAdd === edit) this.selection = null;
-      if (e instanceof ApiError && e.problems.length) this.problems = placeProblems(next, e.problems);
+      if (edit.collection === 'demonstrations' && edit.before === null) this.refusedDemo = refusedRobots(e, base.demonstrations.length);
       this.dropFromHistory(edit);
-      this.notify(`Not saved: ${e.message}`, 'error');
+      this.notify(`Not saved: ${describeRefusal(e, next)}`, 'error');
+      // The Problems list is the stored arena's: asked for again, not the refused document's.
+      await this.reload();
       this.changed();
+    }
+  }
+
+  async reload() {
+    try {
+      this.adopt(await api.arena(this.arenaId));
+    } catch (e) {
+      this.notify(`The stored arena could not be read again: ${e.message}`, 'error');
     }
   }
 
@@ -170,6 +233,7 @@ export class Editor {
   // A local change (pending e-pucks) that undo and redo know.
   localEdit(apply, revert) {
     const edit = { local: true, apply, revert };
+    this.refusedDemo = [];
     apply();
     this.undoStack.push(edit);
     this.redoStack = [];
@@ -273,7 +337,7 @@ export class Editor {
       edit.after = update(current);
       delete edit.resolve;  // undo and redo replay the values it had
     };
-    this.edit(edit);
+    return this.edit(edit);
   }
 
   remove(selection) {
@@ -297,7 +361,7 @@ export class Editor {
       edit.after = update(structuredClone(doc[field]));
       delete edit.resolve;
     };
-    this.edit(edit);
+    return this.edit(edit);
   }
 
   // "Demo": the placed e-pucks become a demonstration and leave the arena.
@@ -310,6 +374,7 @@ export class Editor {
     const edit = { collection: 'demonstrations', id: null, before: null, after: { name, robots } };
     const kept = this.pending;
     this.pending = [];
+    this.refusedDemo = [];
     this.selection = null;
     const done = this.edit(edit);
     done.then(() => {

@@ -3,6 +3,7 @@
 import { api, withToken } from './api.js';
 import { ArenaView } from './arena_view.js';
 import { DesignPanel } from './design.js';
+import { elementLabel } from './document.js';
 import { Editor } from './editor.js';
 import { fieldsOf, getField, setField, TOOLS } from './elements.js';
 import { Live } from './live.js';
@@ -41,7 +42,9 @@ function notify(text, kind = 'info') {
 
 const view = new ArenaView($('#arena'));
 const editor = new Editor(view, notify);
-let live;
+let live, design;
+const LAST_ARENA = 'studio.last-arena';
+const NO_ARENA = 'Open or create an arena first: New (an empty dodecagon or a preset) or a stored arena, at the top.';
 
 // --- palette and canvas ------------------------------------------------------------------
 
@@ -65,7 +68,8 @@ function setTool(key) {
 function wireCanvas() {
   const svg = $('#arena');
   svg.addEventListener('pointerdown', (e) => {
-    if (!editor.doc || e.button !== 0) return;
+    if (e.button !== 0) return;
+    if (!editor.doc) return notify(NO_ARENA, 'error');
     const p = view.toWorld(e.clientX, e.clientY);
     svg.setPointerCapture(e.pointerId);
     if (editor.tool === 'select') editor.startDrag(p);
@@ -147,7 +151,7 @@ function renderInspector() {
   }
   inspected = key;
   panel.replaceChildren();
-  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : `${s.collection.replace(/s$/, '')} ${s.id}`;
+  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : elementLabel(editor.doc, s.collection, s.id);
   panel.append(create('h3', {}, title));
   for (const [label, property, type, options] of fields) {
     const row = create('label', {}, label);
@@ -163,8 +167,14 @@ function renderInspector() {
     input.value = getField(element, property);
     input.onchange = () => {
       const value = type === 'number' ? Number(input.value) : input.value;
-      if (type === 'number' && !Number.isFinite(value)) return notify(`${label}: a number, please`, 'error');
-      editor.setProperty(s, (current) => setField(current, property, value));
+      if (type === 'number' && (input.value.trim() === '' || !Number.isFinite(value))) {
+        input.value = getField(editor.element(s) ?? element, property);
+        return notify(`${label}: a number, please (it stays ${input.value})`, 'error');
+      }
+      editor.setProperty(s, (current) => setField(current, property, value))?.then(() => {
+        const stored = editor.element(s);
+        if (stored) input.value = getField(stored, property);
+      });
     };
     row.append(input);
     panel.append(row);
@@ -187,6 +197,7 @@ function renderArenaPanel() {
   show('#arena-length', doc.mission.length_s);
   show('#arena-demonstrations-hold', doc.mission.demonstrations_hold ?? 'throughout');
   show('#arena-shape', shapeName(doc.shape));
+  show('#build-name', buildName(doc));
   $('#revision').textContent = `arena ${editor.arenaId}, revision ${editor.revision}`;
   const option = [...$('#arena-list').options].find((o) => Number(o.value) === editor.arenaId);
   if (option) option.textContent = `${editor.arenaId}: ${doc.mission.name} (rev ${editor.revision})`;
@@ -206,8 +217,14 @@ function wireArenaPanel(info) {
   };
   const inputs = { length_s: 'length', demonstrations_hold: 'demonstrations-hold' };
   const mission = (key, parse) => () => {
-    const value = parse($(`#arena-${inputs[key] ?? key}`).value);
-    editor.changeField('mission', (current) => ({ ...current, [key]: value }));
+    const input = $(`#arena-${inputs[key] ?? key}`);
+    if (parse === Number && input.value.trim() === '') {
+      input.value = editor.doc.mission[key];
+      return notify(`${input.closest('label').firstChild.textContent.trim()}: a number, please (it stays ${input.value})`, 'error');
+    }
+    const value = parse(input.value);
+    // Once answered, the field shows what is stored: the value, or the old one if it was refused.
+    editor.changeField('mission', (current) => ({ ...current, [key]: value })).then(() => { input.value = editor.doc.mission[key]; });
   };
   $('#arena-name').onchange = mission('name', String);
   $('#arena-objective').onchange = mission('objective', String);
@@ -220,7 +237,8 @@ function renderDemonstrations() {
   const list = $('#demos');
   list.replaceChildren();
   if (!editor.doc) return;
-  $('#pending-count').textContent = `${editor.pending.length} e-puck(s) placed`;
+  const n = editor.pending.length;
+  $('#pending-count').textContent = n ? `${n} e-puck${n === 1 ? '' : 's'} placed, not saved yet: press Demo` : 'No e-puck placed (E-puck tool)';
   editor.doc.demonstrations.forEach((d, k) => {
     const item = create('li');
     item.dataset.id = d.id;
@@ -242,8 +260,9 @@ function renderDemonstrations() {
 function renderProblems() {
   const list = $('#problems');
   list.replaceChildren();
-  for (const p of editor.problems) {
-    const item = create('li', { className: p.severity }, `${p.label ?? p.path}: ${p.message}`);
+  const problems = editor.allProblems();
+  for (const p of problems) {
+    const item = create('li', { className: p.severity }, p.label ? `${p.label}: ${p.message}` : p.message);
     if (p.element) {
       item.tabIndex = 0;
       item.onclick = () => {
@@ -253,13 +272,15 @@ function renderProblems() {
     }
     list.append(item);
   }
-  if (!editor.problems.length) list.append(create('li', { className: 'ok' }, 'No problems.'));
+  if (!problems.length) list.append(create('li', { className: 'ok' }, editor.doc ? 'No problems.' : 'No arena open.'));
 }
 
 // --- arenas: open, new, import, build ------------------------------------------------------
 
+let storedArenas = [];
 async function refreshArenaList(selected) {
   const { arenas } = await api.arenas();
+  storedArenas = arenas;
   const select = $('#arena-list');
   select.replaceChildren(new Option('open an arena...', ''));
   for (const a of arenas) select.add(new Option(`${a.id}: ${a.name} (rev ${a.revision})`, a.id));
@@ -271,8 +292,51 @@ async function openArena(id) {
   await editor.open(id);
   live.subscribe(`arena:${id}`, (m) => editor.remoteChange(m).catch((e) => notify(e.message, 'error')));
   history.replaceState(null, '', `#arena=${id}`);
-  if (!$('#build-name').value) $('#build-name').value = editor.doc.mission.name.replace(/[^A-Za-z0-9_.-]+/g, '_');
+  try { localStorage.setItem(LAST_ARENA, String(id)); } catch { /* private mode: not remembered */ }
+  $('#welcome').hidden = true;
+  $('#build-name').value = buildName(editor.doc);
   await refreshArenaList(id);
+  await design.openArena(id);
+}
+
+// A preset, or an empty dodecagon with a name of its own ("new arena 3"), not "untitled".
+function newArenaBody(presetKey) {
+  if (presetKey) return { preset: presetKey };
+  const taken = new Set(storedArenas.map((a) => a.name));
+  let n = storedArenas.length + 1;
+  while (taken.has(`new arena ${n}`)) n++;
+  return { name: `new arena ${n}` };
+}
+
+// The Build name follows the mission's name until the user types one of their own.
+let buildNameTyped = false;
+const buildName = (doc) => (buildNameTyped ? $('#build-name').value : doc.mission.name.replace(/[^A-Za-z0-9_.-]+/g, '_'));
+
+// The first screen: what to do when no arena is open.
+function showWelcome(presets, arenas) {
+  const choices = $('#welcome-choices');
+  choices.replaceChildren();
+  const start = async (body, label) => {
+    try {
+      const arena = await api.createArena(body);
+      await openArena(arena.id);
+      notify(`Created arena ${arena.id} (${label}).`);
+    } catch (e) { notify(e.message, 'error'); }
+  };
+  const button = (text, onclick) => { const b = create('button', { type: 'button' }, text); b.onclick = onclick; choices.append(b); };
+  button('New empty arena (dodecagon)', () => start(newArenaBody(''), 'empty dodecagon'));
+  for (const p of presets) button(p.title, () => start({ preset: p.key }, p.key.toUpperCase()));
+  const stored = $('#welcome-arenas');
+  stored.replaceChildren();
+  for (const a of arenas.slice(0, 8)) {
+    const item = create('li');
+    const open = create('button', { type: 'button' }, `${a.name} (arena ${a.id}, revision ${a.revision})`);
+    open.onclick = () => openArena(a.id).catch((e) => notify(e.message, 'error'));
+    item.append(open);
+    stored.append(item);
+  }
+  $('#welcome-stored').hidden = !arenas.length;
+  $('#welcome').hidden = false;
 }
 
 function wireFiles(presets) {
@@ -281,7 +345,7 @@ function wireFiles(presets) {
   for (const p of presets) preset.add(new Option(`${p.key.toUpperCase()}: ${p.title}`, p.key));
   $('#new-arena').onclick = async () => {
     try {
-      const arena = await api.createArena(preset.value ? { preset: preset.value } : {});
+      const arena = await api.createArena(newArenaBody(preset.value));
       await openArena(arena.id);
       notify(`Created arena ${arena.id}.`);
     } catch (e) { notify(e.message, 'error'); }
@@ -314,13 +378,29 @@ function wireFiles(presets) {
       notify(`Built ${saved.name}.argos (revision ${saved.revision}, ${editor.doc.demonstrations.length} demonstrations): downloaded and stored on the server.`);
     } catch (e) { notify(e.message, 'error'); }
   };
+  $('#build-name').addEventListener('input', () => { buildNameTyped = $('#build-name').value.trim() !== ''; });
   $('#demo').onclick = () => {
+    if (!editor.doc) return notify(NO_ARENA, 'error');
     const saved = editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
     if (saved) $('#demo-name').value = '';
   };
   $('#undo').onclick = () => editor.undo();
   $('#redo').onclick = () => editor.redo();
   $('#snap').onchange = (e) => { editor.snap = Number(e.target.value); editor.render(); };
+}
+
+// Pictures of the panel open twice as large over the page, on white (data-large: the larger one).
+function wireEnlarging() {
+  const dialog = $('#picture-dialog');
+  for (const e of document.querySelectorAll('.enlarge'))
+    e.addEventListener('click', (event) => {
+      if (!e.dataset.large) return;
+      event.preventDefault();
+      $('#picture-large').src = e.dataset.large;
+      $('#picture-large').alt = e.alt ?? e.textContent;
+      dialog.showModal();
+    });
+  dialog.addEventListener('click', (event) => { if (event.target === dialog) dialog.close(); });
 }
 
 // --- start ----------------------------------------------------------------------------------
@@ -335,15 +415,17 @@ async function start() {
   wireKeyboard();
   wireArenaPanel(info);
   wireFiles(presets);
-  const design = new DesignPanel({
+  design = new DesignPanel({
     method: $('#design-method'), budget: $('#design-budget'), iterations: $('#design-iterations'), seed: $('#design-seed'),
     protocol: $('#design-protocol'), featuresOver: $('#design-features-over'), axis: $('#tplot-axis'),
     rewardToggle: $('#reward-toggle'), rewardMap: $('#reward-map'), rewardIteration: $('#reward-iteration'),
     length: $('#design-length'), test: $('#design-test'), evaluate: $('#design-evaluate'), start: $('#design-start'), cancel: $('#design-cancel'), resume: $('#design-resume'), status: $('#design-status'),
     progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'), fsmOriginal: $('#best-fsm-original'),
-    simulate: $('#simulate-best'), playback: $('#playback'),
+    simulate: $('#simulate-best'), playback: $('#playback'), jobs: $('#jobs'), copy: $('#copy-design'), argos: $('#best-argos'),
+    budgetLabel: $('#design-budget-label'), rewardDemo: $('#reward-demo'),
   }, editor, live, notify);
   $('#design-method').onchange = () => design.update();
+  wireEnlarging();
   editor.onchange(() => {
     renderInspector();
     renderArenaPanel();
@@ -354,8 +436,14 @@ async function start() {
     $('#redo').disabled = !editor.redoStack.length;
   });
   await refreshArenaList();
-  const wanted = /arena=(\d+)/.exec(location.hash);
-  if (wanted) await openArena(Number(wanted[1]));
+  // The arena the address names, else the last one opened here, else the first screen.
+  const { arenas } = await api.arenas();
+  const wanted = Number(/arena=(\d+)/.exec(location.hash)?.[1] ?? localStorage.getItem(LAST_ARENA) ?? 0);
+  if (wanted && arenas.some((a) => a.id === wanted)) await openArena(wanted);
+  else {
+    showWelcome(presets, arenas);
+    if (/arena=\d+/.test(location.hash)) notify(`There is no arena ${wanted} in this studio's store: start a new one or open another.`, 'error');
+  }
   document.body.dataset.ready = 'true';
 }
 
