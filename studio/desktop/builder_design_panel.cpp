@@ -68,7 +68,8 @@ void BuilderUi::design_panel() {
   ImGui::TextWrapped("best: %s", state.best.c_str());
   if (!fonts_) return;
   std::string title;
-  const auto pfsm = shown_pfsm(state, &title);
+  std::vector<int> numbers;
+  const auto pfsm = shown_pfsm(state, &title, &numbers);
   if (!pfsm) return;
   const DesignViews::Snapshot views = views_.snapshot();
   const control::PfsmUsage* usage = views.usage && views.usage_of == write_fsm_config(*pfsm) ? &*views.usage : nullptr;
@@ -76,13 +77,13 @@ void BuilderUi::design_panel() {
   // The PFSM diagram of the picture renderer, drawn into this window.
   const float width = ImGui::GetContentRegionAvail().x;
   draw_here(ImGui::GetCursorScreenPos(), width, width * 0.75f,
-            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *pfsm, title, usage); });
+            [&](render::Canvas& canvas) { render::draw_pfsm_diagram(canvas, *pfsm, title, usage, numbers); });
   if (!state.running) design_views(state, views);
 }
 
 // The best PFSM as the panel shows it: simplified for the arena it was designed in (what can
 // play a part there) unless the design as raced is asked for; nullopt for EvoStick weights.
-std::optional<control::PfsmDescription> BuilderUi::shown_pfsm(const DesignRunner::Snapshot& state, std::string* title) {
+std::optional<control::PfsmDescription> BuilderUi::shown_pfsm(const DesignRunner::Snapshot& state, std::string* title, std::vector<int>* numbers) {
   const auto parsed = parse_fsm_config(state.best);
   if (!parsed.pfsm) return std::nullopt;
   control::PfsmDescription pfsm = *parsed.pfsm;
@@ -91,6 +92,7 @@ std::optional<control::PfsmDescription> BuilderUi::shown_pfsm(const DesignRunner
   if (simplified.removed.empty()) return pfsm;
   if (title) ImGui::Checkbox("as designed (not simplified for the arena)", &show_designed_pfsm_);
   if (show_designed_pfsm_) return pfsm;
+  if (numbers) *numbers = simplified.original_states;
   if (title)
     *title += ", simplified for the arena (" + std::to_string(pfsm.states.size() - simplified.pfsm.states.size()) + " states and " +
               std::to_string(control::transition_count(pfsm) - control::transition_count(simplified.pfsm)) + " transitions fewer)";

@@ -80,7 +80,8 @@ class BuilderUi {
   void keyboard();
   void design_panel();
   void design_curve(const DesignRunner::Snapshot& state);
-  std::optional<control::PfsmDescription> shown_pfsm(const DesignRunner::Snapshot& state, std::string* title);
+  // `numbers`, when given, gets each shown state's number in the PFSM as designed.
+  std::optional<control::PfsmDescription> shown_pfsm(const DesignRunner::Snapshot& state, std::string* title, std::vector<int>* numbers = nullptr);
   void design_views(const DesignRunner::Snapshot& state, const DesignViews::Snapshot& views);
   void reward_overlay(ImDrawList& draw);
   void draw_here(ImVec2 at, float width, float height, const std::function<void(render::Canvas&)>& draw_picture);
