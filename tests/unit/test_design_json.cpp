@@ -130,13 +130,22 @@ TEST_CASE("an incremental result keeps its restarts, and one written before they
   CHECK(error == "/restarts: expected a count");
 }
 
-TEST_CASE("a result made with a retired setting reads, names it, and says which studio resumes it") {
+namespace {
+
+// A one-iteration result of the protocol, as written.
+nlohmann::json one_iteration_result(design::DemoChoProtocol protocol) {
   design::DemoChoSettings s;
-  s.protocol = design::DemoChoProtocol::Incremental;
+  s.protocol = protocol;
   design::DemoChoResult r;
   r.events = {event(0, 0.5, std::nullopt, {0.25})};
   r.best_design = r.events[0].best_design;
-  auto doc = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  return nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+}
+
+}  // namespace
+
+TEST_CASE("a result made with a retired setting reads, names it, and says which studio resumes it") {
+  auto doc = one_iteration_result(design::DemoChoProtocol::Incremental);
   doc["version"] = 1;
   // The retired settings at their kept values are no retired setting.
   doc["warm_start"] = "continue";
@@ -168,12 +177,7 @@ TEST_CASE("a result made with a retired setting reads, names it, and says which 
 }
 
 TEST_CASE("an incremental result without best_by took the lowest-t design: it reads, and its resume names the studio that ran that") {
-  design::DemoChoSettings s;
-  s.protocol = design::DemoChoProtocol::Incremental;
-  design::DemoChoResult r;
-  r.events = {event(0, 0.5, std::nullopt, {0.25})};
-  r.best_design = r.events[0].best_design;
-  auto doc = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  auto doc = one_iteration_result(design::DemoChoProtocol::Incremental);
   CHECK(doc["best_by"] == std::string(design::kBestBy));
   doc.erase("best_by");
   std::string error;
@@ -192,8 +196,7 @@ TEST_CASE("an incremental result without best_by took the lowest-t design: it re
   CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
   CHECK(error == "/best_by: expected \"t-or-closer\"");
   // The thesis's loop takes the lowest-t design, as it always did: nothing is retired.
-  s.protocol = design::DemoChoProtocol::Thesis;
-  auto thesis = nlohmann::json::parse(write_demo_cho_json(r, s, {"AAC", "AAC", 1, 1.0, std::nullopt, "0123456789abcdef"}));
+  const auto thesis = one_iteration_result(design::DemoChoProtocol::Thesis);
   CHECK_FALSE(thesis.contains("best_by"));
   file = read_demo_cho_json(thesis.dump(), error);
   REQUIRE_MESSAGE(file, error);

@@ -1,23 +1,15 @@
 // The first screen says what to do; the page comes back as it was left: the last arena, the
 // e-pucks placed but not saved, the design form.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { clickAt, openBrowser, openStudio, startServer } from './harness.mjs';
+import { test } from 'node:test';
+import { clickAt, openStudio, withStudio } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await openBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const studio = withStudio();
 
 const artifacts = process.env.ARTIFACTS ?? '/tmp';
 
 test('a first visit shows what to do; Demo with no arena says so; a preset opens from the first screen', async () => {
-  const page = await openStudio(browser, server);
+  const page = await openStudio(studio.browser, studio.server);
   assert.equal(await page.isVisible('#welcome'), true);
   assert.match(await page.textContent('#welcome'), /Start from an empty arena or from one of the thesis's missions/);
   assert.equal(await page.isVisible('#arena'), false);
@@ -34,7 +26,7 @@ test('a first visit shows what to do; Demo with no arena says so; a preset opens
 });
 
 test('a reload reopens the last arena with its placed e-pucks and the design form as they were', async () => {
-  const page = await openStudio(browser, server);
+  const page = await openStudio(studio.browser, studio.server);
   await page.click('#welcome-choices button:has-text("empty")');
   await page.waitForSelector('#arena .floor');
   const id = Number(/arena=(\d+)/.exec(page.url())[1]);
@@ -70,7 +62,7 @@ test('a reload reopens the last arena with its placed e-pucks and the design for
 });
 
 test('an address naming an arena the store does not have shows the first screen and says so', async () => {
-  const page = await openStudio(browser, server, 999);
+  const page = await openStudio(studio.browser, studio.server, 999);
   assert.equal(await page.isVisible('#welcome'), true);
   await page.waitForFunction(() => /There is no arena 999/.test(document.querySelector('#toast').textContent));
   assert.deepEqual(page.errors, []);

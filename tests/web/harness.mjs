@@ -1,5 +1,6 @@
 // What the browser tests need: a real `studio serve` on port 0 with its own store, Debian's
 // chromium through playwright-core, and helpers that click at arena coordinates (metres).
+import { after, before } from 'node:test';
 import { chromium } from 'playwright-core';
 import { startStudio } from '../support/studio_server.mjs';
 
@@ -16,6 +17,20 @@ export async function startServer(extra = []) {
     },
     stop: () => server.stop(),
   };
+}
+
+// A server and a browser for the tests of one file: started before them, stopped after.
+export function withStudio() {
+  const studio = {};
+  before(async () => {
+    studio.server = await startServer();
+    studio.browser = await openBrowser();
+  });
+  after(async () => {
+    await studio.browser?.close();
+    await studio.server?.stop();
+  });
+  return studio;
 }
 
 export async function openBrowser() {

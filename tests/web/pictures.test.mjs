@@ -2,26 +2,18 @@
 // pictures fit the panel and open large; the reward map goes over any demonstration; the t-plot
 // marks the point clicked. Screenshots at 1280 x 800 and 1920 x 1080, with no console error.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { openBrowser, openStudio, startServer } from './harness.mjs';
+import { test } from 'node:test';
+import { openStudio, withStudio } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await openBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const studio = withStudio();
 
 const artifacts = process.env.ARTIFACTS ?? '/tmp';
 const BEHAVIOURS = ['exploration', 'stop', 'phototaxis', 'anti-phototaxis', 'attraction', 'repulsion'];
 
 async function finishedJob(arenaId) {
-  const job = (await server.rest('POST', '/jobs', { method: 'demo-cho', arena_id: arenaId, budget: 60, iterations: 2, length_s: 10, seed: 2, protocol: 'thesis' })).body;
+  const job = (await studio.server.rest('POST', '/jobs', { method: 'demo-cho', arena_id: arenaId, budget: 60, iterations: 2, length_s: 10, seed: 2, protocol: 'thesis' })).body;
   for (let k = 0; k < 1200; ++k) {
-    const now = (await server.rest('GET', `/jobs/${job.id}`)).body;
+    const now = (await studio.server.rest('GET', `/jobs/${job.id}`)).body;
     if (now.status === 'finished') return now;
     assert.ok(['queued', 'running'].includes(now.status), now.error);
     await new Promise((r) => setTimeout(r, 100));
@@ -31,9 +23,9 @@ async function finishedJob(arenaId) {
 
 for (const [width, height] of [[1280, 800], [1920, 1080]]) {
   test(`at ${width} x ${height}: the playback's key names states as the PFSM does, pictures open large, the reward map goes over any demonstration`, async () => {
-    const { id } = (await server.rest('POST', '/arenas', { preset: 'aac' })).body;
+    const { id } = (await studio.server.rest('POST', '/arenas', { preset: 'aac' })).body;
     const job = await finishedJob(id);
-    const page = await openStudio(browser, server, id);
+    const page = await openStudio(studio.browser, studio.server, id);
     const consoleErrors = [];
     page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     await page.setViewportSize({ width, height });

@@ -1,26 +1,18 @@
 // Problems are the stored arena's, recomputed after every accepted or refused edit; each names
 // the element as the lists do and marks it; placed e-pucks are checked as they are placed.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { clickAt, dragFrom, openBrowser, openStudio, serverArena, startServer } from './harness.mjs';
+import { test } from 'node:test';
+import { clickAt, dragFrom, openStudio, serverArena, withStudio } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await openBrowser();
-});
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+const studio = withStudio();
 
-const newArena = async (body = {}) => (await server.rest('POST', '/arenas', body)).body;
+const newArena = async (body = {}) => (await studio.server.rest('POST', '/arenas', body)).body;
 const problems = (page) => page.locator('#problems li').allTextContents();
 const noProblems = (page) => page.waitForFunction(() => document.querySelector('#problems').textContent === 'No problems.');
 
 test('a refused edit leaves Problems as the stored arena has them: robots -3, a negative diameter, a patch dragged out and back', async () => {
   const { id } = await newArena({ preset: 'aac' });
-  const page = await openStudio(browser, server, id);
+  const page = await openStudio(studio.browser, studio.server, id);
   await page.click('summary:has-text("Arena")');
   await page.fill('#arena-robots', '-3');
   await page.press('#arena-robots', 'Enter');
@@ -44,12 +36,12 @@ test('a refused edit leaves Problems as the stored arena has them: robots -3, a 
   await page.press('#inspector input[name="diameter"]', 'Enter');
   await page.waitForFunction(() => /diameter \(m\): a number, please/.test(document.querySelector('#toast').textContent));
 
-  const before = (await server.rest('GET', `/arenas/${id}`)).body.revision;
+  const before = (await studio.server.rest('GET', `/arenas/${id}`)).body.revision;
   await dragFrom(page, [0, 0.6], [1.5, 1.5]);  // out of the walls: refused
   await page.waitForFunction(() => /Not saved/.test(document.querySelector('#toast').textContent));
   await noProblems(page);
   await dragFrom(page, [0, 0.6], [0.2, 0.5]);
-  await serverArena(server, id, (a) => a.revision > before && a.arena.patches[0].center[0] === 0.2);
+  await serverArena(studio.server, id, (a) => a.revision > before && a.arena.patches[0].center[0] === 0.2);
   await noProblems(page);
   assert.deepEqual(page.errors, []);
   await page.context().close();
@@ -57,7 +49,7 @@ test('a refused edit leaves Problems as the stored arena has them: robots -3, a 
 
 test('e-pucks outside the walls, on an obstacle and on each other are flagged as they are placed; a refused Demo names each one', async () => {
   const { id } = await newArena({ preset: 'sac' });
-  const page = await openStudio(browser, server, id);
+  const page = await openStudio(studio.browser, studio.server, id);
   await page.click('#palette button[data-tool="epuck"]');
   await clickAt(page, 0.3, -0.8);   // e-puck 1: fine
   await clickAt(page, 1.45, 0.6);   // e-puck 2: outside the walls
@@ -81,10 +73,10 @@ test('e-pucks outside the walls, on an obstacle and on each other are flagged as
   // The e-pucks stay placed, still marked; the stored arena is unchanged.
   assert.equal(await page.locator('#arena .epuck.pending').count(), 4);
   assert.equal(await page.locator('#arena .epuck.pending.problem').count(), 3);
-  assert.equal((await server.rest('GET', `/arenas/${id}`)).body.arena.demonstrations.length, 5);
+  assert.equal((await studio.server.rest('GET', `/arenas/${id}`)).body.arena.demonstrations.length, 5);
   // A problem of a stored demonstration names it by its place in the list.
-  const arena = (await server.rest('GET', `/arenas/${id}`)).body;
-  await server.rest('PUT', `/arenas/${id}`, { ...arena.arena, mission: { ...arena.arena.mission, robots: 19 } }, { 'If-Match': `"${arena.revision}"` });
+  const arena = (await studio.server.rest('GET', `/arenas/${id}`)).body;
+  await studio.server.rest('PUT', `/arenas/${id}`, { ...arena.arena, mission: { ...arena.arena.mission, robots: 19 } }, { 'If-Match': `"${arena.revision}"` });
   await page.waitForFunction(() => /demonstration 1 \("packed at the back of the shelter"\): the demonstration places 20 robots/.test(document.querySelector('#problems').textContent));
   assert.doesNotMatch((await problems(page)).join('\n'), /demonstration [67]\b/);
   assert.deepEqual(page.errors, []);
@@ -93,7 +85,7 @@ test('e-pucks outside the walls, on an obstacle and on each other are flagged as
 
 test('the Element panel and the refusals use the words of the lists: patch 1, light 1, Objective-Cho', async () => {
   const { id } = await newArena();
-  const page = await openStudio(browser, server, id);
+  const page = await openStudio(studio.browser, studio.server, id);
   await page.click('#palette button[data-tool="light"]');
   await clickAt(page, 0, 0.5);
   await page.waitForFunction(() => document.querySelector('#inspector h3')?.textContent === 'light 1');

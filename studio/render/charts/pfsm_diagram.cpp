@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "studio/render/charts/pfsm_layout.hpp"
+#include "studio/render/charts/vec_math.hpp"
 #include "studio/render/palette.hpp"
 
 namespace sms::render {
@@ -22,14 +23,7 @@ std::string number(double v) {
   return text;
 }
 
-ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
-ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
-ImVec2 operator*(ImVec2 a, float s) { return {a.x * s, a.y * s}; }
-float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-ImVec2 unit(ImVec2 a) {
-  const float l = length(a);
-  return l > 0 ? a * (1.0f / l) : ImVec2(1, 0);
-}
+using namespace vec_math;
 
 void arrow(ImDrawList& draw, ImVec2 from, ImVec2 to, ImU32 colour, float thickness) {
   const ImVec2 d = unit(to - from), n(-d.y, d.x);

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "studio/render/charts/pfsm_diagram.hpp"
+#include "studio/render/charts/vec_math.hpp"
 #include "studio/render/text_fit.hpp"
 
 namespace sms::render {
@@ -14,14 +15,7 @@ namespace {
 
 using control::Condition;
 
-ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
-ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
-ImVec2 operator*(ImVec2 a, float s) { return {a.x * s, a.y * s}; }
-float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-ImVec2 unit(ImVec2 a) {
-  const float l = length(a);
-  return l > 0 ? a * (1.0f / l) : ImVec2(1, 0);
-}
+using namespace vec_math;
 
 ImVec2 text_size(ImFont* font, const std::string& text) { return font->CalcTextSizeA(font->FontSize, 1e9f, 0, text.c_str()); }
 
