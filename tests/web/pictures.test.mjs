@@ -69,3 +69,38 @@ for (const [width, height] of [[1280, 800], [1920, 1080]]) {
     await page.context().close();
   });
 }
+
+test('no select menu cuts its choice, the rulers keep clear of each other, a preview shows on the black disc', async () => {
+  const { id } = (await studio.server.rest('POST', '/arenas', { preset: 'aac' })).body;
+  const page = await openStudio(studio.browser, studio.server, id);
+  await page.click('summary:has-text("Arena")');
+  await page.selectOption('#arena-demonstrations-hold', 'throughout');
+  // Each menu of the side panel is wide enough for its longest choice (the arrow takes about 20 px).
+  const cut = await page.evaluate(() => {
+    const ctx = document.createElement('canvas').getContext('2d');
+    return [...document.querySelectorAll('aside select')].filter((s) => !s.hidden).flatMap((s) => {
+      const style = getComputedStyle(s);
+      ctx.font = `${style.fontSize} ${style.fontFamily}`;
+      const room = s.clientWidth - 20;
+      return [...s.options].filter((o) => ctx.measureText(o.textContent).width > room).map((o) => `${s.id}: "${o.textContent}"`);
+    });
+  });
+  assert.deepEqual(cut, []);
+  const overlaps = await page.evaluate(() => {
+    const boxes = [...document.querySelectorAll('#arena .ruler text')].map((t) => [t.textContent, t.getBoundingClientRect()]);
+    const out = [];
+    for (let a = 0; a < boxes.length; a++)
+      for (let b = a + 1; b < boxes.length; b++) {
+        const [p, q] = [boxes[a][1], boxes[b][1]];
+        if (p.left < q.right && q.left < p.right && p.top < q.bottom && q.top < p.bottom) out.push(`${boxes[a][0]} on ${boxes[b][0]}`);
+      }
+    return out;
+  });
+  assert.deepEqual(overlaps, []);
+  await page.click('#demos li:first-child button:has-text("Preview")');
+  const fill = await page.locator('#arena .epuck.preview circle').first().evaluate((c) => getComputedStyle(c).fill);
+  const [r, g, b] = fill.match(/\d+/g).map(Number);
+  assert.ok(0.2126 * r + 0.7152 * g + 0.0722 * b > 120, `a preview robot is ${fill}, too dark for the black disc`);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
