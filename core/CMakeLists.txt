@@ -67,6 +67,7 @@ add_library(sms_core STATIC
   design/demo_cho_features.cpp
   design/demo_cho_result.cpp
   design/demo_cho_settings.cpp
+  design/demo_cho_best.cpp
   design/demo_cho_stop.cpp
   design/retired_settings.cpp
   design/experiment.cpp

@@ -27,6 +27,7 @@ add_executable(unit_tests
   unit/test_irace.cpp
   unit/test_run_cache.cpp
   unit/test_design.cpp
+  unit/test_demo_cho_best.cpp
   unit/test_experiment.cpp
   unit/test_design_json.cpp
   unit/test_min_norm_point.cpp

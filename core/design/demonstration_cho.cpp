@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/design/chocolate_grammar.hpp"
+#include "core/design/demo_cho_best.hpp"
 #include "core/design/irace.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/exec/caching_evaluator.hpp"
@@ -44,6 +45,7 @@ class Loop {
     expert_ = mean_features(demonstration_features(map_, arena));
     planned_ = s_.iterations * iteration_plan() + s_.feature_runs;
     if (incremental()) start_incremental(cache);
+    best_ = BestDesignRule(incremental(), epsilon_);
   }
 
   // `check_only`: stop as soon as `earlier` is taken back (the incremental protocol replays it).
@@ -123,31 +125,22 @@ class Loop {
     return end;
   }
 
-  // Whether PFSM_i with this t becomes the lowest-t design: a lower t, and, for a design of a
-  // new line against an earlier line's, one lower by more than epsilon. A fresh race's design
-  // that is only within the demonstrations' uncertainty of a best design a long race refined
-  // is not told from it by t (a CFA design at 0.2316 against 0.2403 scored 62.9 against 226.2,
-  // docs/design.md, "Restarts").
-  bool lowers_t(int i, double t) const {
-    if (lowest_t_ < 0) return true;
-    if (!(t < ts_[static_cast<std::size_t>(lowest_t_)])) return false;
-    const bool across_lines = restarts_made_ > 0 && i > line_start_ && lowest_t_ <= line_start_;
-    return !across_lines || t < ts_[static_cast<std::size_t>(lowest_t_)] - epsilon_;
-  }
+  // A design of a new line against an earlier line's lowest-t design lowers t only by more
+  // than epsilon: a fresh race's design that is only within the demonstrations' uncertainty of
+  // a best design a long race refined is not told from it by t (a CFA design at 0.2316 against
+  // 0.2403 scored 62.9 against 226.2, docs/design.md, "Restarts").
+  bool cross_line(int i) const { return restarts_made_ > 0 && i > line_start_ && best_.lowest_t() <= line_start_; }
 
-  // The best design. The thesis's loop takes the lowest-t one. t is the distance from the
-  // demonstrations to the hull of every design's features, so a design can lower it as a
-  // corner of that hull while its own features lie far off (on SAC at 60 s, a design at t 4.12
-  // and 4.28 from the demonstrations scored 84 where one 4.15 away scored 996; docs/design.md,
-  // "The best design"). The incremental protocol takes the design closest to the
-  // demonstrations on its own instead, when it is closer than the lowest-t one by more than
-  // epsilon, the demonstrations' own uncertainty.
-  int best_index() const {
-    if (!incremental()) return lowest_t_;
-    int closest = lowest_t_;
-    for (std::size_t k = 0; k < distances_.size(); ++k)
-      if (distances_[k] < distances_[static_cast<std::size_t>(closest)]) closest = static_cast<int>(k);
-    return distances_[static_cast<std::size_t>(closest)] < distances_[static_cast<std::size_t>(lowest_t_)] - epsilon_ ? closest : lowest_t_;
+  // PFSM_i is measured: its t and its own distance join the best-design rule; true when it
+  // changes the best design.
+  bool judge(int i, double t, DemoChoResult& result) {
+    best_.add(t, (expert_ - generated_.back()).norm(), cross_line(i));
+    const int best = best_.best();
+    if (best == best_iteration_) return false;
+    best_iteration_ = best;
+    result.best_design = generated_designs_[static_cast<std::size_t>(best)];
+    result.best_t = best_.t_of(best);
+    return true;
   }
 
   // PFSM_i joins the designs: its features, the new margin, the best design so far, the event.
@@ -161,16 +154,7 @@ class Loop {
     event.w_norm = margin.w.norm();
     event.design = design;
     note_progress(i, margin.t, result.best_design.empty());
-    if (lowers_t(i, margin.t)) lowest_t_ = i;
-    ts_.push_back(margin.t);
-    distances_.push_back((expert_ - generated_.back()).norm());
-    const int best = best_index();
-    if (best != best_iteration_) {
-      best_iteration_ = best;
-      result.best_design = generated_designs_[static_cast<std::size_t>(best)];
-      result.best_t = ts_[static_cast<std::size_t>(best)];
-      if (s_.objective_direction) result.best_true_score = true_score(result.best_design);
-    }
+    if (judge(i, margin.t, result) && s_.objective_direction) result.best_true_score = true_score(result.best_design);
     event.best_design = result.best_design;
     event.best_t = result.best_t;
     event.best_true_score = result.best_true_score;
@@ -277,15 +261,7 @@ class Loop {
       refuse(which + "'s t (" + std::to_string(e.t) + ") does not follow from its features and this arena's demonstrations (" +
              std::to_string(margin.t) + "): it was made on another arena or with other features");
     note_progress(static_cast<int>(k), margin.t, result.best_design.empty());
-    if (lowers_t(static_cast<int>(k), margin.t)) lowest_t_ = static_cast<int>(k);
-    ts_.push_back(margin.t);
-    distances_.push_back((expert_ - generated_.back()).norm());
-    if (best_index() != best_iteration_) {
-      best_iteration_ = best_index();
-      result.best_design = e.design;
-      result.best_t = margin.t;
-      result.best_true_score = e.best_true_score;
-    }
+    if (judge(static_cast<int>(k), margin.t, result)) result.best_true_score = e.best_true_score;
     if (e.best_design != result.best_design) refuse(which + "'s best design is not the lowest-t design so far");
     result.events.push_back(e);
     return margin;
@@ -436,10 +412,8 @@ class Loop {
   int restarts_made_ = 0;      // the new lines started so far (DemoChoSettings::restarts)
   bool restart_next_ = false;  // the next race starts a new line: uniform samples alone
   int line_start_ = 0;         // the last iteration before the latest restart's line
-  int lowest_t_ = -1;          // the iteration of the lowest-t design so far (lowers_t)
-  int best_iteration_ = -1;    // the iteration of the best design so far (best_index)
-  std::vector<double> ts_;         // each iteration's t
-  std::vector<double> distances_;  // each design's own distance to the demonstrations' features
+  BestDesignRule best_{false, 0};  // set with the protocol and epsilon (start)
+  int best_iteration_ = -1;        // the iteration of the best design so far
   long spent_ = 0;         // the simulations of the iterations so far (not of one cut short)
   exec::RunCounts iteration_counts_;
   // The incremental protocol's state.

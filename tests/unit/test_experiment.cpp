@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/design/experiment.hpp"
+#include "core/design/retired_settings.hpp"
 #include "core/design/held_out.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/experiment_files.hpp"
@@ -404,7 +405,8 @@ TEST_CASE("an experiment.json of version 1 reads its demo-cho designs as the the
   const auto protocols = read_experiment_json(
       test::read_file(test::source_dir() / "docs/results/reduced-experiment-protocols/aac/experiment.json"), error);
   REQUIRE_MESSAGE(protocols, error);
-  CHECK(protocols->retired.empty());
+  // Its incremental designs took the lowest-t design, as the studio then did.
+  CHECK(design::describe(protocols->retired) == "the best design by t alone");
   CHECK(protocols->settings.restarts == 0);
 }
 
