@@ -1404,7 +1404,7 @@ components:
         protocol: {type: string, enum: [incremental, thesis], default: incremental}
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3, description: "The incremental protocol ends after this many iterations in a row with no lower t (0: never)."}
         restarts: {type: integer, minimum: 0, maximum: 10000, default: 1, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
-        epsilon: {type: number, minimum: 0, description: "Absent: the demonstrations' standard error."}
+        epsilon: {type: number, minimum: 0, description: "The incremental protocol ends at t <= epsilon, and a design closer to the demonstrations than the lowest-t one by more than epsilon is its best. Absent: the demonstrations' standard error."}
     JobSettings:
       type: object
       description: The settings the job runs with (those of its method).

@@ -443,7 +443,8 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(design::demo_cho_protocol_names()))
       ->capture_default_str();
   cmd->add_option("--epsilon", o->epsilon,
-                  "demo-cho incremental: end when t <= epsilon (default: the demonstrations' standard error)")
+                  "demo-cho incremental: end when t <= epsilon; a design closer to the demonstrations than the lowest-t one by more than "
+                  "epsilon is the best (default: the demonstrations' standard error)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--patience", o->patience, "demo-cho incremental: end after this many iterations with no lower t (0: never)")
       ->check(CLI::Range(0, 10000))
