@@ -155,11 +155,13 @@ export class Editor {
       this.doc = base;
       if (this.selection?.pendingAdd === edit) this.selection = null;
       if (edit.collection === 'demonstrations' && edit.before === null) this.refusedDemo = refusedRobots(e, base.demonstrations.length);
+      edit.onRefused?.();  // a refused Demo's e-pucks never leave the arena
       this.dropFromHistory(edit);
-      this.notify(`Not saved: ${describeRefusal(e, next)}`, 'error');
       // The Problems list is the stored arena's: asked for again, not the refused document's.
+      // The page shows it before it says why, so what the message names is there to see.
       await this.reload();
       this.changed();
+      this.notify(`Not saved: ${describeRefusal(e, next)}`, 'error');
     }
   }
 
@@ -196,6 +198,7 @@ export class Editor {
   }
 
   refused(edit, why) {
+    edit.onRefused?.();
     this.dropFromHistory(edit);
     this.notify(`Your change was refused: ${why}.`, 'error');
     this.changed();
@@ -373,12 +376,13 @@ export class Editor {
     const robots = this.pending.map((r) => ({ position: r.position, heading_deg: r.heading_deg }));
     const edit = { collection: 'demonstrations', id: null, before: null, after: { name, robots } };
     const kept = this.pending;
+    edit.onRefused = () => { this.pending = kept; };
     this.pending = [];
     this.refusedDemo = [];
     this.selection = null;
     const done = this.edit(edit);
     done.then(() => {
-      if (!this.doc.demonstrations.some((d) => d.id === edit.id && edit.id !== null)) this.pending = kept;  // refused: keep them
+      if (!this.doc.demonstrations.some((d) => d.id === edit.id && edit.id !== null)) this.pending = kept;  // refused or merged away: keep them
       this.changed();
     });
     this.changed();
