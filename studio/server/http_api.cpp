@@ -247,13 +247,8 @@ void install_job_routes(Routes& s, ApiContext& c) {
   s.Get(job + "/result", guarded([&c](const auto& req, auto& res) { res.set_content(c.jobs.result(id_in(req, 1)), kJson); }));
   s.Get(job + "/export.argos", guarded([&c](const auto& req, auto& res) {
     const std::int64_t id = id_in(req, 1);
-    const Json view = c.jobs.get(id);
-    const Json& best = view["best"];
-    if (view["method"] == "evostick") throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick network, which an .argos file does not carry");
-    if (!best.is_object() || !best.contains("fsm_config"))
-      throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
     ArgosExportOptions options;
-    options.fsm_config = best["fsm_config"].get<std::string>();
+    options.fsm_config = c.jobs.best_pfsm(id, "network, which an .argos file does not carry");
     res.set_header("Content-Disposition", "attachment; filename=\"job-" + std::to_string(id) + ".argos\"");
     res.set_content(write_arena_argos(c.jobs.arena_of(id), options), "application/xml");
   }));

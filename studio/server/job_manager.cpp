@@ -180,6 +180,15 @@ Arena JobManager::arena_of(std::int64_t id) {
   return job_arena(record->spec.arena_json, parse_settings(record->spec.method, Json::parse(record->spec.settings_json), true));
 }
 
+std::string JobManager::best_pfsm(std::int64_t id, const std::string& evostick_lacks) {
+  const Json job = get(id);
+  if (job["method"] == "evostick") throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick " + evostick_lacks);
+  const Json& best = job["best"];
+  if (!best.is_object() || !best.contains("fsm_config"))
+    throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
+  return best["fsm_config"].get<std::string>();
+}
+
 JobManager::DemoChoView JobManager::demo_cho_view(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));

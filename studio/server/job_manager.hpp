@@ -69,6 +69,9 @@ class JobManager {
   DemoChoView demo_cho_view(std::int64_t id);
   // The arena a job runs in, with its settings' overrides (404 for an unknown job).
   Arena arena_of(std::int64_t id);
+  // A PFSM job's best design so far as --fsm-config text: 404 unknown, 409 none yet, 422 for
+  // an EvoStick job ("job 3 designs an EvoStick network, " + `evostick_lacks`).
+  std::string best_pfsm(std::int64_t id, const std::string& evostick_lacks);
 
   // What a late "job:<id>" subscriber is sent first; nullopt for an unknown job.
   struct History {

@@ -61,13 +61,7 @@ std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size, 
 }
 
 std::string PictureService::job_fsm(std::int64_t id, const PictureSize& size, bool simplify, int usage_runs) {
-  const Json job = jobs_.get(id);
-  if (job["method"] == "evostick")
-    throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick perceptron, which has no states to draw");
-  const Json& best = job["best"];
-  if (!best.is_object() || !best.contains("fsm_config"))
-    throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
-  const auto parsed = parse_fsm_config(best["fsm_config"].get<std::string>());
+  const auto parsed = parse_fsm_config(jobs_.best_pfsm(id, "perceptron, which has no states to draw"));
   if (parsed.error) throw ApiError(500, "internal_error", "the job's best design does not parse");
   control::PfsmDescription pfsm = *parsed.pfsm;
   std::string title = "Best design of job " + std::to_string(id);

@@ -130,11 +130,8 @@ export class DesignPanel {
   }
 
   follow(job) {
-    if (this.job) this.live.unsubscribe(`job:${this.job.id}`);
+    this.unfollow();
     this.job = job;
-    this.points = [];
-    this.best = null;
-    this.heldOut = null;
     this.rewardIteration = null;  // null: the best design's, redrawn as the design goes on
     this.rate = new RunRate();
     this.jobList.show(job.id);
