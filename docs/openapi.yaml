@@ -536,7 +536,7 @@ paths:
     get:
       tags: [pictures]
       operationId: jobTplot
-      summary: A job's curve (Demonstration-Cho, t per iteration; the others, the best estimated score)
+      summary: "A job's curve (Demonstration-Cho, t per iteration; the others, the best estimated score; an experiment, each Demonstration-Cho design's t-curve)"
       parameters:
         - $ref: '#/components/parameters/Width'
         - $ref: '#/components/parameters/Height'
@@ -545,6 +545,23 @@ paths:
           required: false
           description: What the x axis counts.
           schema: {type: string, enum: [iterations, simulations], default: iterations}
+      responses:
+        '200': {$ref: '#/components/responses/Png'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+  /api/v1/jobs/{job_id}/boxplot.png:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [pictures]
+      operationId: jobBoxplot
+      summary: "An experiment job's notched box plots of its designs' scores per method (those finished so far), as studio render-boxplot draws its experiment.json"
+      parameters:
+        - $ref: '#/components/parameters/Width'
+        - $ref: '#/components/parameters/Height'
       responses:
         '200': {$ref: '#/components/responses/Png'}
         '401': {$ref: '#/components/responses/Unauthorized'}
@@ -664,7 +681,7 @@ paths:
     post:
       tags: [jobs]
       operationId: createJob
-      summary: Queue a design job
+      summary: Queue a design job, or an experiment job (method experiment)
       requestBody:
         required: true
         content:
@@ -768,13 +785,16 @@ paths:
     get:
       tags: [jobs]
       operationId: getJobResult
-      summary: The job's design result (docs/formats.md section 5), once there is one
+      summary: "The job's design result (docs/formats.md section 5), or an experiment job's experiment.json, once there is one"
       responses:
         '200':
-          description: The design result file.
+          description: The design result file, or the experiment file.
           content:
             application/json:
-              schema: {$ref: '#/components/schemas/DesignResult'}
+              schema:
+                oneOf:
+                  - $ref: '#/components/schemas/DesignResult'
+                  - $ref: '#/components/schemas/ExperimentResult'
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/NotYet'}
@@ -1390,9 +1410,15 @@ components:
       required: [method, arena_id]
       additionalProperties: false
       properties:
-        method: {type: string, enum: [demo-cho, chocolate, evostick]}
+        method: {type: string, enum: [demo-cho, chocolate, evostick, experiment], description: "experiment: K designs of each of its methods, each scored on the arena's objective (the protocol of thesis chapter 7, as studio experiment)."}
         arena_id: {type: integer}
-        budget: {type: integer, minimum: 10, maximum: 10000000, description: 'Simulation runs (Demonstration-Cho: per iteration).'}
+        budget: {type: integer, minimum: 10, maximum: 10000000, description: 'Simulation runs (Demonstration-Cho: per iteration; an experiment: per design, per iteration for its Demonstration-Cho designs).'}
+        designs: {type: integer, minimum: 1, maximum: 100, default: 3, description: "experiment: the designs per method (K)."}
+        methods:
+          type: array
+          description: "experiment: the methods it runs (default all four, run in this order for each k)."
+          items: {type: string, enum: [demo-cho, demo-cho-thesis, chocolate, evostick]}
+        evaluation_runs: {type: integer, minimum: 1, maximum: 1000, default: 1, description: "experiment: the runs scoring each final design on the objective (the thesis: one)."}
         seed: {type: integer, minimum: 0}
         iterations: {type: integer, minimum: 1, maximum: 10000, default: 10, description: Demonstration-Cho's N.}
         features: {type: string, enum: [final, patches, hungarian], default: final}
@@ -1428,12 +1454,17 @@ components:
         test_type: {type: string}
         evaluate: {type: integer}
         evaluate_seed: {type: integer}
+        designs: {type: integer}
+        methods:
+          type: array
+          items: {type: string}
+        evaluation_runs: {type: integer}
     JobSummary:
       type: object
       required: [id, method, arena_id, arena_revision, settings, status, error, created_at, started_at, finished_at, progress, event_count, restarted_from]
       properties:
         id: {type: integer}
-        method: {type: string, enum: [demo-cho, chocolate, evostick]}
+        method: {type: string, enum: [demo-cho, chocolate, evostick, experiment]}
         arena_id: {type: integer}
         arena_revision: {type: integer, description: The revision of the arena the job runs on (its own copy).}
         settings: {$ref: '#/components/schemas/JobSettings'}
@@ -1477,9 +1508,10 @@ components:
           required: [end]
           additionalProperties: false
           properties:
-            end: {type: string, enum: [iterations, matched, converged, no-progress, budget, stopped], description: "Demonstration-Cho's end rule (docs/design.md); an Objective-Cho or -Evo design ends with its budget, or stopped."}
+            end: {type: string, enum: [iterations, matched, converged, no-progress, budget, designs, stopped], description: "Demonstration-Cho's end rule (docs/design.md); an Objective-Cho or -Evo design ends with its budget, an experiment with its designs, or stopped."}
             iterations: {type: integer, description: The iterations a Demonstration-Cho design made after its first design.}
-            runs_used: {type: integer, description: The simulations it made.}
+            designs: {type: integer, description: "The designs an experiment finished."}
+            runs_used: {type: integer, description: "The simulations it made (an experiment: its designs', their final scoring not counted)."}
     JobListItem:
       $ref: '#/components/schemas/JobSummary'
       unevaluatedProperties: false
@@ -1520,6 +1552,7 @@ components:
                 oneOf:
                   - $ref: '#/components/schemas/DemoChoEvent'
                   - $ref: '#/components/schemas/IraceEvent'
+                  - $ref: '#/components/schemas/ExperimentDesign'
         has_result: {type: boolean}
       unevaluatedProperties: false
     DemoChoEvent:
@@ -1543,6 +1576,48 @@ components:
           type: array
           items: {type: number}
         cache_runs: {type: integer}
+    ExperimentDesign:
+      type: object
+      description: "One finished design of an experiment, as experiment.json's designs hold it (an experiment job's event)."
+      required: [method, design, seed, score, controller, runs]
+      additionalProperties: false
+      properties:
+        method: {type: string, enum: [demo-cho, demo-cho-thesis, chocolate, evostick]}
+        design: {type: integer, minimum: 1, description: "k, from 1 to K."}
+        seed: {type: integer}
+        score: {type: number, description: "The mean score on the objective over the experiment's evaluation_runs."}
+        controller: {type: string, description: "An --fsm-config, or EvoStick's weights."}
+        runs: {type: integer, description: The simulations the design used.}
+        t_curve:
+          type: array
+          items: {type: number}
+        simulations:
+          type: array
+          items: {type: integer}
+        iteration_designs:
+          type: array
+          items: {type: string}
+    ExperimentResult:
+      type: object
+      description: "An experiment file (docs/design.md, \"The experiment\"): what studio experiment writes as experiment.json."
+      required: [format, version, arena, objective, designs_per_method, methods, iterations, budget, evaluation_runs, seed, stopped, designs]
+      properties:
+        format: {const: swarm-mission-studio/experiment}
+        version: {type: integer}
+        arena: {type: string}
+        objective: {type: string}
+        designs_per_method: {type: integer}
+        methods:
+          type: array
+          items: {type: string}
+        iterations: {type: integer}
+        budget: {type: integer}
+        evaluation_runs: {type: integer}
+        seed: {type: integer}
+        stopped: {type: boolean}
+        designs:
+          type: array
+          items: {$ref: '#/components/schemas/ExperimentDesign'}
     IraceEvent:
       type: object
       description: One irace iteration or EvoStick generation.

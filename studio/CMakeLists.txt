@@ -47,6 +47,7 @@ add_library(sms_server STATIC
   store/studio_store.cpp
   server/access_policy.cpp
   server/arena_service.cpp
+  server/experiment_job.cpp
   server/job_events.cpp
   server/job_manager.cpp
   server/job_runs.cpp

@@ -91,6 +91,7 @@ add_executable(server_tests
   server/ws_client.cpp
   server/test_store.cpp
   server/test_rest_api.cpp
+  server/test_experiment_jobs.cpp
   server/test_websocket.cpp
   server/test_durability.cpp
   server/test_security.cpp

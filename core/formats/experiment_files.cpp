@@ -24,7 +24,18 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
+nlohmann::ordered_json design_item(const design::DesignOutcome& d) {
+  nlohmann::ordered_json item{{"method", d.method}, {"design", d.design}, {"seed", d.seed}, {"score", d.score},
+                              {"controller", d.controller}, {"runs", d.runs}};
+  if (!d.t_curve.empty()) item["t_curve"] = d.t_curve;
+  if (!d.simulations.empty()) item["simulations"] = d.simulations;
+  if (!d.iteration_designs.empty()) item["iteration_designs"] = d.iteration_designs;
+  return item;
+}
+
 }  // namespace
+
+std::string write_design_outcome_json(const design::DesignOutcome& design) { return design_item(design).dump(); }
 
 std::string write_experiment_scores_csv(const design::ExperimentResult& result) {
   std::string out = "method,design,seed,score,controller\n";
@@ -85,14 +96,7 @@ std::string write_experiment_json(const design::ExperimentResult& result, const 
                              {"best_by", std::string(design::kBestBy)},
                              {"stopped", result.stopped}};
   nlohmann::ordered_json designs = nlohmann::ordered_json::array();
-  for (const auto& d : result.designs) {
-    nlohmann::ordered_json item{{"method", d.method}, {"design", d.design}, {"seed", d.seed}, {"score", d.score},
-                                {"controller", d.controller}, {"runs", d.runs}};
-    if (!d.t_curve.empty()) item["t_curve"] = d.t_curve;
-    if (!d.simulations.empty()) item["simulations"] = d.simulations;
-    if (!d.iteration_designs.empty()) item["iteration_designs"] = d.iteration_designs;
-    designs.push_back(item);
-  }
+  for (const auto& d : result.designs) designs.push_back(design_item(d));
   out["designs"] = designs;
   if (const auto& running = result.in_progress) {
     nlohmann::ordered_json curve = nlohmann::ordered_json::array();
@@ -241,6 +245,14 @@ bool read_design(const json& d, const std::string& where, int version, design::D
 }
 
 }  // namespace
+
+std::optional<design::DesignOutcome> read_design_outcome_json(std::string_view text, std::string& error) {
+  const auto parsed = json_fields::parse_object(text, error);
+  if (!parsed) return std::nullopt;
+  design::DesignOutcome out;
+  if (!read_design(*parsed, "", 2, out, error)) return std::nullopt;
+  return out;
+}
 
 std::optional<ExperimentFile> read_experiment_json(std::string_view text, std::string& error) {
   const auto parsed = json_fields::parse_object(text, error);

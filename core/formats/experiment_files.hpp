@@ -41,4 +41,8 @@ struct ExperimentFile {
 // Reads back what write_experiment_json wrote; nullopt with `error` saying what and where.
 std::optional<ExperimentFile> read_experiment_json(std::string_view json, std::string& error);
 
+// One design as experiment.json's "designs" holds it (what an experiment job's event says).
+std::string write_design_outcome_json(const design::DesignOutcome& design);
+std::optional<design::DesignOutcome> read_design_outcome_json(std::string_view json, std::string& error);
+
 }  // namespace sms

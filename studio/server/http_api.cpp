@@ -223,6 +223,9 @@ void install_picture_routes(Routes& s, ApiContext& c) {
       throw ApiError(422, "invalid_parameter", "x must be \"iterations\" or \"simulations\"", "/x");
     send_png(res, c.pictures.job_tplot(id_in(req, 1), picture_size(req, {800, 600}), x == "simulations"));
   }));
+  s.Get("/api/v1/jobs/{job_id}/boxplot.png", guarded([&c](const auto& req, auto& res) {
+    send_png(res, c.pictures.job_boxplot(id_in(req, 1), picture_size(req, {800, 600})));
+  }));
   s.Get("/api/v1/jobs/{job_id}/fsm.png", guarded([&c](const auto& req, auto& res) {
     const auto flag = [&req](const char* name) { return req.has_param(name) && req.get_param_value(name) != "0" && req.get_param_value(name) != "false"; };
     const int runs = integer_param(req, "runs", 10, 1, 100);

@@ -18,6 +18,15 @@ Json ending_of(const std::string& result_json) {
   const Json result = Json::parse(result_json, nullptr, false);
   if (!result.is_object()) return nullptr;
   Json ending = Json::object();
+  if (result.value("format", "") == "swarm-mission-studio/experiment" && result.contains("designs") && result["designs"].is_array()) {
+    // An experiment ends when its every design is done (or when stopped).
+    ending["end"] = result.value("stopped", false) ? "stopped" : "designs";
+    ending["designs"] = result["designs"].size();
+    std::int64_t runs = 0;
+    for (const Json& d : result["designs"]) runs += d.value("runs", std::int64_t{0});
+    ending["runs_used"] = runs;
+    return ending;
+  }
   if (result.contains("end")) {
     ending["end"] = result["end"];
     if (result.contains("t_curve") && result["t_curve"].is_array() && !result["t_curve"].empty())

@@ -5,6 +5,7 @@
 
 #include "core/formats/design_json.hpp"
 #include "core/formats/retired_settings_json.hpp"
+#include "studio/server/experiment_job.hpp"
 #include "studio/server/job_events.hpp"
 #include "studio/server/job_runs.hpp"
 #include "studio/server/job_settings.hpp"
@@ -40,8 +41,8 @@ Json JobManager::create(const Json& body) {
   if (!body.is_object()) throw ApiError(400, "bad_request", "the body must be a JSON object");
   const auto method_it = body.find("method");
   if (method_it == body.end() || !method_it->is_string() ||
-      (*method_it != "chocolate" && *method_it != "evostick" && *method_it != "demo-cho"))
-    throw ApiError(422, "invalid_job", "method must be \"demo-cho\", \"chocolate\" or \"evostick\"", "/method");
+      (*method_it != "chocolate" && *method_it != "evostick" && *method_it != "demo-cho" && *method_it != "experiment"))
+    throw ApiError(422, "invalid_job", "method must be \"demo-cho\", \"chocolate\", \"evostick\" or \"experiment\"", "/method");
   const std::string method = method_it->get<std::string>();
   const auto arena_it = body.find("arena_id");
   if (arena_it == body.end() || !arena_it->is_number_integer())
@@ -51,6 +52,7 @@ Json JobManager::create(const Json& body) {
     static const std::vector<std::string> known = {"method",   "arena_id",   "budget",        "iterations",   "seed",
                                                    "features", "length_s",   "evaluate",      "evaluate_seed", "test_type",
                                                    "protocol", "patience",   "epsilon",       "features_over", "restarts",
+                                                   "designs",  "methods",    "evaluation_runs",
                                                    "warm_start", "progress", "stall_growth"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);
@@ -183,17 +185,26 @@ Arena JobManager::arena_of(std::int64_t id) {
 std::string JobManager::best_pfsm(std::int64_t id, const std::string& evostick_lacks) {
   const Json job = get(id);
   if (job["method"] == "evostick") throw ApiError(422, "not_a_pfsm", "job " + std::to_string(id) + " designs an EvoStick " + evostick_lacks);
+  if (job["method"] == "experiment")
+    throw ApiError(422, "not_a_design", "job " + std::to_string(id) + " is an experiment: each of its designs' controllers is in its result");
   const Json& best = job["best"];
   if (!best.is_object() || !best.contains("fsm_config"))
     throw ApiError(409, "no_design", "job " + std::to_string(id) + " has no design yet");
   return best["fsm_config"].get<std::string>();
 }
 
+std::string JobManager::experiment_json(std::int64_t id) {
+  const auto record = store_.job(id);
+  if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
+  return experiment_json_of(*record, store_.job_events(id));
+}
+
 JobManager::DemoChoView JobManager::demo_cho_view(std::int64_t id) {
   const auto record = store_.job(id);
   if (!record) throw ApiError(404, "not_found", "there is no job " + std::to_string(id));
   if (record->spec.method != "demo-cho")
-    throw ApiError(422, "not_demo_cho", "job " + std::to_string(id) + " designs for an objective; only Demonstration-Cho learns a reward");
+    throw ApiError(422, "not_demo_cho", "job " + std::to_string(id) + (record->spec.method == "experiment" ? " is an experiment" : " designs for an objective") +
+                                            "; only a Demonstration-Cho job shows the reward it learns");
   const JobSettings s = parse_settings(record->spec.method, Json::parse(record->spec.settings_json), true);
   for (const design::RetiredSetting& r : s.retired)
     if (r.option == "--features")
@@ -269,6 +280,11 @@ std::optional<JobManager::Earlier> JobManager::resumable_from(std::optional<std:
                                                               const Arena& arena) const {
   if (!old) return std::nullopt;
   const auto record = store_.job(*old);
+  if (record && record->spec.method == "experiment") {
+    Earlier earlier;
+    earlier.designs = experiment_designs(*old, store_.job_events(*old));
+    return earlier;
+  }
   if (!record || record->spec.method != "demo-cho") return std::nullopt;
   Earlier earlier;
   for (const store::JobEvent& stored : store_.job_events(*old)) {
@@ -303,10 +319,10 @@ void JobManager::run_job(std::int64_t id) {
     const exec::ControllerKind kind = s.method == "evostick" ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
     JobObserver observer(store_, publisher_, id, kind);
     // A launched design may run on another machine, where the earlier events are not at hand:
-    // it starts over.
-    auto earlier = options_.launch.empty() ? resumable_from(record->spec.restarted_from, s, arena) : std::nullopt;
-    const DesignEnd end = options_.launch.empty() ? run_here(id, arena, s, observer, earlier ? &*earlier : nullptr)
-                                                  : run_launched(id, arena, s, observer);
+    // it starts over. An experiment always runs here.
+    const bool launched = !options_.launch.empty() && s.method != "experiment";
+    auto earlier = launched ? std::nullopt : resumable_from(record->spec.restarted_from, s, arena);
+    const DesignEnd end = launched ? run_launched(id, arena, s, observer) : run_here(id, arena, s, observer, earlier ? &*earlier : nullptr);
     observer.flush();
     if (end.stopped) {
       std::lock_guard lock(mutex_);

@@ -16,6 +16,7 @@
 
 #include "core/arena/arena.hpp"
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/experiment.hpp"
 #include "core/exec/evaluator.hpp"
 #include "core/exec/run_cache.hpp"
 #include "studio/server/api_error.hpp"
@@ -50,7 +51,8 @@ class JobManager {
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
 
-  // body: {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s"}.
+  // body: {"method", "arena_id", "budget", "iterations", "seed", "features", "length_s", ...}
+  // (docs/api.md); method "experiment" runs K designs of each method instead of one design.
   Json create(const Json& body);
   Json restart(std::int64_t id);
   // Every job, newest first; with an arena, that arena's jobs only, each with why it ended.
@@ -72,6 +74,9 @@ class JobManager {
   // A PFSM job's best design so far as --fsm-config text: 404 unknown, 409 none yet, 422 for
   // an EvoStick job ("job 3 designs an EvoStick network, " + `evostick_lacks`).
   std::string best_pfsm(std::int64_t id, const std::string& evostick_lacks);
+  // An experiment job's experiment.json, its finished designs so far while it runs: 404 unknown,
+  // 422 a design job, 409 no design finished yet.
+  std::string experiment_json(std::int64_t id);
 
   // What a late "job:<id>" subscriber is sent first; nullopt for an unknown job.
   struct History {
@@ -91,6 +96,7 @@ class JobManager {
   struct Earlier {
     design::DemoChoResult result;
     std::optional<exec::RunCache> runs;  // the incremental protocol's, cut where its last event says
+    std::vector<design::DesignOutcome> designs;  // an experiment's finished designs
   };
 
   void work();

@@ -13,6 +13,7 @@
 #include "core/formats/number_text.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
+#include "studio/server/experiment_job.hpp"
 #include "studio/server/job_events.hpp"
 #include "studio/server/job_manager.hpp"
 #include "studio/server/job_settings.hpp"
@@ -172,6 +173,7 @@ DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSet
   target.settings.position_samples = position_samples(s);
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
+  if (s.method == "experiment") return run_experiment_job(arena, s, pool, observer, earlier ? earlier->designs : std::vector<design::DesignOutcome>{});
   return run_in_process(arena, s, pool, observer, earlier ? &earlier->result : nullptr, earlier && earlier->runs ? &*earlier->runs : nullptr,
                         run_cache_path(id));
 }

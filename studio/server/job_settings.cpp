@@ -57,6 +57,29 @@ void read_retired(const Json& body, bool stored, JobSettings& s) {
   if (!read_retired_settings(body, s.retired, error)) throw ApiError(500, "internal_error", "a stored job's settings do not read: " + error);
 }
 
+// An experiment job's own settings; another method's job may not name them.
+void read_experiment_fields(const Json& body, JobSettings& s) {
+  if (s.method != "experiment") {
+    for (const char* key : {"designs", "evaluation_runs", "methods"})
+      if (body.contains(key)) throw ApiError(422, "invalid_job", std::string(key) + " is an experiment's setting (method \"experiment\")", std::string("/") + key);
+    return;
+  }
+  if (body.contains("protocol"))
+    throw ApiError(422, "invalid_job", "an experiment runs each method of its methods; demo-cho is the incremental protocol, demo-cho-thesis the thesis's",
+                   "/protocol");
+  if (body.contains("evaluate"))
+    throw ApiError(422, "invalid_job", "an experiment scores each final design on its evaluation_runs; evaluate is a design job's", "/evaluate");
+  s.designs = static_cast<int>(integer_field(body, "designs", s.designs, 1, 100));
+  s.evaluation_runs = static_cast<int>(integer_field(body, "evaluation_runs", s.evaluation_runs, 1, 1000));
+  if (const auto it = body.find("methods"); it != body.end()) {
+    const std::string names = design::method_list(design::all_experiment_methods());
+    if (!it->is_array() || !std::all_of(it->begin(), it->end(), [](const Json& m) { return m.is_string(); }))
+      throw ApiError(422, "invalid_job", "methods must be an array of method names (" + names + ")", "/methods");
+    s.methods = it->get<std::vector<std::string>>();
+    if (const std::string why = design::experiment_methods_problem(s.methods); !why.empty()) throw ApiError(422, "invalid_job", "methods: " + why, "/methods");
+  }
+}
+
 }  // namespace
 
 JobSettings parse_settings(const std::string& method, const Json& body, bool stored) {
@@ -97,6 +120,7 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
       throw ApiError(422, "invalid_job", "length_s must be a number of seconds in 0 .. 3600 (0: the arena's)", "/length_s");
     s.length_s = it->get<double>();
   }
+  read_experiment_fields(body, s);
   s.evaluate = static_cast<int>(integer_field(body, "evaluate", 0, 0, 100'000));
   s.evaluate_seed = static_cast<std::uint64_t>(
       integer_field(body, "evaluate_seed", static_cast<std::int64_t>(s.evaluate_seed), 0, std::numeric_limits<std::int64_t>::max() - 100'000));
@@ -110,7 +134,7 @@ Arena job_arena(const std::string& arena_json, const JobSettings& s) {
   if (s.length_s > 0) arena.mission.length_s = s.length_s;
   for (const Problem& p : validate(arena))
     if (p.severity == Severity::Error) throw ApiError(422, "invalid_arena", "the arena is invalid: " + p.message, p.path);
-  if (s.method == "demo-cho") {
+  if (s.method == "demo-cho" || s.method == "experiment") {
     if (arena.demonstrations.empty())
       throw ApiError(422, "invalid_job", "the arena has no demonstration; Demonstration-Cho learns from them", "/arena_id");
     for (std::size_t k = 0; k < arena.demonstrations.size(); ++k)
@@ -119,10 +143,11 @@ Arena job_arena(const std::string& arena_json, const JobSettings& s) {
                        "demonstration '" + arena.demonstrations[k].name + "' places " + std::to_string(arena.demonstrations[k].robots.size()) +
                            " robots but the mission has " + std::to_string(arena.mission.robots),
                        "/demonstrations/" + std::to_string(k));
-  } else if (!missions::find_objective(arena.mission.objective)) {
+  }
+  if (s.method != "demo-cho" && !missions::find_objective(arena.mission.objective)) {
+    const std::string needs = s.method == "experiment" ? "an experiment scores every design on it" : design::method_title(s.method) + " designs for one";
     throw ApiError(422, "invalid_job",
-                   arena.mission.objective.empty() ? "the arena names no objective: " + design::method_title(s.method) + " designs for one"
-                                                   : "unknown objective '" + arena.mission.objective + "'",
+                   arena.mission.objective.empty() ? "the arena names no objective: " + needs : "unknown objective '" + arena.mission.objective + "'",
                    "/mission/objective");
   }
   if (s.evaluate > 0 && !missions::find_objective(arena.mission.objective)) {
@@ -148,7 +173,25 @@ design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings&
   return d;
 }
 
+design::ExperimentSettings experiment_settings(const JobSettings& s) {
+  design::ExperimentSettings e;
+  e.designs = s.designs;
+  e.iterations = s.iterations;
+  e.budget = s.budget;
+  e.evaluation_runs = s.evaluation_runs;
+  e.features = *design::feature_kind_named(s.features);
+  e.incremental_features_over = *design::feature_timing_named(s.features_over);
+  e.race_test = *design::race_test_named(s.test_type);
+  e.seed = s.seed;
+  e.epsilon = s.epsilon;
+  e.patience = s.patience;
+  e.restarts = s.restarts;
+  e.methods = s.methods;
+  return e;
+}
+
 int position_samples(const JobSettings& s) {
+  if (s.method == "experiment") return design::experiment_position_samples(experiment_settings(s));
   return s.method == "demo-cho" ? design::position_samples(*design::feature_timing_named(s.features_over)) : 1;
 }
 

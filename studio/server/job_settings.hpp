@@ -1,12 +1,14 @@
 #pragma once
 // A design job's settings (docs/api.md, "POST /api/v1/jobs"): read from a request or from the
 // store, checked, and turned into the arena the job designs on and the core's settings.
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/arena/arena.hpp"
 #include "core/design/demonstration_cho.hpp"
+#include "core/design/experiment.hpp"
 #include "core/design/retired_settings.hpp"
 #include "core/exec/run_cache.hpp"
 #include "studio/server/api_error.hpp"
@@ -29,12 +31,33 @@ struct JobSettings {
   int patience = design::DemoChoSettings{}.patience;
   int restarts = design::DemoChoSettings{}.restarts;
   std::optional<double> epsilon;
+  // experiment: the designs per method (K), each final design's scoring runs, and the methods.
+  int designs = 3;
+  int evaluation_runs = 1;
+  std::vector<std::string> methods = design::all_experiment_methods();
   // A stored job's settings that this studio no longer runs: its views work, a restart is refused.
   std::vector<design::RetiredSetting> retired;
 
+  bool runs_demo_cho() const {
+    return method == "demo-cho" || (method == "experiment" && std::any_of(methods.begin(), methods.end(), design::is_demo_cho_method));
+  }
+
   Json to_json() const {
     Json out{{"budget", budget}, {"seed", seed}, {"length_s", length_s}};
-    if (method == "demo-cho") {
+    if (method == "experiment") {
+      out["designs"] = designs;
+      out["methods"] = methods;
+      out["evaluation_runs"] = evaluation_runs;
+      if (runs_demo_cho()) {
+        out["iterations"] = iterations;
+        out["features"] = features;
+        out["features_over"] = features_over;
+        out["patience"] = patience;
+        out["restarts"] = restarts;
+        out["best_by"] = std::string(design::kBestBy);
+        if (epsilon) out["epsilon"] = *epsilon;
+      }
+    } else if (method == "demo-cho") {
       out["iterations"] = iterations;
       out["features"] = features;
       out["features_over"] = features_over;
@@ -62,6 +85,9 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
 // The arena a job runs in, with the settings' overrides, checked for what the method needs.
 Arena job_arena(const std::string& arena_json, const JobSettings& s);
 design::DemoChoSettings demo_cho_settings(const Arena& arena, const JobSettings& s);
+// An experiment job's settings as the core takes them (its features_over is the incremental
+// protocol's; the thesis protocol takes the final state's, as `studio experiment`).
+design::ExperimentSettings experiment_settings(const JobSettings& s);
 // The moments of each run the job's features need (sim::RunSettings::position_samples).
 int position_samples(const JobSettings& s);
 // Whose runs a job's run cache holds.

@@ -2,6 +2,7 @@
 
 #include "core/design/experiment.hpp"
 #include "core/formats/arena_json.hpp"
+#include "core/formats/chart_data.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/control/pfsm_simplify.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
@@ -36,8 +37,27 @@ std::string PictureService::arena_snapshot(std::int64_t id, std::int64_t revisio
   }
 }
 
+namespace {
+
+// Pictures from an experiment's chart data, titled as studio render-tplot and render-boxplot title them.
+std::string chart_title(const std::string& what, const SeriesRead& read) { return what + (read.title.empty() ? "" : ": " + read.title); }
+
+}  // namespace
+
+std::string PictureService::job_boxplot(std::int64_t id, const PictureSize& size) {
+  const SeriesRead read = read_method_scores(jobs_.experiment_json(id));
+  if (!read.error.empty()) throw ApiError(409, "no_design", "job " + std::to_string(id) + ": " + read.error);
+  return png(size, render::box_picture(read.series, chart_title("Design scores", read) + " (job " + std::to_string(id) + ")", "score on the objective"));
+}
+
 std::string PictureService::job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations) {
   const Json job = jobs_.get(id);
+  if (job["method"] == "experiment") {
+    const SeriesRead read = read_t_curves(jobs_.experiment_json(id), by_simulations ? TPlotAxis::Simulations : TPlotAxis::Iterations);
+    if (!read.error.empty()) throw ApiError(409, "no_events", "job " + std::to_string(id) + ": " + read.error);
+    return png(size, render::curve_picture(read.series, chart_title("Demonstration-Cho t-plot", read) + " (job " + std::to_string(id) + ")",
+                                           "t (margin)", by_simulations ? "simulations" : "iteration"));
+  }
   const Json& events = job["events"];
   if (events.empty())
     throw ApiError(409, "no_events", "job " + std::to_string(id) + " has no finished iteration yet: its t-plot starts with the first");

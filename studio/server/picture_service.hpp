@@ -1,6 +1,6 @@
 #pragma once
-// The server's pictures as PNG: an arena snapshot, a job's t-plot (or score curve) and its best
-// PFSM, all drawn on the one render thread.
+// The server's pictures as PNG: an arena snapshot, a job's t-plot (or score curve), its best
+// PFSM and reward map, an experiment job's box plots, all drawn on the one render thread.
 #include <cstdint>
 #include <string>
 
@@ -20,8 +20,11 @@ class PictureService {
 
   // demo: 1-based demonstration (0: the hand-placed robots); revision 0: the current one.
   std::string arena_snapshot(std::int64_t id, std::int64_t revision, const PictureSize& size, int demo, bool ids);
-  // by_simulations: x is the runs the design had used by each point, not the iteration.
+  // by_simulations: x is the runs the design had used by each point, not the iteration. An
+  // experiment's: one curve per Demonstration-Cho design, as render-tplot draws its experiment.json.
   std::string job_tplot(std::int64_t id, const PictureSize& size, bool by_simulations = false);
+  // An experiment job's notched box plots of its designs' scores per method (render-boxplot's).
+  std::string job_boxplot(std::int64_t id, const PictureSize& size);
   // simplify: the PFSM as studio simplify leaves it for the job's arena; usage_runs > 0: filled
   // by how that many runs there use its states and transitions (render-fsm --usage).
   std::string job_fsm(std::int64_t id, const PictureSize& size, bool simplify = false, int usage_runs = 0);

@@ -250,11 +250,34 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('GET', '/jobs/999999/tplot.png', { expect: 404 });
   await server.call('GET', '/jobs/999999/fsm.png', { expect: 404 });
   await server.call('GET', '/jobs/999999/reward.png', { expect: 404 });
+  await server.call('GET', `/jobs/${jobId}/boxplot.png`, { expect: 422 });
+  await server.call('GET', '/jobs/999999/boxplot.png', { expect: 404 });
+
+  // An experiment: one design of two methods, its designs as events, its experiment.json and box plots.
+  await server.call('POST', '/jobs', { body: { method: 'experiment', arena_id: id, methods: ['chocolate', 'chocolate'] }, expect: 422 });
+  await server.call('POST', '/jobs', { body: { method: 'chocolate', arena_id: id, designs: 2 }, expect: 422 });
+  const experiment = await server.call('POST', '/jobs', {
+    body: { method: 'experiment', arena_id: id, designs: 1, methods: ['demo-cho', 'evostick'], budget: 120, iterations: 1, evaluation_runs: 2 }, expect: 202 });
+  job = experiment;
+  for (let k = 0; k < 600 && !['finished', 'failed'].includes(job.body.status); k += 1) {
+    await new Promise((done) => setTimeout(done, 100));
+    job = await server.call('GET', `/jobs/${experiment.body.id}`, { expect: 200 });
+  }
+  assert.equal(job.body.status, 'finished', JSON.stringify(job.body).slice(0, 400));
+  assert.equal(job.body.ending.end, 'designs');
+  assert.equal(job.body.events.length, 2);
+  assert.equal((await server.call('GET', `/jobs/${experiment.body.id}/result`, { expect: 200 })).body.format, 'swarm-mission-studio/experiment');
+  await server.call('GET', `/jobs/${experiment.body.id}/boxplot.png?width=400&height=300`, { expect: 200 });
+  await server.call('GET', `/jobs/${experiment.body.id}/tplot.png`, { expect: 200 });
+  await server.call('GET', `/jobs/${experiment.body.id}/fsm.png`, { expect: 422 });
 
   // A long job: nothing drawn or stored yet, then cancelled, restarted and cancelled again.
   const evo = await server.call('POST', '/jobs', { body: { method: 'evostick', arena_id: id, budget: 10000000 }, expect: 202 });
   await server.call('GET', `/jobs/${evo.body.id}/result`, { expect: 409 });
   await server.call('GET', `/jobs/${evo.body.id}/tplot.png`, { expect: 409 });
+  const long = await server.call('POST', '/jobs', { body: { method: 'experiment', arena_id: id, methods: ['evostick'], budget: 10000000 }, expect: 202 });
+  await server.call('GET', `/jobs/${long.body.id}/boxplot.png`, { expect: 409 });
+  await server.call('POST', `/jobs/${long.body.id}/cancel`, { expect: 202 });
   await server.call('POST', `/jobs/${evo.body.id}/cancel`, { expect: 202 });
   for (let k = 0; k < 100 && (await server.call('GET', `/jobs/${evo.body.id}`)).body.status !== 'cancelled'; k += 1)
     await new Promise((done) => setTimeout(done, 100));

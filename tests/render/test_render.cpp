@@ -17,6 +17,7 @@
 #include "core/formats/chart_data.hpp"
 #include "core/control/fsm_config.hpp"
 #include "studio/render/charts/pfsm_diagram.hpp"
+#include "studio/render/charts/plot_frame.hpp"
 #include "studio/render/charts/pfsm_layout.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/palette.hpp"
@@ -224,5 +225,34 @@ TEST_CASE("a title too long for the picture ends in ... at a character boundary,
   const std::string cut_accents = fit_text(fonts.title, accents, 100);
   CHECK((cut_accents.size() - 3) % 2 == 0);  // whole characters only
   CHECK(fit_text(fonts.title, long_name, 1) == "...");
+  ImGui::DestroyContext(context);
+}
+
+TEST_CASE("a box plot's method names at the panel's width take the lines they need, none cut and none wider than its slot") {
+  ImGuiContext* context = ImGui::CreateContext();
+  const Fonts fonts = load_fonts(ImGui::GetIO());
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  const auto width_of = [&](const std::string& s) { return fonts.body->CalcTextSizeA(fonts.body->FontSize, 1e9f, 0, s.c_str()).x; };
+  // Four methods on a 520-px picture: slots of about 100 px.
+  const float slot = 100;
+  const std::vector<std::string> methods{"Demonstration-Cho (n=10)", "Demonstration-Cho (thesis) (n=10)", "Objective-Cho (n=10)", "Objective-Evo (n=10)"};
+  const AxisLabels labels = axis_labels(fonts, methods, slot);
+  CHECK(labels.font == fonts.small);  // the body font would cut "Demonstration-"
+  REQUIRE(labels.lines.size() == 4);
+  CHECK(labels.lines[1].size() >= 3);
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    std::string joined;
+    for (const std::string& line : labels.lines[k]) {
+      CHECK(labels.font->CalcTextSizeA(labels.font->FontSize, 1e9f, 0, line.c_str()).x <= slot);
+      joined += joined.empty() || joined.back() == '-' ? line : " " + line;
+    }
+    CHECK(joined == methods[k]);
+  }
+  CHECK(axis_labels(fonts, methods, 400).font == fonts.body);
+  // What fitted before is drawn as before: one line, or two at the middle space.
+  CHECK(label_lines(fonts.body, "Objective-Cho (n=10)", 400) == std::vector<std::string>{"Objective-Cho (n=10)"});
+  CHECK(label_lines(fonts.body, "Objective-Cho (n=10)", width_of("Objective-Cho") + 1) == std::vector<std::string>{"Objective-Cho", "(n=10)"});
   ImGui::DestroyContext(context);
 }

@@ -28,3 +28,13 @@ test('a queued job says where it stands and what it waits for', () => {
   assert.equal(jobSummary({ ...demoCho, status: 'running', progress: { used: 322, planned: 5010 } }), 'running, 322 of 5,010 runs');
   assert.equal(jobSummary({ ...demoCho, status: 'cancelled', error: 'cancelled before it started' }), 'cancelled (cancelled before it started)');
 });
+
+test('an experiment names its designs per method and says how many are done and why it ended', () => {
+  const job = { id: 6, method: 'experiment', settings: { designs: 2, methods: ['demo-cho', 'chocolate'], budget: 300, iterations: 4, seed: 5, length_s: 0 } };
+  assert.equal(settingsText(job), '2 designs of Demonstration-Cho, Objective-Cho, 300 runs each (per iteration, 4 iterations, for Demonstration-Cho), seed 5');
+  assert.equal(settingsText({ ...job, settings: { ...job.settings, designs: 1, methods: ['evostick'] } }), '1 design of Objective-Evo, 300 runs each, seed 5');
+  assert.equal(jobSummary({ ...job, status: 'running', event_count: 3, progress: { used: 900, planned: 1500 } }), 'running, 3 of 4 designs done, 900 of 1,500 runs');
+  assert.equal(jobSummary({ ...job, status: 'finished', ending: { end: 'designs', designs: 4, runs_used: 2412 } }),
+               'finished: all 4 designs done, which made 2,412 runs');
+  assert.equal(endingText({ ...job, ending: { end: 'stopped', designs: 1, runs_used: 300 } }), ': stopped after 1 design, which made 300 runs');
+});

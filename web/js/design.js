@@ -3,12 +3,13 @@
 // play a run of it back in the arena view. The arena's jobs are listed; opening the arena (or
 // reloading the page) follows its running job again, or shows its latest.
 import { api, withToken } from './api.js';
+import { ExperimentView } from './experiment_view.js';
 import { JobList } from './job_list.js';
-import { jobSummary } from './job_text.js';
+import { designsDone, jobSummary } from './job_text.js';
 import { RunRate, durationText } from './run_rate.js';
 
 // The form's fields a reload keeps (the browser's local storage).
-const KEPT_FIELDS = ['method', 'budget', 'iterations', 'seed', 'protocol', 'length', 'test', 'evaluate', 'axis'];
+const KEPT_FIELDS = ['method', 'budget', 'iterations', 'seed', 'protocol', 'length', 'test', 'evaluate', 'axis', 'designs'];
 const FORM_KEY = 'studio.design-form';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -54,6 +55,7 @@ export class DesignPanel {
     this.el.rewardDemo.onchange = () => this.update();
     this.el.copy.onclick = () => this.copyDesign();
     this.jobList = new JobList(this.el.jobs, (job) => this.follow(job));
+    this.experiment = new ExperimentView(this.el.experiment, notify);
     this.restoreForm();
     for (const name of KEPT_FIELDS) for (const type of ['input', 'change']) this.el[name].addEventListener(type, () => this.keepForm());
     this.update();
@@ -85,6 +87,7 @@ export class DesignPanel {
     this.points = [];
     this.best = null;
     this.heldOut = null;
+    this.experiment.reset();
     this.jobList.show(null);
   }
 
@@ -107,6 +110,10 @@ export class DesignPanel {
   async start() {
     const method = this.el.method.value;
     const body = { method, arena_id: this.editor.arenaId, budget: Number(this.el.budget.value), seed: Number(this.el.seed.value) };
+    if (method === 'experiment') {
+      body.designs = Number(this.el.designs.value);
+      body.iterations = Number(this.el.iterations.value);
+    }
     if (method === 'demo-cho') {
       body.iterations = Number(this.el.iterations.value);
       body.protocol = this.el.protocol.value;
@@ -114,7 +121,7 @@ export class DesignPanel {
     }
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
-    if (Number(this.el.evaluate.value) > 0) body.evaluate = Number(this.el.evaluate.value);
+    if (Number(this.el.evaluate.value) > 0 && method !== 'experiment') body.evaluate = Number(this.el.evaluate.value);
     const job = await api.createJob(body);
     this.jobList.update(job);
     this.follow(job);
@@ -146,6 +153,11 @@ export class DesignPanel {
       this.jobList.update(this.job);
       if (m.job.best) this.best = m.job.best;
       if (m.job.status === 'finished' && m.job.settings?.evaluate > 0) this.fetchHeldOut(m.job.id).catch((e) => this.notify(e.message, 'error'));
+    } else if (m.type === 'job.event' && this.job.method === 'experiment') {
+      this.experiment.add(m.seq, m.event);
+      // Each design is an event: the list's "designs done" counts them as they come.
+      this.job = { ...this.job, event_count: Math.max(this.job.event_count ?? 0, this.experiment.designs.length) };
+      this.jobList.update(this.job);
     } else if (m.type === 'job.event') {
       if (this.points.some((p) => p.seq === m.seq)) return;
       const e = m.event;
@@ -174,17 +186,26 @@ export class DesignPanel {
     this.el.start.disabled = !this.editor.arenaId || running;
     this.el.cancel.disabled = !running;
     this.el.resume.disabled = !job || !['cancelled', 'interrupted', 'failed'].includes(job.status);
-    this.el.resume.textContent = job?.method === 'demo-cho' || (!job && this.el.method.value === 'demo-cho') ? 'Resume' : 'Run again';
-    this.el.iterations.disabled = this.el.method.value !== 'demo-cho';
-    this.el.protocol.disabled = this.el.method.value !== 'demo-cho';
-    this.el.featuresOver.disabled = this.el.method.value !== 'demo-cho';
+    const resumes = ['demo-cho', 'experiment'];
+    this.el.resume.textContent = resumes.includes(job?.method) || (!job && resumes.includes(this.el.method.value)) ? 'Resume' : 'Run again';
+    const method = this.el.method.value;
+    this.el.iterations.disabled = method !== 'demo-cho' && method !== 'experiment';
+    this.el.protocol.disabled = method !== 'demo-cho';
+    this.el.featuresOver.disabled = method !== 'demo-cho';
+    this.el.designsField.hidden = method !== 'experiment';
+    this.el.evaluate.disabled = method === 'experiment';
     if (!this.timingChosen) this.el.featuresOver.value = this.defaultTiming();
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;
-    this.el.budgetLabel.textContent = this.el.method.value === 'demo-cho' ? 'budget (runs per iteration)' : 'budget (runs)';
+    this.el.budgetLabel.textContent = { 'demo-cho': 'budget (runs per iteration)', experiment: 'budget (runs per design; per iteration for Demonstration-Cho)' }[method] ?? 'budget (runs)';
     this.el.status.textContent = this.statusText(job);
     this.el.progress.value = p && p.planned ? p.used / p.planned : 0;
+    // One design's t-plot; an experiment's curves are the server's picture (an SVG element has no .hidden).
+    this.el.chart.style.display = job?.method === 'experiment' ? 'none' : '';
     this.drawChart();
+    this.experiment.update(job, this.el.axis.value);
+    // A single design's results; an experiment's are its table and pictures.
+    for (const e of [this.el.rewardToggle.closest('label'), this.el.copy.closest('p'), this.el.simulate.closest('p')]) e.hidden = job?.method === 'experiment';
     const best = this.best;
     this.el.best.textContent = best ? (best.fsm_config ?? best.weights ?? '') : '';
     this.el.bestScore.textContent = best ? this.scoreText(best) : '';
@@ -216,7 +237,8 @@ export class DesignPanel {
   statusText(job) {
     if (!job) return this.editor.arenaId ? 'no design yet' : 'open an arena to design for it';
     if (job.status !== 'running') return `job ${job.id}: ${jobSummary(job)}${this.cacheText()}`;
-    return `job ${job.id}: running${this.progressText(job)}${this.cacheText()}`;
+    const designs = job.method === 'experiment' ? `, ${designsDone(job)}` : '';
+    return `job ${job.id}: running${designs}${this.progressText(job)}${this.cacheText()}`;
   }
 
   // The time left follows the pace of the last minute. The incremental protocol's stop rule may
@@ -225,7 +247,8 @@ export class DesignPanel {
     const p = job.progress;
     if (!p?.planned) return '';
     const left = this.rate.secondsLeft(p.planned - p.used);
-    const bound = job.method === 'demo-cho' && job.settings?.protocol !== 'thesis' ? 'at most ' : '';
+    // An experiment's Demonstration-Cho designs use the incremental protocol's stop rule too.
+    const bound = (job.method === 'demo-cho' && job.settings?.protocol !== 'thesis') || job.method === 'experiment' ? 'at most ' : '';
     const time = left !== null && p.used < p.planned ? `, ${bound}about ${durationText(left)} left` : '';
     return `, ${p.used.toLocaleString('en-US')} of ${p.planned.toLocaleString('en-US')} runs planned${time}`;
   }

@@ -56,19 +56,63 @@ ImVec2 PlotFrame::to_screen(double vx, double vy) const {
 
 namespace {
 
-// A label that does not fit its slot goes on two lines, broken at the space nearest its middle
-// (the space below the plot holds two lines; an axis under labels has none).
+// Lines of a label of at most `width`, broken greedily after spaces and hyphens; a piece wider
+// than a line is cut as fit_text cuts it.
+std::vector<std::string> wrapped_label(ImFont* font, const std::string& label, float width) {
+  std::vector<std::string> pieces;  // each ends where a line may break
+  for (std::size_t start = 0; start < label.size();) {
+    std::size_t end = label.find_first_of(" -", start);
+    end = end == std::string::npos ? label.size() : end + 1;
+    pieces.push_back(label.substr(start, end - start));
+    start = end;
+  }
+  std::vector<std::string> lines;
+  std::string line;
+  const auto trimmed = [](std::string text) {
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+  };
+  for (const std::string& piece : pieces) {
+    if (!line.empty() && text_size(font, trimmed(line + piece)).x > width) {
+      lines.push_back(fit_text(font, trimmed(line), width));
+      line.clear();
+    }
+    line += piece;
+  }
+  if (!line.empty()) lines.push_back(fit_text(font, trimmed(line), width));
+  return lines;
+}
+
+}  // namespace
+
 std::vector<std::string> label_lines(ImFont* font, const std::string& label, float width) {
   if (text_size(font, label).x <= width) return {label};
   std::size_t best = std::string::npos;
   for (std::size_t at = label.find(' '); at != std::string::npos; at = label.find(' ', at + 1))
     if (best == std::string::npos || std::abs(static_cast<double>(at) - label.size() / 2.0) < std::abs(static_cast<double>(best) - label.size() / 2.0))
       best = at;
-  if (best == std::string::npos) return {label};
-  return {label.substr(0, best), label.substr(best + 1)};
+  if (best != std::string::npos) {
+    std::vector<std::string> halves{label.substr(0, best), label.substr(best + 1)};
+    if (text_size(font, halves[0]).x <= width && text_size(font, halves[1]).x <= width) return halves;
+  }
+  return wrapped_label(font, label, width);
 }
 
-}  // namespace
+AxisLabels axis_labels(const Fonts& fonts, const std::vector<std::string>& labels, float width) {
+  for (ImFont* font : {fonts.body, fonts.small}) {
+    AxisLabels out{font, {}};
+    bool cut = false;
+    for (const std::string& label : labels) {
+      out.lines.push_back(label_lines(font, label, width));
+      // Nothing was cut when the lines joined again (at the spaces the breaks took) are the label.
+      std::string joined;
+      for (const std::string& line : out.lines.back()) joined += joined.empty() || joined.back() == '-' ? line : " " + line;
+      cut = cut || joined != label;
+    }
+    if (!cut || font == fonts.small) return out;
+  }
+  return {};
+}
 
 PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& x, const Axis& y, const std::vector<std::string>& x_labels) {
   ImDrawList& draw = canvas.draw;
@@ -77,7 +121,15 @@ PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& 
   const std::vector<double> y_ticks = nice_ticks(y.min, y.max, 6);
   float widest = 0;
   for (double t : y_ticks) widest = std::max(widest, text_size(f.body, tick_text(t)).x);
-  PlotFrame frame{ImVec2(24 + widest, f.title->FontSize + f.body->FontSize + 30), ImVec2(canvas.width - 24, canvas.height - 2 * f.body->FontSize - 26), x, y};
+  // The labels under the plot, each in its slot; the space below holds two lines, or as many as
+  // the longest label needs.
+  const float left = 24 + widest, right = canvas.width - 24.0f;
+  const AxisLabels labels = axis_labels(f, x_labels, x_labels.empty() ? 0 : (right - left) / static_cast<float>(x_labels.size()) - 8);
+  std::size_t rows = 2;
+  for (const auto& lines : labels.lines) rows = std::max(rows, lines.size());
+  const float row_height = labels.font ? labels.font->FontSize : f.body->FontSize;
+  PlotFrame frame{ImVec2(left, f.title->FontSize + f.body->FontSize + 30),
+                  ImVec2(right, canvas.height - std::max(2 * f.body->FontSize, static_cast<float>(rows) * row_height) - 26), x, y};
   draw.AddText(f.title, f.title->FontSize, ImVec2(frame.min.x, 8), palette::kText, fit_text(f.title, title, canvas.width - frame.min.x - 12).c_str());
   draw.AddText(f.body, f.body->FontSize, ImVec2(frame.min.x - widest - 12, frame.min.y - f.body->FontSize - 10), palette::kTextMuted, y.label.c_str());
 
@@ -98,14 +150,13 @@ PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& 
       draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, frame.max.y + 6), palette::kText, label.c_str());
     }
   } else {
-    const float slot = (frame.max.x - frame.min.x) / static_cast<float>(x_labels.size()) - 8;
     for (std::size_t k = 0; k < x_labels.size(); ++k) {
       const ImVec2 p = frame.to_screen(static_cast<double>(k + 1), y.min);
       float top = frame.max.y + 6;
-      for (const std::string& line : label_lines(f.body, x_labels[k], slot)) {
-        const ImVec2 size = text_size(f.body, line);
-        draw.AddText(f.body, f.body->FontSize, ImVec2(p.x - size.x / 2, top), palette::kText, line.c_str());
-        top += f.body->FontSize;
+      for (const std::string& line : labels.lines[k]) {
+        const ImVec2 size = text_size(labels.font, line);
+        draw.AddText(labels.font, labels.font->FontSize, ImVec2(p.x - size.x / 2, top), palette::kText, line.c_str());
+        top += labels.font->FontSize;
       }
     }
   }

@@ -31,5 +31,16 @@ PlotFrame draw_plot_frame(Canvas& canvas, const std::string& title, const Axis& 
                           const std::vector<std::string>& x_labels = {});
 void draw_legend(Canvas& canvas, const PlotFrame& frame, const std::vector<std::pair<std::string, ImU32>>& entries);
 std::string tick_text(double value);
+// The lines a label under the plot takes in a slot `width` wide: one when it fits, two broken at
+// the space nearest its middle when both fit, else as many as it needs, broken after spaces and
+// hyphens (a piece wider than the slot cut as fit_text cuts).
+std::vector<std::string> label_lines(ImFont* font, const std::string& label, float width);
+// The labels under a plot, each in a slot `width` wide: in the body font, or in the small one
+// when the body font would cut a word.
+struct AxisLabels {
+  ImFont* font = nullptr;
+  std::vector<std::vector<std::string>> lines;  // per label
+};
+AxisLabels axis_labels(const Fonts& fonts, const std::vector<std::string>& labels, float width);
 
 }  // namespace sms::render
