@@ -31,6 +31,7 @@ add_library(sms_core STATIC
   missions/patch_count_objectives.cpp
   missions/coverage_objectives.cpp
   missions/network_objective.cpp
+  missions/foraging_objective.cpp
   control/robot_view.cpp
   control/behaviours.cpp
   control/conditions.cpp

@@ -70,6 +70,11 @@ set_tests_properties(cli.results_render PROPERTIES TIMEOUT 900 COST 20)
 add_test(NAME sim.calibration
   COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-reference.tsv)
 set_tests_properties(sim.calibration PROPERTIES COST 30)
+# Foraging's six controllers against the reference's items delivered (30 seeds, each row within
+# 3 standard errors: a count of items has no range floor).
+add_test(NAME sim.foraging
+  COMMAND studio calibrate ${PROJECT_SOURCE_DIR}/tests/data/calibration/argos-foraging.tsv)
+set_tests_properties(sim.foraging PROPERTIES COST 20)
 # Where the robots start and end against the reference's poses: AAC and SCA, whose
 # presets place robots as the reference does (docs/fidelity.md).
 add_test(NAME sim.poses

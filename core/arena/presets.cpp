@@ -20,6 +20,7 @@ constexpr std::array kPresets{
     PresetInfo{"cfa", "CFA -- coverage with forbidden areas (thesis 7.4)"},
     PresetInfo{"spc", "SPC -- surface and perimeter coverage"},
     PresetInfo{"lcn", "LCN -- largest covering network"},
+    PresetInfo{"foraging", "Foraging -- two sources and a nest (AutoMoDe-Vanilla)"},
 };
 
 constexpr int kRobots = 20;
@@ -154,6 +155,17 @@ Arena spc() {
 
 Arena lcn() { return base("LCN", "LCN", 120, DemonstrationHold::AtTheEnd); }
 
+// The reference's two-spot foraging (missions.md section 6): black sources of radius 0.15 m,
+// the nest white where y < -0.6 (a patch reaching past the walls), the light behind it.
+Arena foraging() {
+  Arena arena = base("Foraging", "Foraging", 250, DemonstrationHold::Throughout);
+  arena.mission.placement = Placement::ReferenceGrid;  // as AAC
+  for (const double x : {0.75, -0.75}) add_patch(arena, FloorPatch{0, Disk{{x, 0}, 0.3}, FloorColor::Black});
+  add_patch(arena, FloorPatch{0, Quad{{0, -1.0}, 3.0, 0.8, 0}, FloorColor::White});
+  add_light(arena, Light{0, {0, -1.25}, 0.75, 5.0});
+  return arena;
+}
+
 }  // namespace
 
 std::span<const PresetInfo> preset_catalog() { return kPresets; }
@@ -166,6 +178,7 @@ std::optional<Arena> make_preset(std::string_view key) {
   if (key == "cfa") return cfa();
   if (key == "spc") return spc();
   if (key == "lcn") return lcn();
+  if (key == "foraging") return foraging();
   return std::nullopt;
 }
 

@@ -181,9 +181,14 @@ void write_arena(pugi::xml_node root, const Arena& arena) {
   double extent = parking_x + 1.0 + 0.1 * (parked / 10 + 1);
   for (const Light& l : arena.lights) extent = std::max({extent, std::abs(l.position.x()), std::abs(l.position.y())});
   const double size = std::max(10.0, std::ceil(2 * extent + 1));
+  // The arena is centred on the floor, so it reaches half its height up; ARGoS refuses a light
+  // above that (Foraging's, at 0.75 m, needs 2, as its reference scenario writes).
+  double highest = 0;
+  for (const Light& l : arena.lights) highest = std::max(highest, l.height);
+  const double height = std::max(1.0, std::ceil(2 * (highest + 0.05) - 1e-9));
 
   auto node = root.append_child("arena");
-  set(node, "size", format_number(size) + ", " + format_number(size) + ", 1");
+  set(node, "size", format_number(size) + ", " + format_number(size) + ", " + format_number(height));
   set(node, "center", "0,0,0");
   auto floor = node.append_child("floor");
   set(floor, "id", "floor");

@@ -16,6 +16,8 @@ struct ObjectiveInfo {
   Direction direction;
   Timing timing;
   std::string_view definition;
+  // Whether the score counts robots tick by tick (AAC, SAC, SCA): it ranges over robots x ticks.
+  bool counts_robot_ticks = false;
 };
 
 std::span<const ObjectiveInfo> objective_catalog();

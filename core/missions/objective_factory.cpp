@@ -2,6 +2,7 @@
 
 #include "core/arena/arena_queries.hpp"
 #include "core/missions/coverage_objectives.hpp"
+#include "core/missions/foraging_objective.hpp"
 #include "core/missions/network_objective.hpp"
 #include "core/missions/objective.hpp"
 #include "core/missions/patch_count_objectives.hpp"
@@ -52,6 +53,14 @@ ObjectiveLookup make_objective(const std::string& name, const Arena& arena) {
     return {std::make_unique<SurfaceAndPerimeterCoverage>(surface->area, to_circle(std::get<Disk>(disc->area))), {}};
   }
   if (name == "LCN") return {std::make_unique<LargestCoveringNetwork>(inner_floor(arena.shape)), {}};
+  if (name == "Foraging") {
+    std::vector<Area> sources;
+    for (const FloorPatch& p : arena.patches)
+      if (p.color == FloorColor::Black) sources.push_back(p.area);
+    const FloorPatch* nest = first_patch(arena, FloorColor::White, false);
+    if (sources.empty() || !nest) return missing(name, "a black patch (a source) and a white patch (the nest)");
+    return {std::make_unique<ForagingObjective>(std::move(sources), nest->area), {}};
+  }
   if (name.empty()) return {nullptr, "the arena names no objective (mission.objective is empty)"};
   return {nullptr, "unknown objective '" + name + "'"};
 }

@@ -10,6 +10,7 @@
 #include "core/control/fsm_config.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/tab_separated.hpp"
+#include "core/missions/catalog.hpp"
 #include "core/sim/run.hpp"
 
 namespace sms::sim {
@@ -91,7 +92,9 @@ CalibrationResult calibrate(const CalibrationRow& row, int seeds, std::uint64_t 
     scores.push_back(r.score->score);
   }
   CalibrationResult result{row, stats::summarise(std::move(scores))};
-  const double range = static_cast<double>(row.robots) * settings.ticks;  // per-tick counts: robots x ticks
+  // A score counting robots tick by tick ranges over robots x ticks; another's (Foraging's items) has no such floor.
+  const auto* info = missions::find_objective(arena->mission.objective);
+  const double range = info && info->counts_robot_ticks ? static_cast<double>(row.robots) * settings.ticks : 0.0;
   result.tolerance = std::max(3 * standard_error_of_difference(row.reference, result.ours), 0.05 * range);
   result.within = std::abs(result.ours.mean - row.reference.mean) <= result.tolerance;
   return result;

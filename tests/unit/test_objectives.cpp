@@ -90,3 +90,26 @@ TEST_CASE("an objective that cannot be measured is a clear error") {
     CHECK(make_objective(name, *make_preset(preset)).objective != nullptr);
   }
 }
+
+TEST_CASE("Foraging counts items carried from either source into the nest, one per trip, robot by robot") {
+  auto foraging = objective("foraging", "Foraging");
+  foraging->reset();
+  // Robot 0 goes source -> open floor -> nest; robot 1 enters the nest empty-handed; robot 2
+  // visits both sources before the nest (one item, not two).
+  foraging->observe_tick({{0.75, 0}, {0, 0}, {-0.75, 0.1}});
+  foraging->observe_tick({{0.3, -0.3}, {0, -0.7}, {0.75, -0.1}});
+  foraging->observe_tick({{0.2, -0.61}, {0, -0.8}, {0.5, -0.65}});
+  CHECK(foraging->finish({}).score == 2);
+  // Staying in the nest delivers nothing more; a second trip delivers again.
+  foraging->observe_tick({{0.2, -0.7}, {0, -0.8}, {0.5, -0.7}});
+  foraging->observe_tick({{-0.7, 0}, {0, -0.8}, {0.5, -0.7}});
+  foraging->observe_tick({{-0.1, -0.9}, {0, -0.8}, {0.5, -0.7}});
+  CHECK(foraging->finish({}).score == 3);
+  foraging->reset();
+  CHECK(foraging->finish({}).score == 0);
+  // Without a source or a nest there is nothing to measure, and the error says what is missing.
+  Arena bare = *make_preset("lcn");
+  const auto made = make_objective("Foraging", bare);
+  CHECK_FALSE(made.objective);
+  CHECK(made.error.find("a black patch (a source) and a white patch (the nest)") != std::string::npos);
+}

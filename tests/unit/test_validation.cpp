@@ -175,7 +175,7 @@ TEST_CASE("placed robots") {
 
 TEST_CASE("mission settings") {
   Arena arena = valid_arena();
-  arena.mission.objective = "Foraging";
+  arena.mission.objective = "Flocking";
   const Problems unknown = validate(arena);
   CHECK(has_problem_at(unknown, "/mission/objective"));
   CHECK(all(unknown).find("known: AAC") != std::string::npos);
