@@ -5,6 +5,7 @@ add_library(sms_core STATIC
   geometry/segment.cpp
   arena/arena.cpp
   arena/arena_shape.cpp
+  arena/flows.cpp
   arena/arena_queries.cpp
   arena/floor_color.cpp arena/mission_settings.cpp
   arena/validation.cpp
@@ -46,6 +47,7 @@ add_library(sms_core STATIC
   sim/sensors.cpp
   sim/physics.cpp
   sim/run.cpp
+  sim/trip_counter.cpp
   sim/calibration.cpp
   sim/pose_calibration.cpp
   exec/controller_text.cpp
@@ -63,6 +65,7 @@ add_library(sms_core STATIC
   design/min_norm_point.cpp
   design/assignment.cpp
   design/features.cpp
+  design/flow_features.cpp
   design/reward_map.cpp
   design/demonstration_cho.cpp
   design/demo_cho_features.cpp

@@ -7,6 +7,7 @@ add_library(sms_scene STATIC
   render/text_fit.cpp
   render/draw_data_gl.cpp
   render/scene/arena_drawing.cpp
+  render/scene/flow_drawing.cpp
   render/scene/reward_drawing.cpp
   render/charts/plot_frame.cpp
   render/charts/curve_chart.cpp

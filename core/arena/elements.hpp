@@ -2,6 +2,7 @@
 // The builder's palette (thesis chapter 4): floor patches, spawn areas, obstacles, lights and
 // e-pucks. Plain data; lengths in metres, orientations in degrees as the user edits them.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -69,11 +70,32 @@ struct RobotPose {
   bool operator==(const RobotPose&) const = default;
 };
 
-// The final robot positions the user wants the swarm to reach.
+// Where a demonstrated flow starts or ends: one patch, one spawn area, or every patch of one
+// colour (Foraging's two black sources are one region).
+struct FlowRegion {
+  enum class Kind { Patch, Spawn, Color };
+  Kind kind = Kind::Patch;
+  ElementId element = 0;                 // Patch, Spawn: the element's id
+  FloorColor color = FloorColor::Black;  // Color
+  // The same region: the same element, or the same colour (what the other field holds is no part of it).
+  bool operator==(const FlowRegion& o) const { return kind == o.kind && (kind == Kind::Color ? color == o.color : element == o.element); }
+};
+
+// Robots should travel from one region to another: a trip is a robot that was in `from` and
+// then enters `to`. `rate_per_minute` is trips per robot per minute; none: as often as they can.
+struct Flow {
+  FlowRegion from, to;
+  std::optional<double> rate_per_minute;
+  bool operator==(const Flow&) const = default;
+};
+
+// What the user wants the swarm to do: be where its robots are placed, and make its flows.
+// Either may be absent (a flow-only demonstration places no robot), not both.
 struct Demonstration {
   ElementId id = 0;
   std::string name;
   std::vector<RobotPose> robots;
+  std::vector<Flow> flows;
   bool operator==(const Demonstration&) const = default;
 };
 

@@ -43,7 +43,7 @@ void disc_patch(Arena& arena, Vec2 center, FloorColor color) {
 }
 
 void demo(Arena& arena, const std::string& name, std::vector<RobotPose> robots) {
-  add_demonstration(arena, Demonstration{0, name, std::move(robots)});
+  add_demonstration(arena, Demonstration{0, name, std::move(robots), {}});
 }
 
 // A robot whose centre is on the disc, its body on the floor and off every obstacle.
@@ -161,8 +161,13 @@ Arena foraging() {
   Arena arena = base("Foraging", "Foraging", 250, DemonstrationHold::Throughout);
   arena.mission.placement = Placement::ReferenceGrid;  // as AAC
   for (const double x : {0.75, -0.75}) add_patch(arena, FloorPatch{0, Disk{{x, 0}, 0.3}, FloorColor::Black});
-  add_patch(arena, FloorPatch{0, Quad{{0, -1.0}, 3.0, 0.8, 0}, FloorColor::White});
+  const ElementId nest = add_patch(arena, FloorPatch{0, Quad{{0, -1.0}, 3.0, 0.8, 0}, FloorColor::White});
   add_light(arena, Light{0, {0, -1.25}, 0.75, 5.0});
+  // What the mission asks, demonstrated rather than written: carry from either source to the
+  // nest, as often as the robots can.
+  const FlowRegion sources{FlowRegion::Kind::Color, 0, FloorColor::Black};
+  const FlowRegion home{FlowRegion::Kind::Patch, nest};
+  add_demonstration(arena, Demonstration{0, "carry from the sources to the nest", {}, {Flow{sources, home, std::nullopt}}});
   return arena;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/epuck.hpp"
+#include "core/arena/flows.hpp"
 #include "core/arena/start_region.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -203,10 +204,35 @@ class Checker {
   void check_demonstration(std::size_t i) {
     const Demonstration& demo = arena_.demonstrations[i];
     const std::string path = "/demonstrations/" + std::to_string(i);
-    if (demo.robots.empty()) error(path + "/robots", "the demonstration has no robots");
-    else if (static_cast<int>(demo.robots.size()) != arena_.mission.robots)
+    if (demo.robots.empty() && demo.flows.empty()) error(path + "/robots", "the demonstration has no robots and no flow");
+    else if (!demo.robots.empty() && static_cast<int>(demo.robots.size()) != arena_.mission.robots)
       warning(path + "/robots", "the demonstration places " + std::to_string(demo.robots.size()) + " robots but the mission uses " + std::to_string(arena_.mission.robots));
     check_robots(demo.robots, path + "/robots");
+    for (std::size_t k = 0; k < demo.flows.size(); ++k) check_flow(demo.flows[k], path + "/flows/" + std::to_string(k));
+  }
+
+  bool check_region(const FlowRegion& region, const std::string& path) {
+    if (!region_areas(arena_, region).empty()) return true;
+    if (region.kind == FlowRegion::Kind::Color) error(path + "/color", "there is no " + std::string(to_string(region.color)) + " patch");
+    else error(path, std::string("the arena has no ") + (region.kind == FlowRegion::Kind::Patch ? "patch" : "spawn area") + " with id " +
+                         std::to_string(region.element));
+    return false;
+  }
+
+  void check_flow(const Flow& flow, const std::string& path) {
+    const bool regions = check_region(flow.from, path + "/from") & check_region(flow.to, path + "/to");
+    if (flow.rate_per_minute && !(std::isfinite(*flow.rate_per_minute) && *flow.rate_per_minute > 0))
+      error(path + "/rate", "the rate must be a positive number of trips per robot per minute, not " + fmt(*flow.rate_per_minute));
+    if (!regions) return;
+    if (flow.from == flow.to) {
+      error(path + "/to", "the flow goes from " + describe_region(arena_, flow.from) + " to the same region: a trip needs two");
+      return;
+    }
+    const double d = region_distance(arena_, flow.from, flow.to);
+    if (flow.rate_per_minute && std::isfinite(*flow.rate_per_minute) && *flow.rate_per_minute > max_rate_per_minute(d) + kTolerance)
+      error(path + "/rate", fmt(*flow.rate_per_minute) + " trips per robot per minute between " + describe_region(arena_, flow.from) + " and " +
+                                describe_region(arena_, flow.to) + " is more than the robots can make: at most " + fmt(max_rate_per_minute(d)) +
+                                " at the e-puck's top speed over " + fmt(d) + " m");
   }
 
   void check_start_capacity() {

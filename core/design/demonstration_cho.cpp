@@ -33,16 +33,16 @@ std::optional<Configuration> configuration_of(const std::string& fsm_config) {
 class Loop {
  public:
   Loop(const Arena& arena, exec::Evaluator& evaluator, const DemoChoSettings& settings, DemoChoObserver* observer, exec::RunCache* cache)
-      : arena_(arena), evaluator_(evaluator), s_(settings), observer_(observer), rng_(settings.seed), map_(feature_map(arena, settings.features)) {
+      : arena_(arena), evaluator_(evaluator), s_(settings), observer_(observer), rng_(settings.seed), features_(arena, settings.features, settings.features_over) {
     if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: place robots and save one first");
     for (std::size_t k = 0; k < arena.demonstrations.size(); ++k) {
       const auto& d = arena.demonstrations[k];
-      if (static_cast<int>(d.robots.size()) != arena.mission.robots)
+      if (!(d.robots.empty() && !d.flows.empty()) && static_cast<int>(d.robots.size()) != arena.mission.robots)
         throw std::invalid_argument("demonstration " + std::to_string(k + 1) + " ('" + d.name + "') places " +
                                     std::to_string(d.robots.size()) + " robots but the mission uses " +
-                                    std::to_string(arena.mission.robots) + ": every demonstration must place them all");
+                                    std::to_string(arena.mission.robots) + ": every demonstration must place them all (or none, and demonstrate a flow)");
     }
-    expert_ = mean_features(demonstration_features(map_, arena));
+    expert_ = mean_features(demonstration_features(features_.map(), arena));
     planned_ = s_.iterations * iteration_plan() + s_.feature_runs;
     if (incremental()) start_incremental(cache);
     best_ = BestDesignRule(incremental(), epsilon_);
@@ -274,7 +274,7 @@ class Loop {
 
   [[noreturn]] static void refuse(const std::string& why) { throw CannotResume("cannot resume the design: " + why); }
 
-  Eigen::VectorXd features_of(const exec::Outcome& o) const { return run_features(map_, s_.features_over, o.final_positions, o.earlier_positions); }
+  Eigen::VectorXd features_of(const exec::Outcome& o) const { return features_(o); }
 
   Eigen::VectorXd expected_features(const std::string& design) {
     std::vector<exec::Experiment> batch;
@@ -401,7 +401,7 @@ class Loop {
   DemoChoSettings s_;
   DemoChoObserver* observer_;
   Rng rng_;
-  FeatureMap map_;
+  RunFeatures features_;
   Eigen::VectorXd expert_;
   std::vector<Eigen::VectorXd> generated_;
   std::vector<std::string> generated_designs_;

@@ -6,6 +6,7 @@
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/arena_shape.hpp"
+#include "core/design/demo_cho_features.hpp"
 #include "core/design/demonstration_cho.hpp"
 
 namespace sms::design {
@@ -24,12 +25,19 @@ double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std
 
 }  // namespace
 
-RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell) {
-  if (arena.demonstrations.empty()) throw std::invalid_argument("the arena has no demonstration: the map moves their robots");
+RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w_all, double cell) {
+  if (!demonstrates_positions(arena))
+    throw std::invalid_argument(arena.demonstrations.empty() ? "the arena has no demonstration: the map moves their robots"
+                                                             : "the demonstrations place no robot (they demonstrate flows): the map moves their robots");
   if (!(cell >= 0.005 && cell <= 0.5)) throw std::invalid_argument("the map's cells must be 0.005 .. 0.5 m wide");
+  // The positions' weights come first; those of the flows follow (weight_groups names them).
+  const Eigen::Index flows = FlowFeatures(arena).size();
+  if (w_all.size() < flows) throw std::invalid_argument("the reward has fewer weights than the arena has flow routes");
+  const Eigen::VectorXd w = w_all.head(w_all.size() - flows);
   std::vector<FeatureMap::Prepared> demos;
   std::vector<double> rewards;
   for (const Demonstration& d : arena.demonstrations) {
+    if (d.robots.empty()) continue;
     demos.push_back(map.prepare(positions_of(d)));
     const Eigen::VectorXd phi = map.features(demos.back().positions);
     if (phi.size() != w.size())
@@ -55,7 +63,20 @@ RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::Vec
   return out;
 }
 
-std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w) {
+std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w_all) {
+  const FlowFeatures flows(arena);
+  if (w_all.size() < flows.size())
+    throw std::invalid_argument("the reward's " + std::to_string(w_all.size()) + " weights are fewer than the arena's flow routes");
+  const Eigen::VectorXd w = w_all.head(w_all.size() - flows.size());
+  std::vector<WeightGroup> groups = demonstrates_positions(arena) ? position_groups(arena, kind, w) : std::vector<WeightGroup>{};
+  for (std::size_t k = 0; k < flows.routes().size(); ++k) {
+    const FlowRoute& r = flows.routes()[k];
+    groups.push_back({"flow from " + describe_region(arena, r.from) + " to " + describe_region(arena, r.to), w_all[w.size() + static_cast<Eigen::Index>(k)]});
+  }
+  return groups;
+}
+
+std::vector<WeightGroup> position_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w) {
   std::vector<WeightGroup> groups;
   const auto sum = [&](Eigen::Index from, Eigen::Index count) { return w.segment(from, count).sum(); };
   if (kind == FeatureKind::Hungarian) return {{"assigned distances", w.sum()}};

@@ -23,16 +23,20 @@ struct RewardMap {
   Vec2 centre(int column, int row) const { return first_cell + Vec2(column * cell, row * cell); }
 };
 
-// Throws std::invalid_argument without demonstrations, or for a w of another size than the
-// features, or a cell not in 0.005 .. 0.5 m.
+// Over the demonstrations that place robots; w's weights of the flows (its last ones) play no
+// part. Throws std::invalid_argument when no demonstration places robots, for a w of another
+// size than the features, or a cell not in 0.005 .. 0.5 m.
 RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell = 0.02);
 
 // The weights summed per group of features: each patch (its robots nearest first), and the
-// neighbour distances (final), or the assigned distances (hungarian).
+// neighbour distances (final), or the assigned distances (hungarian); then each demonstrated
+// flow route's weight.
 struct WeightGroup {
   std::string label;
   double sum = 0;
 };
 std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w);
+// The positions' groups alone, of their weights alone.
+std::vector<WeightGroup> position_groups(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w);
 
 }  // namespace sms::design

@@ -24,6 +24,8 @@ struct Outcome {
   // Where they were at the run's earlier sampled moments (sim::RunSettings::position_samples),
   // moment after moment: robots x (samples - 1) positions, none by default.
   std::vector<Vec2> earlier_positions{};
+  // Trips on the arena's demonstrated flow routes (sim::RunResult::trips), none without flows.
+  std::vector<int> trips{};
 };
 
 }  // namespace sms::exec

@@ -22,6 +22,7 @@ struct RunScope {
   double length_s = 0;
   int robots = 0;
   int position_samples = 1;  // sim::RunSettings::position_samples of every run
+  int flow_routes = 0;       // the demonstrated flow routes each run counts trips on
   bool operator==(const RunScope&) const = default;
 };
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/arena/flows.hpp"
 #include "core/exec/controller_text.hpp"
 
 namespace sms::exec {
@@ -14,6 +15,11 @@ TargetWorker::TargetWorker(const SimulationTarget& target) : settings_(target.se
   }
 }
 
+RunScope run_scope(const Arena& arena, std::string arena_digest, int position_samples) {
+  return {std::move(arena_digest), arena.mission.length_s, arena.mission.robots, position_samples,
+          static_cast<int>(demonstrated_routes(arena).size())};
+}
+
 Outcome TargetWorker::run(const Experiment& experiment) {
   const ControllerParse parsed = parse_controller(experiment.kind, experiment.controller);
   if (!parsed.factory)
@@ -23,6 +29,7 @@ Outcome TargetWorker::run(const Experiment& experiment) {
   outcome.score = result.score ? result.score->score : 0.0;
   for (const sim::Pose& p : result.final) outcome.final_positions.push_back(p.position);
   for (const auto& sample : result.earlier_samples) outcome.earlier_positions.insert(outcome.earlier_positions.end(), sample.begin(), sample.end());
+  outcome.trips = result.trips;
   return outcome;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/arena/arena.hpp"
 #include "core/exec/experiment.hpp"
+#include "core/exec/run_cache.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/compiled_arena.hpp"
 #include "core/sim/run.hpp"
@@ -17,6 +18,9 @@ struct SimulationTarget {
   std::string objective;
   sim::RunSettings settings;
 };
+
+// What every run of a design on `arena` shares (`arena_digest`: text_digest of its JSON).
+RunScope run_scope(const Arena& arena, std::string arena_digest, int position_samples);
 
 // A worker's own copy of what it needs: the compiled arena and an objective instance.
 class TargetWorker {

@@ -17,6 +17,12 @@ struct ArgosExportOptions {
 
 std::string write_arena_argos(const Arena& arena, const ArgosExportOptions& options = {});
 
+// A demonstrated flow's region as a <flow> element's from and to say it: "patch:3", "spawn:4"
+// or "color:black"; and the rate of a flow as often as the robots can.
+std::string argos_region(const FlowRegion& region);
+std::optional<FlowRegion> parse_argos_region(std::string_view text);
+inline constexpr std::string_view kArgosAsOftenAsTheyCan = "as-often-as-they-can";
+
 struct ArgosReadResult {
   std::optional<Arena> arena;  // empty when any problem is an error
   Problems problems;           // errors and warnings, each with element path and line

@@ -37,6 +37,26 @@ ordered poses_json(const std::vector<RobotPose>& robots) {
   return list;
 }
 
+ordered region_json(const FlowRegion& r) {
+  switch (r.kind) {
+    case FlowRegion::Kind::Patch: return {{"patch", r.element}};
+    case FlowRegion::Kind::Spawn: return {{"spawn", r.element}};
+    case FlowRegion::Kind::Color: return {{"color", std::string(to_string(r.color))}};
+  }
+  return {};
+}
+
+constexpr std::string_view kAsOftenAsTheyCan = "as often as they can";
+
+ordered flows_json(const std::vector<Flow>& flows) {
+  ordered list = ordered::array();
+  for (const Flow& f : flows)
+    list.push_back({{"from", region_json(f.from)},
+                    {"to", region_json(f.to)},
+                    {"rate", f.rate_per_minute ? ordered(*f.rate_per_minute) : ordered(std::string(kAsOftenAsTheyCan))}});
+  return list;
+}
+
 ordered shape_json(const ArenaShape& s) {
   ordered j;
   if (s.kind == ShapeKind::RegularPolygon) {
@@ -327,14 +347,68 @@ class Reader {
       const std::string path = "/demonstrations/" + std::to_string(i);
       const json& j = (*list)[i];
       if (!expect_object(j, path)) continue;
-      reject_unknown(j, path, {"id", "name", "robots"});
+      reject_unknown(j, path, {"id", "name", "robots", "flows"});
       Demonstration demo;
       optional_id(j, path, demo.id);
       demo.name = "demo " + std::to_string(i + 1);
       text(j, "name", path, demo.name);
       if (const json* robots = array(j, "robots", path)) poses(*robots, path + "/robots", demo.robots);
       else if (!j.contains("robots")) error(path + "/robots", "missing required field 'robots'");
+      if (const json* list = array(j, "flows", path)) flows(*list, path + "/flows", demo.flows);
       arena.demonstrations.push_back(std::move(demo));
+    }
+  }
+
+  // {"patch": id}, {"spawn": id} or {"color": "black"}.
+  std::optional<FlowRegion> region(const json& obj, const char* key, const std::string& path) {
+    const json* j = field(obj, key, path, true);
+    const std::string where = path + "/" + key;
+    if (!j || !expect_object(*j, where)) return std::nullopt;
+    if (j->size() != 1) {
+      error(where, "must name one region: {\"patch\": id}, {\"spawn\": id} or {\"color\": \"black\"}");
+      return std::nullopt;
+    }
+    FlowRegion r;
+    if (j->contains("color")) {
+      r.kind = FlowRegion::Kind::Color;
+      std::string name;
+      text(*j, "color", where, name, true);
+      const auto color = parse_floor_color(name);
+      if (!color) {
+        error(where + "/color", "unknown colour '" + name + "' (expected: black, white, gray)");
+        return std::nullopt;
+      }
+      r.color = *color;
+      return r;
+    }
+    const bool patch = j->contains("patch");
+    if (!patch && !j->contains("spawn")) {
+      error(where + "/" + j->begin().key(), "unknown region '" + j->begin().key() + "' (expected: patch, spawn, color)");
+      return std::nullopt;
+    }
+    r.kind = patch ? FlowRegion::Kind::Patch : FlowRegion::Kind::Spawn;
+    const std::size_t before = problems.size();
+    integer(*j, patch ? "patch" : "spawn", where, r.element, true);
+    if (problems.size() != before) return std::nullopt;
+    return r;
+  }
+
+  void flows(const json& list, const std::string& path, std::vector<Flow>& out) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string flow_path = path + "/" + std::to_string(i);
+      const json& j = list[i];
+      if (!expect_object(j, flow_path)) continue;
+      reject_unknown(j, flow_path, {"from", "to", "rate"});
+      Flow f;
+      const auto from = region(j, "from", flow_path), to = region(j, "to", flow_path);
+      if (const json* rate = field(j, "rate", flow_path, false); rate && !(rate->is_string() && *rate == kAsOftenAsTheyCan)) {
+        if (rate->is_number()) f.rate_per_minute = rate->get<double>();
+        else error(flow_path + "/rate", "must be trips per robot per minute (a number) or \"" + std::string(kAsOftenAsTheyCan) + "\", not " + rate->dump());
+      }
+      if (!from || !to) continue;
+      f.from = *from;
+      f.to = *to;
+      out.push_back(f);
     }
   }
 
@@ -398,17 +472,23 @@ class Reader {
       error("/format", "not a studio arena file: format is '" + format + "', expected '" + std::string(kArenaFormatName) + "'");
     int version = 0;
     integer(root, "version", "", version, true);
-    if (root.contains("version") && root["version"].is_number_integer() && version != kArenaFormatVersion)
-      error("/version", "version " + std::to_string(version) + " is not supported (this studio reads version " + std::to_string(kArenaFormatVersion) + ")");
+    if (root.contains("version") && root["version"].is_number_integer() && (version < kArenaFormatFirstVersion || version > kArenaFormatVersion))
+      error("/version", "version " + std::to_string(version) + " is not supported (this studio reads versions " + std::to_string(kArenaFormatFirstVersion) +
+                            " to " + std::to_string(kArenaFormatVersion) + ")");
   }
 };
 
 }  // namespace
 
+int arena_format_version(const Arena& arena) {
+  const bool flows = std::any_of(arena.demonstrations.begin(), arena.demonstrations.end(), [](const Demonstration& d) { return !d.flows.empty(); });
+  return flows ? 2 : kArenaFormatFirstVersion;
+}
+
 std::string write_arena_json(const Arena& arena) {
   ordered root;
   root["format"] = kArenaFormatName;
-  root["version"] = kArenaFormatVersion;
+  root["version"] = arena_format_version(arena);
   root["mission"] = mission_json(arena.mission);
   root["shape"] = shape_json(arena.shape);
   ordered patches = ordered::array(), spawns = ordered::array(), obstacles = ordered::array(),
@@ -436,7 +516,9 @@ std::string write_arena_json(const Arena& arena) {
     lights.push_back({{"id", l.id}, {"position", point(l.position)}, {"height", l.height}, {"intensity", l.intensity}});
   }
   for (const auto& d : arena.demonstrations) {
-    demos.push_back({{"id", d.id}, {"name", d.name}, {"robots", poses_json(d.robots)}});
+    ordered demo{{"id", d.id}, {"name", d.name}, {"robots", poses_json(d.robots)}};
+    if (!d.flows.empty()) demo["flows"] = flows_json(d.flows);
+    demos.push_back(demo);
   }
   root["patches"] = patches;
   root["spawns"] = spawns;

@@ -10,7 +10,12 @@
 namespace sms {
 
 inline constexpr std::string_view kArenaFormatName = "swarm-mission-studio/arena";
-inline constexpr int kArenaFormatVersion = 1;
+// Version 2 adds demonstrations' flows; a file with none is written as version 1, byte for byte
+// what the studio wrote before (arena digests, and the results that record them, stay valid).
+inline constexpr int kArenaFormatVersion = 2;
+inline constexpr int kArenaFormatFirstVersion = 1;
+// The version write_arena_json gives this arena: the oldest that holds everything in it.
+int arena_format_version(const Arena& arena);
 
 std::string write_arena_json(const Arena& arena);
 

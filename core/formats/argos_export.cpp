@@ -65,7 +65,7 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
 
   auto mission = lf.append_child("mission");
   set(mission, "format", std::string(kArenaFormatName));
-  set(mission, "version", std::to_string(kArenaFormatVersion));
+  set(mission, "version", std::to_string(arena_format_version(arena)));
   set(mission, "name", m.name);
   set(mission, "objective", m.objective);
   set(mission, "next_id", std::to_string(arena.next_id));
@@ -105,6 +105,12 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
     set(node, "id", std::to_string(d.id));
     set(node, "name", d.name);
     for (const RobotPose& r : d.robots) write_pose(node, r);
+    for (const Flow& f : d.flows) {
+      auto flow = node.append_child("flow");
+      set(flow, "from", argos_region(f.from));
+      set(flow, "to", argos_region(f.to));
+      set(flow, "rate", f.rate_per_minute ? format_number(*f.rate_per_minute) : std::string(kArgosAsOftenAsTheyCan));
+    }
   }
 }
 
@@ -245,6 +251,15 @@ void write_tail(pugi::xml_node root) {
 }
 
 }  // namespace
+
+std::string argos_region(const FlowRegion& region) {
+  switch (region.kind) {
+    case FlowRegion::Kind::Patch: return "patch:" + std::to_string(region.element);
+    case FlowRegion::Kind::Spawn: return "spawn:" + std::to_string(region.element);
+    case FlowRegion::Kind::Color: return "color:" + std::string(to_string(region.color));
+  }
+  return "";
+}
 
 std::string write_arena_argos(const Arena& arena, const ArgosExportOptions& options) {
   pugi::xml_document doc;

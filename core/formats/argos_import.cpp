@@ -204,9 +204,31 @@ class ArgosReader {
         for (auto robot : node.children("epuck")) {
           if (auto pose = robot_pose(robot)) demo.robots.push_back(*pose);
         }
+        for (auto flow : node.children("flow"))
+          if (auto f = read_flow(flow)) demo.flows.push_back(*f);
         arena.demonstrations.push_back(std::move(demo));
       }
     }
+  }
+
+  std::optional<Flow> read_flow(pugi::xml_node node) {
+    Flow f;
+    for (auto [name, region] : {std::pair{"from", &f.from}, std::pair{"to", &f.to}}) {
+      const char* text = attr_text(node, name, true);
+      if (!text) return std::nullopt;
+      const auto parsed = parse_argos_region(text);
+      if (!parsed) {
+        error(node, std::string("attribute '") + name + "' of <flow> must be patch:ID, spawn:ID or color:COLOUR, not '" + text + "'");
+        return std::nullopt;
+      }
+      *region = *parsed;
+    }
+    if (const char* rate = attr_text(node, "rate", false); rate && std::string_view(rate) != kArgosAsOftenAsTheyCan) {
+      const auto v = number(node, "rate", true);
+      if (!v) return std::nullopt;
+      f.rate_per_minute = *v;
+    }
+    return f;
   }
 
   void add_area(pugi::xml_node node, bool is_patch, Area area, Arena& arena) {
@@ -417,6 +439,26 @@ class ArgosReader {
 };
 
 }  // namespace
+
+std::optional<FlowRegion> parse_argos_region(std::string_view text) {
+  const auto colon = text.find(':');
+  if (colon == std::string_view::npos) return std::nullopt;
+  const std::string_view kind = text.substr(0, colon), value = text.substr(colon + 1);
+  FlowRegion r;
+  if (kind == "color") {
+    const auto color = parse_floor_color(value);
+    if (!color) return std::nullopt;
+    r.kind = FlowRegion::Kind::Color;
+    r.color = *color;
+    return r;
+  }
+  if (kind != "patch" && kind != "spawn") return std::nullopt;
+  const auto id = parse_integer(value);
+  if (!id || *id <= 0 || *id >= (1LL << 31)) return std::nullopt;
+  r.kind = kind == "patch" ? FlowRegion::Kind::Patch : FlowRegion::Kind::Spawn;
+  r.element = static_cast<ElementId>(*id);
+  return r;
+}
 
 ArgosReadResult read_arena_argos(std::string_view text) { return ArgosReader(text).read(); }
 

@@ -5,6 +5,7 @@
 #include "core/arena/epuck_model.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/sensors.hpp"
+#include "core/sim/trip_counter.hpp"
 
 namespace sms::sim {
 
@@ -64,6 +65,8 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   if (settings.record_trace) result.trace.reserve(static_cast<std::size_t>(settings.ticks));
   const std::vector<int> sample_ticks = earlier_sample_ticks(settings);
   auto next_sample = sample_ticks.begin();
+  TripCounter trips(arena.arena(), n);
+  if (!trips.empty()) trips.observe(swarm.positions);
 
   for (int tick = 0; tick < settings.ticks; ++tick) {
     sensing.sense(swarm, needs, rng, readings);
@@ -79,6 +82,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
     world.advance(dt, settings.physics_substeps);
     read_poses(world, swarm);
     if (objective) objective->observe_tick(swarm.positions);
+    if (!trips.empty()) trips.observe(swarm.positions);
     if (next_sample != sample_ticks.end() && *next_sample == tick + 1) {
       result.earlier_samples.push_back(swarm.positions);
       ++next_sample;
@@ -93,6 +97,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   }
   for (std::size_t i = 0; i < n; ++i) result.final.push_back({swarm.positions[i], swarm.headings[i]});
   if (objective) result.score = objective->finish(swarm.positions);
+  result.trips = trips.trips();
   if (usage) ++usage->runs;
   return result;
 }

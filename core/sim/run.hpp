@@ -41,6 +41,9 @@ struct RunResult {
   // The positions at the sampled moments before the end (position_samples - 1 of them).
   std::vector<std::vector<Vec2>> earlier_samples;
   std::vector<TraceTick> trace;  // one entry per tick (after it) when asked for, else empty
+  // Trips on each of the arena's demonstrated flow routes (demonstrated_routes' order; none
+  // without flows).
+  std::vector<int> trips;
 };
 
 // The ticks after which RunResult::earlier_samples are taken, in order (fewer than

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/exec/simulation_target.hpp"
 #include "core/control/pfsm_simplify.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/held_out.hpp"
@@ -272,7 +273,7 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
   const std::string arena_json = write_arena_json(arena);
   DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(arena_json)};
   context.arena_json = arena_json;
-  exec::RunCache cache({context.arena_digest, arena.mission.length_s, arena.mission.robots, design::position_samples(settings.features_over)});
+  exec::RunCache cache(exec::run_scope(arena, context.arena_digest, design::position_samples(settings.features_over)));
   std::optional<DemoChoFile> earlier;
   if (!o.resume.empty()) {
     earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, cache, exit_code);

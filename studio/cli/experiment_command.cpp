@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/exec/simulation_target.hpp"
 #include "core/arena/presets.hpp"
 #include "core/design/experiment.hpp"
 #include "core/formats/experiment_files.hpp"
@@ -229,7 +230,7 @@ std::optional<design::ExperimentResult> run_saving(const ExperimentOptions& o, c
   try {
     // The run cache is the incremental design's; the evaluator keeps what every method needs.
     const int samples = design::position_samples(o.settings.incremental_features_over);
-    auto cache = in_progress_cache(o, earlier, {header.arena_digest, arena.mission.length_s, arena.mission.robots, samples}, exit_code);
+    auto cache = in_progress_cache(o, earlier, exec::run_scope(arena, header.arena_digest, samples), exit_code);
     if (!cache) return std::nullopt;
     sim::RunSettings run = sim::settings_for(arena);
     run.position_samples = design::experiment_position_samples(o.settings);

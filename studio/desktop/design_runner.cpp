@@ -53,7 +53,7 @@ std::string refusal(const Arena& arena, const std::string& method) {
   if (method == "demo-cho") {
     if (arena.demonstrations.empty()) return "Demonstration-Cho learns from demonstrations: save one with Demo first";
     for (const Demonstration& d : arena.demonstrations)
-      if (static_cast<int>(d.robots.size()) != arena.mission.robots)
+      if (!(d.robots.empty() && !d.flows.empty()) && static_cast<int>(d.robots.size()) != arena.mission.robots)
         return "demonstration '" + d.name + "' places " + std::to_string(d.robots.size()) + " robots but the mission uses " +
                std::to_string(arena.mission.robots);
   } else if (!missions::find_objective(arena.mission.objective)) {

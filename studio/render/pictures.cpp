@@ -19,6 +19,7 @@ DrawFunction arena_snapshot(const Arena& arena, const SnapshotOptions& options) 
                         std::to_string(options.demo));
     const Demonstration& d = arena.demonstrations[static_cast<std::size_t>(options.demo - 1)];
     picture.robots = d.robots;
+    for (const Flow& f : d.flows) picture.flows.push_back({f, flow_rate_text(f)});
     picture.caption += " -- demonstration " + std::to_string(options.demo) + (d.name.empty() ? "" : ": " + d.name);
   } else if (options.trace) {
     const TraceFile& t = *options.trace;

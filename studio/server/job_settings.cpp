@@ -7,6 +7,7 @@
 
 #include "core/arena/validation.hpp"
 #include "core/design/experiment.hpp"
+#include "core/exec/simulation_target.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/retired_settings_json.hpp"
@@ -138,7 +139,7 @@ Arena job_arena(const std::string& arena_json, const JobSettings& s) {
     if (arena.demonstrations.empty())
       throw ApiError(422, "invalid_job", "the arena has no demonstration; Demonstration-Cho learns from them", "/arena_id");
     for (std::size_t k = 0; k < arena.demonstrations.size(); ++k)
-      if (static_cast<int>(arena.demonstrations[k].robots.size()) != arena.mission.robots)
+      if (const Demonstration& d = arena.demonstrations[k]; !(d.robots.empty() && !d.flows.empty()) && static_cast<int>(d.robots.size()) != arena.mission.robots)
         throw ApiError(422, "invalid_job",
                        "demonstration '" + arena.demonstrations[k].name + "' places " + std::to_string(arena.demonstrations[k].robots.size()) +
                            " robots but the mission has " + std::to_string(arena.mission.robots),
@@ -196,7 +197,7 @@ int position_samples(const JobSettings& s) {
 }
 
 exec::RunScope run_scope(const Arena& arena, const JobSettings& s) {
-  return {text_digest(write_arena_json(arena)), arena.mission.length_s, arena.mission.robots, position_samples(s)};
+  return exec::run_scope(arena, text_digest(write_arena_json(arena)), position_samples(s));
 }
 
 }  // namespace sms::server

@@ -64,7 +64,7 @@ TEST_CASE("an AAC snapshot has the image size, patch colours, the wall ring and 
   ViewTransform view;
   const Image image = renderer.render(800, 800, [&](Canvas& canvas) {
     view = arena_picture_view(arena, canvas.width, canvas.height, canvas.fonts, true);
-    draw_arena_picture(canvas, arena, {arena.mission.name, arena.placed_robots, {}, false});
+    draw_arena_picture(canvas, arena, {arena.mission.name, arena.placed_robots, {}, {}, false});
   });
   REQUIRE(image.width == 800);
   REQUIRE(image.height == 800);

@@ -81,7 +81,7 @@ TEST_CASE("JSON errors name the path of the bad field") {
     CHECK(has_problem_at(read_arena_json(R"({"format": "geojson", "version": 1})").problems, "/format"));
   }
   SUBCASE("a newer version") {
-    CHECK(has_problem_at(read_arena_json(R"({"format": "swarm-mission-studio/arena", "version": 2})").problems, "/version"));
+    CHECK(has_problem_at(read_arena_json(R"({"format": "swarm-mission-studio/arena", "version": 3})").problems, "/version"));
   }
   SUBCASE("missing header") {
     const auto r = read_arena_json("{}");

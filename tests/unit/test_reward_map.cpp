@@ -22,7 +22,7 @@ Arena mirrored_arena() {
   arena.shape = standard_dodecagon();
   arena.mission.robots = 4;
   add_patch(arena, FloorPatch{0, Disk{{0, 0.5}, 0.6}, FloorColor::Black});
-  add_demonstration(arena, Demonstration{0, "pairs", {{{-0.1, 0.5}, 0}, {{0.1, 0.5}, 0}, {{-0.4, -0.3}, 0}, {{0.4, -0.3}, 0}}});
+  add_demonstration(arena, Demonstration{0, "pairs", {{{-0.1, 0.5}, 0}, {{0.1, 0.5}, 0}, {{-0.4, -0.3}, 0}, {{0.4, -0.3}, 0}}, {}});
   return arena;
 }
 

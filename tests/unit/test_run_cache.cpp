@@ -169,6 +169,34 @@ TEST_CASE("a run cache that keeps earlier moments reads them back exactly, and i
   CHECK(decode_run_cache(encode_run_cache_header(plain), 0, plain).cache);
 }
 
+TEST_CASE("a run cache of runs that count trips keeps them exactly, and is another setting than one that does not") {
+  const exec::RunScope scope{"digest-1", 250, 2, 1, 2};
+  exec::RunCache cache(scope);
+  cache.add("a", 1, {4, {Vec2(0.1, -0.2), Vec2(0.3, 0.4)}, {}, {3, 1}});
+  cache.add("b", 2, {0, {Vec2(4, 5), Vec2(6, 7)}, {}, {0, 2147483647}});
+  RunCacheCursor cursor;
+  const std::string file = encode_run_cache_header(scope) + encode_run_cache_runs(cache, cursor);
+  CHECK(file.substr(0, 8) == "SMSRUNS3");
+  const RunCacheRead back = decode_run_cache(file, 2, scope);
+  REQUIRE(back.cache);
+  CHECK(back.cache->scope() == scope);
+  CHECK(back.cache->find("a", 1)->trips == std::vector<int>{3, 1});
+  CHECK(back.cache->find("b", 2)->trips == std::vector<int>{0, 2147483647});
+  CHECK(back.cache->find("b", 2)->final_positions == cache.find("b", 2)->final_positions);
+  const RunCacheRead no_trips = decode_run_cache(file, 2, {"digest-1", 250, 2});
+  CHECK_FALSE(no_trips.cache);
+  CHECK(no_trips.error.find("trips on 2 flow routes") != std::string::npos);
+  // With moments too.
+  const exec::RunScope both{"digest-1", 250, 2, 3, 1};
+  exec::RunCache moments(both);
+  moments.add("c", 5, {1, {Vec2(1, 1), Vec2(2, 2)}, {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(1, 1)}, {7}});
+  RunCacheCursor again;
+  const RunCacheRead read = decode_run_cache(encode_run_cache_header(both) + encode_run_cache_runs(moments, again), 1, both);
+  REQUIRE(read.cache);
+  CHECK(read.cache->find("c", 5)->earlier_positions == moments.find("c", 5)->earlier_positions);
+  CHECK(read.cache->find("c", 5)->trips == std::vector<int>{7});
+}
+
 TEST_CASE("a damaged, foreign or short run cache file is refused with where and why") {
   const exec::RunScope scope{"digest-1", 180, 1};
   exec::RunCache cache(scope);

@@ -255,6 +255,7 @@ void draw_arena_picture(Canvas& canvas, const Arena& arena, const ArenaPicture& 
   const ViewTransform view = arena_picture_view(arena, canvas.width, canvas.height, canvas.fonts, !picture.caption.empty());
   draw_arena(draw, arena, view);
   draw_trajectories(draw, picture.trajectories, view);
+  draw_flows(draw, canvas.fonts, arena, picture.flows, view);
   draw_robots(draw, canvas.fonts, picture.robots, view, picture.robot_ids, palette::kRobot);
   if (!picture.caption.empty())
     draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText,

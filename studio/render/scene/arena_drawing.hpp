@@ -7,6 +7,7 @@
 
 #include "core/arena/arena.hpp"
 #include "studio/render/canvas.hpp"
+#include "studio/render/scene/flow_drawing.hpp"
 #include "studio/render/scene/view_transform.hpp"
 
 namespace sms::render {
@@ -30,6 +31,7 @@ struct ArenaPicture {
   std::string caption;
   std::vector<RobotPose> robots;
   std::vector<std::vector<Vec2>> trajectories;
+  std::vector<FlowArrow> flows;
   bool robot_ids = true;
 };
 void draw_arena_picture(Canvas& canvas, const Arena& arena, const ArenaPicture& picture);

@@ -1,10 +1,13 @@
 #include "studio/render/scene/reward_drawing.hpp"
 
+#include "core/design/demo_cho_features.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/design/demo_cho_features.hpp"
 #include "core/formats/number_text.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -69,10 +72,12 @@ void draw_weight_groups(Canvas& canvas, const std::vector<design::WeightGroup>& 
   draw.AddText(canvas.fonts.body, canvas.fonts.body->FontSize, ImVec2(left, top), palette::kText, "weights per group");
   float y = top + canvas.fonts.body->FontSize + 4;
   for (const design::WeightGroup& g : groups) {
-    const std::string line = g.label + ": " + number_text(g.sum);
-    draw.AddText(canvas.fonts.small, canvas.fonts.small->FontSize, ImVec2(left, y), palette::kText,
-                 fit_text(canvas.fonts.small, line, kPanelWidth - 8).c_str());
-    y += canvas.fonts.small->FontSize + 3;
+    // A long label (a flow's two regions) wraps; its weight always shows.
+    for (const std::string& line : wrap_text(canvas.fonts.small, g.label + ": " + number_text(g.sum), kPanelWidth - 8, 3)) {
+      draw.AddText(canvas.fonts.small, canvas.fonts.small->FontSize, ImVec2(left, y), palette::kText, line.c_str());
+      y += canvas.fonts.small->FontSize + 1;
+    }
+    y += 2;
   }
 }
 
@@ -92,13 +97,16 @@ void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture
   const ViewTransform view = arena_picture_view(arena, arena_width, canvas.height, canvas.fonts, !picture.caption.empty());
   draw_arena(draw, arena, view);
   draw_reward_overlay(draw, canvas.fonts, arena, picture, view);
+  draw_flows(draw, canvas.fonts, arena, picture.flows, view);
   if (!picture.caption.empty())
     draw.AddText(canvas.fonts.title, canvas.fonts.title->FontSize, ImVec2(10, 6), palette::kText,
                  fit_text(canvas.fonts.title, picture.caption, canvas.width - 20).c_str());
   const float top = canvas.fonts.title->FontSize + 24;
   const float bar_bottom = top + std::min(260.0f, canvas.height * 0.45f);
-  draw_colour_bar(canvas, picture.map, arena_width + 8, top, bar_bottom);
-  draw_weight_groups(canvas, picture.groups, arena_width + 8, bar_bottom + canvas.fonts.small->FontSize + 20);
+  // Flows alone have no map, so no colour bar: the weights are on the arrows and in the list.
+  const bool map = !picture.map.values.empty();
+  if (map) draw_colour_bar(canvas, picture.map, arena_width + 8, top, bar_bottom);
+  draw_weight_groups(canvas, picture.groups, arena_width + 8, map ? bar_bottom + canvas.fonts.small->FontSize + 20 : top);
   draw_scale_bar(draw, canvas.fonts, view, ImVec2(12, canvas.height - 12), arena_width * 0.25f);
 }
 
@@ -109,8 +117,13 @@ RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const
                                 std::to_string(demo));
   const design::MaxMargin margin = design::margin_after(arena, kind, events, iteration);
   RewardPicture picture;
-  picture.map = design::reward_map(arena, design::feature_map(arena, kind), margin.w, cell);
+  if (design::demonstrates_positions(arena)) picture.map = design::reward_map(arena, design::feature_map(arena, kind), margin.w, cell);
   picture.groups = design::weight_groups(arena, kind, margin.w);
+  const design::FlowFeatures flows(arena);
+  for (std::size_t k = 0; k < flows.routes().size(); ++k) {
+    const Eigen::Index at = margin.w.size() - flows.size() + static_cast<Eigen::Index>(k);
+    picture.flows.push_back({Flow{flows.routes()[k].from, flows.routes()[k].to, std::nullopt}, "weight " + format_rounded(margin.w[at], 3)});
+  }
   picture.robots = arena.demonstrations[static_cast<std::size_t>(demo - 1)].robots;
   picture.caption = who + " reward after iteration " + std::to_string(iteration) + " (t = " + format_rounded(margin.t, 3) +
                     (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";

@@ -9,6 +9,7 @@
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/reward_map.hpp"
 #include "studio/render/canvas.hpp"
+#include "studio/render/scene/flow_drawing.hpp"
 #include "studio/render/scene/view_transform.hpp"
 
 namespace sms::render {
@@ -18,6 +19,7 @@ struct RewardPicture {
   design::RewardMap map;
   std::vector<design::WeightGroup> groups;
   std::vector<RobotPose> robots;  // the demonstration shown
+  std::vector<FlowArrow> flows;   // each demonstrated flow route, labelled with its learned weight
 };
 
 void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture& picture);
@@ -26,7 +28,8 @@ void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture
 void draw_reward_overlay(ImDrawList& draw, const Fonts& fonts, const Arena& arena, const RewardPicture& picture, const ViewTransform& view);
 
 // The picture of the reward a Demonstration-Cho design had learned after `iteration` of its
-// events, over demonstration `demo` (from 1), captioned "`who` reward after iteration I (t = ..)".
+// events, over demonstration `demo` (from 1), captioned "`who` reward after iteration I (t = ..)";
+// without a map when no demonstration places robots, with each flow's weight on its arrow.
 // Throws std::invalid_argument as design::margin_after and design::reward_map do, and for a
 // demonstration the arena does not have.
 RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const std::vector<design::DemoChoEvent>& events,
