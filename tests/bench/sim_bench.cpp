@@ -15,6 +15,7 @@
 #include "tests/bench/hand_written.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/control/fsm_config.hpp"
+#include "core/arena/presets.hpp"
 #include "core/sim/run.hpp"
 
 namespace {
@@ -27,9 +28,9 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 control::PfsmFactory factory(const char* fsm) { return control::PfsmFactory(*parse_fsm_config(fsm).pfsm); }
 
-// Median milliseconds per run over `runs` seeds.
+// Median milliseconds per run over `runs` seeds, scored on the arena's objective.
 double ms_per_run(const sim::CompiledArena& arena, const control::PfsmFactory& controllers, int robots, int runs) {
-  auto objective = missions::make_objective("AAC", arena.arena());
+  auto objective = missions::make_objective(arena.arena().mission.objective, arena.arena());
   sim::RunSettings settings = sim::settings_for(arena.arena());
   settings.robots = robots;
   std::vector<double> times;
@@ -86,5 +87,14 @@ int main(int argc, char** argv) {
     const double ms = ms_per_run(arena, explore, robots, quick ? 3 : 10);
     std::printf("%-8d %10.2f %10.3f %14.3f\n", robots, ms, ms / base, ms / robots);
   }
+
+  // Foraging's 250-s run (its objective's items, its flow's trips counted every tick) against
+  // AAC's 180-s run, each preset at its own length.
+  const sim::CompiledArena aac(*make_preset("aac")), foraging(*make_preset("foraging"));
+  const double aac_ms = ms_per_run(aac, explore, 20, runs), foraging_ms = ms_per_run(foraging, explore, 20, runs);
+  std::printf("\npresets at their own length (explore, one core, median of %d runs)\n%-22s %10s %10s %16s\n", runs, "mission", "ms/run",
+              "ratio", "per tick vs AAC");
+  std::printf("%-22s %10.2f %10.3f %16.3f\n", "AAC, 180 s", aac_ms, aac_ms / base, 1.0);
+  std::printf("%-22s %10.2f %10.3f %16.3f\n", "Foraging, 250 s", foraging_ms, foraging_ms / base, (foraging_ms / 2500) / (aac_ms / 1800));
   return EXIT_SUCCESS;
 }

@@ -2,6 +2,7 @@
 // problems next to the elements they concern, pending e-pucks, a demonstration preview and a
 // run being played back. Every element carries data-collection and data-id for scripts.
 import { EPUCK_RADIUS } from './elements.js';
+import { flowSegments, flowText, regionAreas } from './flows.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const FLOOR = { black: '#101010', white: '#fafafa', gray: '#a0a0a0' };
@@ -56,7 +57,37 @@ export class ArenaView {
     this.drawGrid(state);
     this.drawArena(state);
     this.drawRobots(state);
+    this.drawFlows(state);
     this.drawRulers();
+  }
+
+  // Flows as arrows: a saved demonstration's in preview, those drawn and not saved yet (which
+  // select like elements), and the region a flow being drawn starts from.
+  drawFlows({ doc, pendingFlows = [], previewFlows = [], flowStart, selection }) {
+    const g = node('g', { class: 'flows' }, this.world);
+    const arrow = (flow, className, k) => {
+      const a = node('g', { class: `flow ${className}` }, g);
+      if (className === 'pending') {
+        a.dataset.collection = 'pending-flow';
+        a.dataset.id = k;
+        if (selection?.collection === 'pending-flow' && selection.id === k) a.classList.add('selected');
+      }
+      node('title', {}, a).textContent = flowText(doc, flow);
+      for (const [p, q] of flowSegments(doc, flow)) {
+        const d = [q[0] - p[0], q[1] - p[1]], l = Math.hypot(d[0], d[1]) || 1, u = [d[0] / l, d[1] / l];
+        const head = Math.min(0.08, l * 0.45), base = [q[0] - u[0] * head, q[1] - u[1] * head];
+        node('line', { x1: p[0], y1: p[1], x2: base[0], y2: base[1] }, a);
+        node('polygon', { points: [[q[0], q[1]], [base[0] - u[1] * head * 0.55, base[1] + u[0] * head * 0.55], [base[0] + u[1] * head * 0.55, base[1] - u[0] * head * 0.55]]
+          .map((v) => v.join(',')).join(' ') }, a);
+      }
+    };
+    previewFlows.forEach((f, k) => arrow(f, 'preview', k));
+    pendingFlows.forEach((f, k) => arrow(f, 'pending', k));
+    if (flowStart) for (const area of regionAreas(doc, flowStart)) {
+      const attrs = { class: 'flow-start' };
+      if (area.kind === 'disk') node('circle', { cx: area.center[0], cy: area.center[1], r: area.diameter / 2, ...attrs }, g);
+      else node('polygon', { points: pointsText(quadCorners(area)), ...attrs }, g);
+    }
   }
 
   drawGrid({ snap }) {

@@ -5,10 +5,14 @@
 import { ApiError, api, clientId } from './api.js';
 import { applyEdit, EditConflict, inverse, placeProblems } from './document.js';
 import { COLLECTIONS, hits, moved, newElement, point, positionOf } from './elements.js';
+import { AS_OFTEN, distanceToSegment, flowSegments, regionAt, regionName, sameRegion } from './flows.js';
 import { placementProblems } from './placement.js';
 
-// Placed e-pucks are kept in the browser until Demo saves them, so a reload does not lose them.
+// Placed e-pucks and drawn flows are kept in the browser until Demo saves them, so a reload
+// does not lose them.
 const pendingKey = (arenaId) => `studio.pending.${arenaId}`;
+const pendingFlowsKey = (arenaId) => `studio.pending-flows.${arenaId}`;
+const isRegion = (r) => r && typeof r === 'object' && (Number.isInteger(r.patch) || Number.isInteger(r.spawn) || typeof r.color === 'string');
 
 // A refused Demo's problems of its robots, by the placed e-puck each names.
 function refusedRobots(error, demonstrationIndex) {
@@ -42,7 +46,12 @@ export class Editor {
     this.tool = 'select';
     this.selection = null;
     this.pending = [];
+    this.pendingFlows = [];    // flows drawn with the Flow tool, saved with the e-pucks by Demo
+    this.flowStart = null;     // the region a flow being drawn starts from
+    this.flowByColour = false;
+    this.flowRate = null;      // trips per robot per minute for the next flow; null: as often as they can
     this.preview = null;
+    this.previewFlows = [];
     this.playback = null;
     this.snap = 0.05;
     this.undoStack = [];
@@ -64,6 +73,7 @@ export class Editor {
     if (!this.doc) return;
     const doc = this.drag?.preview ?? this.doc;
     this.view.render({ doc, geometry: this.geometry, selection: this.selection, problems: this.allProblems(), pending: this.pending,
+                       pendingFlows: this.pendingFlows, previewFlows: this.previewFlows, flowStart: this.flowStart,
                        preview: this.preview, playback: this.playback, snap: this.snap });
   }
 
@@ -82,7 +92,16 @@ export class Editor {
     try {
       if (this.pending.length) localStorage.setItem(pendingKey(this.arenaId), JSON.stringify(this.pending));
       else localStorage.removeItem(pendingKey(this.arenaId));
+      if (this.pendingFlows.length) localStorage.setItem(pendingFlowsKey(this.arenaId), JSON.stringify(this.pendingFlows));
+      else localStorage.removeItem(pendingFlowsKey(this.arenaId));
     } catch { /* private mode: placed e-pucks are not kept */ }
+  }
+
+  keptFlows(arenaId) {
+    try {
+      const kept = JSON.parse(localStorage.getItem(pendingFlowsKey(arenaId)) ?? '[]');
+      return Array.isArray(kept) ? kept.filter((f) => isRegion(f?.from) && isRegion(f?.to) && (f.rate === AS_OFTEN || Number.isFinite(f.rate))) : [];
+    } catch { return []; }
   }
 
   keptPending(arenaId) {
@@ -109,8 +128,11 @@ export class Editor {
     this.undoStack = [];
     this.redoStack = [];
     this.pending = this.keptPending(id);
+    this.pendingFlows = this.keptFlows(id);
+    this.flowStart = null;
     this.refusedDemo = [];
     this.preview = null;
+    this.previewFlows = [];
     this.playback = null;
     this.selection = null;
     this.adopt(view);
@@ -120,6 +142,7 @@ export class Editor {
   element(selection) {
     if (!selection) return null;
     if (selection.collection === 'pending') return this.pending[selection.id] ?? null;
+    if (selection.collection === 'pending-flow') return this.pendingFlows[selection.id] ?? null;
     return this.doc[selection.collection]?.find((e) => e.id === selection.id) ?? null;
   }
 
@@ -251,6 +274,7 @@ export class Editor {
   }
 
   place(p) {
+    if (this.tool === 'flow') return this.drawFlow(p);
     if (this.tool === 'epuck') {
       const robot = { position: point(p), heading_deg: 0 };
       this.localEdit(() => { this.pending.push(robot); this.selection = { collection: 'pending', id: this.pending.length - 1 }; },
@@ -265,11 +289,39 @@ export class Editor {
     this.edit(edit);
   }
 
-  // The top-most thing at p: pending e-pucks, then lights, obstacles, spawns, patches.
+  // The Flow tool: a first click picks where the robots come from, a second where they go; the
+  // flow waits, with the placed e-pucks, for Demo.
+  drawFlow(p) {
+    const region = regionAt(this.doc, p, this.flowByColour);
+    if (!region) {
+      this.notify('A flow goes from a patch or a spawn area to another: click one.', 'error');
+      return;
+    }
+    if (!this.flowStart) {
+      this.flowStart = region;
+      this.notify(`Flow from ${regionName(this.doc, region)}: now click where the robots should go.`, 'info');
+      this.changed();
+      return;
+    }
+    const from = this.flowStart;
+    this.flowStart = null;
+    if (sameRegion(from, region)) {
+      this.notify(`A flow needs two regions: this one starts and ends at ${regionName(this.doc, region)}.`, 'error');
+      this.changed();
+      return;
+    }
+    const flow = { from, to: region, rate: this.flowRate ?? AS_OFTEN };
+    this.localEdit(() => { this.pendingFlows.push(flow); this.selection = { collection: 'pending-flow', id: this.pendingFlows.length - 1 }; },
+                   () => { this.pendingFlows.splice(this.pendingFlows.indexOf(flow), 1); this.selection = null; });
+  }
+
+  // The top-most thing at p: pending e-pucks and flows, then lights, obstacles, spawns, patches.
   pick(p) {
     const slack = 6 / this.view.pixelsPerMetre();
     const robot = this.pending.findIndex((r) => Math.hypot(r.position[0] - p[0], r.position[1] - p[1]) <= 0.035 + slack / 2);
     if (robot >= 0) return { collection: 'pending', id: robot };
+    const flow = this.pendingFlows.findIndex((f) => flowSegments(this.doc, f).some((s) => distanceToSegment(p, s) <= 0.02 + slack));
+    if (flow >= 0) return { collection: 'pending-flow', id: flow };
     for (const collection of ['lights', 'obstacles', 'spawns', 'patches']) {
       const items = this.doc[collection];
       for (let k = items.length - 1; k >= 0; k--) if (hits(collection, items[k], p, slack)) return { collection, id: items[k].id };
@@ -286,6 +338,7 @@ export class Editor {
     const target = this.pick(p);
     this.select(target);
     if (!target) return;
+    if (target.collection === 'pending-flow') return;  // an arrow is selected, not dragged
     const element = this.element(target);
     const origin = target.collection === 'pending' ? element.position : positionOf(target.collection, element);
     this.drag = { target, element: structuredClone(element), offset: [origin[0] - p[0], origin[1] - p[1]], moved: false, preview: null };
@@ -320,6 +373,11 @@ export class Editor {
   }
 
   change(selection, updated) {
+    if (selection.collection === 'pending-flow') {
+      const index = selection.id, before = this.pendingFlows[index];
+      this.localEdit(() => { this.pendingFlows[index] = updated; }, () => { this.pendingFlows[index] = before; });
+      return;
+    }
     if (selection.collection === 'pending') {
       const index = selection.id, before = this.pending[index];
       this.localEdit(() => { this.pending[index] = updated; }, () => { this.pending[index] = before; });
@@ -332,6 +390,7 @@ export class Editor {
   // menu showed it): typing in two fields quickly, or beside another editor, loses nothing.
   setProperty(selection, update) {
     if (selection.collection === 'pending') return this.change(selection, update(this.pending[selection.id]));
+    if (selection.collection === 'pending-flow') return this.change(selection, update(this.pendingFlows[selection.id]));
     const edit = { collection: selection.collection, id: selection.id, before: null, after: null };
     edit.resolve = (doc) => {
       const current = doc[edit.collection].find((e) => e.id === edit.id);
@@ -345,6 +404,11 @@ export class Editor {
 
   remove(selection) {
     if (!selection) return;
+    if (selection.collection === 'pending-flow') {
+      const index = selection.id, flow = this.pendingFlows[index];
+      this.localEdit(() => { this.pendingFlows.splice(index, 1); this.selection = null; }, () => { this.pendingFlows.splice(index, 0, flow); });
+      return;
+    }
     if (selection.collection === 'pending') {
       const index = selection.id, robot = this.pending[index];
       this.localEdit(() => { this.pending.splice(index, 1); this.selection = null; }, () => { this.pending.splice(index, 0, robot); });
@@ -367,22 +431,28 @@ export class Editor {
     return this.edit(edit);
   }
 
-  // "Demo": the placed e-pucks become a demonstration and leave the arena.
+  // "Demo": the placed e-pucks and the drawn flows become a demonstration and leave the arena.
   saveDemonstration(name) {
-    if (!this.pending.length) {
-      this.notify('Place e-pucks first (E-puck tool), then press Demo.', 'error');
+    if (!this.pending.length && !this.pendingFlows.length) {
+      this.notify('Place e-pucks (E-puck tool) or draw a flow (Flow tool) first, then press Demo.', 'error');
       return null;
     }
     const robots = this.pending.map((r) => ({ position: r.position, heading_deg: r.heading_deg }));
-    const edit = { collection: 'demonstrations', id: null, before: null, after: { name, robots } };
-    const kept = this.pending;
-    edit.onRefused = () => { this.pending = kept; };
+    const after = { name, robots };
+    if (this.pendingFlows.length) after.flows = this.pendingFlows.map((f) => structuredClone(f));
+    const edit = { collection: 'demonstrations', id: null, before: null, after };
+    const kept = this.pending, keptFlows = this.pendingFlows;
+    edit.onRefused = () => { this.pending = kept; this.pendingFlows = keptFlows; };
     this.pending = [];
+    this.pendingFlows = [];
     this.refusedDemo = [];
     this.selection = null;
     const done = this.edit(edit);
     done.then(() => {
-      if (!this.doc.demonstrations.some((d) => d.id === edit.id && edit.id !== null)) this.pending = kept;  // refused or merged away: keep them
+      if (!this.doc.demonstrations.some((d) => d.id === edit.id && edit.id !== null)) {  // refused or merged away: keep them
+        this.pending = kept;
+        this.pendingFlows = keptFlows;
+      }
       this.changed();
     });
     this.changed();

@@ -11,6 +11,7 @@ export const TOOLS = [
   { key: 'obstacle', label: 'Obstacle', shortcut: 'o', collection: 'obstacles' },
   { key: 'light', label: 'Light', shortcut: 'l', collection: 'lights' },
   { key: 'epuck', label: 'E-puck', shortcut: 'e' },
+  { key: 'flow', label: 'Flow', shortcut: 'f' },
 ];
 
 const round = (v) => Math.round(v * 1000) / 1000;
@@ -88,7 +89,7 @@ function toLocal(p, center, degrees) {
 }
 
 // Whether a click at p (metres) hits the element; `slack` widens thin things.
-export function hits(collection, element, p, slack) {
+export function hits(collection, element, p, slack = 0) {
   if (collection === 'lights') return Math.hypot(p[0] - element.position[0], p[1] - element.position[1]) <= Math.max(0.06, slack);
   if (collection === 'obstacles') {
     const [x, y] = toLocal(p, element.center, element.orientation_deg);

@@ -5,6 +5,7 @@ import { ArenaView } from './arena_view.js';
 import { DesignPanel } from './design.js';
 import { elementLabel } from './document.js';
 import { Editor } from './editor.js';
+import { AS_OFTEN, flowText } from './flows.js';
 import { fieldsOf, getField, setField, TOOLS } from './elements.js';
 import { Live } from './live.js';
 
@@ -61,6 +62,10 @@ function buildPalette() {
 
 function setTool(key) {
   editor.tool = key;
+  if (editor.flowStart) {  // a flow half drawn is dropped with its tool
+    editor.flowStart = null;
+    editor.render();
+  }
   for (const b of document.querySelectorAll('#palette button')) b.setAttribute('aria-pressed', String(b.dataset.tool === key));
   $('#arena').dataset.tool = key;
 }
@@ -128,6 +133,7 @@ function rotateSelection(degrees) {
 let inspected = null;  // what the menu shows: "collection:id" and its fields
 
 function inspectorFields(s, element) {
+  if (s.collection === 'pending-flow') return [];  // its rate is edited in the list of drawn flows
   if (s.collection === 'pending')
     return [['heading (deg)', 'heading_deg', 'number', { step: 15 }], ['x (m)', 'position.0', 'number', { step: 0.01 }], ['y (m)', 'position.1', 'number', { step: 0.01 }]];
   return fieldsOf(s.collection, element);
@@ -151,7 +157,8 @@ function renderInspector() {
   }
   inspected = key;
   panel.replaceChildren();
-  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)` : elementLabel(editor.doc, s.collection, s.id);
+  const title = s.collection === 'pending' ? `e-puck ${s.id + 1} (not saved: press Demo)`
+    : s.collection === 'pending-flow' ? `flow ${s.id + 1} (not saved: press Demo): ${flowText(editor.doc, element)}` : elementLabel(editor.doc, s.collection, s.id);
   panel.append(create('h3', {}, title));
   for (const [label, property, type, options] of fields) {
     const row = create('label', {}, label);
@@ -239,15 +246,20 @@ function renderDemonstrations() {
   if (!editor.doc) return;
   const n = editor.pending.length;
   $('#pending-count').textContent = n ? `${n} e-puck${n === 1 ? '' : 's'} placed, not saved yet: press Demo` : 'No e-puck placed (E-puck tool)';
+  renderPendingFlows();
   editor.doc.demonstrations.forEach((d, k) => {
     const item = create('li');
     item.dataset.id = d.id;
     const name = create('input', { type: 'text', value: d.name, title: 'Rename' });
     name.onchange = () => editor.setProperty({ collection: 'demonstrations', id: d.id }, (current) => ({ ...current, name: name.value }));
-    const count = create('span', { className: 'count' }, `${d.robots.length} robots`);
+    const flows = d.flows?.length ?? 0;
+    const parts = [d.robots.length || !flows ? `${d.robots.length} robots` : '', flows ? `${flows} flow${flows === 1 ? '' : 's'}` : ''].filter(Boolean);
+    const count = create('span', { className: 'count', title: (d.flows ?? []).map((f) => flowText(editor.doc, f)).join('\n') }, parts.join(', '));
     const preview = create('button', { type: 'button' }, editor.preview === d.robots ? 'Hide' : 'Preview');
     preview.onclick = () => {
-      editor.preview = editor.preview === d.robots ? null : d.robots;
+      const showing = editor.preview === d.robots;
+      editor.preview = showing ? null : d.robots;
+      editor.previewFlows = showing ? [] : d.flows ?? [];
       editor.changed();
     };
     const remove = create('button', { type: 'button', className: 'danger' }, 'Delete');
@@ -255,6 +267,25 @@ function renderDemonstrations() {
     item.append(create('span', { className: 'index' }, `${k + 1}.`), name, count, preview, remove);
     list.append(item);
   });
+}
+
+// The flows drawn and not saved yet, each with its rate to change and a button to drop it.
+function renderPendingFlows() {
+  const flows = editor.pendingFlows;
+  $('#pending-flows-count').textContent = flows.length ? `${flows.length} flow${flows.length === 1 ? '' : 's'} drawn, saved with Demo` : '';
+  $('#pending-flows').replaceChildren(...flows.map((f, k) => {
+    const item = create('li');
+    item.dataset.flow = k;
+    if (editor.selection?.collection === 'pending-flow' && editor.selection.id === k) item.setAttribute('aria-current', 'true');
+    const rate = create('input', { type: 'number', min: '0', step: '0.1', placeholder: AS_OFTEN, value: typeof f.rate === 'number' ? String(f.rate) : '',
+                                   title: 'Trips a robot a minute (empty: as often as they can)' });
+    rate.setAttribute('aria-label', `rate of flow ${k + 1}`);
+    rate.onchange = () => editor.change({ collection: 'pending-flow', id: k }, { ...f, rate: rate.value === '' ? AS_OFTEN : Number(rate.value) });
+    const remove = create('button', { type: 'button', className: 'danger' }, 'Delete');
+    remove.onclick = () => editor.remove({ collection: 'pending-flow', id: k });
+    item.append(create('span', {}, flowText(editor.doc, f).replace(/, [^,]*$/, '')), rate, remove);
+    return item;
+  }));
 }
 
 function renderProblems() {
@@ -379,6 +410,8 @@ function wireFiles(presets) {
     } catch (e) { notify(e.message, 'error'); }
   };
   $('#build-name').addEventListener('input', () => { buildNameTyped = $('#build-name').value.trim() !== ''; });
+  $('#flow-rate').onchange = (e) => { editor.flowRate = e.target.value === '' ? null : Number(e.target.value); };
+  $('#flow-by-colour').onchange = (e) => { editor.flowByColour = e.target.checked; };
   $('#demo').onclick = () => {
     if (!editor.doc) return notify(NO_ARENA, 'error');
     const saved = editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
