@@ -1002,7 +1002,7 @@ components:
       additionalProperties: false
       properties:
         name: {type: string}
-        objective: {type: string, description: 'AAC, Homing, SAC, SCA, CFA, SPC, LCN, or empty for a demonstration-only mission.'}
+        objective: {type: string, description: 'AAC, Homing, SAC, SCA, CFA, SPC, LCN, Foraging, or empty for a demonstration-only mission.'}
         robots: {type: integer, minimum: 1, maximum: 1000}
         length_s: {type: number}
         ticks_per_second: {type: integer, minimum: 1, maximum: 1000}
@@ -1079,7 +1079,7 @@ components:
         intensity: {type: number}
     Demonstration:
       type: object
-      description: Where the swarm should end up.
+      description: "Where the swarm should be (its robots), and what it should carry out (its flows, version 2). A demonstration with a flow may place no robot."
       required: [robots]
       additionalProperties: false
       properties:
@@ -1088,6 +1088,28 @@ components:
         robots:
           type: array
           items: {$ref: '#/components/schemas/RobotPose'}
+        flows:
+          type: array
+          items: {$ref: '#/components/schemas/Flow'}
+    FlowRegion:
+      description: "A patch, a spawn area, or every patch of one colour."
+      oneOf:
+        - {type: object, required: [patch], additionalProperties: false, properties: {patch: {type: integer}}}
+        - {type: object, required: [spawn], additionalProperties: false, properties: {spawn: {type: integer}}}
+        - {type: object, required: [color], additionalProperties: false, properties: {color: {type: string, enum: [black, white, gray]}}}
+    Flow:
+      type: object
+      description: "Robots should travel from one region to another (docs/formats.md, Flows): a trip is a robot that was in from and then enters to."
+      required: [from, to]
+      additionalProperties: false
+      properties:
+        from: {$ref: '#/components/schemas/FlowRegion'}
+        to: {$ref: '#/components/schemas/FlowRegion'}
+        rate:
+          description: "Trips per robot per minute, or as often as they can (the default)."
+          oneOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {type: string, const: as often as they can}
     Element:
       description: An element of the collection the path names (its fields are checked against that collection).
       anyOf:
@@ -1103,7 +1125,7 @@ components:
       additionalProperties: false
       properties:
         format: {const: swarm-mission-studio/arena}
-        version: {type: integer, const: 1}
+        version: {type: integer, enum: [1, 2], description: "2 when a demonstration has flows; an arena without is written as 1."}
         mission: {$ref: '#/components/schemas/Mission'}
         shape: {$ref: '#/components/schemas/Shape'}
         patches:
@@ -1369,6 +1391,10 @@ components:
               final:
                 type: array
                 items: {$ref: '#/components/schemas/Pose'}
+              trips:
+                type: array
+                description: "An arena with demonstrated flows: the run's trips on each route, in the order the demonstrations first name them (docs/design.md, Flows)."
+                items: {type: integer}
         summary:
           type: object
           required: [runs, mean, sd]

@@ -50,6 +50,7 @@ std::string write_runs_json(const std::string& arena_name, const std::string& ob
       sum_sq += r.result.score->score * r.result.score->score;
     }
     item["final"] = poses(r.result.final);
+    if (!r.result.trips.empty()) item["trips"] = r.result.trips;
     list.push_back(item);
   }
   out["runs"] = list;

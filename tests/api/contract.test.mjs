@@ -216,6 +216,11 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   unscored.mission.objective = '';
   const free = await server.call('POST', '/simulate', { body: { arena: unscored, fsm_config: explore, length_s: 0.5 }, expect: 200 });
   assert.equal(free.body.runs[0].score, undefined);
+  // An arena with a demonstrated flow: each run counts its trips, and an item is a trip on Foraging.
+  const foraging = await server.call('POST', '/arenas', { body: { preset: 'foraging' }, expect: 201 });
+  const trips = await server.call('POST', '/simulate', { body: { arena_id: foraging.body.id, fsm_config: explore, length_s: 60, seed: 2 }, expect: 200 });
+  assert.equal(trips.body.runs[0].trips.length, 1);
+  assert.equal(trips.body.runs[0].trips[0], trips.body.runs[0].score);
   await server.call('POST', '/simulate', { body: { arena_id: id }, expect: 422 });
   await server.call('POST', '/simulate', { body: { arena_id: id, fsm_config: explore, runs: 1000 }, expect: 422 });
   await server.call('POST', '/simulate', { raw: '{"arena_id": 1,', expect: 400 });
