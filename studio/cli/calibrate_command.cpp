@@ -118,7 +118,9 @@ void calibrate_poses(const CalibrateOptions& o, int& exit_code) {
 void add_calibrate(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("calibrate", "Run the reference calibration table and compare our scores with ARGoS3 + AutoMoDe's");
   auto o = std::make_shared<CalibrateOptions>();
-  cmd->add_option("TABLE", o->table, "The reference table (tests/data/calibration/argos-reference.tsv)")->required();
+  cmd->add_option("TABLE", o->table,
+                  "The reference table (tests/data/calibration/argos-reference.tsv, AAC and SCA; argos-foraging.tsv, Foraging)")
+      ->required();
   cmd->add_option("--seeds", o->seeds, "Seeds per row (default: as many as the reference used)")->check(CLI::Range(2, 100000));
   cmd->add_option("--first-seed", o->first_seed, "The first seed of every row")->capture_default_str();
   cmd->add_option("--substeps", o->substeps, "Physics steps per control step")->check(CLI::Range(1, 20))->capture_default_str();
