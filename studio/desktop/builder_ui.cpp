@@ -381,7 +381,9 @@ void BuilderUi::demonstrations() {
   std::optional<ElementId> doomed;
   for (const Demonstration& d : arena_.demonstrations) {
     ImGui::PushID(static_cast<int>(d.id));
-    ImGui::Text("%s (%zu)", d.name.c_str(), d.robots.size());
+    // A flow demonstration (the browser's Flow tool, or a file) says how many flows it holds.
+    if (d.flows.empty()) ImGui::Text("%s (%zu)", d.name.c_str(), d.robots.size());
+    else ImGui::Text("%s (%zu, %zu flow%s)", d.name.c_str(), d.robots.size(), d.flows.size(), d.flows.size() == 1 ? "" : "s");
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
     if (ImGui::SmallButton("Delete")) doomed = d.id;
     ImGui::PopID();
