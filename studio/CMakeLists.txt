@@ -30,8 +30,24 @@ add_library(sms_render STATIC
 target_include_directories(sms_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(sms_render PUBLIC sms_scene PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 
-# The server serves docs/openapi.yaml as it was built with it (GET /api/v1/openapi.yaml).
-file(READ ${PROJECT_SOURCE_DIR}/docs/openapi.yaml SMS_OPENAPI_YAML)
+# The server serves docs/openapi.yaml as it was built with it (GET /api/v1/openapi.yaml). The
+# text goes in as string literals of whole lines, each under 30,000 bytes: C++ compilers need
+# take no literal above 65,536 (-Woverlength-strings), and the description is longer.
+file(READ ${PROJECT_SOURCE_DIR}/docs/openapi.yaml sms_openapi_rest)
+set(SMS_OPENAPI_PARTS "")
+string(LENGTH "${sms_openapi_rest}" sms_openapi_left)
+while(sms_openapi_left GREATER 0)
+  set(sms_openapi_cut ${sms_openapi_left})
+  if(sms_openapi_left GREATER 30000)
+    string(SUBSTRING "${sms_openapi_rest}" 0 30000 sms_openapi_piece)
+    string(FIND "${sms_openapi_piece}" "\n" sms_openapi_cut REVERSE)
+    math(EXPR sms_openapi_cut "${sms_openapi_cut} + 1")
+  endif()
+  string(SUBSTRING "${sms_openapi_rest}" 0 ${sms_openapi_cut} sms_openapi_piece)
+  string(APPEND SMS_OPENAPI_PARTS "    R\"sms_openapi(${sms_openapi_piece})sms_openapi\",\n")
+  string(SUBSTRING "${sms_openapi_rest}" ${sms_openapi_cut} -1 sms_openapi_rest)
+  string(LENGTH "${sms_openapi_rest}" sms_openapi_left)
+endwhile()
 configure_file(server/openapi_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/openapi.yaml)
 
