@@ -13,7 +13,13 @@ passes=0 failures=0
 
 run() {  # run WHAT -- command...
   local what=$1; shift 2
-  if "$@" >/dev/null 2>"$work/err"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what: $(cat "$work/err")"; fi
+  # Under the sanitizer build, LeakSanitizer's own tracer thread has crashed at exit on a busy
+  # machine ("Tracer caught signal 11"): that says nothing of the command, which is run once more.
+  if "$@" >/dev/null 2>"$work/err" || { grep -q "Tracer caught signal" "$work/err" && "$@" >/dev/null 2>"$work/err"; }; then
+    passes=$((passes + 1))
+  else
+    failures=$((failures + 1)); echo "FAIL: $what: $(cat "$work/err")"
+  fi
 }
 
 while IFS= read -r f; do
