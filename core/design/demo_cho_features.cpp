@@ -66,7 +66,7 @@ RunFeatures::RunFeatures(const Arena& arena, FeatureKind kind, FeatureTiming tim
     : map_(feature_map(arena, kind)), flows_(arena), positions_(demonstrates_positions(arena)), timing_(timing) {}
 
 Eigen::VectorXd RunFeatures::operator()(const exec::Outcome& o) const {
-  const Eigen::VectorXd trips = flows_.of_run(flows_.size() > 0 ? o.trips : std::vector<int>{});
+  const Eigen::VectorXd trips = flows_.of_run(o.trips);  // none without flows, as the run counted none
   if (!positions_) return trips;
   const Eigen::VectorXd placed = run_features(map_, timing_, o.final_positions, o.earlier_positions);
   if (trips.size() == 0) return placed;
