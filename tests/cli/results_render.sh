@@ -11,11 +11,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passes=0 failures=0
 
+# Under the sanitizer build, LeakSanitizer stops the world at the exit of each of these hundred-odd
+# processes, and its tracer thread has crashed doing so on a busy machine ("Tracer caught signal
+# 11", twice in a row on one command): that says nothing of the command. Leaks of the same commands
+# are checked by cli.commands and the render tests; here AddressSanitizer checks memory errors only.
+[ -n "${ASAN_OPTIONS:-}" ] && export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
+
 run() {  # run WHAT -- command...
   local what=$1; shift 2
-  # Under the sanitizer build, LeakSanitizer's own tracer thread has crashed at exit on a busy
-  # machine ("Tracer caught signal 11"): that says nothing of the command, which is run once more.
-  if "$@" >/dev/null 2>"$work/err" || { grep -q "Tracer caught signal" "$work/err" && "$@" >/dev/null 2>"$work/err"; }; then
+  if "$@" >/dev/null 2>"$work/err"; then
     passes=$((passes + 1))
   else
     failures=$((failures + 1)); echo "FAIL: $what: $(cat "$work/err")"
