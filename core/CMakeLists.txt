@@ -6,6 +6,7 @@ add_library(sms_core STATIC
   arena/arena.cpp
   arena/arena_shape.cpp
   arena/flows.cpp
+  arena/moments.cpp
   arena/arena_queries.cpp
   arena/floor_color.cpp arena/mission_settings.cpp
   arena/validation.cpp

@@ -11,6 +11,7 @@ add_executable(unit_tests
   unit/test_arena.cpp
   unit/test_validation.cpp
   unit/test_flows.cpp
+  unit/test_moments.cpp
   unit/test_arena_json.cpp
   unit/test_argos.cpp
   unit/test_fsm_config.cpp

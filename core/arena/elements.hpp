@@ -89,13 +89,25 @@ struct Flow {
   bool operator==(const Flow&) const = default;
 };
 
+// When a demonstration's configuration should hold: at one moment of the run (from_s == to_s)
+// or over a window, in seconds from the start.
+struct Moment {
+  double from_s = 0, to_s = 0;
+  bool is_instant() const { return from_s == to_s; }
+  bool operator==(const Moment&) const = default;
+  auto operator<=>(const Moment&) const = default;
+};
+
 // What the user wants the swarm to do: be where its robots are placed, and make its flows.
-// Either may be absent (a flow-only demonstration places no robot), not both.
+// Either may be absent (a flow-only demonstration places no robot), not both. With a moment,
+// the robots' configuration is asked for then; without, as the mission's demonstrations_hold
+// says. Flows count their trips over the whole run either way.
 struct Demonstration {
   ElementId id = 0;
   std::string name;
   std::vector<RobotPose> robots;
   std::vector<Flow> flows;
+  std::optional<Moment> moment;
   bool operator==(const Demonstration&) const = default;
 };
 

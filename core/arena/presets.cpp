@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <tuple>
 
 #include "core/arena/arena_queries.hpp"
 #include "core/arena/epuck.hpp"
@@ -21,6 +22,7 @@ constexpr std::array kPresets{
     PresetInfo{"spc", "SPC -- surface and perimeter coverage"},
     PresetInfo{"lcn", "LCN -- largest covering network"},
     PresetInfo{"foraging", "Foraging -- two sources and a nest (AutoMoDe-Vanilla)"},
+    PresetInfo{"shift", "Shift -- on the white disc for a minute, then on the black one"},
 };
 
 constexpr int kRobots = 20;
@@ -43,7 +45,7 @@ void disc_patch(Arena& arena, Vec2 center, FloorColor color) {
 }
 
 void demo(Arena& arena, const std::string& name, std::vector<RobotPose> robots) {
-  add_demonstration(arena, Demonstration{0, name, std::move(robots), {}});
+  add_demonstration(arena, Demonstration{0, name, std::move(robots), {}, std::nullopt});
 }
 
 // A robot whose centre is on the disc, its body on the floor and off every obstacle.
@@ -167,7 +169,29 @@ Arena foraging() {
   // nest, as often as the robots can.
   const FlowRegion sources{FlowRegion::Kind::Color, 0, FloorColor::Black};
   const FlowRegion home{FlowRegion::Kind::Patch, nest};
-  add_demonstration(arena, Demonstration{0, "carry from the sources to the nest", {}, {Flow{sources, home, std::nullopt}}});
+  add_demonstration(arena, Demonstration{0, "carry from the sources to the nest", {}, {Flow{sources, home, std::nullopt}}, std::nullopt});
+  return arena;
+}
+
+// A sequence (docs/missions.md, "Shift"): AAC's arena, the swarm on the white disc during the
+// first minute and on the black one during the second. The controller has no clock; what can
+// end its first phase is what the modules have (a fixed-probability transition, the neighbours).
+Arena shift() {
+  Arena arena = base("Shift", "Shift", 120, DemonstrationHold::Throughout);
+  arena.mission.placement = Placement::ReferenceGrid;  // as AAC
+  const Vec2 black{0, 0.6}, white{0, -0.6};
+  disc_patch(arena, black, FloorColor::Black);
+  disc_patch(arena, white, FloorColor::White);
+  add_light(arena, Light{0, {0, -1.5}, 0.4, 3.0});
+  const double r = kDiscRadius - 0.01;
+  for (const auto& [spot, colour, moment] : {std::tuple{white, "white", Moment{0, 60}}, std::tuple{black, "black", Moment{60, 120}}}) {
+    const auto accept = on_disc(arena, spot, r);
+    const std::string when = moment.from_s == 0 ? "in the first minute" : "in the second minute";
+    add_demonstration(arena, Demonstration{0, std::string("on the ") + colour + " disc " + when,
+                                           layouts::on_sites(layouts::hex_sites(spot, r, 0.075), kRobots, accept, false, 1), {}, moment});
+    add_demonstration(arena, Demonstration{0, std::string("spread over the ") + colour + " disc " + when,
+                                           layouts::random_packing(spot - Vec2{r, r}, spot + Vec2{r, r}, kRobots, accept, 11), {}, moment});
+  }
   return arena;
 }
 
@@ -184,6 +208,7 @@ std::optional<Arena> make_preset(std::string_view key) {
   if (key == "spc") return spc();
   if (key == "lcn") return lcn();
   if (key == "foraging") return foraging();
+  if (key == "shift") return shift();
   return std::nullopt;
 }
 

@@ -208,7 +208,22 @@ class Checker {
     else if (!demo.robots.empty() && static_cast<int>(demo.robots.size()) != arena_.mission.robots)
       warning(path + "/robots", "the demonstration places " + std::to_string(demo.robots.size()) + " robots but the mission uses " + std::to_string(arena_.mission.robots));
     check_robots(demo.robots, path + "/robots");
+    if (demo.moment) check_moment(demo, path + "/moment");
     for (std::size_t k = 0; k < demo.flows.size(); ++k) check_flow(demo.flows[k], path + "/flows/" + std::to_string(k));
+  }
+
+  void check_moment(const Demonstration& demo, const std::string& path) {
+    const Moment& m = *demo.moment;
+    const double length = arena_.mission.length_s;
+    if (!std::isfinite(m.from_s) || !std::isfinite(m.to_s)) {
+      error(path, "the moment must be a number of seconds");
+      return;
+    }
+    const std::string what = m.is_instant() ? "the moment " + fmt(m.from_s) + " s" : "the window " + fmt(m.from_s) + " - " + fmt(m.to_s) + " s";
+    if (m.from_s > m.to_s) error(path + "/to_s", "the window ends at " + fmt(m.to_s) + " s, before it starts at " + fmt(m.from_s) + " s");
+    else if (m.from_s < 0 || m.to_s > length + kTolerance) error(path, what + " is outside the run, which lasts " + fmt(length) + " s");
+    if (demo.robots.empty())
+      error(path, "a moment says when the robots' configuration should hold, and this demonstration places none (its flows count over the whole run)");
   }
 
   bool check_region(const FlowRegion& region, const std::string& path) {

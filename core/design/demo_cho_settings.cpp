@@ -49,7 +49,7 @@ long demo_cho_design_budget(const DemoChoSettings& settings) {
 double demo_cho_epsilon(const Arena& arena, const DemoChoSettings& settings) {
   if (settings.protocol != DemoChoProtocol::Incremental) return 0;
   if (settings.epsilon) return *settings.epsilon;
-  return demonstration_standard_error(demonstration_features(feature_map(arena, settings.features), arena));
+  return demonstration_standard_error(demonstration_features(arena, settings.features));
 }
 
 }  // namespace sms::design

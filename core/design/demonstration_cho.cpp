@@ -42,7 +42,7 @@ class Loop {
                                     std::to_string(d.robots.size()) + " robots but the mission uses " +
                                     std::to_string(arena.mission.robots) + ": every demonstration must place them all (or none, and demonstrate a flow)");
     }
-    expert_ = mean_features(demonstration_features(features_.map(), arena));
+    expert_ = mean_features(demonstration_features(arena, settings.features));
     planned_ = s_.iterations * iteration_plan() + s_.feature_runs;
     if (incremental()) start_incremental(cache);
     best_ = BestDesignRule(incremental(), epsilon_);

@@ -25,20 +25,26 @@ double one_more_robot(const FeatureMap& map, const Eigen::VectorXd& w, const std
 
 }  // namespace
 
-RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w_all, double cell) {
+RewardMap reward_map(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w_all, double cell, std::size_t block) {
   if (!demonstrates_positions(arena))
     throw std::invalid_argument(arena.demonstrations.empty() ? "the arena has no demonstration: the map moves their robots"
                                                              : "the demonstrations place no robot (they demonstrate flows): the map moves their robots");
   if (!(cell >= 0.005 && cell <= 0.5)) throw std::invalid_argument("the map's cells must be 0.005 .. 0.5 m wide");
-  // The positions' weights come first; those of the flows follow (weight_groups names them).
+  const std::vector<PositionBlock> blocks = position_blocks(arena);
+  if (block >= blocks.size()) throw std::invalid_argument("the demonstrations have " + std::to_string(blocks.size()) + " moment(s); there is no moment " + std::to_string(block + 1));
+  // The blocks' weights come first, of equal size each; those of the flows follow (weight_groups names them).
   const Eigen::Index flows = FlowFeatures(arena).size();
-  if (w_all.size() < flows) throw std::invalid_argument("the reward has fewer weights than the arena has flow routes");
-  const Eigen::VectorXd w = w_all.head(w_all.size() - flows);
+  const auto count = static_cast<Eigen::Index>(blocks.size());
+  if (w_all.size() < flows || (w_all.size() - flows) % count != 0)
+    throw std::invalid_argument("the reward's " + std::to_string(w_all.size()) + " weights do not split into this arena's " + std::to_string(count) +
+                                " moment(s) and " + std::to_string(flows) + " flow route(s)");
+  const Eigen::Index size = (w_all.size() - flows) / count;
+  const Eigen::VectorXd w = w_all.segment(static_cast<Eigen::Index>(block) * size, size);
+  const FeatureMap map = block_feature_map(arena, kind, blocks[block]);
   std::vector<FeatureMap::Prepared> demos;
   std::vector<double> rewards;
-  for (const Demonstration& d : arena.demonstrations) {
-    if (d.robots.empty()) continue;
-    demos.push_back(map.prepare(positions_of(d)));
+  for (const std::size_t i : blocks[block].demonstrations) {
+    demos.push_back(map.prepare(positions_of(arena.demonstrations[i])));
     const Eigen::VectorXd phi = map.features(demos.back().positions);
     if (phi.size() != w.size())
       throw std::invalid_argument("the reward has " + std::to_string(w.size()) + " weights and the features " + std::to_string(phi.size()) +
@@ -68,7 +74,22 @@ std::vector<WeightGroup> weight_groups(const Arena& arena, FeatureKind kind, con
   if (w_all.size() < flows.size())
     throw std::invalid_argument("the reward's " + std::to_string(w_all.size()) + " weights are fewer than the arena's flow routes");
   const Eigen::VectorXd w = w_all.head(w_all.size() - flows.size());
-  std::vector<WeightGroup> groups = demonstrates_positions(arena) ? position_groups(arena, kind, w) : std::vector<WeightGroup>{};
+  std::vector<WeightGroup> groups;
+  const std::vector<PositionBlock> blocks = position_blocks(arena);
+  if (!blocks.empty()) {
+    const auto count = static_cast<Eigen::Index>(blocks.size());
+    if (w.size() % count != 0)
+      throw std::invalid_argument("the reward's " + std::to_string(w.size()) + " weights of positions do not split into this arena's " +
+                                  std::to_string(count) + " moments");
+    const Eigen::Index size = w.size() / count;
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const std::string prefix = blocks.size() > 1 ? (blocks[b].moment ? block_label(blocks[b]) : std::string("held as the mission says")) + ": " : "";
+      for (WeightGroup g : position_groups(arena, kind, w.segment(static_cast<Eigen::Index>(b) * size, size))) {
+        g.label = prefix + g.label;
+        groups.push_back(std::move(g));
+      }
+    }
+  }
   for (std::size_t k = 0; k < flows.routes().size(); ++k) {
     const FlowRoute& r = flows.routes()[k];
     groups.push_back({"flow from " + describe_region(arena, r.from) + " to " + describe_region(arena, r.to), w_all[w.size() + static_cast<Eigen::Index>(k)]});

@@ -23,14 +23,16 @@ struct RewardMap {
   Vec2 centre(int column, int row) const { return first_cell + Vec2(column * cell, row * cell); }
 };
 
-// Over the demonstrations that place robots; w's weights of the flows (its last ones) play no
-// part. Throws std::invalid_argument when no demonstration places robots, for a w of another
-// size than the features, or a cell not in 0.005 .. 0.5 m.
-RewardMap reward_map(const Arena& arena, const FeatureMap& map, const Eigen::VectorXd& w, double cell = 0.02);
+// Over the demonstrations of one position block (demo_cho_features.hpp: those without a moment,
+// or those of one moment), under the block's own weights; the other blocks' and the flows' play
+// no part. Throws std::invalid_argument when no demonstration places robots, for a block the
+// arena does not have, a w of another size than the features, or a cell not in 0.005 .. 0.5 m.
+RewardMap reward_map(const Arena& arena, FeatureKind kind, const Eigen::VectorXd& w, double cell = 0.02, std::size_t block = 0);
 
 // The weights summed per group of features: each patch (its robots nearest first), and the
-// neighbour distances (final), or the assigned distances (hungarian); then each demonstrated
-// flow route's weight.
+// neighbour distances (final), or the assigned distances (hungarian), per moment (its label
+// prefixed, "at 120 s: patch 1 (black)", when there are several); then each demonstrated flow
+// route's weight.
 struct WeightGroup {
   std::string label;
   double sum = 0;

@@ -75,7 +75,8 @@ std::vector<Outcome> CachingEvaluator::evaluate(const std::vector<Experiment>& b
     if (!kept) {
       cache_.add(to_run[r].controller, to_run[r].seed, ran[r]);
     } else if (kept->score != ran[r].score || kept->final_positions != ran[r].final_positions ||
-               kept->earlier_positions != ran[r].earlier_positions || kept->trips != ran[r].trips) {
+               kept->earlier_positions != ran[r].earlier_positions || kept->trips != ran[r].trips ||
+               kept->moment_positions != ran[r].moment_positions) {
       throw std::logic_error("the run cache disagrees with a simulation of '" + to_run[r].controller + "' on seed " +
                              std::to_string(to_run[r].seed) + ": a cached run must be what the simulation gives");
     }

@@ -26,6 +26,9 @@ struct Outcome {
   std::vector<Vec2> earlier_positions{};
   // Trips on the arena's demonstrated flow routes (sim::RunResult::trips), none without flows.
   std::vector<int> trips{};
+  // Where they were at the ticks the arena's demonstrated moments stand for
+  // (sim::RunResult::moment_samples), tick after tick: robots x ticks positions, none without.
+  std::vector<Vec2> moment_positions{};
 };
 
 }  // namespace sms::exec

@@ -23,6 +23,7 @@ struct RunScope {
   int robots = 0;
   int position_samples = 1;  // sim::RunSettings::position_samples of every run
   int flow_routes = 0;       // the demonstrated flow routes each run counts trips on
+  int moment_samples = 0;    // the ticks of demonstrated moments each run keeps positions at
   bool operator==(const RunScope&) const = default;
 };
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/arena/flows.hpp"
+#include "core/arena/moments.hpp"
 #include "core/exec/controller_text.hpp"
 
 namespace sms::exec {
@@ -16,8 +17,10 @@ TargetWorker::TargetWorker(const SimulationTarget& target) : settings_(target.se
 }
 
 RunScope run_scope(const Arena& arena, std::string arena_digest, int position_samples) {
+  const sim::RunSettings settings = sim::settings_for(arena);
   return {std::move(arena_digest), arena.mission.length_s, arena.mission.robots, position_samples,
-          static_cast<int>(demonstrated_routes(arena).size())};
+          static_cast<int>(demonstrated_routes(arena).size()),
+          static_cast<int>(demonstrated_moment_ticks(arena, settings.ticks_per_second, settings.ticks).size())};
 }
 
 Outcome TargetWorker::run(const Experiment& experiment) {
@@ -30,6 +33,7 @@ Outcome TargetWorker::run(const Experiment& experiment) {
   for (const sim::Pose& p : result.final) outcome.final_positions.push_back(p.position);
   for (const auto& sample : result.earlier_samples) outcome.earlier_positions.insert(outcome.earlier_positions.end(), sample.begin(), sample.end());
   outcome.trips = result.trips;
+  for (const auto& sample : result.moment_samples) outcome.moment_positions.insert(outcome.moment_positions.end(), sample.begin(), sample.end());
   return outcome;
 }
 

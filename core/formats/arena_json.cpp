@@ -347,7 +347,7 @@ class Reader {
       const std::string path = "/demonstrations/" + std::to_string(i);
       const json& j = (*list)[i];
       if (!expect_object(j, path)) continue;
-      reject_unknown(j, path, {"id", "name", "robots", "flows"});
+      reject_unknown(j, path, {"id", "name", "robots", "flows", "moment"});
       Demonstration demo;
       optional_id(j, path, demo.id);
       demo.name = "demo " + std::to_string(i + 1);
@@ -355,8 +355,29 @@ class Reader {
       if (const json* robots = array(j, "robots", path)) poses(*robots, path + "/robots", demo.robots);
       else if (!j.contains("robots")) error(path + "/robots", "missing required field 'robots'");
       if (const json* list = array(j, "flows", path)) flows(*list, path + "/flows", demo.flows);
+      if (const json* m = field(j, "moment", path, false)) demo.moment = moment(*m, path + "/moment");
       arena.demonstrations.push_back(std::move(demo));
     }
+  }
+
+  // {"at_s": t} or {"from_s": t1, "to_s": t2}.
+  std::optional<Moment> moment(const json& j, const std::string& path) {
+    if (!expect_object(j, path)) return std::nullopt;
+    const std::size_t before = problems.size();
+    Moment m;
+    if (j.contains("at_s")) {
+      reject_unknown(j, path, {"at_s"});
+      number(j, "at_s", path, m.from_s, true);
+      m.to_s = m.from_s;
+    } else if (j.contains("from_s") || j.contains("to_s")) {
+      reject_unknown(j, path, {"from_s", "to_s"});
+      number(j, "from_s", path, m.from_s, true);
+      number(j, "to_s", path, m.to_s, true);
+    } else {
+      error(path, "must be a moment {\"at_s\": seconds} or a window {\"from_s\": seconds, \"to_s\": seconds}");
+    }
+    if (problems.size() != before) return std::nullopt;
+    return m;
   }
 
   // {"patch": id}, {"spawn": id} or {"color": "black"}.
@@ -481,8 +502,9 @@ class Reader {
 }  // namespace
 
 int arena_format_version(const Arena& arena) {
-  const bool flows = std::any_of(arena.demonstrations.begin(), arena.demonstrations.end(), [](const Demonstration& d) { return !d.flows.empty(); });
-  return flows ? 2 : kArenaFormatFirstVersion;
+  const bool over_time = std::any_of(arena.demonstrations.begin(), arena.demonstrations.end(),
+                                     [](const Demonstration& d) { return !d.flows.empty() || d.moment; });
+  return over_time ? 2 : kArenaFormatFirstVersion;
 }
 
 std::string write_arena_json(const Arena& arena) {
@@ -518,6 +540,7 @@ std::string write_arena_json(const Arena& arena) {
   for (const auto& d : arena.demonstrations) {
     ordered demo{{"id", d.id}, {"name", d.name}, {"robots", poses_json(d.robots)}};
     if (!d.flows.empty()) demo["flows"] = flows_json(d.flows);
+    if (d.moment) demo["moment"] = d.moment->is_instant() ? ordered{{"at_s", d.moment->from_s}} : ordered{{"from_s", d.moment->from_s}, {"to_s", d.moment->to_s}};
     demos.push_back(demo);
   }
   root["patches"] = patches;

@@ -104,6 +104,8 @@ void write_loop_functions(pugi::xml_node root, const Arena& arena) {
     auto node = lf.append_child("demonstration");
     set(node, "id", std::to_string(d.id));
     set(node, "name", d.name);
+    if (d.moment)
+      set(node, "moment", d.moment->is_instant() ? format_number(d.moment->from_s) : format_number(d.moment->from_s) + "," + format_number(d.moment->to_s));
     for (const RobotPose& r : d.robots) write_pose(node, r);
     for (const Flow& f : d.flows) {
       auto flow = node.append_child("flow");

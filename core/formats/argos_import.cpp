@@ -206,9 +206,23 @@ class ArgosReader {
         }
         for (auto flow : node.children("flow"))
           if (auto f = read_flow(flow)) demo.flows.push_back(*f);
+        demo.moment = read_moment(node);
         arena.demonstrations.push_back(std::move(demo));
       }
     }
+  }
+
+  // moment="60" (seconds) or moment="30,60" (a window).
+  std::optional<Moment> read_moment(pugi::xml_node node) {
+    const char* text = attr_text(node, "moment", false);
+    if (!text) return std::nullopt;
+    std::string_view t(text);
+    const auto comma = t.find(',');
+    const auto from = parse_number(t.substr(0, comma));
+    const auto to = comma == std::string_view::npos ? from : parse_number(t.substr(comma + 1));
+    if (from && to) return Moment{*from, *to};
+    error(node, std::string("attribute 'moment' of <demonstration> must be seconds (\"60\") or a window (\"30,60\"), not '") + text + "'");
+    return std::nullopt;
   }
 
   std::optional<Flow> read_flow(pugi::xml_node node) {

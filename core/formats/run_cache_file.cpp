@@ -12,12 +12,16 @@ namespace {
 // Version 1 keeps the end of each run; version 2 (runs that keep earlier moments too, for
 // features over the run) adds the moment count to the header and the positions to each run;
 // version 3 (runs that count trips on demonstrated flows) adds the route count after the moment
-// count and each run's trips after its positions.
+// count and each run's trips after its positions; version 4 (runs that keep the positions at
+// demonstrated moments) adds the count of their ticks after the route count (which may then be 0)
+// and each run's positions at them after its trips.
 constexpr std::string_view kMagic = "SMSRUNS1";
 constexpr std::string_view kMagicWithMoments = "SMSRUNS2";
 constexpr std::string_view kMagicWithTrips = "SMSRUNS3";
-// A route count beyond this is a damaged header.
+constexpr std::string_view kMagicWithDemonstratedMoments = "SMSRUNS4";
+// A route or moment-tick count beyond these is a damaged header.
 constexpr int kMostRoutes = 10'000;
+constexpr int kMostMomentTicks = 1'000'000;
 constexpr char kController = 'C';
 constexpr char kRun = 'R';
 // A final-position count beyond this is a damaged record, not a swarm.
@@ -75,25 +79,30 @@ bool read_header(Reader& in, exec::RunScope& scope) {
   std::string magic(kMagic.size(), '\0');
   for (char& c : magic)
     if (!in.get(c)) return false;
-  if (magic != kMagic && magic != kMagicWithMoments && magic != kMagicWithTrips) return false;
+  if (magic != kMagic && magic != kMagicWithMoments && magic != kMagicWithTrips && magic != kMagicWithDemonstratedMoments) return false;
   if (!in.text(scope.arena_digest) || !in.get(scope.length_s) || !in.get(scope.robots)) return false;
   scope.position_samples = 1;
   scope.flow_routes = 0;
+  scope.moment_samples = 0;
   if (magic == kMagic) return true;
   if (magic == kMagicWithMoments) return in.get(scope.position_samples) && scope.position_samples > 1;
-  return in.get(scope.position_samples) && scope.position_samples >= 1 && in.get(scope.flow_routes) && scope.flow_routes > 0 &&
-         scope.flow_routes <= kMostRoutes;
+  if (!in.get(scope.position_samples) || scope.position_samples < 1 || !in.get(scope.flow_routes)) return false;
+  if (magic == kMagicWithTrips) return scope.flow_routes > 0 && scope.flow_routes <= kMostRoutes;
+  return scope.flow_routes >= 0 && scope.flow_routes <= kMostRoutes && in.get(scope.moment_samples) && scope.moment_samples > 0 &&
+         scope.moment_samples <= kMostMomentTicks;
 }
 
 bool keeps_trips(const exec::RunScope& scope) { return scope.flow_routes > 0; }
-// Version 3 writes the moments of every run, even one alone.
-bool keeps_moments(const exec::RunScope& scope) { return scope.position_samples > 1 || keeps_trips(scope); }
+bool keeps_moment_positions(const exec::RunScope& scope) { return scope.moment_samples > 0; }
+// Versions 3 and 4 write the moments of every run, even one alone.
+bool keeps_moments(const exec::RunScope& scope) { return scope.position_samples > 1 || keeps_trips(scope) || keeps_moment_positions(scope); }
 
 std::string describe(const exec::RunScope& s) {
   return "arena " + (s.arena_digest.empty() ? std::string("(no digest)") : s.arena_digest) + ", " + std::to_string(s.robots) +
          " robots, " + std::to_string(s.length_s) + " s" +
          (keeps_moments(s) ? ", " + std::to_string(s.position_samples) + " moments a run" : std::string()) +
-         (keeps_trips(s) ? ", trips on " + std::to_string(s.flow_routes) + " flow routes" : std::string());
+         (keeps_trips(s) ? ", trips on " + std::to_string(s.flow_routes) + " flow routes" : std::string()) +
+         (keeps_moment_positions(s) ? ", positions at " + std::to_string(s.moment_samples) + " ticks of demonstrated moments" : std::string());
 }
 
 void put_positions(std::string& out, const std::vector<Vec2>& positions) {
@@ -115,12 +124,16 @@ bool get_positions(Reader& in, std::uint32_t count, std::vector<Vec2>& out) {
 }  // namespace
 
 std::string encode_run_cache_header(const exec::RunScope& scope) {
-  std::string out(keeps_trips(scope) ? kMagicWithTrips : keeps_moments(scope) ? kMagicWithMoments : kMagic);
+  std::string out(keeps_moment_positions(scope) ? kMagicWithDemonstratedMoments
+                  : keeps_trips(scope)          ? kMagicWithTrips
+                  : keeps_moments(scope)        ? kMagicWithMoments
+                                                : kMagic);
   put_text(out, scope.arena_digest);
   put(out, scope.length_s);
   put(out, scope.robots);
   if (keeps_moments(scope)) put(out, scope.position_samples);
-  if (keeps_trips(scope)) put(out, scope.flow_routes);
+  if (keeps_trips(scope) || keeps_moment_positions(scope)) put(out, scope.flow_routes);
+  if (keeps_moment_positions(scope)) put(out, scope.moment_samples);
   return out;
 }
 
@@ -150,6 +163,10 @@ std::string encode_run_cache_runs(const exec::RunCache& cache, RunCacheCursor& c
     if (keeps_trips(cache.scope())) {
       put(out, static_cast<std::uint32_t>(e.outcome.trips.size()));
       for (const int t : e.outcome.trips) put(out, static_cast<std::int32_t>(t));
+    }
+    if (keeps_moment_positions(cache.scope())) {
+      put(out, static_cast<std::uint32_t>(e.outcome.moment_positions.size()));
+      put_positions(out, e.outcome.moment_positions);
     }
     put(out, checksum(std::string_view(out).substr(start)));
   }
@@ -209,6 +226,12 @@ RunCacheRead decode_run_cache(std::string_view bytes, std::size_t runs, const ex
         if (!in.get(trips)) return damaged(start, "a run record is cut short");
         outcome.trips.push_back(trips);
       }
+    }
+    if (keeps_moment_positions(scope)) {
+      std::uint32_t count = 0;
+      if (!in.get(count) || std::uint64_t{count} != std::uint64_t{robots} * static_cast<std::uint64_t>(scope.moment_samples) ||
+          !get_positions(in, count, outcome.moment_positions))
+        return damaged(start, "a run record is cut short");
     }
     const std::uint32_t expected_sum = checksum(in.since(start));
     if (!in.get(sum) || sum != expected_sum) return damaged(start, "a run record is damaged");

@@ -25,6 +25,10 @@ constexpr std::array kCatalog{
     ObjectiveInfo{"Foraging", "Foraging", Direction::Maximise, Timing::PerTick,
                   "items delivered: a robot whose centre reaches a black patch (a source) takes an item, and delivers it when its "
                   "centre then reaches the first white patch (the nest)"},
+    ObjectiveInfo{"Shift", "Shifting aggregation", Direction::Maximise, Timing::PerTick,
+                  "sum over the ticks of the run's first half of the robots whose centre is on the first white patch, then over "
+                  "its second half of those on the first black patch",
+                  true},
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include "core/arena/arena_queries.hpp"
 #include "core/missions/coverage_objectives.hpp"
@@ -60,6 +61,13 @@ ObjectiveLookup make_objective(const std::string& name, const Arena& arena) {
     const FloorPatch* nest = first_patch(arena, FloorColor::White, false);
     if (sources.empty() || !nest) return missing(name, "a black patch (a source) and a white patch (the nest)");
     return {std::make_unique<ForagingObjective>(std::move(sources), nest->area), {}};
+  }
+  if (name == "Shift") {
+    const FloorPatch* first = first_patch(arena, FloorColor::White, false);
+    const FloorPatch* second = first_patch(arena, FloorColor::Black, false);
+    if (!first || !second) return missing(name, "a white patch and a black patch");
+    const auto ticks = static_cast<int>(std::lround(arena.mission.length_s * arena.mission.ticks_per_second));
+    return {std::make_unique<ShiftingOccupancy>(first->area, second->area, ticks), {}};
   }
   if (name.empty()) return {nullptr, "the arena names no objective (mission.objective is empty)"};
   return {nullptr, "unknown objective '" + name + "'"};

@@ -25,6 +25,11 @@ int robots_inside(const Area& area, const std::vector<Vec2>& positions, bool str
 
 void PatchOccupancyOverTime::observe_tick(const std::vector<Vec2>& positions) { total_ += robots_inside(patch_, positions, strict_); }
 
+void ShiftingOccupancy::observe_tick(const std::vector<Vec2>& positions) {
+  ++ticks_;
+  total_ += robots_inside(ticks_ <= half_ ? first_ : second_, positions, false);
+}
+
 ObjectiveScore PatchOccupancyAtEnd::finish(const std::vector<Vec2>& positions) {
   const int count = robots_inside(patch_, positions, false);
   const double fraction = positions.empty() ? 0.0 : static_cast<double>(count) / static_cast<double>(positions.size());

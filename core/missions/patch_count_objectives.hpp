@@ -28,6 +28,25 @@ class PatchOccupancyAtEnd final : public Objective {
   Area patch_;
 };
 
+// Shift: the robots on `first` summed over the ticks of the run's first half (1 .. H, H = T / 2
+// rounded down), then those on `second` over the rest (H + 1 .. T).
+class ShiftingOccupancy final : public Objective {
+ public:
+  ShiftingOccupancy(Area first, Area second, int ticks) : first_(std::move(first)), second_(std::move(second)), half_(ticks / 2) {}
+  void reset() override {
+    total_ = 0;
+    ticks_ = 0;
+  }
+  void observe_tick(const std::vector<Vec2>& positions) override;
+  ObjectiveScore finish(const std::vector<Vec2>&) override { return {total_, {}}; }
+
+ private:
+  Area first_, second_;
+  int half_;
+  int ticks_ = 0;
+  double total_ = 0;
+};
+
 int robots_inside(const Area& area, const std::vector<Vec2>& positions, bool strictly);
 
 }  // namespace sms::missions

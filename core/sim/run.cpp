@@ -5,6 +5,7 @@
 #include "core/arena/epuck_model.hpp"
 #include "core/sim/physics.hpp"
 #include "core/sim/sensors.hpp"
+#include "core/arena/moments.hpp"
 #include "core/sim/trip_counter.hpp"
 
 namespace sms::sim {
@@ -67,6 +68,15 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
   auto next_sample = sample_ticks.begin();
   TripCounter trips(arena.arena(), n);
   if (!trips.empty()) trips.observe(swarm.positions);
+  const std::vector<int> moment_ticks = demonstrated_moment_ticks(arena.arena(), settings.ticks_per_second, settings.ticks);
+  auto next_moment = moment_ticks.begin();
+  const auto keep_moment = [&](int ticks_done) {
+    if (next_moment != moment_ticks.end() && *next_moment == ticks_done) {
+      result.moment_samples.push_back(swarm.positions);
+      ++next_moment;
+    }
+  };
+  keep_moment(0);
 
   for (int tick = 0; tick < settings.ticks; ++tick) {
     sensing.sense(swarm, needs, rng, readings);
@@ -87,6 +97,7 @@ RunResult run(const CompiledArena& arena, const control::ControllerFactory& cont
       result.earlier_samples.push_back(swarm.positions);
       ++next_sample;
     }
+    keep_moment(tick + 1);
     if (settings.record_trace) {
       TraceTick& t = result.trace.emplace_back();
       for (std::size_t i = 0; i < n; ++i) {

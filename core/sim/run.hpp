@@ -44,6 +44,9 @@ struct RunResult {
   // Trips on each of the arena's demonstrated flow routes (demonstrated_routes' order; none
   // without flows).
   std::vector<int> trips;
+  // The positions at each tick the arena's demonstrated moments stand for
+  // (demonstrated_moment_ticks' order; none without moments).
+  std::vector<std::vector<Vec2>> moment_samples;
 };
 
 // The ticks after which RunResult::earlier_samples are taken, in order (fewer than

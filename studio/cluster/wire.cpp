@@ -173,6 +173,7 @@ Bytes encode(const ChunkOutcomes& c) {
     put_positions(w, o.earlier_positions);
     w.put(static_cast<std::uint64_t>(o.trips.size()));
     for (int t : o.trips) w.put(static_cast<std::int32_t>(t));
+    put_positions(w, o.moment_positions);
   }
   return w.take();
 }
@@ -181,13 +182,14 @@ ChunkOutcomes decode_outcomes(const Bytes& bytes) {
   Reader r(bytes, "result message");
   ChunkOutcomes c;
   c.first = r.get<std::uint64_t>();
-  c.outcomes.resize(r.count(8 + 8 + 8 + 8));
+  c.outcomes.resize(r.count(8 + 8 + 8 + 8 + 8));
   for (exec::Outcome& o : c.outcomes) {
     o.score = r.get<double>();
     get_positions(r, o.final_positions);
     get_positions(r, o.earlier_positions);
     o.trips.resize(r.count(4));
     for (int& t : o.trips) t = r.get<std::int32_t>();
+    get_positions(r, o.moment_positions);
   }
   r.end();
   return c;

@@ -237,7 +237,7 @@ void BuilderUi::save_demonstration() {
   }
   const std::string name = demo_name_[0] ? demo_name_ : "demonstration " + std::to_string(arena_.demonstrations.size() + 1);
   const auto robots = pending_;
-  change([&](Arena& a) { add_demonstration(a, {0, name, robots, {}}); }, "saved '" + name + "'");
+  change([&](Arena& a) { add_demonstration(a, {0, name, robots, {}, std::nullopt}); }, "saved '" + name + "'");
   if (arena_.demonstrations.size() && arena_.demonstrations.back().robots == robots) {
     pending_.clear();
     demo_name_[0] = 0;

@@ -11,7 +11,7 @@ TEST_CASE("element ids are unique, stable and never reused") {
   const ElementId b = add_spawn(arena, SpawnArea{0, Disk{}});
   const ElementId c = add_obstacle(arena, Obstacle{});
   const ElementId d = add_light(arena, Light{});
-  const ElementId e = add_demonstration(arena, Demonstration{0, "demo", {}, {}});
+  const ElementId e = add_demonstration(arena, Demonstration{0, "demo", {}, {}, std::nullopt});
   CHECK(a == 1);
   CHECK(b == 2);
   CHECK(c == 3);

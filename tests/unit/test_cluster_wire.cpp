@@ -7,13 +7,14 @@
 #include <limits>
 
 #include "core/arena/flows.hpp"
+#include "core/arena/moments.hpp"
 #include "core/arena/presets.hpp"
 #include "studio/cluster/wire.hpp"
 
 using namespace sms;
 
 TEST_CASE("a target crosses the wire unchanged: a worker's runs equal the sender's bit for bit") {
-  for (const char* preset : {"aac", "sca", "homing", "cfa", "foraging"}) {
+  for (const char* preset : {"aac", "sca", "homing", "cfa", "foraging", "shift"}) {
     CAPTURE(preset);
     cluster::TargetMessage sent{{*make_preset(preset), "", {}}, 3};
     sent.target.objective = sent.target.arena.mission.objective;
@@ -38,6 +39,9 @@ TEST_CASE("a target crosses the wire unchanged: a worker's runs equal the sender
     // A run of an arena with a demonstrated flow counts its trips there as here.
     CHECK(a.trips.size() == demonstrated_routes(sent.target.arena).size());
     CHECK(a.trips == b.trips);
+    // One with demonstrations at moments keeps the swarm at their ticks there as here.
+    CHECK(a.moment_positions.size() == a.final_positions.size() * demonstrated_moment_ticks(sent.target.arena, 10, sent.target.settings.ticks).size());
+    CHECK(a.moment_positions == b.moment_positions);
   }
 }
 
@@ -54,7 +58,7 @@ TEST_CASE("chunks and outcomes round-trip exactly, doubles to the last bit") {
     CHECK(got.experiments[i].seed == chunk.experiments[i].seed);
   }
   cluster::ChunkOutcomes outcomes{7, {{0.1 + 0.2, {Vec2(1.0 / 3, -0.0), Vec2(1e-300, 5e300)}}, {-7.25, {}}}};
-  outcomes.outcomes.push_back({std::numeric_limits<double>::denorm_min(), {Vec2(2, 3)}, {Vec2(-1, 0.5), Vec2(1e-310, 7)}, {3, 0, 2147483647}});
+  outcomes.outcomes.push_back({std::numeric_limits<double>::denorm_min(), {Vec2(2, 3)}, {Vec2(-1, 0.5), Vec2(1e-310, 7)}, {3, 0, 2147483647}, {Vec2(0.25, -4), Vec2(5e-324, 1)}});
   const cluster::ChunkOutcomes back = cluster::decode_outcomes(cluster::encode(outcomes));
   CHECK(back.first == 7);
   REQUIRE(back.outcomes.size() == 3);
@@ -63,6 +67,7 @@ TEST_CASE("chunks and outcomes round-trip exactly, doubles to the last bit") {
     CHECK(back.outcomes[i].final_positions == outcomes.outcomes[i].final_positions);
     CHECK(back.outcomes[i].earlier_positions == outcomes.outcomes[i].earlier_positions);
     CHECK(back.outcomes[i].trips == outcomes.outcomes[i].trips);
+    CHECK(back.outcomes[i].moment_positions == outcomes.outcomes[i].moment_positions);
   }
   CHECK(std::signbit(back.outcomes[0].final_positions[0].y()));
   const cluster::WorkerFailure failure = cluster::decode_failure(cluster::encode(cluster::WorkerFailure{true, "fsm-config: token 3"}));

@@ -567,7 +567,7 @@ TEST_CASE("a restart makes the design without restarts, then goes on with a fres
   for (std::size_t i = 0; i < any_lower.events.size(); ++i) CHECK(any_lower.events[i].design == restarted.events[i].design);
   // With epsilon 0 the best design is the one closest to the demonstrations on its own
   // (docs/design.md, "The best design"), wherever it is; here an early one.
-  const Eigen::VectorXd expert = design::mean_features(design::demonstration_features(design::feature_map(target.arena, exact.features), target.arena));
+  const Eigen::VectorXd expert = design::mean_features(design::demonstration_features(target.arena, exact.features));
   std::size_t closest = 0;
   const auto distance = [&](std::size_t i) { return (expert - Eigen::Map<const Eigen::VectorXd>(any_lower.events[i].features.data(), expert.size())).norm(); };
   for (std::size_t i = 1; i < any_lower.events.size(); ++i)

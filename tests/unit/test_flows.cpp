@@ -28,7 +28,7 @@ Arena foraging_with_nest_demo() {
   Arena arena = *make_preset("foraging");
   std::vector<RobotPose> in_nest;
   for (int k = 0; k < arena.mission.robots; ++k) in_nest.push_back({{-0.7 + 0.074 * k, -0.9}, 0});
-  add_demonstration(arena, Demonstration{0, "in the nest", in_nest, {}});
+  add_demonstration(arena, Demonstration{0, "in the nest", in_nest, {}, std::nullopt});
   return arena;
 }
 
@@ -123,7 +123,7 @@ TEST_CASE("on Foraging a run's trips from the sources to the nest are the items 
 TEST_CASE("flow features: trips over the most the top speed allows, rates alike, parts a demonstration leaves out taken from the others") {
   const Arena arena = foraging_with_nest_demo();
   const design::FeatureMap map = design::feature_map(arena, design::FeatureKind::PatchesObstaclesNeighbours);
-  const auto demos = design::demonstration_features(map, arena);
+  const auto demos = design::demonstration_features(arena, design::FeatureKind::PatchesObstaclesNeighbours);
   REQUIRE(demos.size() == 2);
   // 20 robots x 4 patch features each... 3 patches and the neighbours: 80 position features, then the flow.
   REQUIRE(demos[0].size() == 81);
@@ -145,7 +145,7 @@ TEST_CASE("flow features: trips over the most the top speed allows, rates alike,
   CHECK_THROWS_AS(of_run(o), std::logic_error);
   // A flow-only arena's features are its flows alone.
   const Arena flows_only = *make_preset("foraging");
-  const auto only = design::demonstration_features(design::feature_map(flows_only, design::FeatureKind::PatchesObstaclesNeighbours), flows_only);
+  const auto only = design::demonstration_features(flows_only, design::FeatureKind::PatchesObstaclesNeighbours);
   REQUIRE(only.size() == 1);
   CHECK(only[0].size() == 1);
 }

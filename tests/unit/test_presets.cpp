@@ -11,10 +11,10 @@
 
 using namespace sms;
 
-TEST_CASE("the catalogue holds the eight missions") {
+TEST_CASE("the catalogue holds the nine missions") {
   std::set<std::string> keys;
   for (const PresetInfo& info : preset_catalog()) keys.insert(std::string(info.key));
-  CHECK(keys == std::set<std::string>{"aac", "homing", "sac", "sca", "cfa", "spc", "lcn", "foraging"});
+  CHECK(keys == std::set<std::string>{"aac", "homing", "sac", "sca", "cfa", "spc", "lcn", "foraging", "shift"});
   CHECK_FALSE(make_preset("nope"));
   for (const PresetInfo& info : preset_catalog()) {
     const Arena arena = *make_preset(info.key);

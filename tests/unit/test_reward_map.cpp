@@ -22,7 +22,7 @@ Arena mirrored_arena() {
   arena.shape = standard_dodecagon();
   arena.mission.robots = 4;
   add_patch(arena, FloorPatch{0, Disk{{0, 0.5}, 0.6}, FloorColor::Black});
-  add_demonstration(arena, Demonstration{0, "pairs", {{{-0.1, 0.5}, 0}, {{0.1, 0.5}, 0}, {{-0.4, -0.3}, 0}, {{0.4, -0.3}, 0}}, {}});
+  add_demonstration(arena, Demonstration{0, "pairs", {{{-0.1, 0.5}, 0}, {{0.1, 0.5}, 0}, {{-0.4, -0.3}, 0}, {{0.4, -0.3}, 0}}, {}, std::nullopt});
   return arena;
 }
 
@@ -40,7 +40,7 @@ TEST_CASE("the reward map at chosen cells is the mean reward change of moving ea
   const FeatureMap map = feature_map(aac, FeatureKind::PatchesObstaclesNeighbours);
   const std::vector<Vec2> demo = positions_of(aac.demonstrations[0]);
   const Eigen::VectorXd w = random_weights(map.features(demo).size(), 3);
-  const RewardMap h = reward_map(aac, map, w, 0.1);
+  const RewardMap h = reward_map(aac, FeatureKind::PatchesObstaclesNeighbours, w, 0.1);
   int checked = 0;
   for (const auto& [column, row] : {std::pair{h.columns / 2, h.rows / 2}, {3, h.rows / 2}, {h.columns / 2, h.rows - 5}, {0, 0}}) {
     CAPTURE(column);
@@ -72,7 +72,7 @@ TEST_CASE("a symmetric arena and demonstration give a symmetric reward map, a ze
   const Arena arena = mirrored_arena();
   const FeatureMap map = feature_map(arena, FeatureKind::PatchesObstaclesNeighbours);
   const Eigen::VectorXd w = random_weights(map.features(positions_of(arena.demonstrations[0])).size(), 8);
-  const RewardMap h = reward_map(arena, map, w, 0.05);
+  const RewardMap h = reward_map(arena, FeatureKind::PatchesObstaclesNeighbours, w, 0.05);
   REQUIRE(h.columns > 10);
   int compared = 0;
   for (int row = 0; row < h.rows; ++row)
@@ -84,11 +84,11 @@ TEST_CASE("a symmetric arena and demonstration give a symmetric reward map, a ze
       ++compared;
     }
   CHECK(compared > 500);
-  const RewardMap zero = reward_map(arena, map, Eigen::VectorXd::Zero(w.size()), 0.05);
+  const RewardMap zero = reward_map(arena, FeatureKind::PatchesObstaclesNeighbours, Eigen::VectorXd::Zero(w.size()), 0.05);
   CHECK(zero.largest == 0);
   for (double v : zero.values) CHECK((std::isnan(v) || v == 0));
-  CHECK_THROWS_AS(reward_map(arena, map, Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  CHECK_THROWS_AS(reward_map(arena, map, w, 0.001), std::invalid_argument);
+  CHECK_THROWS_AS(reward_map(arena, FeatureKind::PatchesObstaclesNeighbours, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  CHECK_THROWS_AS(reward_map(arena, FeatureKind::PatchesObstaclesNeighbours, w, 0.001), std::invalid_argument);
 }
 
 TEST_CASE("the weights sum per patch and for the neighbours, and a design's reward is worked out again from its events") {

@@ -197,6 +197,35 @@ TEST_CASE("a run cache of runs that count trips keeps them exactly, and is anoth
   CHECK(read.cache->find("c", 5)->trips == std::vector<int>{7});
 }
 
+TEST_CASE("a run cache of runs that keep positions at demonstrated moments keeps them exactly, with or without trips") {
+  const exec::RunScope scope{"digest-2", 120, 2, 1, 0, 3};
+  exec::RunCache cache(scope);
+  cache.add("a", 1, {4, {Vec2(0.1, -0.2), Vec2(0.3, 0.4)}, {}, {}, {Vec2(1, 2), Vec2(3, 4), Vec2(5, 6), Vec2(7, 8), Vec2(9, 10), Vec2(11, 0.125)}});
+  RunCacheCursor cursor;
+  const std::string file = encode_run_cache_header(scope) + encode_run_cache_runs(cache, cursor);
+  CHECK(file.substr(0, 8) == "SMSRUNS4");
+  const RunCacheRead back = decode_run_cache(file, 1, scope);
+  REQUIRE_MESSAGE(back.cache, back.error);
+  CHECK(back.cache->find("a", 1)->moment_positions == cache.find("a", 1)->moment_positions);
+  const RunCacheRead without = decode_run_cache(file, 1, {"digest-2", 120, 2});
+  CHECK_FALSE(without.cache);
+  CHECK(without.error.find("positions at 3 ticks of demonstrated moments") != std::string::npos);
+  // A record whose positions are not robots x ticks is damaged.
+  exec::RunCache short_cache(scope);
+  short_cache.add("b", 2, {0, {Vec2(0, 0), Vec2(1, 1)}, {}, {}, {Vec2(1, 2)}});
+  RunCacheCursor c2;
+  CHECK_FALSE(decode_run_cache(encode_run_cache_header(scope) + encode_run_cache_runs(short_cache, c2), 1, scope).cache);
+  // With trips too.
+  const exec::RunScope both{"digest-2", 120, 2, 1, 1, 1};
+  exec::RunCache with_trips(both);
+  with_trips.add("c", 3, {2, {Vec2(0, 0), Vec2(1, 1)}, {}, {5}, {Vec2(2, 2), Vec2(3, 3)}});
+  RunCacheCursor c3;
+  const RunCacheRead read = decode_run_cache(encode_run_cache_header(both) + encode_run_cache_runs(with_trips, c3), 1, both);
+  REQUIRE_MESSAGE(read.cache, read.error);
+  CHECK(read.cache->find("c", 3)->trips == std::vector<int>{5});
+  CHECK(read.cache->find("c", 3)->moment_positions == with_trips.find("c", 3)->moment_positions);
+}
+
 TEST_CASE("a damaged, foreign or short run cache file is refused with where and why") {
   const exec::RunScope scope{"digest-1", 180, 1};
   exec::RunCache cache(scope);

@@ -131,7 +131,7 @@ TEST_CASE("light rules: outside the arena is fine, negative intensity is not") {
 
 TEST_CASE("demonstration rules") {
   Arena arena = valid_arena();
-  Demonstration demo{0, "d", {}, {}};
+  Demonstration demo{0, "d", {}, {}, std::nullopt};
   for (int i = 0; i < 20; ++i) demo.robots.push_back({{-0.9 + 0.09 * i, 0}, 0});
   add_demonstration(arena, demo);
   CHECK_MESSAGE(validate(arena).empty(), all(validate(arena)));
@@ -152,11 +152,11 @@ TEST_CASE("demonstration rules") {
   CHECK(has_problem_at(validate(arena), "/demonstrations/0/robots/1/position"));
 
   arena = valid_arena();
-  add_demonstration(arena, Demonstration{0, "empty", {}, {}});
+  add_demonstration(arena, Demonstration{0, "empty", {}, {}, std::nullopt});
   CHECK(has_problem_at(validate(arena), "/demonstrations/0/robots"));
 
   arena = valid_arena();
-  add_demonstration(arena, Demonstration{0, "few", {{{0, 0}, 0}, {{0.2, 0}, 0}}, {}});
+  add_demonstration(arena, Demonstration{0, "few", {{{0, 0}, 0}, {{0.2, 0}, 0}}, {}, std::nullopt});
   const Problems few = validate(arena);
   CHECK(error_count(few) == 0);
   CHECK(has_problem_at(few, "/demonstrations/0/robots", Severity::Warning));

@@ -117,7 +117,13 @@ RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const
                                 std::to_string(demo));
   const design::MaxMargin margin = design::margin_after(arena, kind, events, iteration);
   RewardPicture picture;
-  if (design::demonstrates_positions(arena)) picture.map = design::reward_map(arena, design::feature_map(arena, kind), margin.w, cell);
+  // The map is that of the shown demonstration's moment (the first moment's for a flow-only one).
+  const std::vector<design::PositionBlock> blocks = design::position_blocks(arena);
+  std::size_t block = 0;
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (const std::size_t i : blocks[b].demonstrations)
+      if (i == static_cast<std::size_t>(demo - 1)) block = b;
+  if (!blocks.empty()) picture.map = design::reward_map(arena, kind, margin.w, cell, block);
   picture.groups = design::weight_groups(arena, kind, margin.w);
   const design::FlowFeatures flows(arena);
   for (std::size_t k = 0; k < flows.routes().size(); ++k) {
@@ -125,7 +131,8 @@ RewardPicture reward_picture(const Arena& arena, design::FeatureKind kind, const
     picture.flows.push_back({Flow{flows.routes()[k].from, flows.routes()[k].to, std::nullopt}, "weight " + format_rounded(margin.w[at], 3)});
   }
   picture.robots = arena.demonstrations[static_cast<std::size_t>(demo - 1)].robots;
-  picture.caption = who + " reward after iteration " + std::to_string(iteration) + " (t = " + format_rounded(margin.t, 3) +
+  const std::string moment = blocks.size() > 1 && blocks[block].moment ? ", " + design::block_label(blocks[block]) : "";
+  picture.caption = who + " reward after iteration " + std::to_string(iteration) + moment + " (t = " + format_rounded(margin.t, 3) +
                     (margin.t == 0 ? ", the demonstrations matched: w = 0" : "") + ")";
   return picture;
 }

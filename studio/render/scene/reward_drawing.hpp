@@ -28,7 +28,8 @@ void draw_reward_picture(Canvas& canvas, const Arena& arena, const RewardPicture
 void draw_reward_overlay(ImDrawList& draw, const Fonts& fonts, const Arena& arena, const RewardPicture& picture, const ViewTransform& view);
 
 // The picture of the reward a Demonstration-Cho design had learned after `iteration` of its
-// events, over demonstration `demo` (from 1), captioned "`who` reward after iteration I (t = ..)";
+// events, over demonstration `demo` (from 1) and the demonstrations of its moment, captioned
+// "`who` reward after iteration I[, at 120 s] (t = ..)";
 // without a map when no demonstration places robots, with each flow's weight on its arrow.
 // Throws std::invalid_argument as design::margin_after and design::reward_map do, and for a
 // demonstration the arena does not have.
