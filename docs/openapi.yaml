@@ -1079,7 +1079,7 @@ components:
         intensity: {type: number}
     Demonstration:
       type: object
-      description: "Where the swarm should be (its robots), and what it should carry out (its flows, version 2). A demonstration with a flow may place no robot."
+      description: "Where the swarm should be (its robots), what it should carry out (its flows, version 2), and when its robots' configuration should hold (its moment, version 2; without one, as the mission's demonstrations_hold says). A demonstration with a flow may place no robot."
       required: [robots]
       additionalProperties: false
       properties:
@@ -1091,6 +1091,12 @@ components:
         flows:
           type: array
           items: {$ref: '#/components/schemas/Flow'}
+        moment: {$ref: '#/components/schemas/Moment'}
+    Moment:
+      description: "When a demonstration's configuration should hold, in seconds from the run's start: one moment, or a window (docs/formats.md, Moments). Validation refuses one outside the run."
+      oneOf:
+        - {type: object, required: [at_s], additionalProperties: false, properties: {at_s: {type: number, minimum: 0}}}
+        - {type: object, required: [from_s, to_s], additionalProperties: false, properties: {from_s: {type: number, minimum: 0}, to_s: {type: number, minimum: 0}}}
     FlowRegion:
       description: "A patch, a spawn area, or every patch of one colour."
       oneOf:

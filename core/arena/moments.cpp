@@ -2,6 +2,7 @@
 #include "core/arena/moments.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "core/formats/number_text.hpp"
@@ -37,6 +38,37 @@ std::vector<int> demonstrated_moment_ticks(const Arena& arena, int ticks_per_sec
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   return all;
+}
+
+std::string moment_field_text(const Moment& m) {
+  return m.is_instant() ? format_number(m.from_s) : format_number(m.from_s) + " - " + format_number(m.to_s);
+}
+
+namespace {
+
+std::string_view trimmed(std::string_view t) {
+  while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
+  while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.remove_suffix(1);
+  return t;
+}
+
+}  // namespace
+
+MomentText parse_moment_text(std::string_view text) {
+  std::string_view t = trimmed(text);
+  if (t.empty()) return {};
+  if (t.back() == 's') t = trimmed(t.substr(0, t.size() - 1));
+  // The dash of a window is the first '-' after a digit (a leading one is a sign).
+  std::size_t dash = std::string_view::npos;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (t[k] == '-' && (std::isdigit(static_cast<unsigned char>(t[k - 1])) || t[k - 1] == ' ')) {
+      dash = k;
+      break;
+    }
+  const auto from = parse_number(trimmed(t.substr(0, dash)));
+  const auto to = dash == std::string_view::npos ? from : parse_number(trimmed(t.substr(dash + 1)));
+  if (!from || !to) return {std::nullopt, "'" + std::string(trimmed(text)) + "' is not a moment: write seconds (60) or a window (0 - 60)"};
+  return {Moment{*from, *to}, {}};
 }
 
 std::string describe_moment(const Moment& m) {

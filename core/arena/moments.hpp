@@ -2,7 +2,9 @@
 // Demonstrations at moments (docs/design.md, "Demonstrations at moments"): the moments an
 // arena's demonstrations name, in time order, and the ticks of a run whose positions stand for
 // each of them.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/arena/arena.hpp"
@@ -25,5 +27,15 @@ std::vector<int> moment_ticks(const Moment& moment, int ticks_per_second, int ti
 std::vector<int> demonstrated_moment_ticks(const Arena& arena, int ticks_per_second, int ticks);
 // "at 30 s", "30 - 60 s".
 std::string describe_moment(const Moment& moment);
+// What a builder's moment field shows: "30", "30 - 60".
+std::string moment_field_text(const Moment& moment);
+
+// A builder's moment field: "60" (seconds), "0 - 60" (a window, "s" allowed after it), or
+// empty (no moment). Validation judges the values against the run.
+struct MomentText {
+  std::optional<Moment> moment;
+  std::string error;  // non-empty when the text is no moment
+};
+MomentText parse_moment_text(std::string_view text);
 
 }  // namespace sms

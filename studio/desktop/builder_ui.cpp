@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/arena/arena_queries.hpp"
+#include "core/arena/moments.hpp"
 #include "core/arena/validation.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -230,15 +231,33 @@ void BuilderUi::remove_selection() {
   }, "deleted");
 }
 
+namespace {
+
+// The demonstrations' indices in time order: those without a moment first, then by moment.
+std::vector<std::size_t> demonstration_order(const Arena& arena) {
+  std::vector<std::size_t> order(arena.demonstrations.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return arena.demonstrations[a].moment < arena.demonstrations[b].moment; });
+  return order;
+}
+
+}  // namespace
+
 void BuilderUi::save_demonstration() {
   if (pending_.empty()) {
     message_ = "place e-pucks first (E-puck tool), then press Demo";
     return;
   }
+  const MomentText when = parse_moment_text(demo_moment_);
+  if (!when.error.empty()) {
+    message_ = when.error;
+    return;
+  }
   const std::string name = demo_name_[0] ? demo_name_ : "demonstration " + std::to_string(arena_.demonstrations.size() + 1);
   const auto robots = pending_;
-  change([&](Arena& a) { add_demonstration(a, {0, name, robots, {}, std::nullopt}); }, "saved '" + name + "'");
-  if (arena_.demonstrations.size() && arena_.demonstrations.back().robots == robots) {
+  const std::size_t before = arena_.demonstrations.size();
+  change([&](Arena& a) { add_demonstration(a, {0, name, robots, {}, when.moment}); }, "saved '" + name + "'");
+  if (arena_.demonstrations.size() > before) {
     pending_.clear();
     demo_name_[0] = 0;
     selection_.reset();
@@ -265,6 +284,22 @@ void BuilderUi::save() {
 
 void BuilderUi::set_file_name(const std::string& name) { std::snprintf(file_name_, sizeof file_name_, "%s", name.c_str()); }
 void BuilderUi::set_demonstration_name(const std::string& name) { std::snprintf(demo_name_, sizeof demo_name_, "%s", name.c_str()); }
+
+void BuilderUi::set_demonstration_moment(const std::string& text) { std::snprintf(demo_moment_, sizeof demo_moment_, "%s", text.c_str()); }
+
+bool BuilderUi::set_moment_of(ElementId demonstration, const std::string& text) {
+  const MomentText when = parse_moment_text(text);
+  if (!when.error.empty()) {
+    message_ = when.error;
+    return false;
+  }
+  const Arena before = arena_;
+  change([&](Arena& a) {
+    for (Demonstration& d : a.demonstrations)
+      if (d.id == demonstration) d.moment = when.moment;
+  }, when.moment ? "moment " + describe_moment(*when.moment) : std::string("no moment: as the mission says"));
+  return !(arena_ == before);
+}
 
 void BuilderUi::undo() {
   if (undo_.empty()) return;
@@ -374,20 +409,33 @@ void BuilderUi::element_menu() {
 
 void BuilderUi::demonstrations() {
   ImGui::Text("%zu e-puck(s) placed", pending_.size());
-  ImGui::SetNextItemWidth(-70);
+  ImGui::SetNextItemWidth(-150);
   ImGui::InputText("##demo", demo_name_, sizeof demo_name_);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(75);
+  ImGui::InputTextWithHint("##demo moment", "when (s)", demo_moment_, sizeof demo_moment_);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("When the configuration should hold: 60, or a window 0 - 60; empty: as the mission says");
   ImGui::SameLine();
   if (ImGui::Button("Demo", ImVec2(-1, 0))) save_demonstration();
   std::optional<ElementId> doomed;
-  for (const Demonstration& d : arena_.demonstrations) {
+  std::optional<std::pair<ElementId, std::string>> moment_typed;
+  // In time order (demonstration_order): those without a moment, then the sequence.
+  for (const std::size_t k : demonstration_order(arena_)) {
+    const Demonstration& d = arena_.demonstrations[k];
     ImGui::PushID(static_cast<int>(d.id));
     // A flow demonstration (the browser's Flow tool, or a file) says how many flows it holds.
-    if (d.flows.empty()) ImGui::Text("%s (%zu)", d.name.c_str(), d.robots.size());
-    else ImGui::Text("%s (%zu, %zu flow%s)", d.name.c_str(), d.robots.size(), d.flows.size(), d.flows.size() == 1 ? "" : "s");
+    if (d.flows.empty()) ImGui::Text("%zu. %s (%zu)", k + 1, d.name.c_str(), d.robots.size());
+    else ImGui::Text("%zu. %s (%zu, %zu flow%s)", k + 1, d.name.c_str(), d.robots.size(), d.flows.size(), d.flows.size() == 1 ? "" : "s");
+    ImGui::SameLine(ImGui::GetContentRegionMax().x - 140);
+    char when[32];
+    std::snprintf(when, sizeof when, "%s", d.moment ? moment_field_text(*d.moment).c_str() : "");
+    ImGui::SetNextItemWidth(75);
+    if (ImGui::InputTextWithHint("##moment", "when", when, sizeof when, ImGuiInputTextFlags_EnterReturnsTrue)) moment_typed.emplace(d.id, when);
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
     if (ImGui::SmallButton("Delete")) doomed = d.id;
     ImGui::PopID();
   }
+  if (moment_typed) set_moment_of(moment_typed->first, moment_typed->second);
   if (doomed) change([&](Arena& a) { std::erase_if(a.demonstrations, [&](const Demonstration& d) { return d.id == *doomed; }); }, "demonstration deleted");
 }
 

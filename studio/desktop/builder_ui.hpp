@@ -56,6 +56,11 @@ class BuilderUi {
   void redo();
   void set_file_name(const std::string& name);
   void set_demonstration_name(const std::string& name);
+  // The moment field beside Demo ("60", "0 - 60", or empty): the next demonstration's moment.
+  void set_demonstration_moment(const std::string& text);
+  // A saved demonstration's moment field; false, with message() saying why, when the text is no
+  // moment or validation refuses it (outside the run): the demonstration keeps its moment.
+  bool set_moment_of(ElementId demonstration, const std::string& text);
   void build();  // what the Build button does
   void save();   // what the Save JSON button does
   // The design panel's Start: a design of the arena as it is now, on a worker thread.
@@ -96,6 +101,7 @@ class BuilderUi {
   std::string message_;
   char file_name_[128] = "arena";
   char demo_name_[128] = "";
+  char demo_moment_[32] = "";
   render::ViewTransform view_;
   bool dragging_ = false;
   Vec2 drag_offset_{0, 0};

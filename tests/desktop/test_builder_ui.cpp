@@ -144,6 +144,30 @@ TEST_CASE("e-pucks placed and saved with Demo become a demonstration, and Build 
   CHECK(built.find("<demonstration") != std::string::npos);
 }
 
+TEST_CASE("a demonstration saved with a moment keeps it; a moment outside the run, or text that is none, is refused and changes nothing") {
+  Driver d(empty_arena());
+  d.ui.set_tool(Tool::Epuck);
+  d.click(0.0, 0.1);
+  d.ui.set_demonstration_moment("later");
+  d.ui.save_demonstration();
+  CHECK(d.ui.arena().demonstrations.empty());
+  CHECK(d.ui.message().find("'later' is not a moment") != std::string::npos);
+  CHECK(d.ui.pending().size() == 1);  // nothing placed is lost
+  d.ui.set_demonstration_moment("0 - 60");
+  d.ui.save_demonstration();
+  REQUIRE(d.ui.arena().demonstrations.size() == 1);
+  const ElementId id = d.ui.arena().demonstrations[0].id;
+  CHECK(d.ui.arena().demonstrations[0].moment == Moment{0, 60});
+  CHECK_FALSE(d.ui.set_moment_of(id, "500"));
+  CHECK(d.ui.message().find("outside the run") != std::string::npos);
+  CHECK(d.ui.arena().demonstrations[0].moment == Moment{0, 60});
+  CHECK(d.ui.set_moment_of(id, "45 s"));
+  CHECK(d.ui.arena().demonstrations[0].moment == Moment{45, 45});
+  CHECK(d.ui.set_moment_of(id, ""));
+  CHECK_FALSE(d.ui.arena().demonstrations[0].moment);
+  d.frame();  // the list draws its moment fields
+}
+
 TEST_CASE("an impossible placement is refused with its reason and changes nothing") {
   Driver d(empty_arena());
   d.ui.set_tool(Tool::Disk);

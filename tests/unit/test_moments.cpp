@@ -101,6 +101,15 @@ TEST_CASE("a moment stands for the tick nearest to it, a window for five ticks f
   CHECK(demonstrated_moment_ticks(*make_preset("aac"), 10, 1800).empty());
   CHECK(describe_moment({0, 60}) == "0 - 60 s");
   CHECK(describe_moment({12.5, 12.5}) == "at 12.5 s");
+  // A builder's field.
+  CHECK(parse_moment_text(" 60 ").moment == Moment{60, 60});
+  CHECK(parse_moment_text("0 - 60 s").moment == Moment{0, 60});
+  CHECK(parse_moment_text("-5").moment == Moment{-5, -5});  // validation refuses it, naming the run
+  CHECK_FALSE(parse_moment_text("").moment);
+  CHECK(parse_moment_text("").error.empty());
+  CHECK(parse_moment_text("soon").error == "'soon' is not a moment: write seconds (60) or a window (0 - 60)");
+  CHECK(moment_field_text({0, 60}) == "0 - 60");
+  CHECK(moment_field_text({90, 90}) == "90");
 }
 
 TEST_CASE("a run keeps the swarm's positions at the demonstrated ticks: its start, then after each tick") {

@@ -5,6 +5,7 @@
 import { api, withToken } from './api.js';
 import { ExperimentView } from './experiment_view.js';
 import { JobList } from './job_list.js';
+import { momentText } from './moments.js';
 import { designsDone, jobSummary } from './job_text.js';
 import { RunRate, durationText } from './run_rate.js';
 
@@ -275,9 +276,11 @@ export class DesignPanel {
     this.el.rewardMap.hidden = !shown;
     this.el.rewardDemo.hidden = !shown;
     const demos = this.editor.doc?.demonstrations ?? [];
-    if (this.el.rewardDemo.options.length !== demos.length) {
+    // The map is that of the chosen demonstration's moment: choosing one of each moment shows each.
+    const labels = demos.map((d, k) => `over demonstration ${k + 1}${d.name ? ` (${d.name})` : ''}${d.moment ? `, ${momentText(d.moment)}` : ''}`);
+    if ([...this.el.rewardDemo.options].map((o) => o.text).join('\n') !== labels.join('\n')) {
       const kept = this.el.rewardDemo.value;
-      this.el.rewardDemo.replaceChildren(...demos.map((d, k) => new Option(`over demonstration ${k + 1}${d.name ? ` (${d.name})` : ''}`, String(k + 1))));
+      this.el.rewardDemo.replaceChildren(...labels.map((label, k) => new Option(label, String(k + 1))));
       if (kept && Number(kept) <= demos.length) this.el.rewardDemo.value = kept;
     }
     this.el.rewardIteration.textContent = shown ? (this.rewardIteration === null ? '(the best design\'s iteration)' : `(iteration ${this.rewardIteration})`) : '';

@@ -432,13 +432,15 @@ export class Editor {
   }
 
   // "Demo": the placed e-pucks and the drawn flows become a demonstration and leave the arena.
-  saveDemonstration(name) {
+  // With a moment ({at_s} or {from_s, to_s}), the configuration is asked for then.
+  saveDemonstration(name, moment = null) {
     if (!this.pending.length && !this.pendingFlows.length) {
       this.notify('Place e-pucks (E-puck tool) or draw a flow (Flow tool) first, then press Demo.', 'error');
       return null;
     }
     const robots = this.pending.map((r) => ({ position: r.position, heading_deg: r.heading_deg }));
     const after = { name, robots };
+    if (moment) after.moment = moment;
     if (this.pendingFlows.length) after.flows = this.pendingFlows.map((f) => structuredClone(f));
     const edit = { collection: 'demonstrations', id: null, before: null, after };
     const kept = this.pending, keptFlows = this.pendingFlows;

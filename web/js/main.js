@@ -6,6 +6,7 @@ import { DesignPanel } from './design.js';
 import { elementLabel } from './document.js';
 import { Editor } from './editor.js';
 import { AS_OFTEN, flowText } from './flows.js';
+import { momentField, momentText, parseMoment, sequenceSteps, timeOrder } from './moments.js';
 import { fieldsOf, getField, setField, TOOLS } from './elements.js';
 import { Live } from './live.js';
 
@@ -247,11 +248,29 @@ function renderDemonstrations() {
   const n = editor.pending.length;
   $('#pending-count').textContent = n ? `${n} e-puck${n === 1 ? '' : 's'} placed, not saved yet: press Demo` : 'No e-puck placed (E-puck tool)';
   renderPendingFlows();
-  editor.doc.demonstrations.forEach((d, k) => {
+  renderSequence();
+  // In time order: those without a moment first, then the sequence; each keeps its number.
+  for (const k of timeOrder(editor.doc.demonstrations)) {
+    const d = editor.doc.demonstrations[k];
     const item = create('li');
     item.dataset.id = d.id;
     const name = create('input', { type: 'text', value: d.name, title: 'Rename' });
     name.onchange = () => editor.setProperty({ collection: 'demonstrations', id: d.id }, (current) => ({ ...current, name: name.value }));
+    const moment = create('input', { type: 'text', value: momentField(d.moment), placeholder: 'when', size: 7, className: 'moment',
+                                     title: `When this configuration should hold, in seconds: a moment (60) or a window (0 - 60); empty: ${momentText(null)} (demonstrations hold)` });
+    moment.setAttribute('aria-label', `moment of demonstration ${k + 1}`);
+    moment.onchange = () => {
+      const parsed = parseMoment(moment.value);
+      if (parsed.error) {
+        notify(parsed.error, 'error');
+        moment.value = momentField(d.moment);
+        return;
+      }
+      editor.setProperty({ collection: 'demonstrations', id: d.id }, (current) => {
+        const { moment: _, ...rest } = current;
+        return parsed.moment ? { ...rest, moment: parsed.moment } : rest;
+      });
+    };
     const flows = d.flows?.length ?? 0;
     const parts = [d.robots.length || !flows ? `${d.robots.length} robots` : '', flows ? `${flows} flow${flows === 1 ? '' : 's'}` : ''].filter(Boolean);
     const count = create('span', { className: 'count', title: (d.flows ?? []).map((f) => flowText(editor.doc, f)).join('\n') }, parts.join(', '));
@@ -264,9 +283,54 @@ function renderDemonstrations() {
     };
     const remove = create('button', { type: 'button', className: 'danger' }, 'Delete');
     remove.onclick = () => editor.remove({ collection: 'demonstrations', id: d.id });
-    item.append(create('span', { className: 'index' }, `${k + 1}.`), name, count, preview, remove);
+    item.append(create('span', { className: 'index' }, `${k + 1}.`), name, moment, count, preview, remove);
     list.append(item);
-  });
+  }
+}
+
+// With demonstrations at two moments or more: the sequence in time order, and a button that
+// previews each moment's configuration in turn.
+let sequenceTimer = null;
+function renderSequence() {
+  const steps = sequenceSteps(editor.doc.demonstrations);
+  const box = $('#sequence');
+  box.hidden = steps.length < 2;
+  if (box.hidden) return;
+  $('#sequence-text').textContent = `Sequence: ${steps.map((s) => `${s.text} (${s.demonstrations.map((k) => k + 1).join(', ')})`).join(' → ')}`;
+  $('#sequence-play').textContent = sequenceTimer ? 'Stop' : 'Preview sequence';
+}
+
+function stopSequence() {
+  clearInterval(sequenceTimer);
+  sequenceTimer = null;
+  $('#sequence-step').textContent = '';
+}
+
+function playSequence() {
+  if (sequenceTimer) {
+    stopSequence();
+    editor.preview = null;
+    editor.changed();
+    return;
+  }
+  const steps = sequenceSteps(editor.doc.demonstrations);
+  let at = 0;
+  const show = () => {
+    if (at >= steps.length || !editor.doc) {
+      stopSequence();
+      editor.preview = null;
+      editor.changed();
+      return;
+    }
+    const d = editor.doc.demonstrations[steps[at].demonstrations[0]];
+    editor.preview = d?.robots ?? null;
+    editor.previewFlows = [];
+    $('#sequence-step').textContent = `${at + 1}/${steps.length}: ${steps[at].text}, ${d?.name ?? ''}`;
+    at += 1;
+    editor.changed();
+  };
+  sequenceTimer = setInterval(show, 1500);
+  show();
 }
 
 // The flows drawn and not saved yet, each with its rate to change and a button to drop it.
@@ -414,9 +478,15 @@ function wireFiles(presets) {
   $('#flow-by-colour').onchange = (e) => { editor.flowByColour = e.target.checked; };
   $('#demo').onclick = () => {
     if (!editor.doc) return notify(NO_ARENA, 'error');
-    const saved = editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`);
+    const when = parseMoment($('#demo-moment').value);
+    if (when.error) {
+      notify(when.error, 'error');
+      return;
+    }
+    const saved = editor.saveDemonstration($('#demo-name').value.trim() || `demonstration ${editor.doc.demonstrations.length + 1}`, when.moment);
     if (saved) $('#demo-name').value = '';
   };
+  $('#sequence-play').onclick = playSequence;
   $('#undo').onclick = () => editor.undo();
   $('#redo').onclick = () => editor.redo();
   $('#snap').onchange = (e) => { editor.snap = Number(e.target.value); editor.render(); };
