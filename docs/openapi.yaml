@@ -1002,7 +1002,7 @@ components:
       additionalProperties: false
       properties:
         name: {type: string}
-        objective: {type: string, description: 'AAC, Homing, SAC, SCA, CFA, SPC, LCN, Foraging, or empty for a demonstration-only mission.'}
+        objective: {type: string, description: 'AAC, Homing, SAC, SCA, CFA, SPC, LCN, Foraging, Shift, or empty for a demonstration-only mission.'}
         robots: {type: integer, minimum: 1, maximum: 1000}
         length_s: {type: number}
         ticks_per_second: {type: integer, minimum: 1, maximum: 1000}

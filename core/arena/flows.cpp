@@ -50,6 +50,15 @@ std::vector<Area> region_areas(const Arena& arena, const FlowRegion& region) {
   return out;
 }
 
+std::optional<FlowRegion> region_at(const Arena& arena, const Vec2& p, bool by_colour) {
+  for (auto s = arena.spawns.rbegin(); s != arena.spawns.rend(); ++s)
+    if (contains(s->area, p)) return FlowRegion{FlowRegion::Kind::Spawn, s->id};
+  for (auto patch = arena.patches.rbegin(); patch != arena.patches.rend(); ++patch)
+    if (contains(patch->area, p))
+      return by_colour ? FlowRegion{FlowRegion::Kind::Color, 0, patch->color} : FlowRegion{FlowRegion::Kind::Patch, patch->id};
+  return std::nullopt;
+}
+
 std::string describe_region(const Arena& arena, const FlowRegion& region) {
   switch (region.kind) {
     case FlowRegion::Kind::Patch:

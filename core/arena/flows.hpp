@@ -14,6 +14,9 @@ namespace sms {
 std::vector<Area> region_areas(const Arena& arena, const FlowRegion& region);
 // "patch 2", "spawn area 1", "the black patches": the region as the element lists name it.
 std::string describe_region(const Arena& arena, const FlowRegion& region);
+// The region a builder's click at p names: the top-most spawn area there, else the top-most
+// patch (or, with by_colour, every patch of its colour); none on the bare floor.
+std::optional<FlowRegion> region_at(const Arena& arena, const Vec2& p, bool by_colour);
 // Whether a robot whose centre is at p is in the region.
 bool in_region(const std::vector<Area>& areas, const Vec2& p);
 

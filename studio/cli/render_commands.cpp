@@ -342,7 +342,7 @@ void add_render_commands(CLI::App& app, int& exit_code) {
   reward->add_option("-o,--output", r->output, "The PNG file to write")->required();
   reward->add_option("--arena", r->arena, "The arena the design ran on (default: the one the result records; for a result of version 1, the preset of its name when it is the same arena)");
   reward->add_option("--iteration", r->iteration, "The iteration whose reward w_i to draw (default: the best design's)")->check(CLI::NonNegativeNumber);
-  reward->add_option("--demo", r->demo, "The demonstration whose robots are drawn (1 = the first)")->check(CLI::PositiveNumber)->capture_default_str();
+  reward->add_option("--demo", r->demo, "The demonstration whose robots are drawn (1 = the first); a sequence draws the map of its moment")->check(CLI::PositiveNumber)->capture_default_str();
   reward->add_option("--cell", r->cell, "The grid's cell width in metres")->check(CLI::Range(0.005, 0.5))->capture_default_str();
   add_size(reward, r->size);
   reward->callback([r, &exit_code] { render_reward(*r, exit_code); });

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/exec/controller_text.hpp"
+#include "core/missions/catalog.hpp"
 #include "core/formats/design_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/run_json.hpp"
@@ -112,7 +113,9 @@ void add_simulate(CLI::App& app, int& exit_code) {
   cmd->add_option("--runs", o->runs, "Run seeds SEED .. SEED+RUNS-1 and print their mean and SD")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--length", o->length_s, "Length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
   cmd->add_option("--robots", o->robots, "Number of robots (default: the arena's)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--objective", o->objective, "The objective (default: the arena's): AAC, Homing, SAC, SCA, CFA, SPC, LCN");
+  std::string names;
+  for (const missions::ObjectiveInfo& info : missions::objective_catalog()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  cmd->add_option("--objective", o->objective, "The objective (default: the arena's): " + names);
   cmd->add_option("--substeps", o->substeps, "Physics steps per control step")->check(CLI::Range(1, 20))->capture_default_str();
   cmd->add_option("--trace", o->trace, "Write the first run's per-tick poses and states to this JSON file");
   cmd->add_flag("--json", o->json, "Print every run (seed, score, details, final poses) as JSON");

@@ -8,7 +8,11 @@
 #include <cstring>
 
 #include "core/arena/arena_queries.hpp"
+#include "core/arena/flows.hpp"
 #include "core/arena/moments.hpp"
+#include "core/formats/number_text.hpp"
+#include "studio/render/scene/flow_drawing.hpp"
+#include "studio/render/text_fit.hpp"
 #include "core/arena/validation.hpp"
 #include "studio/render/palette.hpp"
 #include "studio/render/scene/arena_drawing.hpp"
@@ -62,6 +66,7 @@ const char* tool_name(Tool tool) {
     case Tool::Obstacle: return "Obstacle";
     case Tool::Light: return "Light";
     case Tool::Epuck: return "E-puck";
+    case Tool::Flow: return "Flow";
   }
   return "?";
 }
@@ -91,10 +96,13 @@ void BuilderUi::frame(const render::Fonts& fonts, ImVec2 display) {
 }
 
 void BuilderUi::palette() {
-  for (Tool t : {Tool::Select, Tool::Disk, Tool::Quad, Tool::SpawnDisk, Tool::SpawnQuad, Tool::Obstacle, Tool::Light, Tool::Epuck}) {
+  for (Tool t : {Tool::Select, Tool::Disk, Tool::Quad, Tool::SpawnDisk, Tool::SpawnQuad, Tool::Obstacle, Tool::Light, Tool::Epuck, Tool::Flow}) {
     const bool active = tool_ == t;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (ImGui::Button(tool_name(t), ImVec2(-1, 0))) tool_ = t;
+    if (ImGui::Button(tool_name(t), ImVec2(-1, 0))) {
+      tool_ = t;
+      flow_start_.reset();
+    }
     if (active) ImGui::PopStyleColor();
   }
   ImGui::Separator();
@@ -132,6 +140,13 @@ void BuilderUi::canvas() {
     const double a = degrees_to_radians(r.heading_deg);
     draw.AddLine(c, ImVec2(c.x + radius * static_cast<float>(std::cos(a)), c.y - radius * static_cast<float>(std::sin(a))), render::palette::kRobotRim, 2.0f);
   }
+  // Flows drawn and not saved yet, labelled with their rate; the Flow tool's first region outlined.
+  std::vector<render::FlowArrow> arrows;
+  for (const Flow& f : pending_flows_) arrows.push_back({f, render::flow_rate_text(f)});
+  if (fonts_) render::draw_flows(draw, *fonts_, arena_, arrows, view_);
+  if (flow_start_)
+    for (const Area& a : region_areas(arena_, *flow_start_))
+      draw.AddCircle(view_.to_screen(center(a)), std::max(8.0f, view_.length(std::sqrt(area_of(a)) / 1.6)), render::palette::series(1), 48, 3.0f);
   ImGui::InvisibleButton("canvas", ImVec2(size.x, size.y - 24));
   const Vec2 mouse = world(ImGui::GetIO().MousePos);
   if (ImGui::IsItemActivated()) {
@@ -195,8 +210,44 @@ void BuilderUi::place(const Vec2& raw) {
       selection_ = Selection{Selection::Kind::Pending, static_cast<ElementId>(pending_.size() - 1)};
       message_ = std::to_string(pending_.size()) + " e-puck(s) placed: press Demo to save them";
       break;
+    case Tool::Flow: draw_flow(raw); break;
     case Tool::Select: select_at(at); break;
   }
+}
+
+// The Flow tool: the first click names where the robots come from, the second where they go.
+void BuilderUi::draw_flow(const Vec2& at) {
+  const std::optional<FlowRegion> region = region_at(arena_, at, flow_by_colour_);
+  if (!region) {
+    message_ = "a flow goes from a patch or spawn area to another: click on one";
+    return;
+  }
+  if (!flow_start_) {
+    flow_start_ = region;
+    message_ = "flow from " + describe_region(arena_, *region) + ": click where the robots should go";
+    return;
+  }
+  const FlowRegion from = *flow_start_;
+  flow_start_.reset();
+  if (from == *region) {
+    message_ = "a flow needs two regions: this one starts and ends at " + describe_region(arena_, from);
+    return;
+  }
+  Flow flow{from, *region, std::nullopt};
+  if (flow_rate_[0]) {
+    const auto rate = parse_number(flow_rate_);
+    if (!rate || *rate <= 0) {
+      message_ = std::string("the rate must be trips per robot per minute (a positive number), or empty for as often as they can, not '") + flow_rate_ + "'";
+      return;
+    }
+    flow.rate_per_minute = rate;
+  }
+  pending_flows_.push_back(flow);
+  message_ = "flow " + describe_region(arena_, from) + " to " + describe_region(arena_, *region) + " drawn: press Demo to save it";
+}
+
+void BuilderUi::remove_pending_flow(std::size_t index) {
+  if (index < pending_flows_.size()) pending_flows_.erase(pending_flows_.begin() + static_cast<std::ptrdiff_t>(index));
 }
 
 void BuilderUi::select_at(const Vec2& at) {
@@ -244,8 +295,8 @@ std::vector<std::size_t> demonstration_order(const Arena& arena) {
 }  // namespace
 
 void BuilderUi::save_demonstration() {
-  if (pending_.empty()) {
-    message_ = "place e-pucks first (E-puck tool), then press Demo";
+  if (pending_.empty() && pending_flows_.empty()) {
+    message_ = "place e-pucks first (E-puck tool) or draw a flow (Flow tool), then press Demo";
     return;
   }
   const MomentText when = parse_moment_text(demo_moment_);
@@ -255,10 +306,12 @@ void BuilderUi::save_demonstration() {
   }
   const std::string name = demo_name_[0] ? demo_name_ : "demonstration " + std::to_string(arena_.demonstrations.size() + 1);
   const auto robots = pending_;
+  const auto flows = pending_flows_;
   const std::size_t before = arena_.demonstrations.size();
-  change([&](Arena& a) { add_demonstration(a, {0, name, robots, {}, when.moment}); }, "saved '" + name + "'");
+  change([&](Arena& a) { add_demonstration(a, {0, name, robots, flows, when.moment}); }, "saved '" + name + "'");
   if (arena_.demonstrations.size() > before) {
     pending_.clear();
+    pending_flows_.clear();
     demo_name_[0] = 0;
     selection_.reset();
   }
@@ -417,26 +470,46 @@ void BuilderUi::demonstrations() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("When the configuration should hold: 60, or a window 0 - 60; empty: as the mission says");
   ImGui::SameLine();
   if (ImGui::Button("Demo", ImVec2(-1, 0))) save_demonstration();
+  flow_tool_panel();
   std::optional<ElementId> doomed;
   std::optional<std::pair<ElementId, std::string>> moment_typed;
   // In time order (demonstration_order): those without a moment, then the sequence.
   for (const std::size_t k : demonstration_order(arena_)) {
     const Demonstration& d = arena_.demonstrations[k];
     ImGui::PushID(static_cast<int>(d.id));
-    // A flow demonstration (the browser's Flow tool, or a file) says how many flows it holds.
-    if (d.flows.empty()) ImGui::Text("%zu. %s (%zu)", k + 1, d.name.c_str(), d.robots.size());
-    else ImGui::Text("%zu. %s (%zu, %zu flow%s)", k + 1, d.name.c_str(), d.robots.size(), d.flows.size(), d.flows.size() == 1 ? "" : "s");
-    ImGui::SameLine(ImGui::GetContentRegionMax().x - 140);
     char when[32];
     std::snprintf(when, sizeof when, "%s", d.moment ? moment_field_text(*d.moment).c_str() : "");
-    ImGui::SetNextItemWidth(75);
+    ImGui::SetNextItemWidth(70);
     if (ImGui::InputTextWithHint("##moment", "when", when, sizeof when, ImGuiInputTextFlags_EnterReturnsTrue)) moment_typed.emplace(d.id, when);
+    ImGui::SameLine();
+    // A flow demonstration (the browser's Flow tool, or a file) says how many flows it holds.
+    const std::string counts = d.flows.empty() ? std::to_string(d.robots.size())
+                                               : std::to_string(d.robots.size()) + ", " + std::to_string(d.flows.size()) + (d.flows.size() == 1 ? " flow" : " flows");
+    const float room = ImGui::GetContentRegionMax().x - 66 - ImGui::GetCursorPosX();
+    ImGui::TextUnformatted(render::fit_text(ImGui::GetFont(), std::to_string(k + 1) + ". " + d.name + " (" + counts + ")", room).c_str());
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
     if (ImGui::SmallButton("Delete")) doomed = d.id;
     ImGui::PopID();
   }
   if (moment_typed) set_moment_of(moment_typed->first, moment_typed->second);
   if (doomed) change([&](Arena& a) { std::erase_if(a.demonstrations, [&](const Demonstration& d) { return d.id == *doomed; }); }, "demonstration deleted");
+}
+
+// The Flow tool's rate and by-colour setting, and the flows drawn and not saved yet.
+void BuilderUi::flow_tool_panel() {
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputTextWithHint("flow rate (trips a robot a minute)", "as often", flow_rate_, sizeof flow_rate_);
+  ImGui::Checkbox("a patch stands for every patch of its colour", &flow_by_colour_);
+  std::optional<std::size_t> dropped;
+  for (std::size_t k = 0; k < pending_flows_.size(); ++k) {
+    ImGui::PushID(static_cast<int>(k) + 100000);
+    const Flow& f = pending_flows_[k];
+    ImGui::Text("flow %zu: %s -> %s, %s", k + 1, describe_region(arena_, f.from).c_str(), describe_region(arena_, f.to).c_str(), render::flow_rate_text(f).c_str());
+    ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
+    if (ImGui::SmallButton("Delete")) dropped = k;
+    ImGui::PopID();
+  }
+  if (dropped) remove_pending_flow(*dropped);
 }
 
 void BuilderUi::keyboard() {
@@ -446,6 +519,7 @@ void BuilderUi::keyboard() {
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
     tool_ = Tool::Select;
     selection_.reset();
+    flow_start_.reset();
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
     if (io.KeyShift) redo();

@@ -5,6 +5,7 @@
 // core's Arena directly (no server) and draws the arena with the off-screen renderer's scene
 // code, so the desktop window and `studio render-ui` show the same thing. One frame() per
 // ImGui frame, on the thread that owns the ImGui context.
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -19,7 +20,7 @@
 
 namespace sms::desktop {
 
-enum class Tool { Select, Disk, Quad, SpawnDisk, SpawnQuad, Obstacle, Light, Epuck };
+enum class Tool { Select, Disk, Quad, SpawnDisk, SpawnQuad, Obstacle, Light, Epuck, Flow };
 
 struct Selection {
   enum class Kind { Patch, Spawn, Obstacle, Light, Pending } kind;
@@ -35,6 +36,8 @@ class BuilderUi {
 
   const Arena& arena() const { return arena_; }
   const std::vector<RobotPose>& pending() const { return pending_; }
+  // Flows drawn with the Flow tool, saved with the placed e-pucks by Demo.
+  const std::vector<Flow>& pending_flows() const { return pending_flows_; }
   const std::optional<Selection>& selection() const { return selection_; }
   const std::string& message() const { return message_; }
   Tool tool() const { return tool_; }
@@ -56,6 +59,11 @@ class BuilderUi {
   void redo();
   void set_file_name(const std::string& name);
   void set_demonstration_name(const std::string& name);
+  // The Flow tool's settings: the next flow's rate ("" for as often as they can, or trips per
+  // robot per minute), and whether a patch stands for every patch of its colour.
+  void set_flow_rate(const std::string& text) { std::snprintf(flow_rate_, sizeof flow_rate_, "%s", text.c_str()); }
+  void set_flow_by_colour(bool by_colour) { flow_by_colour_ = by_colour; }
+  void remove_pending_flow(std::size_t index);
   // The moment field beside Demo ("60", "0 - 60", or empty): the next demonstration's moment.
   void set_demonstration_moment(const std::string& text);
   // A saved demonstration's moment field; false, with message() saying why, when the text is no
@@ -81,6 +89,8 @@ class BuilderUi {
   void side_panel();
   void element_menu();
   void demonstrations();
+  void flow_tool_panel();
+  void draw_flow(const Vec2& at);
   void arena_settings();
   void keyboard();
   void design_panel();
@@ -97,6 +107,10 @@ class BuilderUi {
   Tool tool_ = Tool::Select;
   std::optional<Selection> selection_;
   std::vector<RobotPose> pending_;
+  std::vector<Flow> pending_flows_;
+  std::optional<FlowRegion> flow_start_;  // the Flow tool's first click
+  char flow_rate_[16] = "";
+  bool flow_by_colour_ = false;
   std::vector<Arena> undo_, redo_;
   std::string message_;
   char file_name_[128] = "arena";

@@ -208,6 +208,20 @@ for other in others:
     assert whole["best"] == other["best"] and whole["cache_hits"] == other["cache_hits"]
 assert whole["protocol"] == "incremental" and whole["cache_hits"] > 0, whole["cache_hits"]
 PY
+# A sequence (demonstrations at moments) resumes from its run cache, which keeps the swarm at
+# the moments' ticks, to the uninterrupted design.
+shift=(design "$src/assets/missions/shift.json" --method demo-cho --budget 300 --seed 2 --threads 1)
+expect_code 0 "Shift's sequence designed" -- "$studio" "${shift[@]}" --iterations 2 -o "$work/shift-whole.json"
+expect_code 0 "Shift's sequence, one iteration" -- "$studio" "${shift[@]}" --iterations 1 -o "$work/shift-short.json"
+expect_code 0 "Shift's sequence extended by --resume" -- "$studio" "${shift[@]}" --iterations 2 --resume "$work/shift-short.json" -o "$work/shift-extended.json"
+[ "$(head -c 8 "$work/shift-short.runs")" = SMSRUNS4 ] && pass || fail "a sequence's run cache is version 4"
+python3 - "$work/shift-whole.json" "$work/shift-extended.json" <<'PY' && pass || fail "the resumed sequence is not the uninterrupted one"
+import json, sys
+whole, other = (json.load(open(p)) for p in sys.argv[1:])
+strip = lambda d: [{k: v for k, v in e.items() if k != "runs_used"} for e in d["t_curve"]]
+assert strip(whole) == strip(other) and whole["best"] == other["best"], (strip(whole), strip(other))
+assert len(whole["t_curve"][0]["features"]) == 2 * 20 * 3, len(whole["t_curve"][0]["features"])  # two moments x robots x (two patches, neighbours)
+PY
 # The thesis's loop, and its resume, are still there.
 expect_code 0 "demo-cho --protocol thesis" -- "$studio" "${demo[@]}" --iterations 2 --protocol thesis -o "$work/demo-thesis.json"
 expect_text "$work/demo-thesis.json" '"protocol": "thesis"' "the thesis protocol is recorded"

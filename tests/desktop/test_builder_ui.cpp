@@ -168,6 +168,42 @@ TEST_CASE("a demonstration saved with a moment keeps it; a moment outside the ru
   d.frame();  // the list draws its moment fields
 }
 
+TEST_CASE("the Flow tool draws a flow between two regions, Demo saves it, and a rate the robots cannot reach is refused keeping it drawn") {
+  Arena foraging = *make_preset("foraging");
+  foraging.demonstrations.clear();
+  Driver d(foraging);
+  d.ui.set_tool(Tool::Flow);
+  d.click(0.75, 0);
+  d.click(0.75, 0.02);  // the same source
+  CHECK(d.ui.pending_flows().empty());
+  CHECK(d.ui.message().find("a flow needs two regions") != std::string::npos);
+  d.ui.set_flow_by_colour(true);
+  d.ui.set_flow_rate("20");
+  d.click(0.75, 0);
+  d.click(0, -0.9);
+  REQUIRE(d.ui.pending_flows().size() == 1);
+  CHECK(d.ui.pending_flows()[0].from == FlowRegion{FlowRegion::Kind::Color, 0, FloorColor::Black});
+  CHECK(d.ui.pending_flows()[0].to == FlowRegion{FlowRegion::Kind::Color, 0, FloorColor::White});
+  d.ui.save_demonstration();
+  CHECK(d.ui.arena().demonstrations.empty());
+  CHECK(d.ui.message().find("more than the robots can make") != std::string::npos);
+  CHECK(d.ui.pending_flows().size() == 1);  // nothing drawn is lost
+  d.ui.remove_pending_flow(0);
+  d.ui.set_flow_rate("");
+  d.ui.set_flow_by_colour(false);
+  d.click(-0.75, 0);
+  d.click(0, -0.9);
+  d.frame();  // the arrow and the pending list are drawn
+  d.ui.save_demonstration();
+  REQUIRE(d.ui.arena().demonstrations.size() == 1);
+  const Demonstration& saved = d.ui.arena().demonstrations[0];
+  CHECK(saved.robots.empty());
+  REQUIRE(saved.flows.size() == 1);
+  CHECK(saved.flows[0].from == FlowRegion{FlowRegion::Kind::Patch, foraging.patches[1].id});
+  CHECK_FALSE(saved.flows[0].rate_per_minute);
+  CHECK(d.ui.pending_flows().empty());
+}
+
 TEST_CASE("an impossible placement is refused with its reason and changes nothing") {
   Driver d(empty_arena());
   d.ui.set_tool(Tool::Disk);
