@@ -40,6 +40,10 @@ std::vector<int> demonstrated_moment_ticks(const Arena& arena, int ticks_per_sec
   return all;
 }
 
+void drop_moments(Arena& arena) {
+  for (Demonstration& d : arena.demonstrations) d.moment.reset();
+}
+
 std::string moment_field_text(const Moment& m) {
   return m.is_instant() ? format_number(m.from_s) : format_number(m.from_s) + " - " + format_number(m.to_s);
 }

@@ -27,6 +27,10 @@ std::vector<int> moment_ticks(const Moment& moment, int ticks_per_second, int ti
 std::vector<int> demonstrated_moment_ticks(const Arena& arena, int ticks_per_second, int ticks);
 // "at 30 s", "30 - 60 s".
 std::string describe_moment(const Moment& moment);
+// Drops the demonstrations' moments: what a run that only scores a controller (simulate, with a
+// length of its own) does, since no moment changes its score and a shorter run than a moment is
+// then no error.
+void drop_moments(Arena& arena);
 // What a builder's moment field shows: "30", "30 - 60".
 std::string moment_field_text(const Moment& moment);
 

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/arena/moments.hpp"
 #include "core/exec/controller_text.hpp"
 #include "core/missions/catalog.hpp"
 #include "core/formats/design_json.hpp"
@@ -62,6 +63,7 @@ void simulate(SimulateOptions o, int& exit_code) {
   if (!arena) return;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (o.robots > 0) arena->mission.robots = o.robots;
+  drop_moments(*arena);
   if (!o.objective.empty()) arena->mission.objective = o.objective;
   if (!valid_or_report(o.arena, *arena, exit_code)) return;
   const sim::CompiledArena compiled(std::move(*arena));

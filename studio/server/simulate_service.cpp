@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "core/arena/moments.hpp"
 #include "core/arena/validation.hpp"
 #include "core/exec/controller_text.hpp"
 #include "core/formats/arena_json.hpp"
@@ -66,6 +67,7 @@ Json simulate(const Json& body, ArenaService& arenas, const SimulateLimits& limi
   Arena arena = arena_of(body, arenas);
   arena.mission.length_s = number_field(body, "length_s", arena.mission.length_s, 0.1, limits.max_length_s);
   arena.mission.robots = static_cast<int>(number_field(body, "robots", arena.mission.robots, 1, 1000));
+  drop_moments(arena);
   if (body.contains("objective")) {
     if (!body["objective"].is_string()) throw ApiError(422, "invalid_simulation", "objective must be a string", "/objective");
     arena.mission.objective = body["objective"].get<std::string>();
