@@ -59,6 +59,24 @@ std::optional<FlowRegion> region_at(const Arena& arena, const Vec2& p, bool by_c
   return std::nullopt;
 }
 
+std::vector<Segment> flow_segments(const Arena& arena, const Flow& flow) {
+  const std::vector<Area> from = region_areas(arena, flow.from), to = region_areas(arena, flow.to);
+  std::vector<Segment> out;
+  for (const Area& a : from) {
+    const Area* nearest = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Area& b : to)
+      if (const double d = (center(b) - center(a)).norm(); d < best) best = d, nearest = &b;
+    if (!nearest) continue;
+    Vec2 p = closest_point(a, center(*nearest));
+    Vec2 q = closest_point(*nearest, p);
+    // Touching or overlapping areas: centre to centre instead, so the arrow still shows the way.
+    if ((q - p).norm() < 0.05) p = center(a), q = center(*nearest);
+    out.push_back({p, q});
+  }
+  return out;
+}
+
 std::string describe_region(const Arena& arena, const FlowRegion& region) {
   switch (region.kind) {
     case FlowRegion::Kind::Patch:

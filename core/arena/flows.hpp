@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/arena/arena.hpp"
+#include "core/geometry/segment.hpp"
 
 namespace sms {
 
@@ -17,6 +18,9 @@ std::string describe_region(const Arena& arena, const FlowRegion& region);
 // The region a builder's click at p names: the top-most spawn area there, else the top-most
 // patch (or, with by_colour, every patch of its colour); none on the bare floor.
 std::optional<FlowRegion> region_at(const Arena& arena, const Vec2& p, bool by_colour);
+// Where a flow is drawn: from each area of its first region to the nearest area of its second,
+// across the gap between them (centre to centre where they touch), in the first region's order.
+std::vector<Segment> flow_segments(const Arena& arena, const Flow& flow);
 // Whether a robot whose centre is at p is in the region.
 bool in_region(const std::vector<Area>& areas, const Vec2& p);
 

@@ -143,6 +143,9 @@ void BuilderUi::canvas() {
   // Flows drawn and not saved yet, labelled with their rate; the Flow tool's first region outlined.
   std::vector<render::FlowArrow> arrows;
   for (const Flow& f : pending_flows_) arrows.push_back({f, render::flow_rate_text(f)});
+  if (selection_ && selection_->kind == Selection::Kind::PendingFlow && selection_->id < pending_flows_.size())
+    for (const Segment& s : flow_segments(arena_, pending_flows_[selection_->id]))
+      draw.AddLine(view_.to_screen(s.a), view_.to_screen(s.b), render::palette::series(0), 9.0f);
   if (fonts_) render::draw_flows(draw, *fonts_, arena_, arrows, view_);
   if (flow_start_)
     for (const Area& a : region_areas(arena_, *flow_start_))
@@ -246,6 +249,21 @@ void BuilderUi::draw_flow(const Vec2& at) {
   message_ = "flow " + describe_region(arena_, from) + " to " + describe_region(arena_, *region) + " drawn: press Demo to save it";
 }
 
+bool BuilderUi::set_pending_flow_rate(std::size_t index, const std::string& text) {
+  if (index >= pending_flows_.size()) return false;
+  if (text.empty()) {
+    pending_flows_[index].rate_per_minute.reset();
+    return true;
+  }
+  const auto rate = parse_number(text);
+  if (!rate || *rate <= 0) {
+    message_ = "the rate must be trips per robot per minute (a positive number), or empty for as often as they can, not '" + text + "'";
+    return false;
+  }
+  pending_flows_[index].rate_per_minute = rate;
+  return true;
+}
+
 void BuilderUi::remove_pending_flow(std::size_t index) {
   if (index < pending_flows_.size()) pending_flows_.erase(pending_flows_.begin() + static_cast<std::ptrdiff_t>(index));
 }
@@ -255,6 +273,10 @@ void BuilderUi::select_at(const Vec2& at) {
   selection_.reset();
   for (std::size_t k = 0; k < pending_.size(); ++k)
     if ((pending_[k].position - at).norm() <= 0.035 + slack) selection_ = Selection{Selection::Kind::Pending, static_cast<ElementId>(k)};
+  if (selection_) return;
+  for (std::size_t k = 0; k < pending_flows_.size(); ++k)
+    for (const Segment& s : flow_segments(arena_, pending_flows_[k]))
+      if (distance(s, at) <= 0.02 + slack) selection_ = Selection{Selection::Kind::PendingFlow, static_cast<ElementId>(k)};
   if (selection_) return;
   for (const Light& l : arena_.lights) if ((l.position - at).norm() <= 0.06 + slack) selection_ = Selection{Selection::Kind::Light, l.id};
   if (selection_) return;
@@ -272,6 +294,10 @@ void BuilderUi::remove_selection() {
   selection_.reset();
   if (s.kind == Selection::Kind::Pending) {
     if (s.id < pending_.size()) pending_.erase(pending_.begin() + s.id);
+    return;
+  }
+  if (s.kind == Selection::Kind::PendingFlow) {
+    remove_pending_flow(s.id);
     return;
   }
   change([&](Arena& a) {
@@ -455,6 +481,15 @@ void BuilderUi::element_menu() {
   if (s.kind == Selection::Kind::Pending && s.id < pending_.size()) {
     ImGui::Text("e-puck %u (press Demo to save)", s.id + 1);
     input_metres("heading", pending_[s.id].heading_deg, -360, 360);
+  }
+  if (s.kind == Selection::Kind::PendingFlow && s.id < pending_flows_.size()) {
+    const Flow& f = pending_flows_[s.id];
+    ImGui::TextWrapped("flow %u (press Demo to save): %s -> %s", s.id + 1, describe_region(arena_, f.from).c_str(), describe_region(arena_, f.to).c_str());
+    char rate[16];
+    std::snprintf(rate, sizeof rate, "%s", f.rate_per_minute ? format_number(*f.rate_per_minute).c_str() : "");
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::InputTextWithHint("rate (trips a robot a minute)", "as often", rate, sizeof rate, ImGuiInputTextFlags_EnterReturnsTrue))
+      set_pending_flow_rate(s.id, rate);
   }
   if (changed) change([&](Arena& a) { a = edited; }, "changed");
   if (ImGui::Button("Delete")) remove_selection();

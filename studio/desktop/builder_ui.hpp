@@ -23,8 +23,8 @@ namespace sms::desktop {
 enum class Tool { Select, Disk, Quad, SpawnDisk, SpawnQuad, Obstacle, Light, Epuck, Flow };
 
 struct Selection {
-  enum class Kind { Patch, Spawn, Obstacle, Light, Pending } kind;
-  ElementId id = 0;      // the element's id; for Pending, the index of the e-puck
+  enum class Kind { Patch, Spawn, Obstacle, Light, Pending, PendingFlow } kind;
+  ElementId id = 0;      // the element's id; for Pending, the index of the e-puck; for PendingFlow, of the flow
   bool operator==(const Selection&) const = default;
 };
 
@@ -64,6 +64,9 @@ class BuilderUi {
   void set_flow_rate(const std::string& text) { std::snprintf(flow_rate_, sizeof flow_rate_, "%s", text.c_str()); }
   void set_flow_by_colour(bool by_colour) { flow_by_colour_ = by_colour; }
   void remove_pending_flow(std::size_t index);
+  // A drawn flow's rate ("" for as often as they can); false, with message() saying why, for text
+  // that is no positive number.
+  bool set_pending_flow_rate(std::size_t index, const std::string& text);
   // The moment field beside Demo ("60", "0 - 60", or empty): the next demonstration's moment.
   void set_demonstration_moment(const std::string& text);
   // A saved demonstration's moment field; false, with message() saying why, when the text is no

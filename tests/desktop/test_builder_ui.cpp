@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/arena/flows.hpp"
 #include "core/arena/presets.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
@@ -191,6 +192,24 @@ TEST_CASE("the Flow tool draws a flow between two regions, Demo saves it, and a 
   d.ui.remove_pending_flow(0);
   d.ui.set_flow_rate("");
   d.ui.set_flow_by_colour(false);
+  d.click(-0.75, 0);
+  d.click(0, -0.9);
+  // Selected on its arrow, its rate edited, deleted and drawn again.
+  d.ui.set_tool(Tool::Select);
+  const auto segments = flow_segments(d.ui.arena(), d.ui.pending_flows()[0]);
+  REQUIRE(segments.size() == 1);
+  const Vec2 middle = (segments[0].a + segments[0].b) / 2;
+  d.click(middle.x(), middle.y());
+  REQUIRE(d.ui.selection());
+  CHECK(d.ui.selection()->kind == Selection::Kind::PendingFlow);
+  d.frame();  // the element menu shows the flow
+  CHECK_FALSE(d.ui.set_pending_flow_rate(0, "fast"));
+  CHECK(d.ui.set_pending_flow_rate(0, "2"));
+  CHECK(d.ui.pending_flows()[0].rate_per_minute == 2.0);
+  CHECK(d.ui.set_pending_flow_rate(0, ""));
+  d.ui.remove_selection();
+  CHECK(d.ui.pending_flows().empty());
+  d.ui.set_tool(Tool::Flow);
   d.click(-0.75, 0);
   d.click(0, -0.9);
   d.frame();  // the arrow and the pending list are drawn

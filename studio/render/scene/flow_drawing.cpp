@@ -15,15 +15,6 @@ namespace {
 constexpr ImU32 kFlow = palette::rgb(213, 94, 0);
 constexpr ImU32 kHalo = palette::rgb(255, 255, 255, 230);
 
-// The segment across the gap between two areas: from a's point nearest b to b's point nearest that.
-std::pair<Vec2, Vec2> gap(const Area& a, const Area& b) {
-  Vec2 from = closest_point(a, center(b));
-  Vec2 to = closest_point(b, from);
-  // Touching or overlapping areas: centre to centre instead, so the arrow still shows the way.
-  if ((to - from).norm() < 0.05) from = center(a), to = center(b);
-  return {from, to};
-}
-
 void arrow(ImDrawList& draw, ImVec2 from, ImVec2 to, float width) {
   const float dx = to.x - from.x, dy = to.y - from.y, length = std::hypot(dx, dy);
   if (length < 1) return;
@@ -45,17 +36,9 @@ std::string flow_rate_text(const Flow& flow) {
 
 void draw_flows(ImDrawList& draw, const Fonts& fonts, const Arena& arena, const std::vector<FlowArrow>& flows, const ViewTransform& view) {
   for (const FlowArrow& f : flows) {
-    const std::vector<Area> from = region_areas(arena, f.flow.from), to = region_areas(arena, f.flow.to);
     bool labelled = false;
-    for (const Area& a : from) {
-      // Each area of the first region to the nearest of the second.
-      const Area* nearest = nullptr;
-      double best = std::numeric_limits<double>::infinity();
-      for (const Area& b : to)
-        if (const double d = (center(b) - center(a)).norm(); d < best) best = d, nearest = &b;
-      if (!nearest) continue;
-      const auto [p, q] = gap(a, *nearest);
-      const ImVec2 s = view.to_screen(p), e = view.to_screen(q);
+    for (const Segment& segment : flow_segments(arena, f.flow)) {
+      const ImVec2 s = view.to_screen(segment.a), e = view.to_screen(segment.b);
       arrow(draw, s, e, 3.0f);
       if (labelled || f.label.empty()) continue;
       // The label once, beside the first arrow's middle, on a white ground so any floor keeps it legible.
