@@ -132,6 +132,14 @@ void BuilderUi::canvas() {
     for (const Light& l : arena_.lights) if (selection_->kind == Selection::Kind::Light && l.id == selection_->id) outline(l.position, 0.07);
     if (selection_->kind == Selection::Kind::Pending && selection_->id < pending_.size()) outline(pending_[selection_->id].position, 0.05);
   }
+  // The previewed demonstration: its robots hollow, its flows as arrows.
+  std::vector<render::FlowArrow> shown_flows;
+  for (const Demonstration& d : arena_.demonstrations) {
+    if (!shown_ || d.id != *shown_) continue;
+    for (const RobotPose& r : d.robots) draw.AddCircle(view_.to_screen(r.position), std::max(3.0f, view_.length(0.035)), render::palette::kRobot, 24, 2.0f);
+    for (const Flow& f : d.flows) shown_flows.push_back({f, render::flow_rate_text(f)});
+  }
+  if (fonts_) render::draw_flows(draw, *fonts_, arena_, shown_flows, view_);
   // Hand-placed e-pucks waiting for "Demo", in the robots' colour.
   for (const RobotPose& r : pending_) {
     const ImVec2 c = view_.to_screen(r.position);
@@ -262,6 +270,40 @@ bool BuilderUi::set_pending_flow_rate(std::size_t index, const std::string& text
   }
   pending_flows_[index].rate_per_minute = rate;
   return true;
+}
+
+void BuilderUi::preview_sequence() {
+  sequence_.clear();
+  for (const Moment& m : demonstrated_moments(arena_))
+    for (std::size_t k = 0; k < arena_.demonstrations.size(); ++k)
+      if (arena_.demonstrations[k].moment == m && !arena_.demonstrations[k].robots.empty()) {
+        sequence_.push_back(k);
+        break;
+      }
+  sequence_step_ = 0;
+  sequence_since_ = ImGui::GetCurrentContext() ? ImGui::GetTime() : 0;
+  if (sequence_.empty()) {
+    sequence_text_.clear();
+    message_ = "no demonstration has a moment: type one in its 'when' field";
+    return;
+  }
+  const Demonstration& d = arena_.demonstrations[sequence_.front()];
+  shown_ = d.id;
+  sequence_text_ = "1/" + std::to_string(sequence_.size()) + ": " + describe_moment(*d.moment) + ", " + d.name;
+}
+
+void BuilderUi::next_sequence_step() {
+  if (sequence_.empty()) return;
+  if (++sequence_step_ >= sequence_.size() || sequence_[sequence_step_] >= arena_.demonstrations.size()) {
+    sequence_.clear();
+    sequence_text_.clear();
+    shown_.reset();
+    return;
+  }
+  sequence_since_ = ImGui::GetCurrentContext() ? ImGui::GetTime() : 0;
+  const Demonstration& d = arena_.demonstrations[sequence_[sequence_step_]];
+  shown_ = d.id;
+  sequence_text_ = std::to_string(sequence_step_ + 1) + "/" + std::to_string(sequence_.size()) + ": " + describe_moment(*d.moment) + ", " + d.name;
 }
 
 void BuilderUi::remove_pending_flow(std::size_t index) {
@@ -520,11 +562,22 @@ void BuilderUi::demonstrations() {
     // A flow demonstration (the browser's Flow tool, or a file) says how many flows it holds.
     const std::string counts = d.flows.empty() ? std::to_string(d.robots.size())
                                                : std::to_string(d.robots.size()) + ", " + std::to_string(d.flows.size()) + (d.flows.size() == 1 ? " flow" : " flows");
-    const float room = ImGui::GetContentRegionMax().x - 66 - ImGui::GetCursorPosX();
+    const float room = ImGui::GetContentRegionMax().x - 118 - ImGui::GetCursorPosX();
     ImGui::TextUnformatted(render::fit_text(ImGui::GetFont(), std::to_string(k + 1) + ". " + d.name + " (" + counts + ")", room).c_str());
+    ImGui::SameLine(ImGui::GetContentRegionMax().x - 112);
+    if (ImGui::SmallButton(shown_ == d.id ? "Hide" : "Show")) shown_ = shown_ == d.id ? std::nullopt : std::optional<ElementId>(d.id);
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 60);
     if (ImGui::SmallButton("Delete")) doomed = d.id;
     ImGui::PopID();
+  }
+  if (demonstrated_moments(arena_).size() >= 2) {
+    if (ImGui::SmallButton(sequence_.empty() ? "Preview sequence" : "Stop")) {
+      if (sequence_.empty()) preview_sequence();
+      else sequence_.clear(), sequence_text_.clear(), shown_.reset();
+    }
+    ImGui::SameLine();
+    ImGui::TextUnformatted(sequence_text_.c_str());
+    if (!sequence_.empty() && ImGui::GetTime() - sequence_since_ > 1.5) next_sequence_step();
   }
   if (moment_typed) set_moment_of(moment_typed->first, moment_typed->second);
   if (doomed) change([&](Arena& a) { std::erase_if(a.demonstrations, [&](const Demonstration& d) { return d.id == *doomed; }); }, "demonstration deleted");

@@ -67,6 +67,15 @@ class BuilderUi {
   // A drawn flow's rate ("" for as often as they can); false, with message() saying why, for text
   // that is no positive number.
   bool set_pending_flow_rate(std::size_t index, const std::string& text);
+  // Preview: a saved demonstration's robots and flows drawn over the arena (none: hidden).
+  void show_demonstration(std::optional<ElementId> demonstration) { shown_ = demonstration; }
+  std::optional<ElementId> shown_demonstration() const { return shown_; }
+  // Preview sequence: each demonstrated moment's first demonstration in turn, earliest first,
+  // one step a second and a half; next_sequence_step() moves on (the panel calls it on time),
+  // and after the last step the preview ends. The text says which step it is.
+  void preview_sequence();
+  void next_sequence_step();
+  const std::string& sequence_text() const { return sequence_text_; }
   // The moment field beside Demo ("60", "0 - 60", or empty): the next demonstration's moment.
   void set_demonstration_moment(const std::string& text);
   // A saved demonstration's moment field; false, with message() saying why, when the text is no
@@ -112,6 +121,11 @@ class BuilderUi {
   std::vector<RobotPose> pending_;
   std::vector<Flow> pending_flows_;
   std::optional<FlowRegion> flow_start_;  // the Flow tool's first click
+  std::optional<ElementId> shown_;        // the demonstration previewed
+  std::vector<std::size_t> sequence_;     // the sequence preview's demonstrations, one a moment
+  std::size_t sequence_step_ = 0;
+  double sequence_since_ = 0;             // ImGui time of the step shown
+  std::string sequence_text_;
   char flow_rate_[16] = "";
   bool flow_by_colour_ = false;
   std::vector<Arena> undo_, redo_;

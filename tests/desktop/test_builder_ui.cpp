@@ -145,7 +145,7 @@ TEST_CASE("e-pucks placed and saved with Demo become a demonstration, and Build 
   CHECK(built.find("<demonstration") != std::string::npos);
 }
 
-TEST_CASE("a demonstration saved with a moment keeps it; a moment outside the run, or text that is none, is refused and changes nothing") {
+TEST_CASE("a demonstration saved with a moment keeps it, and a moment outside the run, or text that is none, is refused and changes nothing") {
   Driver d(empty_arena());
   d.ui.set_tool(Tool::Epuck);
   d.click(0.0, 0.1);
@@ -221,6 +221,27 @@ TEST_CASE("the Flow tool draws a flow between two regions, Demo saves it, and a 
   CHECK(saved.flows[0].from == FlowRegion{FlowRegion::Kind::Patch, foraging.patches[1].id});
   CHECK_FALSE(saved.flows[0].rate_per_minute);
   CHECK(d.ui.pending_flows().empty());
+}
+
+TEST_CASE("Preview shows a demonstration, and a sequence's configurations one moment after the other") {
+  Driver d(*make_preset("shift"));
+  const auto& demos = d.ui.arena().demonstrations;
+  d.ui.preview_sequence();
+  CHECK(d.ui.sequence_text() == "1/2: 0 - 60 s, " + demos[0].name);
+  CHECK(d.ui.shown_demonstration() == demos[0].id);
+  d.frame();
+  d.ui.next_sequence_step();
+  CHECK(d.ui.sequence_text() == "2/2: 60 - 120 s, " + demos[2].name);
+  CHECK(d.ui.shown_demonstration() == demos[2].id);
+  d.ui.next_sequence_step();
+  CHECK(d.ui.sequence_text().empty());
+  CHECK_FALSE(d.ui.shown_demonstration());
+  d.ui.show_demonstration(demos[3].id);
+  d.frame();
+  CHECK(d.ui.shown_demonstration() == demos[3].id);
+  Driver plain(empty_arena());
+  plain.ui.preview_sequence();
+  CHECK(plain.ui.message().find("no demonstration has a moment") != std::string::npos);
 }
 
 TEST_CASE("an impossible placement is refused with its reason and changes nothing") {

@@ -38,7 +38,7 @@ TEST_CASE("an arena's whole life over REST: create, edit its elements, revisions
   const Reply info = api.get("/api/v1/info");
   REQUIRE(info.status == 200);
   CHECK(info.body["websocket"]["port"] == server.ws_port());
-  CHECK(info.body["missions"].size() == 8);
+  CHECK(info.body["missions"].size() == 9);  // the objective catalogue, Shift the ninth
   CHECK(info.body["behaviours"].size() == 6);
   CHECK(info.body["conditions"].size() == 6);
 

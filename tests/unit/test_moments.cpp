@@ -137,7 +137,7 @@ TEST_CASE("a run keeps the swarm's positions at the demonstrated ticks: its star
   CHECK(exec::run_scope(*make_preset("aac"), "d", 1).moment_samples == 0);
 }
 
-TEST_CASE("demonstrations of one moment are alternatives; moments sit side by side, a window the mean of its ticks") {
+TEST_CASE("demonstrations of one moment are alternatives, moments sit side by side, a window is the mean of its ticks") {
   const Arena arena = shift_with_untimed_demo();
   const auto blocks = design::position_blocks(arena);
   REQUIRE(blocks.size() == 3);
@@ -182,7 +182,7 @@ TEST_CASE("demonstrations of one moment are alternatives; moments sit side by si
   CHECK_THROWS_AS(of_run(o), std::logic_error);  // a run that kept other ticks is refused, never misread
 }
 
-TEST_CASE("the reward map of a moment uses its demonstrations and its weights; the weight groups are named by moment") {
+TEST_CASE("the reward map of a moment uses its demonstrations and its weights, and the weight groups are named by moment") {
   const Arena arena = *make_preset("shift");
   const Eigen::Index n = design::feature_map(arena, kFinal).features(design::positions_of(arena.demonstrations[0])).size();
   Eigen::VectorXd w = Eigen::VectorXd::Zero(2 * n);
