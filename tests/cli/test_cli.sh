@@ -210,12 +210,21 @@ assert whole["protocol"] == "incremental" and whole["cache_hits"] > 0, whole["ca
 PY
 # A sequence (demonstrations at moments) resumes from its run cache, which keeps the swarm at
 # the moments' ticks, to the uninterrupted design.
-shift=(design "$src/assets/missions/shift.json" --method demo-cho --budget 300 --seed 2 --threads 1)
+# Shift in 20 s, its windows 0 - 10 and 10 - 20 s: the same sequence in a sixth of the simulation.
+python3 - "$src/assets/missions/shift.json" "$work/shift-20.json" <<'PY'
+import json, sys
+arena = json.load(open(sys.argv[1]))
+arena["mission"]["length_s"] = 20
+for d in arena["demonstrations"]:
+    d["moment"] = {"from_s": 0, "to_s": 10} if d["moment"]["from_s"] == 0 else {"from_s": 10, "to_s": 20}
+json.dump(arena, open(sys.argv[2], "w"))
+PY
+shift=(design "$work/shift-20.json" --method demo-cho --budget 300 --seed 2 --threads 1)
 # A shorter run than the moments: simulate scores the controller all the same (no moment changes
 # a score), a design is refused at the moment it could not see.
 expect_code 0 "simulate a sequence's arena for 0.1 s" -- "$studio" simulate "$src/assets/missions/shift.json" --fsm-config "--nstates 1 --s0 0 --rwm0 5" --length 0.1
-expect_code 1 "design a sequence in a run shorter than its moments" -- "$studio" "${shift[@]}" --iterations 1 --length 30 -o "$work/z.json"
-expect_text "$work/err" "/demonstrations/2/moment: the window 60 - 120 s is outside the run, which lasts 30 s" "a design names the moment outside its run"
+expect_code 1 "design a sequence in a run shorter than its moments" -- "$studio" "${shift[@]}" --iterations 1 --length 15 -o "$work/z.json"
+expect_text "$work/err" "/demonstrations/2/moment: the window 10 - 20 s is outside the run, which lasts 15 s" "a design names the moment outside its run"
 expect_code 0 "Shift's sequence designed" -- "$studio" "${shift[@]}" --iterations 2 -o "$work/shift-whole.json"
 expect_code 0 "Shift's sequence, one iteration" -- "$studio" "${shift[@]}" --iterations 1 -o "$work/shift-short.json"
 expect_code 0 "Shift's sequence extended by --resume" -- "$studio" "${shift[@]}" --iterations 2 --resume "$work/shift-short.json" -o "$work/shift-extended.json"
