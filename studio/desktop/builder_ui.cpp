@@ -54,6 +54,22 @@ bool input_metres(const char* label, double& value, double low, double high) {
   return true;
 }
 
+// A flow's rate field: empty for as often as they can, else trips per robot per minute. False,
+// with `message` saying why, for text that is no positive number (`rate` is then unchanged).
+bool read_rate(const std::string& text, std::optional<double>& rate, std::string& message) {
+  if (text.empty()) {
+    rate.reset();
+    return true;
+  }
+  const auto value = parse_number(text);
+  if (!value || *value <= 0) {
+    message = "the rate must be trips per robot per minute (a positive number), or empty for as often as they can, not '" + text + "'";
+    return false;
+  }
+  rate = value;
+  return true;
+}
+
 }  // namespace
 
 const char* tool_name(Tool tool) {
@@ -245,31 +261,13 @@ void BuilderUi::draw_flow(const Vec2& at) {
     return;
   }
   Flow flow{from, *region, std::nullopt};
-  if (flow_rate_[0]) {
-    const auto rate = parse_number(flow_rate_);
-    if (!rate || *rate <= 0) {
-      message_ = std::string("the rate must be trips per robot per minute (a positive number), or empty for as often as they can, not '") + flow_rate_ + "'";
-      return;
-    }
-    flow.rate_per_minute = rate;
-  }
+  if (!read_rate(flow_rate_, flow.rate_per_minute, message_)) return;
   pending_flows_.push_back(flow);
   message_ = "flow " + describe_region(arena_, from) + " to " + describe_region(arena_, *region) + " drawn: press Demo to save it";
 }
 
 bool BuilderUi::set_pending_flow_rate(std::size_t index, const std::string& text) {
-  if (index >= pending_flows_.size()) return false;
-  if (text.empty()) {
-    pending_flows_[index].rate_per_minute.reset();
-    return true;
-  }
-  const auto rate = parse_number(text);
-  if (!rate || *rate <= 0) {
-    message_ = "the rate must be trips per robot per minute (a positive number), or empty for as often as they can, not '" + text + "'";
-    return false;
-  }
-  pending_flows_[index].rate_per_minute = rate;
-  return true;
+  return index < pending_flows_.size() && read_rate(text, pending_flows_[index].rate_per_minute, message_);
 }
 
 void BuilderUi::preview_sequence() {

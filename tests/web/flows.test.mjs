@@ -4,15 +4,10 @@
 // where they are made, and nothing drawn is lost.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { clickAt, openStudio, serverArena, withStudio } from './harness.mjs';
+import { clickAt, drawForagingFloor, openStudio, serverArena, withStudio } from './harness.mjs';
 
 const studio = withStudio();
 const artifacts = process.env.ARTIFACTS ?? '/tmp';
-
-async function setField(page, name, value) {
-  await page.fill(`#inspector input[name="${name}"]`, String(value));
-  await page.press(`#inspector input[name="${name}"]`, 'Enter');
-}
 
 test('Foraging from an empty arena: two sources, a nest, a flow drawn between them and saved by Demo', async () => {
   const page = await openStudio(studio.browser, studio.server);
@@ -24,17 +19,7 @@ test('Foraging from an empty arena: two sources, a nest, a flow drawn between th
   await page.selectOption('#arena-shape', 'dodecagon');
   await page.selectOption('#arena-objective', 'Foraging');
   await serverArena(studio.server, id, (a) => a.arena.mission.objective === 'Foraging');
-  // The sources: the Disk tool's black 0.3-m discs at (+-0.75, 0).
-  for (const x of [0.75, -0.75]) {
-    await page.click('#palette button[data-tool="disk"]');
-    await clickAt(page, x, 0);
-  }
-  // The nest: a white quad across the south of the arena.
-  await page.click('#palette button[data-tool="quad"]');
-  await clickAt(page, 0, -0.9);
-  await page.selectOption('#inspector select[name="color"]', 'white');
-  await setField(page, 'width', 2.2);
-  await setField(page, 'height', 0.6);
+  await drawForagingFloor(page);
   const arena = await serverArena(studio.server, id, (a) => a.arena.patches.length === 3 && a.arena.patches[2].width === 2.2 && a.arena.patches[2].height === 0.6);
   assert.equal(arena.arena.patches[2].color, 'white');
 

@@ -81,6 +81,26 @@ export async function dragFrom(page, from, to) {
   await page.mouse.up();
 }
 
+// Types a value into the Element panel's field and confirms it.
+export async function setInspectorField(page, name, value) {
+  await page.fill(`#inspector input[name="${name}"]`, String(value));
+  await page.press(`#inspector input[name="${name}"]`, 'Enter');
+}
+
+// Foraging's floor drawn as a user draws it: the Disk tool's black 0.3-m discs at (+-0.75, 0),
+// the sources, and a white quad 2.2 x 0.6 m across the south of the arena, the nest.
+export async function drawForagingFloor(page) {
+  for (const x of [0.75, -0.75]) {
+    await page.click('#palette button[data-tool="disk"]');
+    await clickAt(page, x, 0);
+  }
+  await page.click('#palette button[data-tool="quad"]');
+  await clickAt(page, 0, -0.9);
+  await page.selectOption('#inspector select[name="color"]', 'white');
+  await setInspectorField(page, 'width', 2.2);
+  await setInspectorField(page, 'height', 0.6);
+}
+
 // Waits until the server's copy of the arena satisfies `test`.
 export async function serverArena(server, id, test, timeout = 10000) {
   const end = Date.now() + timeout;

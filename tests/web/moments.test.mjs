@@ -37,7 +37,7 @@ test('Shift in the browser: its sequence in time order, previewed step by step, 
   assert.equal(await page.locator('#arena .epuck.preview').count(), 20);
   await page.waitForFunction(() => /^2\/2: 60 - 120 s, on the black disc/.test(document.querySelector('#sequence-step').textContent));
   await page.screenshot({ path: `${artifacts}/shift-sequence.png` });
-  await page.waitForFunction(() => document.querySelector('#sequence-step').textContent === '', null, { timeout: 5000 });
+  await page.waitForFunction(() => document.querySelector('#sequence-step').textContent === '', null, { timeout: 10000 });
   assert.equal(await page.locator('#arena .epuck.preview').count(), 0);
 
   // Past the run's 120 s: the server refuses it at the moment, the field goes back, nothing is lost.

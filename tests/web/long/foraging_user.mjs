@@ -5,7 +5,7 @@
 // Usage: STUDIO=build/studio/studio node tests/web/long/foraging_user.mjs OUT_DIR
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { clickAt, openBrowser, openStudio, serverArena, sourceDir, startServer, studioBinary } from '../harness.mjs';
+import { clickAt, drawForagingFloor, openBrowser, openStudio, serverArena, setInspectorField, sourceDir, startServer, studioBinary } from '../harness.mjs';
 
 const out = process.argv[2] ?? '/tmp/foraging-user';
 mkdirSync(out, { recursive: true });
@@ -17,29 +17,17 @@ try {
   await page.click('#new-arena');
   await page.waitForSelector('#arena .floor');
   const id = Number(/arena=(\d+)/.exec(page.url())[1]);
-  const setField = async (name, value) => {
-    await page.fill(`#inspector input[name="${name}"]`, String(value));
-    await page.press(`#inspector input[name="${name}"]`, 'Enter');
-  };
   await page.click('summary:has-text("Arena")');
   await page.selectOption('#arena-shape', 'dodecagon');
   await page.selectOption('#arena-objective', 'Foraging');
   await page.fill('#arena-length', '250');
   await page.press('#arena-length', 'Enter');
   await serverArena(server, id, (a) => a.arena.mission.length_s === 250);
-  for (const x of [0.75, -0.75]) {
-    await page.click('#palette button[data-tool="disk"]');
-    await clickAt(page, x, 0);
-  }
-  await page.click('#palette button[data-tool="quad"]');
-  await clickAt(page, 0, -0.9);
-  await page.selectOption('#inspector select[name="color"]', 'white');
-  await setField('width', 2.2);
-  await setField('height', 0.6);
+  await drawForagingFloor(page);
   await page.click('#palette button[data-tool="light"]');
   await clickAt(page, 0, -1.3);
-  await setField('height', 0.75);
-  await setField('intensity', 5);
+  await setInspectorField(page, 'height', 0.75);
+  await setInspectorField(page, 'intensity', 5);
   await page.click('#palette button[data-tool="flow"]');
   await page.check('#flow-by-colour');
   await clickAt(page, 0.75, 0);
