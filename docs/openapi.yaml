@@ -1574,6 +1574,7 @@ components:
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3, description: "The incremental protocol ends after this many iterations in a row with no lower t (0: never)."}
         restarts: {type: integer, minimum: 0, maximum: 10000, default: 1, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
         epsilon: {type: number, minimum: 0, description: "The incremental protocol ends at t <= epsilon, and a design closer to the demonstrations than the lowest-t one by more than epsilon is its best. Absent: the demonstrations' standard error."}
+        robust: {type: boolean, default: false, description: "Robust design (docs/reality.md): each of the design's runs in the pseudo-reality its seed draws from the studio's reality model, so an irace instance or an EvoStick seed is a seed and a pseudo-reality. evaluate still scores in the design model. Not for an experiment."}
     JobSettings:
       type: object
       description: The settings the job runs with (those of its method).
@@ -1597,6 +1598,7 @@ components:
         test_type: {type: string}
         evaluate: {type: integer}
         evaluate_seed: {type: integer}
+        robust: {type: boolean, const: true, description: "Present on a robust design's job."}
         designs: {type: integer}
         methods:
           type: array
@@ -1794,6 +1796,14 @@ components:
         seed: {type: integer}
         stopped: {type: boolean}
         seconds: {type: number}
+        robust:
+          type: object
+          description: "A robust design's (design --robust, a job's robust): the reality model its runs drew their pseudo-realities from."
+          required: [reality_digest, reality_model]
+          additionalProperties: false
+          properties:
+            reality_digest: {type: string, description: "text_digest of the model's JSON as the studio writes it; its run cache names the same."}
+            reality_model: {$ref: '#/components/schemas/RealityModel'}
         held_out:
           type: object
           required: [runs, first_seed, mean, sd]

@@ -111,6 +111,7 @@ add_executable(studio
   cli/assess_command.cpp
   cli/portfolio_command.cpp
   cli/controller_choice.cpp
+  cli/reality_model_file.cpp
   cli/compressed_text.cpp
   cli/fsm_config_argv.cpp
   cli/demo_cho_checkpoint.cpp

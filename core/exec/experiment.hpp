@@ -16,6 +16,9 @@ struct Experiment {
   ControllerKind kind = ControllerKind::Pfsm;
   std::string controller;  // --fsm-config, or 50 EvoStick weights
   std::uint64_t seed = 0;
+  // Run in the pseudo-reality the seed draws from the target's reality model (robust design:
+  // an instance is a seed and its pseudo-reality), not in the design model.
+  bool in_pseudo_reality = false;
 };
 
 struct Outcome {

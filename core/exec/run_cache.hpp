@@ -28,6 +28,9 @@ struct RunScope {
   // The simulator model the runs were made with (sim::kModelRevision; empty: a model before
   // run caches recorded it).
   std::string model{sim::kModelRevision};
+  // Where the runs were made: empty for the design model; for a robust design's runs, each in
+  // the pseudo-reality its seed draws, the text_digest of the reality model's JSON.
+  std::string reality{};
   bool operator==(const RunScope&) const = default;
 };
 

@@ -1,7 +1,9 @@
 #pragma once
 // What every experiment of a design runs in: the arena (compiled once per worker), the
 // objective by name (empty: none, scores are 0) and the run settings.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/arena/arena.hpp"
@@ -9,6 +11,7 @@
 #include "core/exec/run_cache.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/compiled_arena.hpp"
+#include "core/sim/reality_model.hpp"
 #include "core/sim/run.hpp"
 
 namespace sms::exec {
@@ -17,10 +20,17 @@ struct SimulationTarget {
   Arena arena;
   std::string objective;
   sim::RunSettings settings;
+  // What the experiments marked in_pseudo_reality draw their pseudo-reality from.
+  std::optional<sim::RealityModel> reality_model{};
 };
 
-// What every run of a design on `arena` shares (`arena_digest`: text_digest of its JSON).
-RunScope run_scope(const Arena& arena, std::string arena_digest, int position_samples);
+// The pseudo-reality an experiment marked in_pseudo_reality runs in: a draw of its own seed,
+// apart from the ones studio assess draws for the same seed.
+sim::RunReality design_pseudo_reality(const sim::RealityModel& model, std::uint64_t seed, int robots);
+
+// What every run of a design on `arena` shares (`arena_digest`: text_digest of its JSON;
+// `reality`: RunScope::reality, empty for runs in the design model).
+RunScope run_scope(const Arena& arena, std::string arena_digest, int position_samples, std::string reality = {});
 
 // A worker's own copy of what it needs: the compiled arena and an objective instance.
 class TargetWorker {
@@ -31,6 +41,7 @@ class TargetWorker {
 
  private:
   sim::RunSettings settings_;
+  std::optional<sim::RealityModel> reality_model_;
   sim::CompiledArena arena_;
   std::unique_ptr<missions::Objective> objective_;
 };

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/arena/presets.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/formats/text_digest.hpp"
 
 #include "core/formats/demo_cho_event_json.hpp"
@@ -35,6 +36,12 @@ void add_simplified(ordered_json& out, const DesignContext& context) {
 
 void add_designed_arena(ordered_json& out, const DesignContext& context) {
   if (!context.arena_json.empty()) out["arena_as_designed"] = ordered_json::parse(context.arena_json);
+}
+
+void add_robust(ordered_json& out, const DesignContext& context) {
+  if (context.robust_model_json.empty()) return;
+  out["robust"] = {{"reality_digest", text_digest(context.robust_model_json)},
+                   {"reality_model", ordered_json::parse(context.robust_model_json)}};
 }
 
 void add_held_out(ordered_json& out, const DesignContext& context) {
@@ -130,6 +137,7 @@ std::string write_design_json(const design::DesignResult& r, const DesignContext
                    {"seconds", context.seconds}};
   if (!context.arena_digest.empty()) out["arena_digest"] = context.arena_digest;
   if (r.race_test) out["test_type"] = std::string(design::race_test_name(*r.race_test));
+  add_robust(out, context);
   out["best"] = r.best.controller.empty() ? ordered_json(nullptr) : controller_json(r.best, r.kind);
   add_simplified(out, context);
   add_held_out(out, context);
@@ -163,6 +171,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
     out["restarts"] = s.restarts;
     out["best_by"] = std::string(design::kBestBy);
   }
+  add_robust(out, context);
   int evaluations = 0, hits = 0;
   for (const auto& e : r.events) evaluations += e.evaluations(), hits += e.cache_hits;
   out["runs_used"] = r.runs_used;
@@ -232,6 +241,24 @@ ArenaReadResult designed_arena_of(const json& doc) {
   ArenaReadResult read = read_arena_json(it->dump());
   for (Problem& p : read.problems) p.path = "/arena_as_designed" + p.path;
   return read;
+}
+
+// "robust" of a robust design, into context.robust_model_json as the studio writes it.
+bool read_robust(const json& doc, DesignContext& context, std::string& error) {
+  const auto robust = doc.find("robust");
+  if (robust == doc.end()) return true;
+  const auto model = robust->is_object() ? robust->find("reality_model") : robust->end();
+  if (!robust->is_object() || model == robust->end()) {
+    error = "/robust: expected an object with the \"reality_model\" the design drew its pseudo-realities from";
+    return false;
+  }
+  const RealityModelRead read = read_reality_model_json(model->dump());
+  if (!read.model) {
+    error = "/robust/reality_model" + (read.errors.empty() ? std::string(": not a reality model") : read.errors.front());
+    return false;
+  }
+  context.robust_model_json = write_reality_model_json(*read.model);
+  return true;
 }
 
 }  // namespace
@@ -306,6 +333,7 @@ std::optional<DemoChoFile> read_demo_cho_json(std::string_view text, std::string
     if (doc.contains("restarts") && !field(doc, "", "restarts", &json::is_number_unsigned, "a count", s.restarts, error)) return std::nullopt;
     if (!epsilon_default) s.epsilon = file.result.epsilon;
   }
+  if (!read_robust(doc, c, error)) return std::nullopt;
   if (!json_fields::array_field(doc, "t_curve", demo_cho_event_from_json, file.result.events, error)) return std::nullopt;
   if (doc.contains("arena_as_designed")) {
     ArenaReadResult arena = designed_arena_of(doc);

@@ -26,6 +26,9 @@ struct DesignContext {
   // write_arena_json of the arena as the design ran it, its --length or --robots override
   // included: written as "arena_as_designed" when not empty (version 2 on).
   std::string arena_json{};
+  // A robust design's reality model as write_reality_model_json gives it (empty: designed in
+  // the design model): written as "robust": {"reality_digest", "reality_model"}.
+  std::string robust_model_json{};
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);

@@ -17,9 +17,12 @@ namespace {
 // and each run's positions at them after its trips. Version 5, the only one written now, starts
 // with the simulator model the runs were made with, then has every count of version 4; its
 // records are those of the versions before for the same scope. Runs read from versions 1 - 4
-// were made with a model before the revision was recorded.
+// were made with a model before the revision was recorded. Version 6, written for a robust
+// design's runs alone (so that other caches stay those of version 5), is version 5 with the
+// reality model's digest after the simulator model.
 constexpr std::string_view kMagic = "SMSRUNS1";
 constexpr std::string_view kMagicWithModel = "SMSRUNS5";
+constexpr std::string_view kMagicWithReality = "SMSRUNS6";
 constexpr std::size_t kLongestModelName = 256;
 constexpr std::string_view kMagicWithMoments = "SMSRUNS2";
 constexpr std::string_view kMagicWithTrips = "SMSRUNS3";
@@ -85,16 +88,20 @@ bool read_header(Reader& in, exec::RunScope& scope) {
   for (char& c : magic)
     if (!in.get(c)) return false;
   if (magic != kMagic && magic != kMagicWithMoments && magic != kMagicWithTrips && magic != kMagicWithDemonstratedMoments &&
-      magic != kMagicWithModel)
+      magic != kMagicWithModel && magic != kMagicWithReality)
     return false;
   scope.model.clear();
-  if (magic == kMagicWithModel && (!in.text(scope.model) || scope.model.size() > kLongestModelName)) return false;
+  scope.reality.clear();
+  const bool with_model = magic == kMagicWithModel || magic == kMagicWithReality;
+  if (with_model && (!in.text(scope.model) || scope.model.size() > kLongestModelName)) return false;
+  if (magic == kMagicWithReality && (!in.text(scope.reality) || scope.reality.empty() || scope.reality.size() > kLongestModelName))
+    return false;
   if (!in.text(scope.arena_digest) || !in.get(scope.length_s) || !in.get(scope.robots)) return false;
   scope.position_samples = 1;
   scope.flow_routes = 0;
   scope.moment_samples = 0;
   if (magic == kMagic) return true;
-  if (magic == kMagicWithModel)
+  if (with_model)
     return in.get(scope.position_samples) && scope.position_samples >= 1 && in.get(scope.flow_routes) && scope.flow_routes >= 0 &&
            scope.flow_routes <= kMostRoutes && in.get(scope.moment_samples) && scope.moment_samples >= 0 &&
            scope.moment_samples <= kMostMomentTicks;
@@ -111,7 +118,8 @@ bool keeps_moment_positions(const exec::RunScope& scope) { return scope.moment_s
 bool keeps_moments(const exec::RunScope& scope) { return scope.position_samples > 1 || keeps_trips(scope) || keeps_moment_positions(scope); }
 
 std::string describe(const exec::RunScope& s) {
-  return "simulator model " + (s.model.empty() ? std::string("before 2026-12-24") : s.model) + ", arena " +
+  return "simulator model " + (s.model.empty() ? std::string("before 2026-12-24") : s.model) +
+         (s.reality.empty() ? std::string() : ", in the pseudo-realities of reality model " + s.reality) + ", arena " +
          (s.arena_digest.empty() ? std::string("(no digest)") : s.arena_digest) + ", " + std::to_string(s.robots) +
          " robots, " + std::to_string(s.length_s) + " s" +
          (keeps_moments(s) ? ", " + std::to_string(s.position_samples) + " moments a run" : std::string()) +
@@ -138,8 +146,9 @@ bool get_positions(Reader& in, std::uint32_t count, std::vector<Vec2>& out) {
 }  // namespace
 
 std::string encode_run_cache_header(const exec::RunScope& scope) {
-  std::string out(kMagicWithModel);
+  std::string out(scope.reality.empty() ? kMagicWithModel : kMagicWithReality);
   put_text(out, scope.model);
+  if (!scope.reality.empty()) put_text(out, scope.reality);
   put_text(out, scope.arena_digest);
   put(out, scope.length_s);
   put(out, scope.robots);

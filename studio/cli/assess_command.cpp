@@ -10,12 +10,12 @@
 #include "core/arena/moments.hpp"
 #include "core/formats/assessment_json.hpp"
 #include "core/formats/number_text.hpp"
-#include "core/formats/reality_model_json.hpp"
 #include "core/missions/objective.hpp"
 #include "core/stats/summary.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/controller_choice.hpp"
+#include "studio/cli/reality_model_file.hpp"
 #include "studio/render/offscreen_renderer.hpp"
 #include "studio/render/pictures.hpp"
 #include "studio/render/png_codec.hpp"
@@ -32,21 +32,6 @@ struct AssessOptions {
   double length_s = 0;
   bool json = false;
 };
-
-std::optional<sim::RealityModel> load_model(const std::string& path, int& exit_code) {
-  if (path.empty()) return sim::default_reality_model();
-  std::string error;
-  const auto text = read_text_file(path, error);
-  if (!text) {
-    std::cerr << "studio: " << error << "\n";
-    exit_code = kExitIo;
-    return std::nullopt;
-  }
-  auto read = read_reality_model_json(*text);
-  for (const std::string& e : read.errors) std::cerr << path << ": " << e << "\n";
-  if (!read.model) exit_code = kExitBadInput;
-  return std::move(read.model);
-}
 
 std::string summary_line(const std::vector<double>& scores) {
   std::vector<double> sorted = scores;
@@ -104,7 +89,7 @@ void assess(AssessOptions o, int& exit_code) {
   take_result_controller(o.controller);
   auto controllers = make_controllers(o.controller, exit_code);
   if (!controllers) return;
-  const auto model = load_model(o.model, exit_code);
+  const auto model = load_reality_model_or_report(o.model, exit_code);
   if (!model) return;
   const std::string& file = o.controller.arena;
   auto arena = load_or_report(file, exit_code);

@@ -8,7 +8,9 @@
 #include <limits>
 #include <memory>
 
+#include "core/exec/pseudo_reality_evaluator.hpp"
 #include "core/exec/simulation_target.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/control/pfsm_simplify.hpp"
 #include "core/design/chocolate_grammar.hpp"
 #include "core/design/held_out.hpp"
@@ -23,6 +25,7 @@
 #include "studio/cli/commands.hpp"
 #include "studio/cli/demo_cho_checkpoint.hpp"
 #include "studio/cli/evaluator_choice.hpp"
+#include "studio/cli/reality_model_file.hpp"
 #include "studio/cli/design_report.hpp"
 #include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
@@ -51,6 +54,17 @@ struct DesignOptions {
   int restarts = design::DemoChoSettings{}.restarts;
   bool no_cache = false;
   std::string cache;  // the run cache file (default: beside -o)
+  bool robust = false;
+  std::string reality_model;  // --robust: the model file (empty: the studio's)
+};
+
+// What a design runs its experiments on: in the design model, or with --robust each in the
+// pseudo-reality its seed draws. Held-out scores are always the design model's.
+struct DesignPools {
+  exec::Evaluator& design;
+  exec::Evaluator& design_model;
+  std::string robust_model_json;  // empty: not robust
+  std::string reality_digest() const { return robust_model_json.empty() ? std::string() : text_digest(robust_model_json); }
 };
 
 // Where the incremental design keeps its run cache: --cache, or beside the result file.
@@ -143,9 +157,18 @@ std::string end_text(const design::DemoChoResult& r) {
   return "";
 }
 
+// Why a design made so (robust in `then`'s reality model, or not: empty) cannot go on as `now`.
+std::string robust_mismatch(const std::string& then, const std::string& now) {
+  if (then == now) return "";
+  if (then.empty()) return "it was designed in the design model, without --robust";
+  if (now.empty()) return "it was designed with --robust (give --robust, and --reality-model if it had one)";
+  return "it was designed with --robust in another reality model (reality digest " + text_digest(then) + ", not " + text_digest(now) + ")";
+}
+
 // Why the Demonstration-Cho design in `file` cannot go on under these settings; empty if it can.
-std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const std::string& arena_digest) {
+std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSettings& s, const DesignContext& now) {
   const design::DemoChoSettings& was = file.settings;
+  const std::string& arena_digest = now.arena_digest;
   if (!file.retired.empty()) return design::resume_refusal(file.retired);
   const auto resumable = [](const design::DemoChoSettings& d, const std::string& digest) {
     return ResumableSettings{digest, d.budget_per_iteration, d.seed, d.features, d.features_over, d.race_test};
@@ -156,6 +179,7 @@ std::string demo_cho_mismatch(const DemoChoFile& file, const design::DemoChoSett
                            std::string(design::demo_cho_protocol_name(s.protocol)));
   if (const std::string why = resume_mismatch(resumable(was, file.context.arena_digest), resumable(s, arena_digest)); !why.empty())
     return why;
+  if (const std::string why = robust_mismatch(file.context.robust_model_json, now.robust_model_json); !why.empty()) return why;
   if (was.feature_runs != s.feature_runs || was.evaluation_runs != s.evaluation_runs)
     return "it averaged " + std::to_string(was.feature_runs) + " runs into a design's features and scored the best on " +
            std::to_string(was.evaluation_runs) + ", not " + std::to_string(s.feature_runs) + " and " + std::to_string(s.evaluation_runs);
@@ -195,7 +219,7 @@ std::string complete_reason(design::DemoChoEnd end) {
 // The design --resume names, checked against this command, or nullopt after saying why not.
 // For the incremental protocol, `cache` receives its runs.
 std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
-                                                    const design::DemoChoSettings& s, const std::string& arena_digest,
+                                                    const design::DemoChoSettings& s, const DesignContext& context,
                                                     exec::RunCache& cache, int& exit_code) {
   std::string error;
   const auto text = read_text_file(o.resume, error);
@@ -205,7 +229,7 @@ std::optional<DemoChoFile> earlier_design_or_report(const DesignOptions& o, cons
     exit_code = text ? kExitBadInput : kExitIo;
     return std::nullopt;
   }
-  if (const std::string why = demo_cho_mismatch(*file, s, arena_digest); !why.empty()) {
+  if (const std::string why = demo_cho_mismatch(*file, s, context); !why.empty()) {
     std::cerr << "studio: cannot resume the design in " << o.resume << ": " << why << "\n";
     exit_code = kExitBadInput;
     return std::nullopt;
@@ -268,15 +292,18 @@ std::optional<store::RunCacheFile> cache_file_or_report(const DesignOptions& o, 
   return file;
 }
 
-void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool, int& exit_code) {
+void demo_cho(const DesignOptions& o, const Arena& arena, const DesignPools& pools, int& exit_code) {
+  exec::Evaluator& pool = pools.design;
   const design::DemoChoSettings settings = demo_cho_settings(o, arena);
   const std::string arena_json = write_arena_json(arena);
   DesignContext context{arena.mission.name, arena.mission.objective, o.seed, 0, std::nullopt, text_digest(arena_json)};
   context.arena_json = arena_json;
-  exec::RunCache cache(exec::run_scope(arena, context.arena_digest, design::position_samples(settings.features_over)));
+  context.robust_model_json = pools.robust_model_json;
+  exec::RunCache cache(
+      exec::run_scope(arena, context.arena_digest, design::position_samples(settings.features_over), pools.reality_digest()));
   std::optional<DemoChoFile> earlier;
   if (!o.resume.empty()) {
-    earlier = earlier_design_or_report(o, arena, pool, settings, context.arena_digest, cache, exit_code);
+    earlier = earlier_design_or_report(o, arena, pool, settings, context, cache, exit_code);
     if (!earlier) return;
     context.seconds = earlier->context.seconds;
   }
@@ -304,13 +331,14 @@ void demo_cho(const DesignOptions& o, const Arena& arena, exec::Evaluator& pool,
                                   std::to_string(result.runs_used) + " runs in " + format_rounded(context.seconds, 1) + " s" +
                                   (result.stopped ? "" : "; it " + end_text(result)) + "\n";
   bool stopped = result.stopped;
-  summary += add_held_out_score(o, pool, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
+  summary += add_held_out_score(o, pools.design_model, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   context.simplified_best = control::simplified_fsm_config(result.best_design, arena);
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
 }
 
-void objective_design(const DesignOptions& o, const Arena& arena, const missions::ObjectiveInfo& info, exec::Evaluator& pool,
+void objective_design(const DesignOptions& o, const Arena& arena, const missions::ObjectiveInfo& info, const DesignPools& pools,
                       int& exit_code) {
+  exec::Evaluator& pool = pools.design;
   const design::DesignSettings settings{o.budget, o.seed, info.direction, *design::race_test_named(o.test_type)};
   const bool chocolate = o.method == "chocolate";
   DesignReport report(o.json_lines, chocolate ? exec::ControllerKind::Pfsm : exec::ControllerKind::Evostick);
@@ -324,6 +352,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
   const std::string arena_json = write_arena_json(arena);
   DesignContext context{arena.mission.name, arena.mission.objective, o.seed, seconds, std::nullopt, text_digest(arena_json)};
   context.arena_json = arena_json;
+  context.robust_model_json = pools.robust_model_json;
   std::string summary;
   if (result.best.controller.empty())
     std::cerr << "studio: stopped before any controller was assessed; the result holds no design\n";
@@ -333,7 +362,7 @@ void objective_design(const DesignOptions& o, const Arena& arena, const missions
               std::to_string(result.budget_used) + " of " + std::to_string(result.budget) + " runs in " +
               format_rounded(seconds, 1) + " s\n";
   bool stopped = result.stopped;
-  summary += add_held_out_score(o, pool, result.kind, result.best.controller, context, stopped);
+  summary += add_held_out_score(o, pools.design_model, result.kind, result.best.controller, context, stopped);
   if (chocolate) context.simplified_best = control::simplified_fsm_config(result.best.controller, arena);
   conclude(o, report, write_design_json(result, context), stopped, summary, exit_code);
 }
@@ -386,13 +415,22 @@ void design(DesignOptions o, int& exit_code) {
   }
   exec::SimulationTarget target{*arena, info ? arena->mission.objective : "", sim::settings_for(*arena)};
   if (demo) target.settings.position_samples = design::position_samples(*design::feature_timing_named(o.features_over));
+  std::string robust_model_json;
+  if (o.robust) {
+    auto model = load_reality_model_or_report(o.reality_model, exit_code);
+    if (!model) return;
+    robust_model_json = write_reality_model_json(*model);
+    target.reality_model = std::move(model);
+  }
   const auto pool = evaluator_or_report(o, target, exit_code);
   if (!pool) return;
   StopOnSignals stop(*pool);
+  exec::PseudoRealityEvaluator robust_pool(*pool);
+  const DesignPools pools{o.robust ? static_cast<exec::Evaluator&>(robust_pool) : *pool, *pool, robust_model_json};
   if (demo)
-    demo_cho(o, *arena, *pool, exit_code);
+    demo_cho(o, *arena, pools, exit_code);
   else
-    objective_design(o, *arena, *info, *pool, exit_code);
+    objective_design(o, *arena, *info, pools, exit_code);
   if (distributed(*pool)) std::cerr << "studio: the runs went to " << describe(*pool) << "\n";
 }
 
@@ -464,8 +502,21 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho: go on with the design in this result file, on the arena it records, with the same --budget, "
                   "--seed, --features, --features-over, --test-type and --protocol (and its run cache, --cache); a larger "
                   "--iterations, --patience or --restarts extends a finished one; -o may name the same file");
+  cmd->add_flag("--robust", o->robust,
+                "Design for the reality gap: each run in the pseudo-reality its seed draws from the reality model, so an "
+                "instance is a seed and a pseudo-reality (docs/reality.md); --evaluate still scores in the design model");
+  cmd->add_option("--reality-model", o->reality_model,
+                  "With --robust: the reality model file (docs/reality.md; default: the studio's, assets/reality/e-puck.json)")
+      ->check(CLI::ExistingFile);
   add_evaluator_options(*cmd, o->evaluation);
-  cmd->callback([o, &exit_code] { design(*o, exit_code); });
+  cmd->callback([o, &exit_code] {
+    if (!o->reality_model.empty() && !o->robust) {
+      std::cerr << "studio: --reality-model is for --robust designs (studio assess --model assesses in one)\n";
+      exit_code = kExitUsage;
+      return;
+    }
+    design(*o, exit_code);
+  });
 
   auto* parameters = app.add_subcommand("irace-parameters",
                                         "Print the AutoMoDe-Chocolate design space as an irace R package parameter file");

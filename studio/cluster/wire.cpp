@@ -10,7 +10,9 @@ namespace sms::cluster {
 namespace {
 
 // Every message starts with this, so that ranks of different builds refuse each other.
-constexpr std::uint32_t kWireVersion = 1;
+// Version 2: the target carries its reality model and an experiment whether it runs in a
+// pseudo-reality (robust design).
+constexpr std::uint32_t kWireVersion = 2;
 
 class Writer {
  public:
@@ -94,6 +96,12 @@ Bytes encode(const TargetMessage& m) {
   w.put(static_cast<std::int32_t>(m.target.settings.physics_substeps));
   w.put(static_cast<std::uint8_t>(m.target.settings.record_trace));
   w.put(static_cast<std::int32_t>(m.target.settings.position_samples));
+  w.put(static_cast<std::uint8_t>(m.target.reality_model.has_value()));
+  if (m.target.reality_model)
+    for (const sim::RealitySpan& span : m.target.reality_model->spans) {
+      w.put(span.low);
+      w.put(span.high);
+    }
   w.put(static_cast<std::int32_t>(m.threads));
   return w.take();
 }
@@ -112,6 +120,16 @@ TargetMessage decode_target(const Bytes& bytes) {
   m.target.settings.physics_substeps = r.get<std::int32_t>();
   m.target.settings.record_trace = r.get<std::uint8_t>() != 0;
   m.target.settings.position_samples = r.get<std::int32_t>();
+  if (r.get<std::uint8_t>() != 0) {
+    // The sources stay on rank 0: a worker draws from the ranges alone.
+    sim::RealityModel model;
+    model.spans.resize(sim::kRealityParameters);
+    for (sim::RealitySpan& span : model.spans) {
+      span.low = r.get<double>();
+      span.high = r.get<double>();
+    }
+    m.target.reality_model = std::move(model);
+  }
   m.threads = r.get<std::int32_t>();
   r.end();
   return m;
@@ -123,6 +141,7 @@ Bytes encode(const Chunk& c) {
   w.put(static_cast<std::uint64_t>(c.experiments.size()));
   for (const exec::Experiment& e : c.experiments) {
     w.put(static_cast<std::uint8_t>(e.kind == exec::ControllerKind::Evostick));
+    w.put(static_cast<std::uint8_t>(e.in_pseudo_reality));
     w.put(e.seed);
     w.put(e.controller);
   }
@@ -133,9 +152,10 @@ Chunk decode_chunk(const Bytes& bytes) {
   Reader r(bytes, "work message");
   Chunk c;
   c.first = r.get<std::uint64_t>();
-  c.experiments.resize(r.count(1 + 8 + 8));
+  c.experiments.resize(r.count(1 + 1 + 8 + 8));
   for (exec::Experiment& e : c.experiments) {
     e.kind = r.get<std::uint8_t>() ? exec::ControllerKind::Evostick : exec::ControllerKind::Pfsm;
+    e.in_pseudo_reality = r.get<std::uint8_t>() != 0;
     e.seed = r.get<std::uint64_t>();
     e.controller = r.text();
   }

@@ -52,7 +52,7 @@ Json JobManager::create(const Json& body) {
     static const std::vector<std::string> known = {"method",   "arena_id",   "budget",        "iterations",   "seed",
                                                    "features", "length_s",   "evaluate",      "evaluate_seed", "test_type",
                                                    "protocol", "patience",   "epsilon",       "features_over", "restarts",
-                                                   "designs",  "methods",    "evaluation_runs",
+                                                   "designs",  "methods",    "evaluation_runs", "robust",
                                                    "warm_start", "progress", "stall_growth"};
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw ApiError(422, "invalid_job", "unknown field '" + key + "'", "/" + key);

@@ -6,6 +6,7 @@
 
 #include "core/control/pfsm_simplify.hpp"
 #include "core/design/held_out.hpp"
+#include "core/exec/pseudo_reality_evaluator.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/formats/arena_json.hpp"
 #include "core/formats/design_json.hpp"
@@ -38,12 +39,15 @@ DesignContext finish_context(const Arena& arena, const JobSettings& s, double se
           design::score_finished_design(pool, kind, controller, s.evaluate, s.evaluate_seed, stopped),
           text_digest(arena_json),
           kind == exec::ControllerKind::Pfsm ? control::simplified_fsm_config(controller, arena) : std::nullopt,
-          arena_json};
+          arena_json,
+          robust_model_json(s)};
 }
 
-// `earlier`: the events of the job this one goes on from, and the runs it had made; `runs_file`,
-// where this job saves its runs (empty: nowhere).
-DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& pool, JobObserver& observer,
+// `pool` runs in the design model: the held-out scores'; the design's own runs go through
+// `design_pool`, the same or (robust) each in its pseudo-reality. `earlier`: the events of the job
+// this one goes on from, and the runs it had made; `runs_file`, where this job saves its runs
+// (empty: nowhere).
+DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluator& design_pool, exec::Evaluator& pool, JobObserver& observer,
                          const design::DemoChoResult* earlier, exec::RunCache* earlier_runs, const std::filesystem::path& runs_file) {
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   const auto start = Clock::now();
@@ -52,7 +56,7 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     const design::DemoChoSettings d = demo_cho_settings(arena, s);
     exec::RunCache runs = earlier_runs ? std::move(*earlier_runs) : exec::RunCache(run_scope(arena, s));
     if (earlier) {
-      design::check_resumable(arena, pool, d, *earlier, &runs);
+      design::check_resumable(arena, design_pool, d, *earlier, &runs);
       // The new job's history is the whole t-curve: the earlier job's events come first.
       for (const design::DemoChoEvent& e : earlier->events) observer.on_event(e);
     }
@@ -60,7 +64,7 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
     std::string ignored;
     if (d.protocol == design::DemoChoProtocol::Incremental && !runs_file.empty() && file.emplace(runs_file).start(runs, ignored))
       observer.keep_runs(&runs, &*file);
-    const design::DemoChoResult r = design::demonstration_cho(arena, pool, d, &observer, earlier, &runs);
+    const design::DemoChoResult r = design::demonstration_cho(arena, design_pool, d, &observer, earlier, &runs);
     observer.keep_runs(nullptr, nullptr);
     bool stopped = r.stopped;
     const DesignContext context = finish_context(arena, s, seconds(), pool, exec::ControllerKind::Pfsm, r.best_design, stopped);
@@ -68,7 +72,7 @@ DesignEnd run_in_process(const Arena& arena, const JobSettings& s, exec::Evaluat
   }
   const design::DesignSettings d{s.budget, s.seed, info->direction, *design::race_test_named(s.test_type)};
   const design::DesignResult r =
-      s.method == "chocolate" ? design::design_chocolate(pool, d, &observer) : design::design_evostick(pool, d, &observer);
+      s.method == "chocolate" ? design::design_chocolate(design_pool, d, &observer) : design::design_evostick(design_pool, d, &observer);
   bool stopped = r.stopped;
   const DesignContext context = finish_context(arena, s, seconds(), pool, r.kind, r.best.controller, stopped);
   return {write_design_json(r, context), stopped};
@@ -99,6 +103,7 @@ std::vector<std::string> launch_words(const JobOptions& options, const JobSettin
     argv.push_back("--test-type");
     argv.push_back(s.test_type);
   }
+  if (s.robust) argv.push_back("--robust");
   if (s.evaluate > 0) {
     for (const std::string& word : {std::string("--evaluate"), std::to_string(s.evaluate), std::string("--evaluate-seed"),
                                     std::to_string(s.evaluate_seed)})
@@ -171,11 +176,13 @@ DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSet
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
   target.settings.position_samples = position_samples(s);
+  if (s.robust) target.reality_model = sim::default_reality_model();
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
+  exec::PseudoRealityEvaluator robust_pool(pool);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });
   if (s.method == "experiment") return run_experiment_job(arena, s, pool, observer, earlier ? earlier->designs : std::vector<design::DesignOutcome>{});
-  return run_in_process(arena, s, pool, observer, earlier ? &earlier->result : nullptr, earlier && earlier->runs ? &*earlier->runs : nullptr,
-                        run_cache_path(id));
+  return run_in_process(arena, s, s.robust ? static_cast<exec::Evaluator&>(robust_pool) : pool, pool, observer,
+                        earlier ? &earlier->result : nullptr, earlier && earlier->runs ? &*earlier->runs : nullptr, run_cache_path(id));
 }
 
 }  // namespace sms::server

@@ -11,6 +11,7 @@
 #include "core/formats/arena_json.hpp"
 #include "core/formats/number_text.hpp"
 #include "core/formats/retired_settings_json.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -122,6 +123,12 @@ JobSettings parse_settings(const std::string& method, const Json& body, bool sto
     s.length_s = it->get<double>();
   }
   read_experiment_fields(body, s);
+  if (const auto it = body.find("robust"); it != body.end()) {
+    if (!it->is_boolean()) throw ApiError(422, "invalid_job", "robust must be true or false", "/robust");
+    if (s.method == "experiment" && it->get<bool>())
+      throw ApiError(422, "invalid_job", "an experiment's designs are made in the design model; robust is a design job's", "/robust");
+    s.robust = it->get<bool>();
+  }
   s.evaluate = static_cast<int>(integer_field(body, "evaluate", 0, 0, 100'000));
   s.evaluate_seed = static_cast<std::uint64_t>(
       integer_field(body, "evaluate_seed", static_cast<std::int64_t>(s.evaluate_seed), 0, std::numeric_limits<std::int64_t>::max() - 100'000));
@@ -196,8 +203,11 @@ int position_samples(const JobSettings& s) {
   return s.method == "demo-cho" ? design::position_samples(*design::feature_timing_named(s.features_over)) : 1;
 }
 
+std::string robust_model_json(const JobSettings& s) { return s.robust ? write_reality_model_json(sim::default_reality_model()) : ""; }
+
 exec::RunScope run_scope(const Arena& arena, const JobSettings& s) {
-  return exec::run_scope(arena, text_digest(write_arena_json(arena)), position_samples(s));
+  const std::string reality = robust_model_json(s);
+  return exec::run_scope(arena, text_digest(write_arena_json(arena)), position_samples(s), reality.empty() ? "" : text_digest(reality));
 }
 
 }  // namespace sms::server

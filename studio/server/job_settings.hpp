@@ -35,6 +35,9 @@ struct JobSettings {
   int designs = 3;
   int evaluation_runs = 1;
   std::vector<std::string> methods = design::all_experiment_methods();
+  // Robust design (studio design --robust): each run in the pseudo-reality its seed draws from
+  // the studio's reality model; held-out scores stay the design model's.
+  bool robust = false;
   // A stored job's settings that this studio no longer runs: its views work, a restart is refused.
   std::vector<design::RetiredSetting> retired;
 
@@ -70,6 +73,7 @@ struct JobSettings {
       }
     }
     if (method != "evostick") out["test_type"] = test_type;
+    if (robust) out["robust"] = true;
     if (evaluate > 0) {
       out["evaluate"] = evaluate;
       out["evaluate_seed"] = evaluate_seed;
@@ -92,5 +96,8 @@ design::ExperimentSettings experiment_settings(const JobSettings& s);
 int position_samples(const JobSettings& s);
 // Whose runs a job's run cache holds.
 exec::RunScope run_scope(const Arena& arena, const JobSettings& s);
+// The reality model a robust job draws from (the studio's), as its result records it; empty
+// for a job in the design model.
+std::string robust_model_json(const JobSettings& s);
 
 }  // namespace sms::server

@@ -242,7 +242,7 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('POST', '/jobs', { body: { method: 'magic', arena_id: id }, expect: 422 });
   await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, warm_start: 'fresh' }, expect: 422 });
   await server.call('GET', '/jobs/999999', { expect: 404 });
-  const demo = await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, iterations: 2, budget: 120, evaluate: 2, restarts: 2 }, expect: 202 });
+  const demo = await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, iterations: 2, budget: 120, evaluate: 2, restarts: 2, robust: true }, expect: 202 });
   const jobId = demo.body.id;
   let job = demo;
   for (let k = 0; k < 600 && !['finished', 'failed'].includes(job.body.status); k += 1) {
@@ -251,6 +251,8 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   }
   assert.equal(job.body.status, 'finished', JSON.stringify(job.body).slice(0, 400));
   assert.equal(job.body.settings.restarts, 2);
+  assert.equal(job.body.settings.robust, true);
+  assert.match((await server.call('GET', `/jobs/${jobId}/result`, { expect: 200 })).body.robust.reality_digest, /^[0-9a-f]{16}$/);
   await server.call('GET', '/jobs', { expect: 200 });
   const listed = await server.call('GET', `/jobs?arena_id=${id}`, { expect: 200 });
   assert.equal(listed.body.jobs.find((j) => j.id === jobId).ending.end, job.body.ending.end);
@@ -275,6 +277,8 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   // An experiment: one design of two methods, its designs as events, its experiment.json and box plots.
   await server.call('POST', '/jobs', { body: { method: 'experiment', arena_id: id, methods: ['chocolate', 'chocolate'] }, expect: 422 });
   await server.call('POST', '/jobs', { body: { method: 'chocolate', arena_id: id, designs: 2 }, expect: 422 });
+  await server.call('POST', '/jobs', { body: { method: 'experiment', arena_id: id, robust: true }, expect: 422 });
+  await server.call('POST', '/jobs', { body: { method: 'chocolate', arena_id: id, robust: 'yes' }, expect: 422 });
   const experiment = await server.call('POST', '/jobs', {
     body: { method: 'experiment', arena_id: id, designs: 1, methods: ['demo-cho', 'evostick'], budget: 120, iterations: 1, evaluation_runs: 2 }, expect: 202 });
   job = experiment;

@@ -57,7 +57,7 @@ json events_of(const json& job) {
 
 }  // namespace
 
-TEST_CASE("a launched job gives the in-process job's events and result, for irace, EvoStick and Demonstration-Cho") {
+TEST_CASE("a launched job gives the in-process job's events and result, for irace, EvoStick and Demonstration-Cho, plain and robust") {
   TempDir here_data, launched_data;
   ServerProcess here(here_data.path());
   ServerProcess launched(launched_data.path(), {"--job-launch", "env"});
@@ -65,7 +65,8 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
   const int arena_a = short_aac(a), arena_b = short_aac(b);
   for (const json& settings : {json{{"method", "chocolate"}, {"budget", 300}, {"seed", 7}, {"evaluate", 3}, {"test_type", "t-test"}},
                                json{{"method", "evostick"}, {"budget", 200}, {"seed", 2}},
-                               json{{"method", "demo-cho"}, {"budget", 100}, {"iterations", 2}, {"seed", 3}, {"evaluate", 2}, {"evaluate_seed", 40}}}) {
+                               json{{"method", "demo-cho"}, {"budget", 100}, {"iterations", 2}, {"seed", 3}, {"evaluate", 2}, {"evaluate_seed", 40}},
+                               json{{"method", "chocolate"}, {"budget", 200}, {"seed", 7}, {"robust", true}, {"evaluate", 3}}}) {
     CAPTURE(settings.dump());
     json body_a = settings, body_b = settings;
     body_a["arena_id"] = arena_a;
@@ -79,6 +80,9 @@ TEST_CASE("a launched job gives the in-process job's events and result, for irac
     CHECK(end_b["progress"]["used"].get<int>() > 0);
     const json result = result_without_time(a, job_a);
     CHECK(result_without_time(b, job_b) == result);
+    // A robust design names the reality model it drew from; a plain one has none.
+    CHECK(result.contains("robust") == settings.value("robust", false));
+    CHECK(end_a["settings"].value("robust", false) == settings.value("robust", false));
     // The race's test as asked (F-race by default); EvoStick has none.
     if (settings["method"] == "evostick")
       CHECK_FALSE(result.contains("test_type"));

@@ -10,6 +10,7 @@
 #include "core/arena/moments.hpp"
 #include "core/arena/presets.hpp"
 #include "studio/cluster/wire.hpp"
+#include "test_support.hpp"
 
 using namespace sms;
 
@@ -43,6 +44,26 @@ TEST_CASE("a target crosses the wire unchanged: a worker's runs equal the sender
     CHECK(a.moment_positions.size() == a.final_positions.size() * demonstrated_moment_ticks(sent.target.arena, 10, sent.target.settings.ticks).size());
     CHECK(a.moment_positions == b.moment_positions);
   }
+}
+
+TEST_CASE("a robust design's target brings its reality model: a worker's run in a pseudo-reality equals the sender's") {
+  cluster::TargetMessage sent{test::short_aac(6), 1};
+  sim::RealityModel model = sim::default_reality_model();
+  model.spans[static_cast<std::size_t>(sim::RealityParameter::GroundBlur)] = {0.004, 0.009, "a test's"};
+  sent.target.reality_model = model;
+  const cluster::TargetMessage got = cluster::decode_target(cluster::encode(sent));
+  REQUIRE(got.target.reality_model);
+  for (int k = 0; k < sim::kRealityParameters; ++k) {
+    CHECK(got.target.reality_model->spans[static_cast<std::size_t>(k)].low == model.spans[static_cast<std::size_t>(k)].low);
+    CHECK(got.target.reality_model->spans[static_cast<std::size_t>(k)].high == model.spans[static_cast<std::size_t>(k)].high);
+  }
+  exec::Experiment robust{exec::ControllerKind::Pfsm, "--nstates 1 --s0 0 --rwm0 20", 5, true};
+  const cluster::Chunk chunk = cluster::decode_chunk(cluster::encode(cluster::Chunk{0, {robust, {robust.kind, robust.controller, 5}}}));
+  CHECK(chunk.experiments[0].in_pseudo_reality);
+  CHECK_FALSE(chunk.experiments[1].in_pseudo_reality);
+  exec::TargetWorker here(sent.target), there(got.target);
+  CHECK(here.run(robust).final_positions == there.run(chunk.experiments[0]).final_positions);
+  CHECK_FALSE(cluster::decode_target(cluster::encode(cluster::TargetMessage{test::short_aac(6), 1})).target.reality_model);
 }
 
 TEST_CASE("chunks and outcomes round-trip exactly, doubles to the last bit") {

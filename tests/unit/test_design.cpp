@@ -8,7 +8,11 @@
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/experiment.hpp"
 #include "core/design/objective_design.hpp"
+#include "core/exec/controller_text.hpp"
+#include "core/exec/pseudo_reality_evaluator.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
+#include "core/missions/objective.hpp"
+#include "core/sim/run.hpp"
 #include "core/control/fsm_config.hpp"
 #include "core/formats/run_cache_file.hpp"
 #include "test_support.hpp"
@@ -61,6 +65,40 @@ TEST_CASE("Objective-Cho: a small design is valid, within budget, and the same f
   CHECK_FALSE(parse_fsm_config(a.best.controller).error);
   CHECK_FALSE(a.history.empty());
   CHECK(a.history.back().elites.front().controller == a.best.controller);
+}
+
+TEST_CASE("robust design: each run in the pseudo-reality its seed draws, the same design for 1 and 2 threads") {
+  auto target = short_aac(15);
+  target.reality_model = sim::default_reality_model();
+  const exec::Experiment plain{exec::ControllerKind::Pfsm, "--nstates 1 --s0 0 --rwm0 20", 9};
+  exec::Experiment robust = plain;
+  robust.in_pseudo_reality = true;
+  exec::TargetWorker worker(target);
+  // The run in a pseudo-reality is sim::run given the reality its seed draws.
+  const sim::RunReality reality = exec::design_pseudo_reality(*target.reality_model, 9, target.settings.robots);
+  sim::RunSettings in_reality = target.settings;
+  in_reality.reality = &reality;
+  const sim::CompiledArena arena(target.arena);
+  auto objective = missions::make_objective("AAC", arena.arena());
+  const sim::RunResult expected =
+      sim::run(arena, *exec::parse_controller(plain.kind, plain.controller).factory, objective.objective.get(), 9, in_reality);
+  CHECK(worker.run(robust).score == expected.score->score);
+  CHECK(worker.run(robust).final_positions != worker.run(plain).final_positions);
+  exec::TargetWorker no_model(short_aac(15));
+  CHECK_THROWS_AS(no_model.run(robust), std::invalid_argument);
+
+  design::DesignSettings settings;
+  settings.budget = 300;
+  settings.seed = 7;
+  exec::ThreadPoolEvaluator one(target, 1), two(target, 2);
+  exec::PseudoRealityEvaluator robust_one(one), robust_two(two);
+  const auto a = design::design_chocolate(robust_one, settings, nullptr);
+  const auto b = design::design_chocolate(robust_two, settings, nullptr);
+  CHECK(a.best.controller == b.best.controller);
+  CHECK(a.best.mean_score == b.best.mean_score);
+  // The same design seed in the design model races other runs and comes elsewhere.
+  const auto c = design::design_chocolate(one, settings, nullptr);
+  CHECK(c.best.mean_score != a.best.mean_score);
 }
 
 TEST_CASE("Objective-Evo: generations of shared seeds, elites kept, deterministic") {

@@ -6,6 +6,7 @@
 #include "core/arena/presets.hpp"
 #include "core/design/retired_settings.hpp"
 #include "core/formats/design_json.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "test_support.hpp"
 
@@ -285,4 +286,31 @@ TEST_CASE("the protocol comparison kept in docs/results reads back, each increme
     for (const auto& e : incremental->result.events) simulations += e.simulations;
     CHECK(simulations == incremental->result.runs_used);
   }
+}
+
+TEST_CASE("a robust result records the reality model it drew from, and reads it back as the studio writes it") {
+  design::DemoChoSettings s;
+  design::DemoChoResult r;
+  r.events = {event(0, 0.5, std::nullopt, {0.25})};
+  r.best_design = r.events[0].best_design;
+  DesignContext context{"SAC", "SAC", 1, 1.0, std::nullopt, "0123456789abcdef"};
+  sim::RealityModel model = sim::default_reality_model();
+  model.spans[0].high = 0.2;
+  context.robust_model_json = write_reality_model_json(model);
+  const std::string text = write_demo_cho_json(r, s, context);
+  auto doc = nlohmann::json::parse(text);
+  CHECK(doc["robust"]["reality_digest"] == text_digest(context.robust_model_json));
+  CHECK(doc["robust"]["reality_model"]["parameters"]["proximity_noise"]["high"] == 0.2);
+  std::string error;
+  auto file = read_demo_cho_json(text, error);
+  REQUIRE_MESSAGE(file, error);
+  CHECK(file->context.robust_model_json == context.robust_model_json);
+  // A plain design has no "robust" and reads back as one.
+  CHECK_FALSE(nlohmann::json::parse(write_demo_cho_json(r, s, {"SAC", "SAC", 1, 1.0, std::nullopt, "0123456789abcdef"})).contains("robust"));
+  doc["robust"]["reality_model"]["parameters"]["rab_loss"]["low"] = "much";
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error == "/robust/reality_model/parameters/rab_loss/low: a number is expected");
+  doc["robust"] = true;
+  CHECK_FALSE(read_demo_cho_json(doc.dump(), error));
+  CHECK(error.rfind("/robust: expected an object", 0) == 0);
 }

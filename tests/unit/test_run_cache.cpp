@@ -192,6 +192,22 @@ TEST_CASE("a run cache names the simulator model of its runs, and one of an earl
   CHECK(decode_run_cache(header, 0, other).error.find("simulator model " + std::string(sim::kModelRevision)) != std::string::npos);
 }
 
+TEST_CASE("a robust design's run cache names its reality model, and is another setting than the design model's") {
+  exec::RunScope plain{"digest-1", 180, 2};
+  exec::RunScope robust = plain;
+  robust.reality = "37a12d3a459c4257";
+  CHECK(encode_run_cache_header(plain).substr(0, 8) == "SMSRUNS5");  // other caches stay version 5
+  const std::string header = encode_run_cache_header(robust);
+  CHECK(header.substr(0, 8) == "SMSRUNS6");
+  const RunCacheRead back = decode_run_cache(header, 0, robust);
+  REQUIRE_MESSAGE(back.cache, back.error);
+  CHECK(back.cache->scope() == robust);
+  const RunCacheRead as_plain = decode_run_cache(header, 0, plain);
+  CHECK_FALSE(as_plain.cache);
+  CHECK(as_plain.error.find("in the pseudo-realities of reality model 37a12d3a459c4257") != std::string::npos);
+  CHECK_FALSE(decode_run_cache(encode_run_cache_header(plain), 0, robust).cache);
+}
+
 TEST_CASE("a run cache of runs that count trips keeps them exactly, and is another setting than one that does not") {
   const exec::RunScope scope{"digest-1", 250, 2, 1, 2};
   exec::RunCache cache(scope);

@@ -29,3 +29,28 @@ test('Assess robustness says how much the best design may lose in pseudo-realiti
   await page.screenshot({ path: `${artifacts}/robustness.png` });
   assert.deepEqual(consoleErrors, []);
 });
+
+test('a robust design asked for on the form runs in pseudo-realities, says so in the list, and the box stays ticked after a reload', async () => {
+  const { id } = (await studio.server.rest('POST', '/arenas', { preset: 'sac' })).body;
+  const page = await openStudio(studio.browser, studio.server, id);
+  await page.selectOption('#design-method', 'chocolate');
+  for (const [field, value] of Object.entries({ budget: 60, length: 10, seed: 4 })) await page.fill(`#design-${field}`, String(value));
+  await page.check('#design-robust');
+  await page.click('#design-start');
+  await page.waitForFunction(() => /^job \d+: finished/.test(document.querySelector('#design-status').textContent), null, { timeout: 60000 });
+  const job = Number((await page.textContent('#design-status')).match(/^job (\d+)/)[1]);
+  assert.match(await page.locator(`#jobs li[data-job="${job}"]`).textContent(), /robust \(in pseudo-realities\)/);
+  const stored = (await studio.server.rest('GET', `/jobs/${job}`)).body;
+  assert.equal(stored.settings.robust, true);
+  const result = (await studio.server.rest('GET', `/jobs/${job}/result`)).body;
+  assert.match(result.robust.reality_digest, /^[0-9a-f]{16}$/);
+  // An experiment's designs are plain: the box does not apply to one.
+  await page.selectOption('#design-method', 'experiment');
+  assert.equal(await page.locator('#design-robust').isDisabled(), true);
+  await page.selectOption('#design-method', 'chocolate');
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]');
+  assert.equal(await page.locator('#design-robust').isChecked(), true);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});

@@ -73,6 +73,7 @@ export class DesignPanel {
     this.experiment = new ExperimentView(this.el.experiment, notify);
     this.restoreForm();
     for (const name of KEPT_FIELDS) for (const type of ['input', 'change']) this.el[name].addEventListener(type, () => this.keepForm());
+    this.el.robust.addEventListener('change', () => this.keepForm());
     this.update();
   }
 
@@ -80,10 +81,12 @@ export class DesignPanel {
     let kept = {};
     try { kept = JSON.parse(localStorage.getItem(FORM_KEY) ?? '{}') ?? {}; } catch { kept = {}; }
     for (const name of KEPT_FIELDS) if (typeof kept[name] === 'string' && kept[name] !== '') this.el[name].value = kept[name];
+    if (typeof kept.robust === 'boolean') this.el.robust.checked = kept.robust;
   }
 
   keepForm() {
     const kept = Object.fromEntries(KEPT_FIELDS.map((name) => [name, this.el[name].value]));
+    kept.robust = this.el.robust.checked;
     try { localStorage.setItem(FORM_KEY, JSON.stringify(kept)); } catch { /* private mode: the form is not kept */ }
   }
 
@@ -137,6 +140,7 @@ export class DesignPanel {
     if (method !== 'evostick') body.test_type = this.el.test.value;
     if (Number(this.el.length.value) > 0) body.length_s = Number(this.el.length.value);
     if (Number(this.el.evaluate.value) > 0 && method !== 'experiment') body.evaluate = Number(this.el.evaluate.value);
+    if (this.el.robust.checked && method !== 'experiment') body.robust = true;
     const job = await api.createJob(body);
     this.jobList.update(job);
     this.follow(job);
@@ -209,6 +213,7 @@ export class DesignPanel {
     this.el.featuresOver.disabled = method !== 'demo-cho';
     this.el.designsField.hidden = method !== 'experiment';
     this.el.evaluate.disabled = method === 'experiment';
+    this.el.robust.disabled = method === 'experiment';
     if (!this.timingChosen) this.el.featuresOver.value = this.defaultTiming();
     this.el.test.disabled = this.el.method.value === 'evostick';
     const p = job?.progress;

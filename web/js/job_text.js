@@ -23,6 +23,7 @@ export function settingsText(job) {
   const parts = [job.method === 'demo-cho' ? `${s.iterations} iterations × ${count(s.budget)} runs` : `${count(s.budget)} runs`, `seed ${s.seed}`];
   if (job.method === 'demo-cho') parts.push(s.protocol === 'thesis' ? 'thesis protocol' : 'incremental');
   if (s.length_s > 0) parts.push(`${s.length_s} s runs`);
+  if (s.robust) parts.push('robust (in pseudo-realities)');
   return parts.join(', ');
 }
 

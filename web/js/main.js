@@ -522,7 +522,7 @@ async function start() {
     method: $('#design-method'), budget: $('#design-budget'), iterations: $('#design-iterations'), seed: $('#design-seed'),
     protocol: $('#design-protocol'), featuresOver: $('#design-features-over'), axis: $('#tplot-axis'),
     rewardToggle: $('#reward-toggle'), rewardMap: $('#reward-map'), rewardIteration: $('#reward-iteration'),
-    length: $('#design-length'), test: $('#design-test'), evaluate: $('#design-evaluate'), start: $('#design-start'), cancel: $('#design-cancel'), resume: $('#design-resume'), status: $('#design-status'),
+    length: $('#design-length'), test: $('#design-test'), evaluate: $('#design-evaluate'), robust: $('#design-robust'), start: $('#design-start'), cancel: $('#design-cancel'), resume: $('#design-resume'), status: $('#design-status'),
     progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'), fsmOriginal: $('#best-fsm-original'),
     simulate: $('#simulate-best'), playback: $('#playback'), assess: $('#assess-best'), robustness: $('#robustness'), jobs: $('#jobs'), copy: $('#copy-design'), argos: $('#best-argos'),
     budgetLabel: $('#design-budget-label'), rewardDemo: $('#reward-demo'), designs: $('#design-designs'), designsField: $('#design-designs-field'),
