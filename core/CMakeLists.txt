@@ -18,6 +18,7 @@ add_library(sms_core STATIC
   formats/track_table.cpp
   formats/reality_model_json.cpp
   formats/assessment_json.cpp
+  formats/experiment_assessment_json.cpp
   formats/arena_json.cpp
   formats/argos_export.cpp
   formats/argos_import.cpp

@@ -120,6 +120,7 @@ add_executable(studio
   cli/run_rate.cpp
   cli/design_report.cpp
   cli/experiment_command.cpp
+  cli/experiment_assessment.cpp
   cli/resume_mismatch.cpp
   cli/experiment_report.cpp
   cli/stop_on_signals.cpp

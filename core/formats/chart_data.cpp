@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/design/experiment.hpp"
 #include "core/formats/json_fields.hpp"
 #include "core/formats/retired_settings_json.hpp"
 
@@ -105,12 +106,56 @@ SeriesRead read_t_curves(std::string_view text, TPlotAxis axis) {
   return out;
 }
 
+namespace {
+
+bool all_numbers(const json& v) { return v.is_array() && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }); }
+
+// assessment.json: per method, its designs' runs in the design model and (pooled) in the
+// pseudo-realities, side by side and in one colour, as thesis figure 8 sets simulation beside reality.
+SeriesRead read_assessed_scores(const json& doc) {
+  SeriesRead out;
+  out.title = title_of(doc) + " in " + std::to_string(member(doc, "realities").is_number_integer() ? member(doc, "realities").get<int>() : 0) +
+              " pseudo-realities";
+  const json& designs = member(doc, "designs");
+  if (!designs.is_array() || designs.empty()) {
+    out.error = "/designs: the assessment has no designs";
+    return out;
+  }
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    const json& d = designs[k];
+    const json& design_model = member(member(d, "design_model"), "scores");
+    const json& pseudo = member(member(d, "pseudo_reality"), "scores");
+    if (!member(d, "method").is_string() || !all_numbers(design_model) || !pseudo.is_array() ||
+        !std::all_of(pseudo.begin(), pseudo.end(), all_numbers)) {
+      out.error = "/designs/" + std::to_string(k) +
+                  ": needs a string \"method\", design_model.scores (numbers) and pseudo_reality.scores (arrays of numbers)";
+      out.series.clear();
+      return out;
+    }
+    const std::string method = member(d, "method").get<std::string>();
+    const std::string title = design::method_title(method);
+    auto it = std::find_if(out.series.begin(), out.series.end(), [&](const NamedSeries& s) { return s.group == method; });
+    if (it == out.series.end()) {
+      out.series.push_back({title + ", design model", {}, {}, method});
+      out.series.push_back({title + ", pseudo-reality", {}, {}, method});
+      it = out.series.end() - 2;
+    }
+    for (const json& v : design_model) it->values.push_back(v.get<double>());
+    for (const json& reality : pseudo)
+      for (const json& v : reality) (it + 1)->values.push_back(v.get<double>());
+  }
+  return out;
+}
+
+}  // namespace
+
 SeriesRead read_method_scores(std::string_view text) {
   SeriesRead out;
   const auto doc = parse_object(text, out.error);
   if (!doc) return out;
+  if (format_of(*doc) == "swarm-mission-studio/experiment-assessment") return read_assessed_scores(*doc);
   if (format_of(*doc) != "swarm-mission-studio/experiment") {
-    out.error = "not an experiment of the studio (studio experiment writes experiment.json)";
+    out.error = "not an experiment of the studio (studio experiment writes experiment.json, and with --assess assessment.json)";
     return out;
   }
   out.title = title_of(*doc);

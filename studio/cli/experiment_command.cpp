@@ -18,7 +18,9 @@
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/evaluator_choice.hpp"
+#include "studio/cli/experiment_assessment.hpp"
 #include "studio/cli/experiment_report.hpp"
+#include "studio/cli/reality_model_file.hpp"
 #include "studio/cli/resume_mismatch.hpp"
 #include "studio/cli/stop_on_signals.hpp"
 #include "studio/store/run_cache_store.hpp"
@@ -37,6 +39,7 @@ struct ExperimentOptions {
   std::vector<std::string> methods = design::all_experiment_methods();
   double length_s = 0;
   bool resume = false;
+  ExperimentAssessOptions assess;
 };
 
 // The runs of the incremental Demonstration-Cho design the experiment is in the middle of.
@@ -269,6 +272,8 @@ void experiment(ExperimentOptions o, int& exit_code) {
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   if (!valid_or_report(o.mission, *arena, exit_code) || !runnable_or_report(o, *arena, exit_code)) return;
   const ExperimentHeader header{arena->mission.name, arena->mission.objective, text_digest(write_arena_json(*arena))};
+  // A reality model that does not read is refused before the designs, not after them.
+  if (o.assess.realities > 0 && !load_reality_model_or_report(o.assess.reality_model, exit_code)) return;
   const auto earlier = earlier_designs(o, header, exit_code);
   if (!earlier) return;
   std::error_code ec;
@@ -291,6 +296,11 @@ void experiment(ExperimentOptions o, int& exit_code) {
   if (!save(o.output, *result, o.settings, header, exit_code)) return;
   std::cout << summary_table(*result) << "wrote " << result->designs.size() << " designs to " << o.output
             << " (scores.csv, summary.csv, t_curves.csv, experiment.json; wall times in timings.csv)\n";
+  if (o.assess.realities > 0) {
+    ExperimentAssessOptions assess = o.assess;
+    assess.threads = o.evaluation.threads;
+    assess_experiment(assess, *arena, *result, o.output, exit_code);
+  }
 }
 
 // "; Demonstration-Cho design 3 is at its iteration 12 (--resume goes on from there)", or "".
@@ -443,6 +453,17 @@ void add_experiment(CLI::App& app, int& exit_code) {
                 "Go on with the experiment already in the output directory: its designs are kept, a Demonstration-Cho "
                 "design it was in goes on after its last iteration, the rest are run (the same settings are required; "
                 "the result equals an uninterrupted run's)");
+  cmd->add_option("--assess", o->assess.realities,
+                  "Then score every design in the design model and in K pseudo-realities (as studio assess): assessment.json, "
+                  "and boxplot-reality.png with each method in both side by side (docs/reality.md); with --resume, of a "
+                  "finished experiment too")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--assess-runs", o->assess.runs, "--assess: runs in the design model and in each pseudo-reality")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--assess-seed", o->assess.seed, "--assess: the runs' first seed, and the pseudo-realities' draw")->capture_default_str();
+  cmd->add_option("--reality-model", o->assess.reality_model, "--assess: the reality model file (default: the studio's)")
+      ->check(CLI::ExistingFile);
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
     o->settings.features = *design::feature_kind_named(o->features);

@@ -59,8 +59,16 @@ DrawFunction box_picture(const std::vector<NamedSeries>& groups, const std::stri
   chart.title = title;
   chart.y_label = y_label;
   bool any = false;
+  // Series of one group (a method in the design model and in pseudo-reality) share a colour.
+  std::vector<std::string> colour_groups;
   for (const NamedSeries& g : groups) {
-    chart.groups.push_back({design::method_title(g.label), g.values});
+    std::optional<std::size_t> colour;
+    if (!g.group.empty()) {
+      auto at = std::find(colour_groups.begin(), colour_groups.end(), g.group);
+      if (at == colour_groups.end()) at = colour_groups.insert(colour_groups.end(), g.group);
+      colour = static_cast<std::size_t>(at - colour_groups.begin());
+    }
+    chart.groups.push_back({design::method_title(g.label), g.values, colour});
     any = any || !g.values.empty();
   }
   if (!any) throw RenderError("there are no scores to draw");

@@ -419,6 +419,29 @@ expect_code 1 "assess with a model whose range ends before it starts" -- "$studi
 expect_text "$work/err" "model.json: /parameters/rab_loss: the range 0.9 - 0.8 ends before it starts" "a bad reality model is named by file and field"
 expect_code 1 "assess without a controller" -- "$studio" assess "$aac"
 
+# robust design: every run in a pseudo-reality; held-out scores in the design model
+expect_code 0 "design --robust" -- "$studio" design "$aac" --method chocolate --budget 60 --length 5 --seed 2 --robust --evaluate 3 -o "$work/robust.json"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if len(d['robust']['reality_digest']) == 16 and 'parameters' in d['robust']['reality_model'] and d['held_out']['runs'] == 3 else 1)" "$work/robust.json" && pass ||
+  fail "a robust result names the reality model it drew from"
+expect_code 0 "the same design, plain" -- "$studio" design "$aac" --method chocolate --budget 60 --length 5 --seed 2 -o "$work/plain.json"
+python3 -c "import json,sys; a,b=(json.load(open(p)) for p in sys.argv[1:3]); sys.exit(0 if 'robust' not in b and a['history'] != b['history'] else 1)" "$work/robust.json" "$work/plain.json" && pass ||
+  fail "a plain design of the same seed races other runs, and has no robust"
+expect_code 2 "--reality-model without --robust" -- "$studio" design "$aac" --method chocolate --budget 60 --reality-model "$src/assets/reality/e-puck.json" -o "$work/x.json"
+expect_code 0 "demo-cho --robust" -- "$studio" design "$aac" --method demo-cho --iterations 1 --budget 120 --length 5 --seed 2 --robust -o "$work/robust-demo.json"
+expect_text "$work/robust-demo.runs" "SMSRUNS6" "a robust design's run cache is of version 6"
+expect_code 1 "resume a robust design without --robust" -- "$studio" design --resume "$work/robust-demo.json" --method demo-cho --iterations 2 --budget 120 --length 5 --seed 2 -o "$work/robust-demo.json"
+expect_text "$work/err" "it was designed with --robust" "resume names the missing --robust"
+expect_code 1 "design --robust with a model that does not read" -- "$studio" design "$aac" --method chocolate --budget 60 --robust --reality-model "$work/model.json" -o "$work/x.json"
+# experiment --assess: every design in the design model and in pseudo-realities, both box plots side by side
+expect_code 0 "experiment --assess" -- "$studio" experiment aac --designs 1 --iterations 1 --budget 150 --length 5 --methods chocolate,evostick --assess 2 --assess-runs 2 -o "$work/assessed"
+expect_text "$work/out" "Objective-Evo	1	" "experiment --assess prints a line per method"
+is_png "$work/assessed/boxplot-reality.png" && pass || fail "experiment --assess draws boxplot-reality.png"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['format'] == 'swarm-mission-studio/experiment-assessment' and len(d['designs']) == 2 and all(len(x['pseudo_reality']['scores']) == 2 for x in d['designs']) else 1)" "$work/assessed/assessment.json" && pass ||
+  fail "assessment.json holds each design's runs in every pseudo-reality"
+expect_code 0 "render-boxplot of an assessment" -- "$studio" render-boxplot "$work/assessed/assessment.json" -o "$work/assessed.png"
+expect_code 1 "experiment --assess with a model that does not read is refused before the designs" -- "$studio" experiment aac --designs 1 --budget 150 --methods chocolate --assess 2 --reality-model "$work/model.json" -o "$work/never"
+[ ! -e "$work/never" ] && pass || fail "a refused experiment makes no directory"
+
 # portfolio: a Demonstration-Cho result's most different good designs, each assessed
 late="$src/docs/results/features-over-late/aac/late-1.json"
 expect_code 0 "portfolio of a kept result" -- "$studio" portfolio "$late" --size 2 --realities 1 --runs 1 --seed 4

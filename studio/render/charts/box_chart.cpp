@@ -56,7 +56,7 @@ void draw_box_chart(Canvas& canvas, const BoxChart& chart) {
   const PlotFrame frame = draw_plot_frame(canvas, chart.title, x, rounded_axis(lo - pad, hi + pad, chart.y_label), labels);
   canvas.draw.PushClipRect(frame.min, frame.max, true);
   for (std::size_t k = 0; k < boxes.size(); ++k)
-    if (boxes[k].n > 0) draw_box(canvas.draw, frame, static_cast<double>(k + 1), boxes[k], palette::series(k));
+    if (boxes[k].n > 0) draw_box(canvas.draw, frame, static_cast<double>(k + 1), boxes[k], palette::series(chart.groups[k].colour.value_or(k)));
   canvas.draw.PopClipRect();
 }
 
