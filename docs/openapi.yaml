@@ -687,6 +687,77 @@ paths:
         '422': {$ref: '#/components/responses/Unprocessable'}
         '500': {$ref: '#/components/responses/ServerFault'}
 
+  /api/v1/assessments:
+    post:
+      tags: [simulation]
+      operationId: startAssessment
+      summary: Assess a controller as a job whose progress is streamed
+      description: >-
+        The request of POST /api/v1/assess, checked at once (422 at the field), then run on a thread of
+        its own: (realities + 1) x runs may be at most a hundred times the simulate runs limit. Its
+        progress goes out on the WebSocket topic `assessment:ID` (`assessment.progress` messages with
+        `used` and `planned`, then one `assessment.status` with the view); a subscriber first hears the
+        view. Assessments are kept in memory, the newest 100 ended ones until the server stops.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/AssessRequest'}
+      responses:
+        '202':
+          description: The assessment, running.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/AssessmentJob'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '500': {$ref: '#/components/responses/ServerFault'}
+        '503':
+          description: Two assessments are running already (`busy`).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /api/v1/assessments/{assessment_id}:
+    parameters:
+      - $ref: '#/components/parameters/AssessmentId'
+    get:
+      tags: [simulation]
+      operationId: getAssessment
+      summary: An assessment's status and progress, and once finished its result
+      responses:
+        '200':
+          description: The assessment.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/AssessmentJob'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+  /api/v1/assessments/{assessment_id}/cancel:
+    parameters:
+      - $ref: '#/components/parameters/AssessmentId'
+    post:
+      tags: [simulation]
+      operationId: cancelAssessment
+      summary: Stop a running assessment (it ends cancelled, without a result)
+      responses:
+        '202':
+          description: The assessment as the stop was asked.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/AssessmentJob'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '403': {$ref: '#/components/responses/Forbidden'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409':
+          description: The assessment has ended already (`not_running`).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '500': {$ref: '#/components/responses/ServerFault'}
   /api/v1/jobs:
     get:
       tags: [jobs]
@@ -854,6 +925,12 @@ components:
       in: path
       required: true
       description: The arena's id.
+      schema: {type: integer, minimum: 0}
+    AssessmentId:
+      name: assessment_id
+      in: path
+      required: true
+      description: The assessment's id.
       schema: {type: integer, minimum: 0}
     JobId:
       name: job_id
@@ -1423,6 +1500,23 @@ components:
         low: {type: number}
         high: {type: number}
         source: {type: string, description: Where the range comes from.}
+    AssessmentJob:
+      type: object
+      required: [id, status, topic, progress, request]
+      additionalProperties: false
+      properties:
+        id: {type: integer}
+        status: {type: string, enum: [running, finished, cancelled, failed]}
+        topic: {type: string, description: "The WebSocket topic its progress goes out on."}
+        progress:
+          type: object
+          required: [used, planned]
+          properties:
+            used: {type: integer, description: Runs done.}
+            planned: {type: integer, description: "(realities + 1) x runs."}
+        request: {type: object, description: "The request as posted, without a posted arena (and a posted model as \"given\")."}
+        error: {type: string}
+        result: {$ref: '#/components/schemas/Assessment'}
     Assessment:
       type: object
       required: [mission, objective, controller, realities, runs, first_seed, design_model, pseudo_realities, pseudo_reality_median, drop]

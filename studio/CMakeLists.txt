@@ -73,6 +73,7 @@ add_library(sms_server STATIC
   server/simulate_service.cpp
   server/run_request.cpp
   server/assess_service.cpp
+  server/assessment_jobs.cpp
   server/ws_hub.cpp
   server/http_api.cpp
   server/picture_service.cpp

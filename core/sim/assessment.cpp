@@ -23,22 +23,30 @@ double median_of(std::vector<double> v) {
 // Runs every (reality, run) pair on `threads` threads; each result lands in its own slot, so
 // the outcome does not depend on the thread count.
 void run_all(const CompiledArena& arena, const control::ControllerFactory& controllers, const RunSettings& settings,
-             const std::vector<const RunReality*>& realities, int runs, std::uint64_t seed, int threads,
-             std::vector<std::vector<double>>& scores) {
+             const std::vector<const RunReality*>& realities, const AssessmentSettings& a, std::vector<std::vector<double>>& scores) {
+  const int runs = a.runs;
+  const std::uint64_t seed = a.seed;
   scores.assign(realities.size(), std::vector<double>(static_cast<std::size_t>(runs)));
   const std::size_t jobs = realities.size() * static_cast<std::size_t>(runs);
   std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&] {
     auto objective = missions::make_objective(arena.arena().mission.objective, arena.arena());
     for (std::size_t job; (job = next++) < jobs;) {
+      if (a.stop && a.stop->load()) {
+        next = jobs;
+        break;
+      }
       const std::size_t r = job / static_cast<std::size_t>(runs), k = job % static_cast<std::size_t>(runs);
       RunSettings s = settings;
       s.reality = realities[r];
       try {
         const RunResult result = run(arena, controllers, objective.objective.get(), seed + k, s);
         scores[r][k] = result.score ? result.score->score : 0;
+        const int finished = ++done;
+        if (a.on_run) a.on_run(finished, static_cast<int>(jobs));
       } catch (...) {
         const std::lock_guard lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -47,10 +55,11 @@ void run_all(const CompiledArena& arena, const control::ControllerFactory& contr
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  for (int t = 1; t < std::max(1, a.threads); ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (a.stop && a.stop->load()) throw AssessmentStopped();
 }
 
 }  // namespace
@@ -94,7 +103,7 @@ Assessment assess(const CompiledArena& arena, const control::ControllerFactory& 
   std::vector<const RunReality*> realities{nullptr};  // the design model first
   for (const PseudoRealityScores& p : out.pseudo) realities.push_back(&p.reality);
   std::vector<std::vector<double>> scores;
-  run_all(arena, controllers, settings, realities, a.runs, a.seed, a.threads, scores);
+  run_all(arena, controllers, settings, realities, a, scores);
   out.design = std::move(scores[0]);
   for (std::size_t r = 0; r < out.pseudo.size(); ++r) out.pseudo[r].scores = std::move(scores[r + 1]);
   return out;

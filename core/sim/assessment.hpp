@@ -1,7 +1,10 @@
 #pragma once
 // A controller scored in the design model and in pseudo-realities (docs/reality.md): the same
 // seeds in each, so that the drop is the reality model's and not the seeds'.
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,14 @@ struct AssessmentSettings {
   int runs = 10;                // runs in the design model and in each pseudo-reality
   std::uint64_t seed = 1;       // the runs' first seed; also the pseudo-realities' draw
   int threads = 1;
+  // After each run, from the thread that ran it: the runs done and the runs in all (unset: none).
+  std::function<void(int done, int total)> on_run{};
+  // When it becomes true, the runs under way end and assess throws AssessmentStopped.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct AssessmentStopped : std::runtime_error {
+  AssessmentStopped() : std::runtime_error("the assessment was stopped") {}
 };
 
 struct PseudoRealityScores {

@@ -272,6 +272,10 @@ void install_misc_routes(Routes& s, ApiContext& c) {
   }));
   s.Post("/api/v1/simulate", guarded([&c](const auto& req, auto& res) { send_json(res, 200, simulate(body_of(req), c.arenas, c.simulate_limits)); }));
   s.Post("/api/v1/assess", guarded([&c](const auto& req, auto& res) { send_json(res, 200, assess(body_of(req), c.arenas, c.simulate_limits)); }));
+  s.Post("/api/v1/assessments", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.assessments.start(body_of(req))); }));
+  s.Get("/api/v1/assessments/{assessment_id}", guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.assessments.get(id_in(req, 1))); }));
+  s.Post("/api/v1/assessments/{assessment_id}/cancel",
+         guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.assessments.cancel(id_in(req, 1))); }));
 }
 
 std::string default_code(int status) {

@@ -11,6 +11,7 @@
 #include "studio/server/access_policy.hpp"
 #include "studio/server/api_error.hpp"
 #include "studio/server/arena_service.hpp"
+#include "studio/server/assessment_jobs.hpp"
 #include "studio/server/job_manager.hpp"
 #include "studio/server/picture_service.hpp"
 #include "studio/server/simulate_service.hpp"
@@ -52,6 +53,7 @@ struct ApiContext {
   ArenaService& arenas;
   JobManager& jobs;
   PictureService& pictures;
+  AssessmentJobs& assessments;
   std::function<Json()> info;
   const AccessPolicy& access;
   std::size_t max_body_bytes;

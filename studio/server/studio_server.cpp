@@ -113,7 +113,8 @@ struct StudioServer::Parts {
             [this](const UpgradeRequest& r) { return authorise(r); }, o.ws_queue),
         arenas(store, [this](const ArenaChange& change) { publish_arena(change); }),
         jobs(store, job_options(o), [this](const std::string& topic, const Json& message, std::int64_t seq) { hub.publish(topic, message.dump(), seq); }),
-        pictures(arenas, jobs, renders) {}
+        pictures(arenas, jobs, renders),
+        assessments(arenas, o.simulate, [this](const std::string& topic, const Json& message) { hub.publish(topic, message.dump(), 0); }) {}
 
   std::optional<WsHub::History> history(const std::string& topic) {
     WsHub::History h;
@@ -122,6 +123,10 @@ struct StudioServer::Parts {
       if (!past) return std::nullopt;
       for (const Json& m : past->messages) h.messages.push_back(m.dump());
       h.last_seq = past->last_seq;
+      return h;
+    }
+    if (const auto view = assessments.topic_view(topic)) {
+      h.messages.push_back(view->dump());
       return h;
     }
     if (const auto id = id_after(topic, "arena:")) {
@@ -161,6 +166,7 @@ struct StudioServer::Parts {
   JobManager jobs;
   render::RenderThread renders;
   PictureService pictures;
+  AssessmentJobs assessments;
   HttpServer http;
   std::unique_ptr<ApiContext> api;
 };
@@ -207,7 +213,7 @@ std::string StudioServer::answer(std::string_view request) {
 void StudioServer::install_routes() {
   routes_installed_ = true;
   Parts& p = *parts_;
-  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, {}, p.access, options_.max_body_bytes, options_.simulate, nullptr});
+  p.api = std::make_unique<ApiContext>(ApiContext{p.arenas, p.jobs, p.pictures, p.assessments, {}, p.access, options_.max_body_bytes, options_.simulate, nullptr});
   p.api->info = [this] {
     Json missions = Json::array();
     for (const auto& m : missions::objective_catalog())

@@ -238,6 +238,29 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   assert.equal(refused.body.error.path, '/model/parameters/rab_loss');
   await server.call('POST', '/assess', { body: { arena_id: id, fsm_config: explore, realities: 1000, runs: 100 }, expect: 422 });
   await server.call('POST', '/assess', { body: { arena_id: id }, expect: 422 });
+  // The same as a job: checked at once, then its progress and result.
+  const started = await server.call('POST', '/assessments', { body: { arena_id: id, fsm_config: explore, realities: 2, runs: 2, length_s: 5 }, expect: 202 });
+  assert.equal(started.body.topic, `assessment:${started.body.id}`);
+  assert.equal(started.body.progress.planned, 6);
+  let assessment = started;
+  for (let k = 0; k < 300 && assessment.body.status === 'running'; k += 1) {
+    await new Promise((done) => setTimeout(done, 50));
+    assessment = await server.call('GET', `/assessments/${started.body.id}`, { expect: 200 });
+  }
+  assert.equal(assessment.body.status, 'finished');
+  assert.deepEqual(assessment.body.result.design_model.scores, assessed.body.design_model.scores);
+  await server.call('POST', `/assessments/${started.body.id}/cancel`, { expect: 409 });
+  await server.call('GET', '/assessments/999999', { expect: 404 });
+  const lengthy = await server.call('POST', '/assessments', { body: { arena_id: id, fsm_config: explore, realities: 50, runs: 100 }, expect: 202 });
+  await server.call('POST', `/assessments/${lengthy.body.id}/cancel`, { expect: 202 });
+  let stopped = lengthy;
+  for (let k = 0; k < 300 && stopped.body.status === 'running'; k += 1) {
+    await new Promise((done) => setTimeout(done, 50));
+    stopped = await server.call('GET', `/assessments/${lengthy.body.id}`, { expect: 200 });
+  }
+  assert.equal(stopped.body.status, 'cancelled');
+  assert.ok(stopped.body.progress.used < stopped.body.progress.planned);
+  await server.call('POST', '/assessments', { body: { arena_id: id, fsm_config: explore, realities: 'ten' }, expect: 422 });
 
   await server.call('POST', '/jobs', { body: { method: 'magic', arena_id: id }, expect: 422 });
   await server.call('POST', '/jobs', { body: { method: 'demo-cho', arena_id: id, warm_start: 'fresh' }, expect: 422 });

@@ -256,3 +256,35 @@ TEST_CASE("a restarted Demonstration-Cho job goes on after its last iteration, t
   REQUIRE(history.size() == 4);
   for (std::size_t i = 0; i < cut_events.size(); ++i) CHECK(history[i]["event"] == cut_events[i]["event"]);
 }
+
+TEST_CASE("an assessment job streams its runs as they are done, then its result; a late subscriber hears where it is") {
+  TempDir data;
+  ServerProcess server(data.path());
+  Api api(server.http_port());
+  const int arena = short_aac(api);
+  const json request{{"arena_id", arena}, {"fsm_config", "--nstates 1 --s0 0 --rwm0 50"}, {"realities", 6}, {"runs", 10}};
+  const Reply started = api.post("/api/v1/assessments", request);
+  REQUIRE(started.status == 202);
+  const std::string topic = started.body["topic"];
+  WsClient watcher(server.ws_port());
+  watcher.subscribe(topic);
+  const auto messages = watcher.receive_until([](const json& m) { return m["type"] == "assessment.status" && m["status"] != "running"; }, 120000);
+  CHECK(messages.back()["status"] == "finished");
+  CHECK(messages.back()["progress"]["used"] == 70);
+  int last = -1;
+  for (const json& m : messages)
+    if (m["type"] == "assessment.progress") {
+      CHECK(m["used"].get<int>() > last);
+      CHECK(m["planned"] == 70);
+      last = m["used"].get<int>();
+    }
+  // The job's result is the synchronous assessment's, run for run.
+  const Reply sync = api.post("/api/v1/assess", request);
+  REQUIRE(sync.status == 200);
+  CHECK(messages.back()["result"]["pseudo_realities"] == sync.body["pseudo_realities"]);
+  WsClient late(server.ws_port());
+  late.subscribe(topic);
+  const auto replay = late.receive_until([](const json& m) { return m["type"] == "assessment.status"; });
+  CHECK(replay.back()["status"] == "finished");
+  CHECK(api.get("/api/v1/assessments/" + std::to_string(started.body["id"].get<int>())).body["result"]["drop"] == sync.body["drop"]);
+}

@@ -1,6 +1,7 @@
 // A finished design's robustness, as a user asks for it: "Assess robustness" scores the best
-// design in pseudo-realities and says how much it may lose on real robots; the text goes when
-// another design is shown.
+// design in pseudo-realities (an assessment job, its progress shown as it comes) and says how
+// much it may lose on real robots; the text goes when another design is shown. A robust design
+// is asked for on the form.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { finishedJob, openStudio, withStudio } from './harness.mjs';
@@ -18,9 +19,17 @@ test('Assess robustness says how much the best design may lose in pseudo-realiti
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
   await page.waitForFunction((j) => new RegExp(`^job ${j}: finished`).test(document.querySelector('#design-status').textContent), job.id);
   assert.equal(await page.locator('#assess-best').isDisabled(), false);
+  // Every text the line shows on the way: the assessment job's progress comes before its end.
+  await page.evaluate(() => {
+    window.robustnessTexts = [];
+    new MutationObserver(() => window.robustnessTexts.push(document.querySelector('#robustness').textContent))
+      .observe(document.querySelector('#robustness'), { childList: true, characterData: true, subtree: true });
+  });
   await page.click('#assess-best');
   await page.waitForFunction(() => /in 10 pseudo-realities against/.test(document.querySelector('#robustness').textContent), null, { timeout: 60000 });
   const text = await page.locator('#robustness').textContent();
+  const shown = await page.evaluate(() => window.robustnessTexts);
+  assert.ok(shown.some((t) => /^assessing in 10 pseudo-realities: \d+ of 110 runs$/.test(t)), shown.join(' | '));
   assert.match(text, /^(may lose \d+% on real robots|gained \d+% in pseudo-reality|lost nothing in pseudo-reality): median [\d,]+ in 10 pseudo-realities against [\d,]+ in the design model \(10 runs each\)$/);
   // The same request the page made, through the API: the page shows its numbers.
   const best = job.best.fsm_config;

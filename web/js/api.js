@@ -47,6 +47,8 @@ export const api = {
   exportArgos: async (id) => (await request('GET', `/arenas/${id}/export.argos`, { raw: true })).text(),
   simulate: (body) => request('POST', '/simulate', { body }),
   assess: (body) => request('POST', '/assess', { body }),
+  startAssessment: (body) => request('POST', '/assessments', { body }),
+  assessment: (id) => request('GET', `/assessments/${id}`),
   createJob: (body) => request('POST', '/jobs', { body }),
   jobs: (arenaId) => request('GET', `/jobs?arena_id=${arenaId}`),
   job: (id) => request('GET', `/jobs/${id}`),

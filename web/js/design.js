@@ -383,10 +383,39 @@ export class DesignPanel {
     const best = this.best, realities = 10, runs = 10;
     const controller = best.fsm_config ? { fsm_config: best.fsm_config } : { weights: best.weights };
     const length = this.job?.settings?.length_s;
+    const shown = () => (best.fsm_config ?? best.weights) === (this.best?.fsm_config ?? this.best?.weights);
     this.el.robustness.textContent = `assessing in ${realities} pseudo-realities...`;
-    const a = await api.assess({ arena_id: this.editor.arenaId, ...controller, realities, runs, seed: Number(this.el.seed.value), ...(length > 0 ? { length_s: length } : {}) });
-    if ((best.fsm_config ?? best.weights) !== (this.best?.fsm_config ?? this.best?.weights)) return;  // another design is shown now
+    const started = await api.startAssessment({ arena_id: this.editor.arenaId, ...controller, realities, runs, seed: Number(this.el.seed.value), ...(length > 0 ? { length_s: length } : {}) });
+    const progress = (used, planned) => {
+      if (shown()) this.el.robustness.textContent = `assessing in ${realities} pseudo-realities: ${used} of ${planned} runs`;
+    };
+    const a = await this.assessmentEnd(started, progress);
+    if (!shown()) return;  // another design is shown now
     this.el.robustness.textContent = robustnessText(a);
+  }
+
+  // An assessment job's result: its progress from its topic as it comes, its end from the topic
+  // or, should the socket be down, from polling.
+  assessmentEnd(started, progress) {
+    return new Promise((resolve, reject) => {
+      let ended = false;
+      const end = (view) => {
+        if (ended || view.status === 'running') return;
+        ended = true;
+        clearInterval(poll);
+        this.live.unsubscribe(started.topic);
+        if (view.status === 'finished') resolve(view.result);
+        else reject(new Error(`the assessment was ${view.status}${view.error ? `: ${view.error}` : ''}`));
+      };
+      this.live.subscribe(started.topic, (m) => {
+        if (m.type === 'assessment.progress') progress(m.used, m.planned);
+        if (m.type === 'assessment.status') {
+          progress(m.progress.used, m.progress.planned);
+          end(m);
+        }
+      });
+      const poll = setInterval(() => api.assessment(started.id).then(end, (e) => { if (!ended) { ended = true; clearInterval(poll); reject(e); } }), 2000);
+    });
   }
 
   async simulateBest() {
