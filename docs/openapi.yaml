@@ -878,6 +878,46 @@ paths:
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/NotYet'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+  /api/v1/jobs/{job_id}/portfolio:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [jobs]
+      operationId: getJobPortfolio
+      summary: A Demonstration-Cho job's most different good designs, told apart by their features
+      description: >-
+        The lowest-t design first, then each time the design farthest by its expected features from
+        those picked, among the better half by t (studio portfolio; docs/reality.md). Each comes with
+        its controller, to assess or simulate.
+      parameters:
+        - {name: size, in: query, schema: {type: integer, minimum: 1, maximum: 20, default: 3}, description: How many designs (K).}
+      responses:
+        '200':
+          description: The designs, fewer than size when the job made fewer.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [size, designs]
+                additionalProperties: false
+                properties:
+                  size: {type: integer}
+                  designs:
+                    type: array
+                    items:
+                      type: object
+                      required: [iteration, t, distance, fsm_config]
+                      additionalProperties: false
+                      properties:
+                        iteration: {type: integer}
+                        t: {type: number}
+                        distance: {type: number, description: "Its features' distance to the nearest design picked before it (0 for the first)."}
+                        fsm_config: {type: string}
+                        simplified_fsm_config: {type: string}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/NotYet'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /api/v1/jobs/{job_id}/result:
     parameters:
       - $ref: '#/components/parameters/JobId'

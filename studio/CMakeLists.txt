@@ -74,6 +74,7 @@ add_library(sms_server STATIC
   server/run_request.cpp
   server/assess_service.cpp
   server/assessment_jobs.cpp
+  server/portfolio_view.cpp
   server/ws_hub.cpp
   server/http_api.cpp
   server/picture_service.cpp

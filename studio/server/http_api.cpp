@@ -12,6 +12,7 @@
 #include "core/formats/arena_argos.hpp"
 #include "studio/server/openapi_text.hpp"
 #include "studio/server/assess_service.hpp"
+#include "studio/server/portfolio_view.hpp"
 #include "studio/server/simulate_service.hpp"
 #include "studio/store/sqlite.hpp"
 
@@ -248,6 +249,10 @@ void install_job_routes(Routes& s, ApiContext& c) {
   s.Get(job, guarded([&c](const auto& req, auto& res) { send_json(res, 200, c.jobs.get(id_in(req, 1))); }));
   s.Post(job + "/cancel", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.cancel(id_in(req, 1))); }));
   s.Post(job + "/restart", guarded([&c](const auto& req, auto& res) { send_json(res, 202, c.jobs.restart(id_in(req, 1))); }));
+  s.Get(job + "/portfolio", guarded([&c](const auto& req, auto& res) {
+    const int size = integer_param(req, "size", 3, 1, 20);
+    send_json(res, 200, portfolio_view(c.jobs.demo_cho_view(id_in(req, 1)), static_cast<std::size_t>(size)));
+  }));
   s.Get(job + "/result", guarded([&c](const auto& req, auto& res) { res.set_content(c.jobs.result(id_in(req, 1)), kJson); }));
   s.Get(job + "/export.argos", guarded([&c](const auto& req, auto& res) {
     const std::int64_t id = id_in(req, 1);

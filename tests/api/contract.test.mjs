@@ -282,6 +282,10 @@ test('pictures, simulations and design jobs, and their refusals', async () => {
   await server.call('GET', '/jobs?arena_id=0', { expect: 422 });
   assert.match(await server.call('GET', `/jobs/${jobId}/export.argos`, { expect: 200 }).then((r) => r.body), /<argos-configuration/);
   await server.call('GET', `/jobs/${jobId}/result`, { expect: 200 });
+  const portfolio = await server.call('GET', `/jobs/${jobId}/portfolio?size=2`, { expect: 200 });
+  assert.ok(portfolio.body.designs.length >= 1 && portfolio.body.designs.length <= 2);
+  assert.equal(portfolio.body.designs[0].distance, 0);
+  await server.call('GET', `/jobs/${jobId}/portfolio?size=0`, { expect: 422 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=simulations&width=300&height=200`, { expect: 200 });
   await server.call('GET', `/jobs/${jobId}/tplot.png?x=seconds`, { expect: 422 });
   await server.call('GET', `/jobs/${jobId}/fsm.png`, { expect: 200 });

@@ -63,3 +63,30 @@ test('a robust design asked for on the form runs in pseudo-realities, says so in
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
+
+test('a Demonstration-Cho job\'s most different designs side by side, each with its score in the design model and in pseudo-reality', async () => {
+  const { id } = (await studio.server.rest('POST', '/arenas', { preset: 'sac' })).body;
+  const job = await finishedJob(studio.server, { method: 'demo-cho', arena_id: id, iterations: 4, budget: 120, length_s: 10, seed: 2 });
+  const page = await openStudio(studio.browser, studio.server, id);
+  await page.waitForFunction((j) => new RegExp(`^job ${j}: finished`).test(document.querySelector('#design-status').textContent), job.id);
+  assert.equal(await page.isVisible('#portfolio'), true);
+  await page.fill('#portfolio-size', '2');
+  await page.click('#portfolio-show');
+  await page.waitForFunction(() => /^the best in pseudo-reality: design \d/.test(document.querySelector('#portfolio-summary').textContent), null, { timeout: 90000 });
+  const { designs } = (await studio.server.rest('GET', `/jobs/${job.id}/portfolio?size=2`)).body;
+  const header = await page.locator('#portfolio-designs tr').first().locator('td').allTextContents();
+  assert.deepEqual(header, designs.map((d, k) => `design ${k + 1}`));
+  const iterations = await page.locator('#portfolio-designs tr').nth(1).locator('td').allTextContents();
+  assert.deepEqual(iterations, designs.map((d) => String(d.iteration)));
+  // Each column's pseudo-reality median is its assessment's, run for run the API's.
+  const first = (await studio.server.rest('POST', '/assess', { arena_id: id, fsm_config: designs[0].fsm_config, realities: 10, runs: 10, seed: 1, length_s: 10 })).body;
+  const pseudo = await page.locator('#portfolio-designs tr').nth(5).locator('td').allTextContents();
+  assert.equal(pseudo[0], Math.round(first.pseudo_reality_median).toLocaleString('en-US'));
+  assert.equal(await page.locator('#portfolio-designs td.best').count(), 1);
+  await page.locator('#portfolio').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: `${artifacts}/portfolio.png` });
+  // Another method's job has no portfolio.
+  await page.selectOption('#design-method', 'chocolate');
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});

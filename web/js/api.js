@@ -49,6 +49,7 @@ export const api = {
   assess: (body) => request('POST', '/assess', { body }),
   startAssessment: (body) => request('POST', '/assessments', { body }),
   assessment: (id) => request('GET', `/assessments/${id}`),
+  portfolio: (jobId, size) => request('GET', `/jobs/${jobId}/portfolio?size=${size}`),
   createJob: (body) => request('POST', '/jobs', { body }),
   jobs: (arenaId) => request('GET', `/jobs?arena_id=${arenaId}`),
   job: (id) => request('GET', `/jobs/${id}`),

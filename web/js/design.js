@@ -4,6 +4,7 @@
 // reloading the page) follows its running job again, or shows its latest.
 import { api, withToken } from './api.js';
 import { ExperimentView } from './experiment_view.js';
+import { PortfolioView } from './portfolio_view.js';
 import { JobList } from './job_list.js';
 import { momentText } from './moments.js';
 import { designsDone, jobSummary } from './job_text.js';
@@ -71,6 +72,7 @@ export class DesignPanel {
     this.el.copy.onclick = () => this.copyDesign();
     this.jobList = new JobList(this.el.jobs, (job) => this.follow(job));
     this.experiment = new ExperimentView(this.el.experiment, notify);
+    this.portfolio = new PortfolioView(this.el.portfolio, (d) => this.assessController({ fsm_config: d.fsm_config }, () => {}), notify);
     this.restoreForm();
     for (const name of KEPT_FIELDS) for (const type of ['input', 'change']) this.el[name].addEventListener(type, () => this.keepForm());
     this.el.robust.addEventListener('change', () => this.keepForm());
@@ -224,6 +226,7 @@ export class DesignPanel {
     this.el.chart.style.display = job?.method === 'experiment' ? 'none' : '';
     this.drawChart();
     this.experiment.update(job, this.el.axis.value);
+    this.portfolio.update(job);
     // A single design's results; an experiment's are its table and pictures.
     for (const e of [this.el.rewardToggle.closest('label'), this.el.copy.closest('p'), this.el.simulate.closest('p'), this.el.assess.closest('p')])
       e.hidden = job?.method === 'experiment';
@@ -380,18 +383,25 @@ export class DesignPanel {
   // design's own run length: "may lose 73% on real robots (median 3,128 in 10 pseudo-realities
   // against 11,741)".
   async assessBest() {
-    const best = this.best, realities = 10, runs = 10;
+    const best = this.best, realities = 10;
     const controller = best.fsm_config ? { fsm_config: best.fsm_config } : { weights: best.weights };
-    const length = this.job?.settings?.length_s;
     const shown = () => (best.fsm_config ?? best.weights) === (this.best?.fsm_config ?? this.best?.weights);
     this.el.robustness.textContent = `assessing in ${realities} pseudo-realities...`;
-    const started = await api.startAssessment({ arena_id: this.editor.arenaId, ...controller, realities, runs, seed: Number(this.el.seed.value), ...(length > 0 ? { length_s: length } : {}) });
     const progress = (used, planned) => {
       if (shown()) this.el.robustness.textContent = `assessing in ${realities} pseudo-realities: ${used} of ${planned} runs`;
     };
-    const a = await this.assessmentEnd(started, progress);
+    const a = await this.assessController(controller, progress);
     if (!shown()) return;  // another design is shown now
     this.el.robustness.textContent = robustnessText(a);
+  }
+
+  // A controller of the shown job assessed in 10 pseudo-realities x 10 runs on the design's own
+  // run length, from the form's seed.
+  async assessController(controller, progress) {
+    const length = this.job?.settings?.length_s;
+    const started = await api.startAssessment({ arena_id: this.editor.arenaId, ...controller, realities: 10, runs: 10, seed: Number(this.el.seed.value),
+                                                ...(length > 0 ? { length_s: length } : {}) });
+    return this.assessmentEnd(started, progress);
   }
 
   // An assessment job's result: its progress from its topic as it comes, its end from the topic

@@ -526,6 +526,7 @@ async function start() {
     progress: $('#design-progress'), chart: $('#tplot'), best: $('#best-design'), bestScore: $('#best-score'), fsm: $('#best-fsm'), fsmOriginal: $('#best-fsm-original'),
     simulate: $('#simulate-best'), playback: $('#playback'), assess: $('#assess-best'), robustness: $('#robustness'), jobs: $('#jobs'), copy: $('#copy-design'), argos: $('#best-argos'),
     budgetLabel: $('#design-budget-label'), rewardDemo: $('#reward-demo'), designs: $('#design-designs'), designsField: $('#design-designs-field'),
+    portfolio: { section: $('#portfolio'), size: $('#portfolio-size'), show: $('#portfolio-show'), table: $('#portfolio-designs'), summary: $('#portfolio-summary') },
     experiment: { section: $('#experiment'), boxplot: $('#experiment-boxplot'), tcurves: $('#experiment-tcurves'), table: $('#experiment-designs'),
                   file: $('#experiment-file') },
   }, editor, live, notify);
