@@ -112,6 +112,7 @@ add_executable(studio
   cli/calibrate_command.cpp
   cli/assess_command.cpp
   cli/portfolio_command.cpp
+  cli/portfolio_report.cpp
   cli/controller_choice.cpp
   cli/reality_model_file.cpp
   cli/compressed_text.cpp

@@ -44,6 +44,18 @@ void add_robust(ordered_json& out, const DesignContext& context) {
                    {"reality_model", ordered_json::parse(context.robust_model_json)}};
 }
 
+void add_portfolio(ordered_json& out, const DesignContext& context) {
+  if (context.portfolio.empty()) return;
+  ordered_json list = ordered_json::array();
+  for (const PortfolioEntry& e : context.portfolio) {
+    ordered_json entry{{"iteration", e.iteration}, {"t", e.t}, {"distance", e.distance}, {"fsm_config", e.fsm_config}};
+    if (e.design_model_median) entry["design_model_median"] = *e.design_model_median;
+    if (e.pseudo_reality_median) entry["pseudo_reality_median"] = *e.pseudo_reality_median;
+    list.push_back(std::move(entry));
+  }
+  out["portfolio"] = std::move(list);
+}
+
 void add_held_out(ordered_json& out, const DesignContext& context) {
   if (!context.held_out) return;
   const design::HeldOutScore& h = *context.held_out;
@@ -185,6 +197,7 @@ std::string write_demo_cho_json(const design::DemoChoResult& r, const design::De
                                       : ordered_json{{"fsm_config", r.best_design}, {"t", r.best_t}, {"true_score", optional_number(r.best_true_score)}};
   add_simplified(out, context);
   add_held_out(out, context);
+  add_portfolio(out, context);
   ordered_json curve = ordered_json::array();
   for (const auto& e : r.events) curve.push_back(demo_cho_event_to_json(e));
   out["t_curve"] = curve;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "core/design/demonstration_cho.hpp"
@@ -12,6 +13,16 @@
 #include "core/formats/arena_json.hpp"
 
 namespace sms {
+
+// One of a Demonstration-Cho design's most different good designs (design --portfolio K,
+// core/design/portfolio), with its medians in the design model and in pseudo-reality when it
+// was assessed.
+struct PortfolioEntry {
+  int iteration = 0;
+  double t = 0, distance = 0;
+  std::string fsm_config;
+  std::optional<double> design_model_median{}, pseudo_reality_median{};
+};
 
 struct DesignContext {
   std::string arena;      // the arena's mission name
@@ -29,6 +40,8 @@ struct DesignContext {
   // A robust design's reality model as write_reality_model_json gives it (empty: designed in
   // the design model): written as "robust": {"reality_digest", "reality_model"}.
   std::string robust_model_json{};
+  // Demonstration-Cho with --portfolio: written as "portfolio" when not empty.
+  std::vector<PortfolioEntry> portfolio{};
 };
 
 std::string write_design_json(const design::DesignResult& result, const DesignContext& context);

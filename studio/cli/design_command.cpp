@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 #include "core/exec/pseudo_reality_evaluator.hpp"
 #include "core/exec/simulation_target.hpp"
@@ -25,6 +26,7 @@
 #include "studio/cli/commands.hpp"
 #include "studio/cli/demo_cho_checkpoint.hpp"
 #include "studio/cli/evaluator_choice.hpp"
+#include "studio/cli/portfolio_report.hpp"
 #include "studio/cli/reality_model_file.hpp"
 #include "studio/cli/design_report.hpp"
 #include "studio/cli/resume_mismatch.hpp"
@@ -56,6 +58,7 @@ struct DesignOptions {
   std::string cache;  // the run cache file (default: beside -o)
   bool robust = false;
   std::string reality_model;  // --robust: the model file (empty: the studio's)
+  int portfolio = 0;          // demo-cho: the most different good designs to report (0: none)
 };
 
 // What a design runs its experiments on: in the design model, or with --robust each in the
@@ -333,6 +336,13 @@ void demo_cho(const DesignOptions& o, const Arena& arena, const DesignPools& poo
   bool stopped = result.stopped;
   summary += add_held_out_score(o, pools.design_model, exec::ControllerKind::Pfsm, result.best_design, context, stopped);
   context.simplified_best = control::simplified_fsm_config(result.best_design, arena);
+  if (o.portfolio > 0 && !result.events.empty()) {
+    std::ostringstream table;
+    auto entries = report_portfolio(result, arena, {o.portfolio, 10, 10, 1}, o.arena, table, exit_code);
+    if (!entries) return;
+    context.portfolio = std::move(*entries);
+    summary += "the " + std::to_string(context.portfolio.size()) + " most different good designs (--portfolio):\n" + table.str();
+  }
   conclude(o, report, write_demo_cho_json(result, settings, context), stopped, summary, exit_code);
 }
 
@@ -502,6 +512,10 @@ void add_design(CLI::App& app, int& exit_code) {
                   "demo-cho: go on with the design in this result file, on the arena it records, with the same --budget, "
                   "--seed, --features, --features-over, --test-type and --protocol (and its run cache, --cache); a larger "
                   "--iterations, --patience or --restarts extends a finished one; -o may name the same file");
+  cmd->add_option("--portfolio", o->portfolio,
+                  "demo-cho: then report the K most different good designs, told apart by their features, each with its medians in "
+                  "the design model and in 10 pseudo-realities (as studio portfolio), and record them in the result")
+      ->check(CLI::Range(0, 100));
   cmd->add_flag("--robust", o->robust,
                 "Design for the reality gap: each run in the pseudo-reality its seed draws from the reality model, so an "
                 "instance is a seed and a pseudo-reality (docs/reality.md); --evaluate still scores in the design model");
@@ -510,6 +524,11 @@ void add_design(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] {
+    if (o->portfolio > 0 && o->method != "demo-cho") {
+      std::cerr << "studio: --portfolio is Demonstration-Cho's (its iterations' designs are told apart by their features)\n";
+      exit_code = kExitUsage;
+      return;
+    }
     if (!o->reality_model.empty() && !o->robust) {
       std::cerr << "studio: --reality-model is for --robust designs (studio assess --model assesses in one)\n";
       exit_code = kExitUsage;

@@ -2,21 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
-#include <thread>
 
-#include "core/arena/moments.hpp"
-#include "core/control/fsm_config.hpp"
-#include "core/control/pfsm.hpp"
-#include "core/design/portfolio.hpp"
 #include "core/formats/design_json.hpp"
-#include "core/formats/number_text.hpp"
-#include "core/missions/objective.hpp"
-#include "core/sim/assessment.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
+#include "studio/cli/portfolio_report.hpp"
 
 namespace sms::cli {
 
@@ -48,45 +40,7 @@ void portfolio(const PortfolioOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  Arena arena = std::move(*arena_read.arena);
-  drop_moments(arena);
-  const auto picks = design::diverse_designs(file->result.events, static_cast<std::size_t>(o.size));
-  if (picks.empty()) {
-    std::cerr << "studio: " << o.result << ": no iteration records its features (a result older than the features' record)\n";
-    exit_code = kExitBadInput;
-    return;
-  }
-  const sim::CompiledArena compiled(arena);
-  const bool scored = missions::make_objective(arena.mission.objective, compiled.arena()).objective != nullptr;
-  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::cout << "design\titeration\tt\tdistance\t" << (scored ? "design_model_median\tpseudo_reality_median\tdrop\t" : "") << "controller\n";
-  // Two different bests: a design that scores nothing loses nothing, so the least drop alone
-  // would name it; the best in pseudo-reality is the one to take to real robots.
-  double least_drop = 0, best_pseudo = 0;
-  std::size_t least_dropping = 0, best_in_pseudo = 0;
-  for (std::size_t k = 0; k < picks.size(); ++k) {
-    const design::DemoChoEvent& e = file->result.events[picks[k].event];
-    std::cout << k + 1 << "\t" << e.iteration << "\t" << format_rounded(e.t, 4) << "\t" << format_rounded(picks[k].distance, 4) << "\t";
-    if (scored) {
-      const control::PfsmFactory controllers(*parse_fsm_config(e.design).pfsm);
-      try {
-        const sim::Assessment a = sim::assess(compiled, controllers, sim::default_reality_model(), sim::settings_for(compiled.arena()),
-                                              {o.realities, o.runs, o.seed, threads});
-        std::cout << format_rounded(a.design_median(), 2) << "\t" << format_rounded(a.pseudo_median(), 2) << "\t" << format_rounded(a.drop(), 2) << "\t";
-        if (k == 0 || a.drop() < least_drop) least_drop = a.drop(), least_dropping = k;
-        if (k == 0 || a.pseudo_median() > best_pseudo) best_pseudo = a.pseudo_median(), best_in_pseudo = k;
-      } catch (const sim::PlacementError& p) {
-        std::cerr << "studio: " << o.result << ": " << p.what() << "\n";
-        exit_code = kExitBadInput;
-        return;
-      }
-    }
-    std::cout << e.design << std::endl;
-  }
-  if (scored)
-    std::cout << "the best in pseudo-reality: design " << best_in_pseudo + 1 << " (median " << format_rounded(best_pseudo, 2)
-              << "); the least drop: design " << least_dropping + 1 << " (" << format_rounded(least_drop, 2) << "); " << o.realities
-              << " pseudo-realities x " << o.runs << " runs, the default reality model\n";
+  report_portfolio(file->result, *arena_read.arena, {o.size, o.realities, o.runs, o.seed}, o.result, std::cout, exit_code);
 }
 
 }  // namespace

@@ -432,6 +432,11 @@ expect_text "$work/robust-demo.runs" "SMSRUNS6" "a robust design's run cache is 
 expect_code 1 "resume a robust design without --robust" -- "$studio" design --resume "$work/robust-demo.json" --method demo-cho --iterations 2 --budget 120 --length 5 --seed 2 -o "$work/robust-demo.json"
 expect_text "$work/err" "it was designed with --robust" "resume names the missing --robust"
 expect_code 1 "design --robust with a model that does not read" -- "$studio" design "$aac" --method chocolate --budget 60 --robust --reality-model "$work/model.json" -o "$work/x.json"
+expect_code 0 "demo-cho --portfolio" -- "$studio" design "$aac" --method demo-cho --iterations 3 --budget 120 --length 5 --seed 4 --portfolio 2 -o "$work/portfolio.json"
+expect_text "$work/out" "most different good designs (--portfolio)" "design --portfolio reports the designs"
+python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['portfolio']; sys.exit(0 if 1 <= len(p) <= 2 and p[0]['distance'] == 0 and 'pseudo_reality_median' in p[0] else 1)" "$work/portfolio.json" && pass ||
+  fail "design --portfolio records each design with its medians"
+expect_code 2 "--portfolio of an objective design" -- "$studio" design "$aac" --method chocolate --budget 60 --portfolio 2 -o "$work/x.json"
 # experiment --assess: every design in the design model and in pseudo-realities, both box plots side by side
 expect_code 0 "experiment --assess" -- "$studio" experiment aac --designs 1 --iterations 1 --budget 150 --length 5 --methods chocolate,evostick --assess 2 --assess-runs 2 -o "$work/assessed"
 expect_text "$work/out" "Objective-Evo	1	" "experiment --assess prints a line per method"
