@@ -53,6 +53,8 @@ void BuilderUi::design_panel() {
   }
   int seed = static_cast<int>(request_.seed);
   if (ImGui::InputInt("seed", &seed)) request_.seed = static_cast<std::uint64_t>(std::max(0, seed));
+  ImGui::Checkbox("robust to the reality gap", &request_.robust);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("every run of the design in a pseudo-reality (docs/reality.md)");
   const DesignRunner::Snapshot state = design_.snapshot();
   if (state.running) {
     if (ImGui::Button("Cancel")) design_.cancel();

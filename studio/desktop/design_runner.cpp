@@ -3,6 +3,7 @@
 #include "core/arena/validation.hpp"
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/objective_design.hpp"
+#include "core/exec/pseudo_reality_evaluator.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -70,12 +71,15 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
     // As the CLI's and the server's default: the protocol's timing for these demonstrations.
     const design::FeatureTiming features_over = design::default_features_over(request.protocol, arena.mission.demonstrations_hold);
     if (request.method == "demo-cho") target.settings.position_samples = design::position_samples(features_over);
-    exec::ThreadPoolEvaluator pool(target, 0);
+    if (request.robust) target.reality_model = sim::default_reality_model();
+    exec::ThreadPoolEvaluator base(target, 0);
+    exec::PseudoRealityEvaluator robust(base);
+    exec::Evaluator& pool = request.robust ? static_cast<exec::Evaluator&>(robust) : base;
     {
       // Under the lock, so that cancel() never reaches a pool that is gone.
       std::lock_guard lock(shared->mutex);
-      shared->evaluator.store(&pool);
-      if (shared->cancel.load()) pool.request_stop();
+      shared->evaluator.store(&base);
+      if (shared->cancel.load()) base.request_stop();
     }
     Observer observer(*shared);
     bool stopped = false;

@@ -24,6 +24,7 @@ struct DesignRequest {
   design::DemoChoProtocol protocol = design::DemoChoProtocol::Incremental;  // demo-cho
   std::uint64_t seed = 1;
   double length_s = 0;  // 0: the arena's
+  bool robust = false;  // every run in the pseudo-reality its seed draws (docs/reality.md)
 };
 
 class DesignRunner {

@@ -254,6 +254,27 @@ TEST_CASE("an impossible placement is refused with its reason and changes nothin
   CHECK(d.ui.message().find("refused") == 0);
 }
 
+TEST_CASE("the design panel's robust box designs in pseudo-realities: the same seed comes to another design, the same one each time") {
+  Arena aac = *make_preset("aac");
+  aac.mission.length_s = 5;
+  Driver d(aac);
+  desktop::DesignRequest request;
+  request.method = "chocolate";
+  request.budget = 60;
+  request.seed = 3;
+  const auto design = [&](bool robust) {
+    request.robust = robust;
+    REQUIRE(d.ui.start_design(request));
+    for (int k = 0; k < 20000 && d.ui.design_state().running; ++k) d.frame();
+    const auto state = d.ui.design_state();
+    CHECK(state.status == "finished");
+    return state.curve;
+  };
+  const auto plain = design(false), robust = design(true), again = design(true);
+  CHECK(robust == again);
+  CHECK(robust != plain);
+}
+
 TEST_CASE("the design panel runs Demonstration-Cho on a worker thread while frames go on") {
   Arena aac = *make_preset("aac");
   aac.mission.length_s = 5;
