@@ -28,9 +28,12 @@ same_design() {  # same_design WHAT FILE_A FILE_B
 }
 
 # demo-cho: the incremental protocol (its run cache on rank 0, above the evaluator), and the thesis's.
-for method in chocolate evostick demo-cho demo-cho-thesis; do
-  args=(design --method "${method%-thesis}" "$aac" --budget 240 --iterations 3 --seed 11 --length 20)
+# robust-*: every run in the pseudo-reality its seed draws, the reality model crossing the wire.
+for method in chocolate evostick demo-cho demo-cho-thesis robust-chocolate robust-demo-cho; do
+  args=(design --method "${method#robust-}" "$aac" --budget 240 --iterations 3 --seed 11 --length 20)
+  args[2]="${args[2]%-thesis}"
   [ "$method" = demo-cho-thesis ] && args+=(--protocol thesis)
+  [ "${method#robust-}" != "$method" ] && args+=(--robust)
   "$studio" "${args[@]}" -o "$work/$method-pool.json" >/dev/null 2>"$work/err" || { fail "$method on the thread pool"; cat "$work/err"; }
   for ranks in 2 3; do
     mpi "$ranks" "${args[@]}" -o "$work/$method-$ranks.json" >"$work/out" 2>"$work/err" || {
