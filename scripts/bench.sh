@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs a benchmark (docs/benchmarks.md explains the
-# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup|reality] [ARGS...]
+# figures). Usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup|reality|robust] [ARGS...]
 #   sim     the simulator: ms per run, runs per second, scaling (sim --quick: fewer runs)
 #   phases  where a run's time goes (sensing, controllers, physics, objective) on hand-written
 #           and uniformly sampled PFSMs, and the least time the physics alone allows a design
@@ -35,6 +35,12 @@
 #           pseudo-realities: per mission and method the medians in the design model and in
 #           pseudo-reality and the drop (reality [--realities K] [--runs N] [--seed S] [DIR...];
 #           about 5 minutes on 2 cores)
+#   robust  robust design against plain design at equal budgets on SAC and AAC, Objective-Cho
+#           and Demonstration-Cho, each design assessed in 10 pseudo-realities: medians, notches,
+#           drops, simulations and seconds per design (robust [DIR] [--missions "sac aac"]
+#           [--methods "demo-cho chocolate"] [--seeds "1 2 3 4 5"] [--budget B] [--iterations N];
+#           DIR defaults to robust/; running it again reuses its designs; about 2 minutes a design
+#           at B = 3,000 on 2 cores)
 #   startup how long commands take to start: --help, simulate of one tick and of one 120-s run,
 #           a snapshot, against /bin/true (startup [RUNS], default 50)
 set -euo pipefail
@@ -42,8 +48,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 which=${1:-sim}
 shift || true
 case "$which" in
-  sim | phases | design | server | render | cluster | experiment | protocols | hull | startup | reality) ;;
-  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup|reality] [ARGS...]" >&2; exit 2 ;;
+  sim | phases | design | server | render | cluster | experiment | protocols | hull | startup | reality | robust) ;;
+  *) echo "usage: scripts/bench.sh [sim|phases|design|server|render|cluster|experiment|protocols|hull|startup|reality|robust] [ARGS...]" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh" --tests
 "$root/scripts/build.sh" build
@@ -62,6 +68,11 @@ if [ "$which" = protocols ]; then
 fi
 if [ "$which" = reality ]; then
   exec bash "$root/tests/bench/reality_gap.sh" "$root/build/studio/studio" "$root" "$@"
+fi
+if [ "$which" = robust ]; then
+  dir=robust
+  if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then dir=$1; shift; fi
+  exec bash "$root/tests/bench/robust_design.sh" "$root/build/studio/studio" "$dir" "$@"
 fi
 if [ "$which" = startup ]; then
   exec bash "$root/tests/bench/startup.sh" "$root/build/studio/studio" "$@"
