@@ -1276,7 +1276,7 @@ components:
       additionalProperties: false
       properties:
         format: {const: swarm-mission-studio/arena}
-        version: {type: integer, enum: [1, 2], description: "2 when a demonstration has flows; an arena without is written as 1."}
+        version: {type: integer, enum: [1, 2], description: "2 when a demonstration has flows or a moment, or the arena names a reality model; an arena without is written as 1."}
         mission: {$ref: '#/components/schemas/Mission'}
         shape: {$ref: '#/components/schemas/Shape'}
         patches:
@@ -1297,6 +1297,7 @@ components:
         demonstrations:
           type: array
           items: {$ref: '#/components/schemas/Demonstration'}
+        reality_model: {$ref: '#/components/schemas/RealityModel', description: "How this arena's real robots may differ from the design model: assessments and robust designs draw from it (absent: the studio's model)."}
         next_id: {type: integer, minimum: 0}
     ArenaCreation:
       description: '{} for an empty dodecagon, a preset, a document under `arena`, or a document itself; `name` renames the mission.'

@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/arena/arena_shape.hpp"
@@ -23,6 +24,10 @@ struct Arena {
   std::vector<Demonstration> demonstrations;
   // The id the next added element receives; always greater than every id in use.
   ElementId next_id = 1;
+  // How this arena's real robots may differ from the design model (docs/reality.md): a reality
+  // model document as core/formats/reality_model_json writes it, which studio assess and robust
+  // designs draw from; empty: the studio's model.
+  std::string reality_model_json{};
   bool operator==(const Arena&) const = default;
 };
 

@@ -9,6 +9,7 @@
 
 #include "core/formats/json_fields.hpp"
 #include "core/formats/json_parse.hpp"
+#include "core/formats/reality_model_json.hpp"
 
 namespace sms {
 
@@ -504,7 +505,7 @@ class Reader {
 int arena_format_version(const Arena& arena) {
   const bool over_time = std::any_of(arena.demonstrations.begin(), arena.demonstrations.end(),
                                      [](const Demonstration& d) { return !d.flows.empty() || d.moment; });
-  return over_time ? 2 : kArenaFormatFirstVersion;
+  return over_time || !arena.reality_model_json.empty() ? 2 : kArenaFormatFirstVersion;
 }
 
 std::string write_arena_json(const Arena& arena) {
@@ -549,6 +550,7 @@ std::string write_arena_json(const Arena& arena) {
   root["lights"] = lights;
   root["placed_robots"] = poses_json(arena.placed_robots);
   root["demonstrations"] = demos;
+  if (!arena.reality_model_json.empty()) root["reality_model"] = ordered::parse(arena.reality_model_json);
   root["next_id"] = arena.next_id;
   std::string out;
   write_pretty(root, out, 0);
@@ -570,7 +572,7 @@ ArenaReadResult read_arena_json(std::string_view text) {
     return result;
   }
   reader.reject_unknown(root, "", {"format", "version", "mission", "shape", "patches", "spawns", "obstacles", "lights",
-                                   "placed_robots", "demonstrations", "next_id"});
+                                   "placed_robots", "demonstrations", "reality_model", "next_id"});
   reader.header(root);
   Arena arena;
   arena.mission.objective.clear();
@@ -583,6 +585,14 @@ ArenaReadResult read_arena_json(std::string_view text) {
   if (const json* placed = reader.array(root, "placed_robots", "")) reader.poses(*placed, "/placed_robots", arena.placed_robots);
   reader.demonstrations(root, arena);
   reader.integer(root, "next_id", "", arena.next_id);
+  if (const auto it = root.find("reality_model"); it != root.end()) {
+    // The model's own reader checks it; its errors start with their pointer inside the model.
+    const RealityModelRead model = read_reality_model_json(it->dump());
+    for (const std::string& e : model.errors)
+      reader.problems.push_back({"/reality_model" + (e.rfind('/', 0) == 0 ? e.substr(0, e.find(':')) : std::string()),
+                                 "the reality model: " + (e.rfind('/', 0) == 0 ? e.substr(e.find(':') + 2) : e)});
+    if (model.model) arena.reality_model_json = write_reality_model_json(*model.model);
+  }
   result.problems = std::move(reader.problems);
   if (has_errors(result.problems)) return result;
   assign_missing_ids(arena);

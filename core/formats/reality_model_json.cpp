@@ -1,5 +1,7 @@
 #include "core/formats/reality_model_json.hpp"
 
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "core/formats/json_parse.hpp"
@@ -99,6 +101,14 @@ std::string write_reality_model_json(const sim::RealityModel& model) {
   }
   doc["parameters"] = std::move(parameters);
   return doc.dump(2) + "\n";
+}
+
+sim::RealityModel reality_model_of(const Arena& arena) {
+  if (arena.reality_model_json.empty()) return sim::default_reality_model();
+  RealityModelRead read = read_reality_model_json(arena.reality_model_json);
+  // The arena's reader keeps only a model that reads; one set otherwise is a bug.
+  if (!read.model) throw std::logic_error("the arena's reality model does not read: " + read.errors.front());
+  return std::move(*read.model);
 }
 
 }  // namespace sms

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/arena/arena.hpp"
 #include "core/sim/reality_model.hpp"
 
 namespace sms {
@@ -18,6 +19,9 @@ struct RealityModelRead {
 
 RealityModelRead read_reality_model_json(std::string_view text);
 std::string write_reality_model_json(const sim::RealityModel& model);
+
+// The model an arena names (Arena::reality_model_json), or the studio's when it names none.
+sim::RealityModel reality_model_of(const Arena& arena);
 
 // The design model's value of a parameter (what a file that leaves it out keeps).
 double design_model_value(sim::RealityParameter p);

@@ -89,11 +89,11 @@ void assess(AssessOptions o, int& exit_code) {
   take_result_controller(o.controller);
   auto controllers = make_controllers(o.controller, exit_code);
   if (!controllers) return;
-  const auto model = load_reality_model_or_report(o.model, exit_code);
-  if (!model) return;
   const std::string& file = o.controller.arena;
   auto arena = load_or_report(file, exit_code);
   if (!arena) return;
+  const auto model = load_reality_model_or_report(o.model, *arena, exit_code);
+  if (!model) return;
   if (o.length_s > 0) arena->mission.length_s = o.length_s;
   drop_moments(*arena);
   if (!valid_or_report(file, *arena, exit_code)) return;

@@ -427,7 +427,7 @@ void design(DesignOptions o, int& exit_code) {
   if (demo) target.settings.position_samples = design::position_samples(*design::feature_timing_named(o.features_over));
   std::string robust_model_json;
   if (o.robust) {
-    auto model = load_reality_model_or_report(o.reality_model, exit_code);
+    auto model = load_reality_model_or_report(o.reality_model, *arena, exit_code);
     if (!model) return;
     robust_model_json = write_reality_model_json(*model);
     target.reality_model = std::move(model);

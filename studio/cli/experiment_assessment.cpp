@@ -74,7 +74,7 @@ bool draw(const std::string& assessment_json, const fs::path& png, int& exit_cod
 
 bool assess_experiment(const ExperimentAssessOptions& o, const Arena& arena, const design::ExperimentResult& result,
                        const std::string& dir, int& exit_code) {
-  const auto model = load_reality_model_or_report(o.reality_model, exit_code);
+  const auto model = load_reality_model_or_report(o.reality_model, arena, exit_code);
   if (!model) return false;
   ExperimentAssessment e{arena.mission.name, arena.mission.objective, o.realities, o.runs, o.seed,
                          text_digest(write_reality_model_json(*model)), {}};

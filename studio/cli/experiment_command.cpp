@@ -273,7 +273,7 @@ void experiment(ExperimentOptions o, int& exit_code) {
   if (!valid_or_report(o.mission, *arena, exit_code) || !runnable_or_report(o, *arena, exit_code)) return;
   const ExperimentHeader header{arena->mission.name, arena->mission.objective, text_digest(write_arena_json(*arena))};
   // A reality model that does not read is refused before the designs, not after them.
-  if (o.assess.realities > 0 && !load_reality_model_or_report(o.assess.reality_model, exit_code)) return;
+  if (o.assess.realities > 0 && !load_reality_model_or_report(o.assess.reality_model, *arena, exit_code)) return;
   const auto earlier = earlier_designs(o, header, exit_code);
   if (!earlier) return;
   std::error_code ec;

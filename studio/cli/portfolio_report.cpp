@@ -9,6 +9,7 @@
 #include "core/control/pfsm.hpp"
 #include "core/design/portfolio.hpp"
 #include "core/formats/number_text.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/assessment.hpp"
 #include "studio/cli/commands.hpp"
@@ -27,6 +28,7 @@ std::optional<std::vector<PortfolioEntry>> report_portfolio(const design::DemoCh
   Arena arena = designed;
   drop_moments(arena);
   const sim::CompiledArena compiled(arena);
+  const sim::RealityModel model = reality_model_of(arena);
   const bool scored = missions::make_objective(arena.mission.objective, compiled.arena()).objective != nullptr;
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   out << "design\titeration\tt\tdistance\t" << (scored ? "design_model_median\tpseudo_reality_median\tdrop\t" : "") << "controller\n";
@@ -42,7 +44,7 @@ std::optional<std::vector<PortfolioEntry>> report_portfolio(const design::DemoCh
     if (scored) {
       const control::PfsmFactory controllers(*parse_fsm_config(e.design).pfsm);
       try {
-        const sim::Assessment a = sim::assess(compiled, controllers, sim::default_reality_model(), sim::settings_for(compiled.arena()),
+        const sim::Assessment a = sim::assess(compiled, controllers, model, sim::settings_for(compiled.arena()),
                                               {o.realities, o.runs, o.seed, threads});
         out << format_rounded(a.design_median(), 2) << "\t" << format_rounded(a.pseudo_median(), 2) << "\t" << format_rounded(a.drop(), 2) << "\t";
         entry.design_model_median = a.design_median();
@@ -61,7 +63,8 @@ std::optional<std::vector<PortfolioEntry>> report_portfolio(const design::DemoCh
   if (scored)
     out << "the best in pseudo-reality: design " << best_in_pseudo + 1 << " (median " << format_rounded(best_pseudo, 2)
         << "); the least drop: design " << least_dropping + 1 << " (" << format_rounded(least_drop, 2) << "); " << o.realities
-        << " pseudo-realities x " << o.runs << " runs, the default reality model\n";
+        << " pseudo-realities x " << o.runs << " runs, "
+        << (arena.reality_model_json.empty() ? "the default reality model" : "the arena's reality model") << "\n";
   return entries;
 }
 

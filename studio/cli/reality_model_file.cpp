@@ -8,8 +8,8 @@
 
 namespace sms::cli {
 
-std::optional<sim::RealityModel> load_reality_model_or_report(const std::string& path, int& exit_code) {
-  if (path.empty()) return sim::default_reality_model();
+std::optional<sim::RealityModel> load_reality_model_or_report(const std::string& path, const Arena& arena, int& exit_code) {
+  if (path.empty()) return reality_model_of(arena);
   std::string error;
   const auto text = read_text_file(path, error);
   if (!text) {

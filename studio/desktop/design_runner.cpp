@@ -4,6 +4,7 @@
 #include "core/design/demonstration_cho.hpp"
 #include "core/design/objective_design.hpp"
 #include "core/exec/pseudo_reality_evaluator.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/exec/thread_pool_evaluator.hpp"
 #include "core/missions/catalog.hpp"
 
@@ -71,7 +72,7 @@ void run(std::shared_ptr<DesignRunner::Shared> shared, Arena arena, DesignReques
     // As the CLI's and the server's default: the protocol's timing for these demonstrations.
     const design::FeatureTiming features_over = design::default_features_over(request.protocol, arena.mission.demonstrations_hold);
     if (request.method == "demo-cho") target.settings.position_samples = design::position_samples(features_over);
-    if (request.robust) target.reality_model = sim::default_reality_model();
+    if (request.robust) target.reality_model = reality_model_of(arena);
     exec::ThreadPoolEvaluator base(target, 0);
     exec::PseudoRealityEvaluator robust(base);
     exec::Evaluator& pool = request.robust ? static_cast<exec::Evaluator&>(robust) : base;

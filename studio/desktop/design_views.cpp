@@ -4,6 +4,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "core/formats/reality_model_json.hpp"
 #include "core/exec/controller_text.hpp"
 #include "core/exec/pfsm_usage_runs.hpp"
 #include "core/missions/objective.hpp"
@@ -67,7 +68,7 @@ bool DesignViews::start_robustness(RobustnessRequest request) {
     const sim::CompiledArena compiled(*request.arena);
     if (!missions::make_objective(compiled.arena().mission.objective, compiled.arena()).objective)
       throw std::runtime_error("the arena has no objective to score the design on");
-    const sim::Assessment a = sim::assess(compiled, *parsed.factory, sim::default_reality_model(), sim::settings_for(compiled.arena()),
+    const sim::Assessment a = sim::assess(compiled, *parsed.factory, reality_model_of(*request.arena), sim::settings_for(compiled.arena()),
                                           {request.realities, request.runs, request.seed, 1});
     std::lock_guard lock(shared.mutex);
     shared.state.robustness = sim::robustness_text(a);

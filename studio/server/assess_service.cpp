@@ -18,8 +18,9 @@ namespace {
 constexpr const char* kCode = "invalid_assessment";
 constexpr int kThreads = 2;  // the request thread and one more: the server's other work goes on
 
-sim::RealityModel model_of(const Json& body) {
-  if (!body.contains("model")) return sim::default_reality_model();
+// The request's model, else the one the arena names, else the studio's.
+sim::RealityModel model_of(const Json& body, const Arena& arena) {
+  if (!body.contains("model")) return reality_model_of(arena);
   RealityModelRead read = read_reality_model_json(body["model"].dump());
   if (read.model) return std::move(*read.model);
   // The reader's errors start with the JSON pointer of the field at fault, inside the model.
@@ -51,7 +52,7 @@ PreparedAssessment prepare_assessment(const Json& body, ArenaService& arenas, co
                    "(realities + 1) x runs must be at most " + std::to_string(most_runs) + " runs for one request (asked: " +
                        std::to_string((settings.realities + 1) * settings.runs) + ")",
                    "/realities");
-  p.model = model_of(body);
+  p.model = model_of(body, arena);
   for (const Problem& problem : validate(arena))
     if (problem.severity == Severity::Error) throw ApiError(422, "invalid_arena", "the arena is invalid: " + problem.message, problem.path);
   if (arena.mission.objective.empty()) throw ApiError(422, kCode, "the arena has no objective to score the controller on", "/arena_id");

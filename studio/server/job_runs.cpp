@@ -12,6 +12,7 @@
 #include "core/formats/design_json.hpp"
 #include "core/formats/json_fields.hpp"
 #include "core/formats/number_text.hpp"
+#include "core/formats/reality_model_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/missions/catalog.hpp"
 #include "studio/server/experiment_job.hpp"
@@ -40,7 +41,7 @@ DesignContext finish_context(const Arena& arena, const JobSettings& s, double se
           text_digest(arena_json),
           kind == exec::ControllerKind::Pfsm ? control::simplified_fsm_config(controller, arena) : std::nullopt,
           arena_json,
-          robust_model_json(s)};
+          robust_model_json(s, arena)};
 }
 
 // `pool` runs in the design model: the held-out scores'; the design's own runs go through
@@ -176,7 +177,7 @@ DesignEnd JobManager::run_here(std::int64_t id, const Arena& arena, const JobSet
   const missions::ObjectiveInfo* info = missions::find_objective(arena.mission.objective);
   exec::SimulationTarget target{arena, info ? arena.mission.objective : "", sim::settings_for(arena)};
   target.settings.position_samples = position_samples(s);
-  if (s.robust) target.reality_model = sim::default_reality_model();
+  if (s.robust) target.reality_model = reality_model_of(arena);
   exec::ThreadPoolEvaluator pool(target, options_.threads_per_job);
   exec::PseudoRealityEvaluator robust_pool(pool);
   const StopHook hook(*this, id, [&pool] { pool.request_stop(); });

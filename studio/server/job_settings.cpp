@@ -203,10 +203,10 @@ int position_samples(const JobSettings& s) {
   return s.method == "demo-cho" ? design::position_samples(*design::feature_timing_named(s.features_over)) : 1;
 }
 
-std::string robust_model_json(const JobSettings& s) { return s.robust ? write_reality_model_json(sim::default_reality_model()) : ""; }
+std::string robust_model_json(const JobSettings& s, const Arena& arena) { return s.robust ? write_reality_model_json(reality_model_of(arena)) : ""; }
 
 exec::RunScope run_scope(const Arena& arena, const JobSettings& s) {
-  const std::string reality = robust_model_json(s);
+  const std::string reality = robust_model_json(s, arena);
   return exec::run_scope(arena, text_digest(write_arena_json(arena)), position_samples(s), reality.empty() ? "" : text_digest(reality));
 }
 

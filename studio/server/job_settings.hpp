@@ -96,8 +96,8 @@ design::ExperimentSettings experiment_settings(const JobSettings& s);
 int position_samples(const JobSettings& s);
 // Whose runs a job's run cache holds.
 exec::RunScope run_scope(const Arena& arena, const JobSettings& s);
-// The reality model a robust job draws from (the studio's), as its result records it; empty
-// for a job in the design model.
-std::string robust_model_json(const JobSettings& s);
+// The reality model a robust job draws from (the arena's, else the studio's), as its result
+// records it; empty for a job in the design model.
+std::string robust_model_json(const JobSettings& s, const Arena& arena);
 
 }  // namespace sms::server

@@ -437,6 +437,22 @@ expect_text "$work/out" "most different good designs (--portfolio)" "design --po
 python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['portfolio']; sys.exit(0 if 1 <= len(p) <= 2 and p[0]['distance'] == 0 and 'pseudo_reality_median' in p[0] else 1)" "$work/portfolio.json" && pass ||
   fail "design --portfolio records each design with its medians"
 expect_code 2 "--portfolio of an objective design" -- "$studio" design "$aac" --method chocolate --budget 60 --portfolio 2 -o "$work/x.json"
+# an arena that names its reality model: assessments draw from it
+python3 - "$aac" "$work/fixed-aac.json" <<'PY'
+import json, sys
+arena = json.load(open(sys.argv[1]))
+names = ["proximity_noise", "light_noise", "ground_noise", "ground_blur", "proximity_range", "light_gain", "rab_loss", "rab_range", "wheel_noise", "wheel_gain"]
+values = [0.05, 0.05, 0.05, 0, 0.05, 1, 0.85, 0.7, 0.05, 1]
+arena["reality_model"] = {"format": "swarm-mission-studio/reality-model", "version": 1,
+                          "parameters": {n: {"low": v, "high": v, "source": "fixed at the design model"} for n, v in zip(names, values)}}
+json.dump(arena, open(sys.argv[2], "w"))
+PY
+expect_code 0 "assess on an arena that names a fixed reality model" -- "$studio" assess "$work/fixed-aac.json" --fsm-config "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1" --realities 2 --runs 3 --length 20
+expect_text "$work/out" "drop: 0" "the arena's own model is the one drawn from (fixed at the design model: no drop)"
+python3 -c "import json,sys; a=json.load(open(sys.argv[1])); a['reality_model']['parameters']['rab_loss']['low']='much'; json.dump(a, open(sys.argv[2],'w'))" "$work/fixed-aac.json" "$work/bad-model-aac.json"
+expect_code 1 "an arena with a wrong reality model" -- "$studio" validate "$work/bad-model-aac.json"
+cat "$work/out" "$work/err" >"$work/both"
+expect_text "$work/both" "/reality_model/parameters/rab_loss/low" "a wrong reality model in an arena is named at its field"
 # experiment --assess: every design in the design model and in pseudo-realities, both box plots side by side
 expect_code 0 "experiment --assess" -- "$studio" experiment aac --designs 1 --iterations 1 --budget 150 --length 5 --methods chocolate,evostick --assess 2 --assess-runs 2 -o "$work/assessed"
 expect_text "$work/out" "Objective-Evo	1	" "experiment --assess prints a line per method"

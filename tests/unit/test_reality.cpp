@@ -5,6 +5,7 @@
 #include "core/arena/presets.hpp"
 #include "core/control/pfsm.hpp"
 #include "core/design/portfolio.hpp"
+#include "core/formats/arena_json.hpp"
 #include "core/formats/reality_model_json.hpp"
 #include "core/missions/objective.hpp"
 #include "core/sim/assessment.hpp"
@@ -164,4 +165,28 @@ TEST_CASE("a portfolio: the lowest-t design, then the farthest by features among
   CHECK(picks[2].distance == doctest::Approx(0.1));
   CHECK(design::diverse_designs(events, 100).size() == 6);  // every distinct design with features
   CHECK(design::diverse_designs({}, 3).empty());
+}
+
+TEST_CASE("an arena may name its robots' reality model: it reads back, is version 2, and is what assessments draw from") {
+  Arena arena = aac_for(20);
+  CHECK(reality_model_of(arena).spans[0].high == default_reality_model().spans[0].high);
+  const RealityModel fixed = design_only();
+  arena.reality_model_json = write_reality_model_json(fixed);
+  const std::string text = write_arena_json(arena);
+  CHECK(text.find("\"version\": 2") != std::string::npos);
+  ArenaReadResult back = read_arena_json(text);
+  REQUIRE_MESSAGE(back.arena, test::all(back.problems));
+  CHECK(*back.arena == arena);
+  CHECK(reality_model_of(*back.arena).spans[static_cast<std::size_t>(RealityParameter::RabLoss)].high == fixed.spans[static_cast<std::size_t>(RealityParameter::RabLoss)].high);
+  // A model that is wrong is refused where it is wrong, inside the arena.
+  std::string wrong = text;
+  const std::string key = "\"rab_loss\": {";
+  const std::size_t at = wrong.find(key);
+  REQUIRE(at != std::string::npos);
+  wrong.insert(at + key.size(), "\"extra\": 1, ");
+  const ArenaReadResult refused = read_arena_json(wrong);
+  CHECK_FALSE(refused.arena);
+  CHECK(test::has_problem_at(refused.problems, "/reality_model/parameters/rab_loss/extra"));
+  // Without one, an arena is written as before.
+  CHECK(write_arena_json(aac_for(20)).find("reality_model") == std::string::npos);
 }
