@@ -257,7 +257,7 @@ TEST_CASE("a restarted Demonstration-Cho job goes on after its last iteration, t
   for (std::size_t i = 0; i < cut_events.size(); ++i) CHECK(history[i]["event"] == cut_events[i]["event"]);
 }
 
-TEST_CASE("an assessment job streams its runs as they are done, then its result; a late subscriber hears where it is") {
+TEST_CASE("an assessment job streams its runs as they are done, then its result, and a late subscriber hears where it is") {
   TempDir data;
   ServerProcess server(data.path());
   Api api(server.http_port());
