@@ -1709,7 +1709,7 @@ components:
         patience: {type: integer, minimum: 0, maximum: 10000, default: 3, description: "The incremental protocol ends after this many iterations in a row with no lower t (0: never)."}
         restarts: {type: integer, minimum: 0, maximum: 10000, default: 1, description: "How many times a new line (a race from uniform samples alone) starts where patience would end the design."}
         epsilon: {type: number, minimum: 0, description: "The incremental protocol ends at t <= epsilon, and a design closer to the demonstrations than the lowest-t one by more than epsilon is its best. Absent: the demonstrations' standard error."}
-        robust: {type: boolean, default: false, description: "Robust design (docs/reality.md): each of the design's runs in the pseudo-reality its seed draws from the studio's reality model, so an irace instance or an EvoStick seed is a seed and a pseudo-reality. evaluate still scores in the design model. Not for an experiment."}
+        robust: {type: boolean, default: false, description: "Robust design (docs/reality.md): each of the design's runs in the pseudo-reality its seed draws from the arena's reality model, else the studio's, so an irace instance or an EvoStick seed is a seed and a pseudo-reality. evaluate still scores in the design model. Not for an experiment."}
     JobSettings:
       type: object
       description: The settings the job runs with (those of its method).

@@ -136,7 +136,8 @@ void add_assess(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "The runs' first seed; the pseudo-realities are drawn from it too")->capture_default_str();
   cmd->add_option("--model", o->model,
-                  "A reality model file (default: the studio's, as assets/reality/e-puck.json holds it): per parameter, the range a "
+                  "A reality model file (default: the arena's \"reality_model\", else the studio's, as assets/reality/e-puck.json holds "
+                  "it): per parameter, the range a "
                   "pseudo-reality draws it from");
   cmd->add_option("--length", o->length_s, "Length in seconds (default: the arena's)")->check(CLI::Range(0.1, 86400.0));
   cmd->add_option("--threads", o->threads, "Threads (default: one per core)")->check(CLI::Range(1, 256));

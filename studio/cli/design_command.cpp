@@ -520,7 +520,8 @@ void add_design(CLI::App& app, int& exit_code) {
                 "Design for the reality gap: each run in the pseudo-reality its seed draws from the reality model, so an "
                 "instance is a seed and a pseudo-reality (docs/reality.md); --evaluate still scores in the design model");
   cmd->add_option("--reality-model", o->reality_model,
-                  "With --robust: the reality model file (docs/reality.md; default: the studio's, assets/reality/e-puck.json)")
+                  "With --robust: the reality model file (docs/reality.md; default: the arena's \"reality_model\", else the studio's, "
+                  "assets/reality/e-puck.json)")
       ->check(CLI::ExistingFile);
   add_evaluator_options(*cmd, o->evaluation);
   cmd->callback([o, &exit_code] {

@@ -462,7 +462,7 @@ void add_experiment(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--assess-seed", o->assess.seed, "--assess: the runs' first seed, and the pseudo-realities' draw")->capture_default_str();
-  cmd->add_option("--reality-model", o->assess.reality_model, "--assess: the reality model file (default: the studio's)")
+  cmd->add_option("--reality-model", o->assess.reality_model, "--assess: the reality model file (default: the arena's, else the studio's)")
       ->check(CLI::ExistingFile);
   cmd->callback([o, &exit_code] {
     o->settings.race_test = *design::race_test_named(o->test_type);  // CLI11 checked the names
