@@ -15,6 +15,7 @@
 #include "core/formats/reality_model_json.hpp"
 #include "core/formats/text_digest.hpp"
 #include "core/sim/compiled_arena.hpp"
+#include "core/stats/summary.hpp"
 #include "studio/cli/arena_files.hpp"
 #include "studio/cli/commands.hpp"
 #include "studio/cli/reality_model_file.hpp"
@@ -27,12 +28,6 @@ namespace sms::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0 : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 // Per method: the medians of its designs' pooled runs in the design model and in pseudo-reality.
 void print_table(const ExperimentAssessment& e) {
@@ -48,7 +43,7 @@ void print_table(const ExperimentAssessment& e) {
   std::cout << "method\tdesigns\tdesign model median\tpseudo-reality median\tdrop\n";
   for (const std::string& method : order) {
     const auto& [design_model, pseudo] = pooled[method];
-    const double dm = median_of(design_model), pm = median_of(pseudo);
+    const double dm = stats::summarise(design_model).median, pm = stats::summarise(pseudo).median;
     const auto designs = std::count_if(e.designs.begin(), e.designs.end(), [&](const DesignAssessment& d) { return d.method == method; });
     std::cout << design::method_title(method) << "\t" << designs << "\t" << format_rounded(dm, 2) << "\t" << format_rounded(pm, 2) << "\t"
               << format_rounded(dm - pm, 2) << (dm != 0 ? " (" + format_rounded(100 * (dm - pm) / std::abs(dm), 1) + "%)" : std::string())
